@@ -1,0 +1,33 @@
+# agdi: every target installs what it needs into .venv (from PyPI) by itself.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed-stamp
+
+.PHONY: run test generate check lint bench clean
+
+$(STAMP): pyproject.toml
+	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "agdi needs Python >= 3.11 (found " + sys.version.split()[0] + "); set PYTHON=python3.11 or newer")'
+	@command -v cc >/dev/null 2>&1 || command -v gcc >/dev/null 2>&1 || echo "note: no C compiler found; kernels will run on the slower CasADi VM (apt-get install gcc)"
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	@touch $(STAMP)
+
+run: $(STAMP)             ## the main job
+	$(BIN)/agdi vehicle mbari
+
+test: $(STAMP)            ## the test suite
+	$(BIN)/python -m pytest
+
+generate: $(STAMP)        ## regenerate generated/ from derive/
+	$(BIN)/agdi generate
+
+check: $(STAMP)           ## fail when generated/ is stale
+	$(BIN)/agdi generate --check
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+
+clean:
+	rm -rf $(VENV) results .pytest_cache .ruff_cache

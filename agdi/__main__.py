@@ -1,0 +1,7 @@
+"""`python -m agdi`."""
+
+import sys
+
+from agdi.cli import main
+
+sys.exit(main())

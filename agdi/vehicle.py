@@ -1,0 +1,126 @@
+"""Vehicle files: from a TOML description to the plant parameter values of the kernels.
+
+A vehicle file gives the paper's Table I, a hull geometry and the assumptions of the
+coefficient estimate (agdi/hull.py); every coefficient can also be overridden by value in
+its [coefficients] table. The body origin is the centre of buoyancy of the hull.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from agdi import hull
+from agdi.config import check_table, read_toml
+from agdi.errors import UserError
+
+SCHEMA: dict[str, Any] = {
+    "name": str, "structure": str, "description": str,
+    "environment": {"rho": float, "g": float},
+    "table1": {"length": float, "diameter": float, "mass": float, "J_x": float, "J_y": float,
+               "J_z": float, "thrust": float, "max_deflection_deg": float},
+    "hull": {"nose_length": float, "tail_length": float, "nose_exponent": float,
+             "tail_half_angle_deg": float},
+    "hydrodynamics": {"axial_drag_coefficient": float, "crossflow_drag_coefficient": float,
+                      "body_lift_coefficient": float, "body_lift_centre_fraction": float,
+                      "K_pp": float, "K_pdot": float},
+    "ring_wing": {"chord": float, "diameter": float, "lift_slope_per_rad": float,
+                  "s_center": float},
+    "mass_properties": {"x_g": float, "y_g": float, "z_g": float, "net_buoyancy": float},
+    "propulsion": {"gimbal_s": float, "K_prop": float, "gimbal_rate_limit_deg_s": float},
+    "coefficients": {},  # filled with the model's parameter names at load time
+}
+REQUIRED = ("name", "structure", "environment", "table1", "hull", "hydrodynamics", "ring_wing",
+            "mass_properties", "propulsion")
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """A vehicle ready for the kernels: plant parameters by name and the actuator limits."""
+
+    name: str
+    structure: str
+    params: dict[str, float]
+    max_deflection_rad: float
+    gimbal_rate_limit_rad_s: float
+    estimated: dict[str, float] = field(default_factory=dict)
+
+
+def builtin_vehicles() -> list[str]:
+    """Names of the vehicle files shipped with the package."""
+    return sorted(p.name[:-5] for p in resources.files("agdi.data").iterdir()
+                  if p.name.endswith(".toml"))
+
+
+def vehicle_path(name_or_path: str) -> Path:
+    """A shipped vehicle by name, or a path to a vehicle file."""
+    if name_or_path in builtin_vehicles():
+        return Path(str(resources.files("agdi.data") / f"{name_or_path}.toml"))
+    path = Path(name_or_path)
+    if path.suffix == ".toml" or path.exists():
+        return path
+    raise UserError(f"vehicle {name_or_path!r} is unknown; allowed: "
+                    f"{', '.join(builtin_vehicles())} or a path to a vehicle .toml file")
+
+
+def plant_parameters(data: dict[str, Any]) -> tuple[dict[str, float], dict[str, float]]:
+    """(parameters by plant-parameter name, the geometry estimate) from a checked vehicle table."""
+    env, t1, hy = data["environment"], data["table1"], data["hydrodynamics"]
+    mp, rw, pr = data["mass_properties"], data["ring_wing"], data["propulsion"]
+    try:
+        body = hull.MyringHull(length=t1["length"], diameter=t1["diameter"], **data["hull"])
+        wing = hull.RingWing(**rw)
+        est = hull.estimate_coefficients(
+            body, rho=env["rho"], axial_drag_coefficient=hy["axial_drag_coefficient"],
+            crossflow_drag_coefficient=hy["crossflow_drag_coefficient"],
+            body_lift_coefficient=hy["body_lift_coefficient"],
+            body_lift_centre_fraction=hy["body_lift_centre_fraction"])
+    except ValueError as exc:
+        raise UserError(f"vehicle {data['name']}: {exc}") from None
+    origin = est["origin_s"]
+    keep = ("X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot", "M_wdot", "N_vdot", "X_uu",
+            "Y_vv", "Z_ww", "Y_rr", "Z_qq", "M_ww", "N_vv", "M_qq", "N_rr", "Y_uvl", "Z_uwl",
+            "M_uwl", "N_uvl")
+    params = {
+        "rho": env["rho"], "g": env["g"], "m": t1["mass"],
+        "J_x": t1["J_x"], "J_y": t1["J_y"], "J_z": t1["J_z"],
+        "x_g": mp["x_g"], "y_g": mp["y_g"], "z_g": mp["z_g"],
+        "x_b": 0.0, "y_b": 0.0, "z_b": 0.0,  # origin at the centre of buoyancy
+        "B": t1["mass"] * env["g"] + mp["net_buoyancy"],
+        "K_pdot": hy["K_pdot"], "K_pp": hy["K_pp"],
+        **{k: est[k] for k in keep},
+        "x_w": hull.ring_wing_station(wing, origin), "S_w": wing.area,
+        "CLa_w": wing.lift_slope_per_rad,
+        "T_p": t1["thrust"], "x_R": origin - pr["gimbal_s"], "K_prop": pr["K_prop"],
+    }
+    return params, est
+
+
+def load_vehicle(name_or_path: str, plant_parameter_names: list[str]) -> Vehicle:
+    """Read, check and evaluate a vehicle file; [coefficients] overrides apply last."""
+    path = vehicle_path(name_or_path)
+    raw = read_toml(path, "vehicle")
+    schema = {**SCHEMA, "coefficients": dict.fromkeys(plant_parameter_names, float)}
+    data = check_table(raw, schema, "")
+    for key in REQUIRED:
+        if key not in data:
+            raise UserError(f"vehicle file {str(path)!r}: missing {key!r}")
+        if isinstance(SCHEMA[key], dict):
+            missing = sorted(set(SCHEMA[key]) - set(data[key]))
+            if missing:
+                raise UserError(f"vehicle file {str(path)!r}: [{key}] misses {', '.join(missing)}")
+    params, est = plant_parameters(data)
+    params.update(data.get("coefficients", {}))
+    if sorted(params) != sorted(plant_parameter_names):
+        raise UserError(f"vehicle {data['name']}: structure {data['structure']!r} needs "
+                        f"parameters {sorted(set(plant_parameter_names) - set(params))}")
+    return Vehicle(
+        name=data["name"], structure=data["structure"],
+        params={k: params[k] for k in plant_parameter_names},
+        max_deflection_rad=math.radians(data["table1"]["max_deflection_deg"]),
+        gimbal_rate_limit_rad_s=math.radians(data["propulsion"]["gimbal_rate_limit_deg_s"]),
+        estimated=est,
+    )

@@ -1,0 +1,116 @@
+"""The two AGDI loops composed from the derived layers (Fig. 1), against any backend.
+
+Inner loop, per sample: model (10) -> constraint (11)-(17) -> inverse (19)-(20), (55)-(56)
+-> reference model (26) and Delta_i (28) -> null control (33) -> sliding term (61)-(64).
+Outer loop: kinematics (34)-(36) -> constraint (37)-(43) -> inverse (58)-(59)
+-> null control (46)/(54) -> sliding term (67)-(70).
+The glue below only routes values between layers; every formula lives in a layer.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from typing import Any
+
+from derive import eom, inner_loop, inverse, outer_loop, sliding
+from derive.layers import Backend, Layer
+
+# Controller states integrated with the plant.
+INNER_STATES = ("q_d", "r_d", "nu_i", "C_hat_i", "xi_int_i")
+OUTER_STATES = ("nu_o", "C_hat_o", "xi_int_o")
+
+# Which global gain feeds each gain port, in port order.
+GAIN_PORTS: dict[str, tuple[str, ...]] = {
+    "inner_model": ("printed_B_r",),
+    "inner_constraint": ("a_1", "a_2", "c_1", "c_2"),
+    "inner_inverse": ("gamma_i", "nu_floor_i", "pinv_floor_i"),
+    "inner_null": ("eps_i", "Q_i1", "Q_i2", "null_on_i", "null_projected_i"),
+    "inner_sliding": ("c_1", "c_2", "eta_i", "k_1", "k_2", "eps_si", "boundary_i",
+                      "sliding_on_i"),
+    "outer_constraint": ("a_3", "a_4", "c_3", "c_4", "printed_outer"),
+    "outer_inverse": ("gamma_o", "nu_floor_o", "pinv_floor_o"),
+    "outer_null": ("R_1", "R_2", "Qo_1", "Qo_2", "null_on_o", "null_projected_o",
+                   "null_printed_o"),
+    "outer_sliding": ("c_3", "c_4", "printed_outer", "eta_o", "k_3", "k_4", "eps_so",
+                      "boundary_o", "sliding_on_o"),
+}
+GAIN_NAMES: tuple[str, ...] = tuple(dict.fromkeys(g for port in GAIN_PORTS.values() for g in port))
+
+
+@cache
+def layers() -> dict[str, Layer]:
+    """Every layer of the plant and both loops, by name (derived once per process)."""
+    built = [
+        eom.plant_layer(), eom.mass_matrix_layer(),
+        inner_loop.model_layer(), inner_loop.constraint_layer(),
+        inverse.inverse_layer("inner_inverse"), inner_loop.reference_rate_layer(),
+        inner_loop.null_control_layer(), sliding.sliding_layer("inner_sliding", order=2),
+        outer_loop.kinematics_layer(), outer_loop.constraint_layer(),
+        inverse.inverse_layer("outer_inverse"), outer_loop.null_control_layer(),
+        sliding.sliding_layer("outer_sliding", order=None),
+    ]
+    for layer in built:
+        ports = GAIN_PORTS.get(layer.name)
+        if ports is not None and len(layer.inputs["gains"]) != len(ports):
+            raise AssertionError(f"gain ports of {layer.name} do not match its layer")
+    return {layer.name: layer for layer in built}
+
+
+def _gains(bk: Backend, gains: Any, layer: str) -> Any:
+    return bk.take(gains, [GAIN_NAMES.index(g) for g in GAIN_PORTS[layer]])
+
+
+def inner_control(bk: Backend, x: Any, delta: Any, ref: Any, cs: Any, gains: Any,
+                  p: Any) -> dict[str, Any]:
+    """Inner AGDI (61): gimbal command u_i* and the rates of the inner controller states.
+
+    ref = [theta_d, psi_d] and their first and second derivatives (command filter);
+    cs = INNER_STATES; delta = measured gimbal angles (for B_r-dot).
+    """
+    L = layers()
+    x_r, x_rd = bk.take(x, [10, 11]), bk.take(cs, [0, 1])
+    nu, c_hat, xi_int = bk.take(cs, [2]), bk.take(cs, [3]), bk.take(cs, [4])
+    model = bk.call(L["inner_model"], x=x, delta=delta, x_rd=x_rd, p=p,
+                    gains=_gains(bk, gains, "inner_model"))
+    common = dict(x=x, ref=ref, A_r=model["A_r"], B_r=model["B_r"], B_r_dot=model["B_r_dot"],
+                  gains=_gains(bk, gains, "inner_constraint"))
+    con = bk.call(L["inner_constraint"], x_r=x_r, **common)
+    con_d = bk.call(L["inner_constraint"], x_r=x_rd, **{**common, "A_r": model["A_r_d"]})
+    inv = bk.call(L["inner_inverse"], A=con["A"], A_dot=con["A_dot"], nu=nu, e=con["e"],
+                  gains=_gains(bk, gains, "inner_inverse"))
+    ref_model = bk.call(L["inner_reference"], A_r=model["A_r"], A_r_d=model["A_r_d"],
+                        B_r=model["B_r"], A_pinv=inv["pinv"], B_i=con["B"], B_i_d=con_d["B"])
+    null = bk.call(L["inner_null"], P=inv["P"], P_dot=inv["P_dot"], B_r=model["B_r"],
+                   Delta=ref_model["Delta"], x_r=x_r, x_rd=x_rd,
+                   gains=_gains(bk, gains, "inner_null"))
+    slide = bk.call(L["inner_sliding"], xi=con["xi"], xi_dot=con["xi_dot"], xi_int=xi_int,
+                    dsgi=inv["dsgi"], B=con["B"], w=null["w_used"], C_hat=c_hat,
+                    gains=_gains(bk, gains, "inner_sliding"))
+    cs_dot = bk.vertcat(ref_model["x_rd_dot"], inv["nu_dot"], slide["C_hat_dot"], con["xi"])
+    return {"u": slide["u"], "cs_dot": cs_dot, "s": slide["s"], "xi": con["xi"],
+            "A": con["A"], "B": con["B"], "delta_scale": inv["delta"]}
+
+
+def outer_control(bk: Backend, x: Any, delta: Any, ref: Any, cs: Any, gains: Any,
+                  p: Any) -> dict[str, Any]:
+    """Outer AGDI (67): attitude increments u_o* = [dtheta_d, dpsi_d] and controller rates.
+
+    ref = [y_d, z_d] and their first and second derivatives; cs = OUTER_STATES.
+    """
+    L = layers()
+    nu, c_hat, xi_int = bk.take(cs, [0]), bk.take(cs, [1]), bk.take(cs, [2])
+    x_dot = bk.call(L["plant"], x=x, delta=delta, p=p)["x_dot"]
+    kin = bk.call(L["outer_kinematics"], x=x, nu_dot=bk.take(x_dot, list(range(6, 12))))
+    con = bk.call(L["outer_constraint"], x=x, ref=ref, M=kin["M"], N=kin["N"],
+                  gains=_gains(bk, gains, "outer_constraint"))
+    inv = bk.call(L["outer_inverse"], A=con["A"], A_dot=bk.vertcat(0.0, 0.0), nu=nu,
+                  e=con["e"], gains=_gains(bk, gains, "outer_inverse"))
+    null = bk.call(L["outer_null"], M=kin["M"], N=kin["N"], x_o_dot=kin["N"], pinv=inv["pinv"],
+                   B=con["B"], x_o_ddot=kin["x_o_ddot"], ref=ref, P=inv["P"],
+                   gains=_gains(bk, gains, "outer_null"))
+    slide = bk.call(L["outer_sliding"], xi=con["xi"], xi_dot=con["xi_dot"], xi_int=xi_int,
+                    dsgi=inv["dsgi"], B=con["B"], w=null["w_used"], C_hat=c_hat,
+                    gains=_gains(bk, gains, "outer_sliding"))
+    cs_dot = bk.vertcat(inv["nu_dot"], slide["C_hat_dot"], con["xi"])
+    return {"u": slide["u"], "cs_dot": cs_dot, "s": slide["s"], "xi": con["xi"],
+            "A": con["A"], "B": con["B"], "delta_scale": inv["delta"]}

@@ -1,0 +1,151 @@
+"""Export of the derived kernels through CasADi SX to C, with a banner and a manifest.
+
+One C file per vehicle structure holds every kernel, each with a unique prefixed name
+(`agdi_<vehicle>_<kernel>`: a bare `step` would collide with a libc symbol). The same
+functions are serialised for the CasADi virtual machine, the fallback where no C
+compiler is found. Output is deterministic: same derivation, same bytes.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import casadi as ca
+
+from derive import controller
+from derive.layers import CasadiBackend
+from derive.symbols import PLANT_PARAMETERS, STATE, parameter_names
+
+DERIVE_DIR = Path(__file__).resolve().parent
+N_STATE, N_DELTA, N_REF = len(STATE), 2, 6
+
+
+@dataclass(frozen=True)
+class KernelSet:
+    """The kernels of one vehicle structure, ready to write."""
+
+    vehicle: str
+    structure: str
+    functions: tuple[ca.Function, ...]
+
+    @property
+    def prefix(self) -> str:
+        return f"agdi_{self.vehicle}_"
+
+
+def derivation_hash() -> str:
+    """sha256 over the derivation sources (derive/*.py, sorted by name)."""
+    h = hashlib.sha256()
+    for path in sorted(DERIVE_DIR.glob("*.py")):
+        h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def _function(name: str, inputs: dict[str, ca.SX], outputs: dict[str, ca.SX]) -> ca.Function:
+    """A CasADi function whose outputs went through common-subexpression elimination."""
+    outs = [ca.cse(o) for o in outputs.values()]
+    return ca.Function(name, list(inputs.values()), outs, list(inputs), list(outputs))
+
+
+def build_kernels(vehicle: str, structure: str) -> KernelSet:
+    """Compose the layers into the runtime kernels of a thrust-vectored ring-wing vehicle."""
+    if structure != "thrust_vector_ring_wing":
+        raise ValueError(f"vehicle structure {structure!r}; allowed: 'thrust_vector_ring_wing'")
+    bk = CasadiBackend()
+    L = controller.layers()
+    pre = f"agdi_{vehicle}_"
+    n_p, n_plant = len(parameter_names()), len(PLANT_PARAMETERS)
+    n_g = len(controller.GAIN_NAMES)
+    x, delta, p = ca.SX.sym("x", N_STATE), ca.SX.sym("delta", N_DELTA), ca.SX.sym("p", n_p)
+    gains = ca.SX.sym("gains", n_g)
+    p_plant = ca.SX.sym("p_plant", n_plant)
+
+    mass = ca.reshape(bk.call(L["mass_matrix"], p=p_plant)["M"], 6, 6).T  # row-major
+    functions: list[ca.Function] = [
+        _function(pre + "mass_inverse", {"p_plant": p_plant},
+                  {"Minv": ca.reshape(ca.inv(mass).T, 36, 1)}),
+        _function(pre + "plant", {"x": x, "delta": delta, "p": p},
+                  {"x_dot": bk.call(L["plant"], x=x, delta=delta, p=p)["x_dot"]}),
+    ]
+    loops: list[tuple[str, Callable[..., dict[str, ca.SX]], int]] = [
+        ("inner", controller.inner_control, len(controller.INNER_STATES)),
+        ("outer", controller.outer_control, len(controller.OUTER_STATES)),
+    ]
+    for name, law, n_cs in loops:
+        ref, cs = ca.SX.sym("ref", N_REF), ca.SX.sym("cs", n_cs)
+        out = law(bk, x, delta, ref, cs, gains, p)
+        functions.append(_function(
+            pre + name, {"x": x, "delta": delta, "ref": ref, "cs": cs, "gains": gains, "p": p},
+            {k: out[k] for k in ("u", "cs_dot", "s", "xi", "A", "B", "delta_scale")}))
+    return KernelSet(vehicle, structure, tuple(functions))
+
+
+def banner(kernels: KernelSet, source_hash: str, comment: str) -> str:
+    """The generated-file banner: what, from what, by which command; op counts."""
+    lines = [
+        "GENERATED FILE - DO NOT EDIT.",
+        f"Kernels of vehicle '{kernels.vehicle}' (structure {kernels.structure}),",
+        "derived in derive/*.py (SymPy) and exported through CasADi SX with common",
+        "subexpression elimination. Regenerate with `agdi generate` (or `make generate`);",
+        "check with `agdi generate --check`.",
+        f"derivation sources sha256: {source_hash}",
+    ] + [f"{f.name()}: {f.n_instructions()} instructions" for f in kernels.functions]
+    return "\n".join(f"{comment} {line}".rstrip() for line in lines) + "\n"
+
+
+def c_source(kernels: KernelSet, source_hash: str) -> str:
+    """The C source of all kernels, banner first."""
+    cg = ca.CodeGenerator(kernels.prefix + "kernels.c", {"with_header": False})
+    for f in kernels.functions:
+        cg.add(f)
+    body = cg.dump()
+    return "/*\n" + banner(kernels, source_hash, " *") + " */\n" + body
+
+
+def serialized(kernels: KernelSet) -> str:
+    """The kernels serialised for the CasADi virtual machine, one per line after the banner."""
+    return banner(kernels, derivation_hash(), "#") + "".join(
+        f"{f.name()} {f.serialize()}\n" for f in kernels.functions)
+
+
+def manifest(kernels: KernelSet, source_hash: str) -> str:
+    """JSON manifest: kernels with port names and shapes, parameter, gain and state order."""
+    doc = {
+        "generated": "by `agdi generate` from derive/*.py; do not edit",
+        "vehicle": kernels.vehicle,
+        "structure": kernels.structure,
+        "derivation_sha256": source_hash,
+        "casadi_version": ca.__version__,
+        "c_file": kernels.prefix + "kernels.c",
+        "vm_file": kernels.prefix + "kernels.casadi",
+        "state": [str(s) for s in STATE],
+        "parameters": parameter_names(),
+        "plant_parameters": [n for n, _ in PLANT_PARAMETERS],
+        "gains": list(controller.GAIN_NAMES),
+        "inner_states": list(controller.INNER_STATES),
+        "outer_states": list(controller.OUTER_STATES),
+        "functions": {
+            f.name(): {
+                "inputs": {f.name_in(i): list(f.size_in(i)) for i in range(f.n_in())},
+                "outputs": {f.name_out(i): list(f.size_out(i)) for i in range(f.n_out())},
+                "instructions": f.n_instructions(),
+            }
+            for f in kernels.functions
+        },
+    }
+    return json.dumps(doc, indent=2, sort_keys=False) + "\n"
+
+
+def render(vehicle: str, structure: str) -> dict[str, str]:
+    """File name -> content of the generated tree of one vehicle."""
+    kernels = build_kernels(vehicle, structure)
+    source_hash = derivation_hash()
+    return {
+        kernels.prefix + "kernels.c": c_source(kernels, source_hash),
+        kernels.prefix + "kernels.casadi": serialized(kernels),
+        "manifest.json": manifest(kernels, source_hash),
+    }
