@@ -1,0 +1,110 @@
+"""The MBARI vehicle file and its open-loop behaviour; bad vehicle input."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agdi import kernels as kn
+from agdi import openloop, vehicle
+from agdi.errors import UserError
+
+MBARI = Path(vehicle.vehicle_path("mbari"))
+
+
+@pytest.fixture(scope="module")
+def k() -> kn.Kernels:
+    return kn.load_kernels("mbari")
+
+
+@pytest.fixture(scope="module")
+def mbari(k) -> vehicle.Vehicle:
+    return vehicle.load_vehicle("mbari", k.manifest["plant_parameters"])
+
+
+def test_table1_is_in_the_parameters(mbari):
+    """Table I values reach the plant unchanged; the limit is 15 deg."""
+    prm = mbari.params
+    assert (prm["m"], prm["J_x"], prm["J_y"], prm["J_z"], prm["T_p"]) == \
+        (1093.1, 36.677, 2154.3, 2154.3, 52.0)
+    assert mbari.max_deflection_rad == pytest.approx(np.radians(15.0))
+
+
+def test_ring_wing_makes_the_hull_statically_stable(mbari):
+    """The pitch moment per u*w: Munk (X_udot - Z_wdot) + body lift + ring-wing < 0."""
+    prm = mbari.params
+    k_w = 0.5 * prm["rho"] * prm["S_w"] * prm["CLa_w"]
+    munk = prm["X_udot"] - prm["Z_wdot"]
+    assert munk > 0  # the bare hull is unstable
+    assert munk + prm["M_uwl"] + k_w * prm["x_w"] < 0
+
+
+def test_cruise_speed(k, mbari):
+    """Gimbal centred, from rest: the vehicle settles to 1.5 +- 0.05 m/s."""
+    p = kn.parameter_vector(k, mbari.params)
+    _, xs = openloop.simulate(k, p, np.zeros(12), np.zeros(2), 0.05, 300.0)
+    assert xs[-1, 6] == pytest.approx(1.5, abs=0.05)
+    assert abs(xs[-1, 6] - xs[-200, 6]) < 1e-4  # steady
+    assert np.max(np.abs(xs[:, [7, 11]])) < 1e-9  # no sideways motion at all
+    # the CG below the origin pitches the vehicle a little while it accelerates, then not
+    assert np.max(np.abs(xs[-200:, [8, 10]])) < 1e-6
+
+
+def test_disturbed_vehicle_returns_to_straight_flight(k, mbari):
+    """Kicked in sway, heave and all rates at cruise, the vehicle comes back to straight,
+    level flight on a new heading; roll, lightly damped, decays."""
+    p = kn.parameter_vector(k, mbari.params)
+    x0 = np.zeros(12)
+    x0[6:] = [1.5, 0.2, 0.2, 0.2, 0.05, 0.05]
+    t, xs = openloop.simulate(k, p, x0, np.zeros(2), 0.05, 200.0)
+    late = t > 150
+    assert np.max(np.abs(xs[late][:, [7, 8, 10, 11]])) < 1e-3
+    assert np.ptp(xs[late, 5]) < 1e-3 and np.ptp(xs[late, 4]) < 1e-3  # heading, pitch steady
+    assert np.max(np.abs(xs[late, 3])) < np.max(np.abs(xs[t < 50, 3]))
+
+
+def test_gimbal_signs(k, mbari):
+    """A positive delta_theta pitches the nose up; a positive delta_psi turns to port."""
+    p = kn.parameter_vector(k, mbari.params)
+    x0 = np.zeros(12)
+    x0[6] = 1.5
+    _, up = openloop.simulate(k, p, x0, np.array([0.05, 0.0]), 0.05, 5.0)
+    _, port = openloop.simulate(k, p, x0, np.array([0.0, 0.05]), 0.05, 5.0)
+    assert up[-1, 4] > 0.01 and port[-1, 5] < -0.01
+
+
+def test_coefficient_override_by_value(tmp_path, k):
+    """[coefficients] replaces an estimated value."""
+    text = MBARI.read_text().replace("# Z_wdot = -1100.0", "Z_wdot = -1100.0")
+    path = tmp_path / "v.toml"
+    path.write_text(text)
+    v = vehicle.load_vehicle(str(path), k.manifest["plant_parameters"])
+    assert v.params["Z_wdot"] == -1100.0
+
+
+@pytest.mark.parametrize("edit, message", [
+    (("nose_length = 0.6", "nose_lenght = 0.6"), "unknown key 'hull.nose_lenght'"),
+    (("mass = 1093.1", 'mass = "heavy"'), "table1.mass is 'heavy'; allowed: a number"),
+    (("mass = 1093.1", "mass = nan"), "table1.mass is nan; allowed: a finite number"),
+    (("nose_length = 0.6", "nose_length = -0.6"), "nose_length is -0.6; allowed: > 0"),
+    (("# Z_wdot = -1100.0", "Z_wdotx = 1.0"), "unknown key 'coefficients.Z_wdotx'"),
+])
+def test_bad_vehicle_file(tmp_path, k, edit, message):
+    """A bad vehicle file gives one line naming the field, the value and what is allowed."""
+    path = tmp_path / "bad.toml"
+    path.write_text(MBARI.read_text().replace(*edit))
+    with pytest.raises(UserError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        vehicle.load_vehicle(str(path), k.manifest["plant_parameters"])
+
+
+def test_cli_user_errors_exit_2():
+    """`agdi vehicle` on an unknown vehicle: one line on stderr, exit status 2, no traceback."""
+    out = subprocess.run([sys.executable, "-m", "agdi", "vehicle", "nautilus"],
+                         capture_output=True, text=True)
+    assert out.returncode == 2
+    assert out.stderr.count("\n") == 1 and "nautilus" in out.stderr
+    assert "Traceback" not in out.stderr
