@@ -18,10 +18,12 @@ def simulate(kernels: Kernels, p: np.ndarray, x0: np.ndarray, delta: np.ndarray,
     xin = np.empty(12)
     xdot = np.empty(12)
     d = np.array(delta, dtype=float)
+    still_water = np.zeros(6)
     buf, trigger = f.buffer()
     buf.set_arg(0, memoryview(xin))
     buf.set_arg(1, memoryview(d))
     buf.set_arg(2, memoryview(p))
+    buf.set_arg(3, memoryview(still_water))
     buf.set_res(0, memoryview(xdot))
 
     def rate(state: np.ndarray) -> np.ndarray:

@@ -99,13 +99,14 @@ def outer_control(bk: Backend, x: Any, delta: Any, ref: Any, cs: Any, gains: Any
     """
     L = layers()
     nu, c_hat, xi_int = bk.take(cs, [0]), bk.take(cs, [1]), bk.take(cs, [2])
-    x_dot = bk.call(L["plant"], x=x, delta=delta, p=p)["x_dot"]
+    still_water = bk.vertcat(*[0.0] * 6)  # the controller's model knows no current
+    x_dot = bk.call(L["plant"], x=x, delta=delta, p=p, flow=still_water)["x_dot"]
     kin = bk.call(L["outer_kinematics"], x=x, nu_dot=bk.take(x_dot, list(range(6, 12))))
     con = bk.call(L["outer_constraint"], x=x, ref=ref, M=kin["M"], N=kin["N"],
                   gains=_gains(bk, gains, "outer_constraint"))
     inv = bk.call(L["outer_inverse"], A=con["A"], A_dot=bk.vertcat(0.0, 0.0), nu=nu,
                   e=con["e"], gains=_gains(bk, gains, "outer_inverse"))
-    null = bk.call(L["outer_null"], M=kin["M"], N=kin["N"], x_o_dot=kin["N"], pinv=inv["pinv"],
+    null = bk.call(L["outer_null"], M=kin["M"], N=kin["N"], pinv=inv["pinv"],
                    B=con["B"], x_o_ddot=kin["x_o_ddot"], ref=ref, P=inv["P"],
                    gains=_gains(bk, gains, "outer_null"))
     slide = bk.call(L["outer_sliding"], xi=con["xi"], xi_dot=con["xi_dot"], xi_int=xi_int,

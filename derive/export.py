@@ -16,7 +16,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from derive import controller
+from derive import closed_loop, controller, environment
 from derive.layers import CasadiBackend
 from derive.symbols import PLANT_PARAMETERS, STATE, parameter_names
 
@@ -62,14 +62,15 @@ def build_kernels(vehicle: str, structure: str) -> KernelSet:
     n_g = len(controller.GAIN_NAMES)
     x, delta, p = ca.SX.sym("x", N_STATE), ca.SX.sym("delta", N_DELTA), ca.SX.sym("p", n_p)
     gains = ca.SX.sym("gains", n_g)
+    flow = ca.SX.sym("flow", 6)
     p_plant = ca.SX.sym("p_plant", n_plant)
 
     mass = ca.reshape(bk.call(L["mass_matrix"], p=p_plant)["M"], 6, 6).T  # row-major
     functions: list[ca.Function] = [
         _function(pre + "mass_inverse", {"p_plant": p_plant},
                   {"Minv": ca.reshape(ca.inv(mass).T, 36, 1)}),
-        _function(pre + "plant", {"x": x, "delta": delta, "p": p},
-                  {"x_dot": bk.call(L["plant"], x=x, delta=delta, p=p)["x_dot"]}),
+        _function(pre + "plant", {"x": x, "delta": delta, "p": p, "flow": flow},
+                  {"x_dot": bk.call(L["plant"], x=x, delta=delta, p=p, flow=flow)["x_dot"]}),
     ]
     loops: list[tuple[str, Callable[..., dict[str, ca.SX]], int]] = [
         ("inner", controller.inner_control, len(controller.INNER_STATES)),
@@ -81,7 +82,39 @@ def build_kernels(vehicle: str, structure: str) -> KernelSet:
         functions.append(_function(
             pre + name, {"x": x, "delta": delta, "ref": ref, "cs": cs, "gains": gains, "p": p},
             {k: out[k] for k in ("u", "cs_dot", "s", "xi", "A", "B", "delta_scale")}))
+    functions.extend(step_kernels(bk, pre, n_p, n_g))
     return KernelSet(vehicle, structure, tuple(functions))
+
+
+def step_kernels(bk: CasadiBackend, pre: str, n_p: int, n_g: int) -> list[ca.Function]:
+    """The controller sample, the RK4 advance, and the closed-loop step that joins them.
+
+    step: at a sample (sample = 1) the controller, then RK4 over dt. The controller branch
+    is a conditional of the MX graph, so between samples the generated C skips it.
+    """
+    n_z, n_loop, n_env = len(closed_loop.Z_NAMES), len(closed_loop.LOOP_NAMES), len(
+        environment.ENV_NAMES)
+    sx = {"z": ca.SX.sym("z", n_z), "ref": ca.SX.sym("ref", N_REF),
+          "gains": ca.SX.sym("gains", n_g), "loop": ca.SX.sym("loop", n_loop),
+          "env": ca.SX.sym("env", n_env), "p": ca.SX.sym("p", n_p),
+          "t": ca.SX.sym("t"), "dt": ca.SX.sym("dt")}
+    sample = _function(pre + "sample", {k: sx[k] for k in ("z", "ref", "gains", "loop", "p")},
+                       {"z_sampled": closed_loop.sample(bk, sx["z"], sx["ref"], sx["gains"],
+                                                        sx["loop"], sx["p"])})
+    advance = _function(pre + "advance",
+                        {k: sx[k] for k in ("z", "t", "dt", "loop", "env", "p")},
+                        {"z_next": closed_loop.advance(bk, sx["z"], sx["t"], sx["dt"], sx["loop"],
+                                                  sx["env"], sx["p"])})
+    mx = {k: ca.MX.sym(k, v.shape[0]) for k, v in sx.items()}
+    flag, p_ctrl = ca.MX.sym("sample"), ca.MX.sym("p_ctrl", n_p)
+    sampled = sample(mx["z"], mx["ref"], mx["gains"], mx["loop"], p_ctrl)
+    z_held = ca.if_else(flag, sampled, mx["z"], True)
+    z_next = advance(z_held, mx["t"], mx["dt"], mx["loop"], mx["env"], mx["p"])
+    inputs = {"z": mx["z"], "t": mx["t"], "sample": flag, "dt": mx["dt"], "ref": mx["ref"],
+              "gains": mx["gains"], "loop": mx["loop"], "env": mx["env"], "p_plant": mx["p"],
+              "p_ctrl": p_ctrl}
+    step = ca.Function(pre + "step", list(inputs.values()), [z_next], list(inputs), ["z_next"])
+    return [sample, advance, step]
 
 
 def banner(kernels: KernelSet, source_hash: str, comment: str) -> str:
@@ -128,6 +161,9 @@ def manifest(kernels: KernelSet, source_hash: str) -> str:
         "gains": list(controller.GAIN_NAMES),
         "inner_states": list(controller.INNER_STATES),
         "outer_states": list(controller.OUTER_STATES),
+        "z": list(closed_loop.Z_NAMES),
+        "loop": list(closed_loop.LOOP_NAMES),
+        "env": list(environment.ENV_NAMES),
         "functions": {
             f.name(): {
                 "inputs": {f.name_in(i): list(f.size_in(i)) for i in range(f.n_in())},

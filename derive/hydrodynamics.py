@@ -8,7 +8,9 @@ Prestero (MIT/WHOI 2001, chapter 3) form, each term from its physical origin:
 - restoring: weight at the CG and buoyancy at the CB, rotated into the body frame;
 - ring-wing lift at its centre of pressure, proportional to u^2 times its angle of attack,
   the wing turning with the gimbal;
-- thrust T_p along the gimballed propeller axis, with the exact sin/cos of the double gimbal.
+- thrust T_p along the gimballed propeller axis, with the exact sin/cos of the double gimbal;
+- with a flow (current, waves), the hydrodynamic terms see the velocity relative to the
+  water and the water's acceleration adds its added-mass and Froude-Krylov forces.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.kinematics import T1
-from derive.symbols import DELTA, NU, PARAM, delta_psi, delta_theta, p, q, r, u, v, w
+from derive.symbols import DELTA, FLOW, NU, PARAM, delta_psi, delta_theta, p, q, r, u, v, w
 
 P = PARAM
 
@@ -117,10 +119,44 @@ def ring_wing_forces() -> sp.Matrix:
     return force_at(sp.Matrix([x_w, 0, 0]), lift)
 
 
-def external_forces() -> sp.Matrix:
-    """Sum of (2)-(7)'s right-hand sides except the added-mass acceleration terms."""
-    return (added_mass_coriolis() + viscous_forces() + restoring_forces()
-            + thrust_forces() + ring_wing_forces())
+def relative_velocity() -> dict[sp.Symbol, sp.Expr]:
+    """u, v, w -> the body velocity relative to the water, nu - [T_1^T v_c; 0].
+
+    The flow is irrotational at the scale of the vehicle, so the rates p, q, r are unchanged.
+    """
+    v_c = T1().T * FLOW[:3, 0]
+    return {u: u - v_c[0], v: v - v_c[1], w: w - v_c[2]}
+
+
+def flow_acceleration_forces() -> sp.Matrix:
+    """The forces of an accelerating flow: added mass M_A nu_c' and Froude-Krylov.
+
+    With nu_r = nu - nu_c the added-mass force is -M_A nu_r' = -M_A nu' + M_A nu_c'; the
+    first part is in the mass matrix. In body axes the water velocity v_c^b = T_1^T v_c has
+    the rate T_1^T a_c - omega x v_c^b. The pressure gradient of the accelerating water
+    (Froude-Krylov) pushes the displaced mass B/g with the water's acceleration, at the CB.
+    """
+    to_body = T1().T
+    omega = NU[3:, 0]
+    v_cb = to_body * FLOW[:3, 0]
+    a_cb = to_body * FLOW[3:, 0]
+    nu_c_dot = sp.Matrix.vstack(a_cb - omega.cross(v_cb), sp.zeros(3, 1))
+    r_b = sp.Matrix([P["x_b"], P["y_b"], P["z_b"]])
+    froude_krylov = force_at(r_b, P["B"] / P["g"] * a_cb)
+    return added_mass_matrix() * nu_c_dot + froude_krylov
+
+
+def external_forces(with_flow: bool = False) -> sp.Matrix:
+    """Sum of (2)-(7)'s right-hand sides except the added-mass acceleration terms.
+
+    with_flow: the plant in moving water (inputs FLOW); without, still water (the
+    controller's model, and the printed equations).
+    """
+    hydro = added_mass_coriolis() + viscous_forces() + ring_wing_forces()
+    rest = restoring_forces() + thrust_forces()
+    if not with_flow:
+        return hydro + rest
+    return hydro.xreplace(relative_velocity()) + rest + flow_acceleration_forces()
 
 
 def control_derivative() -> sp.Matrix:

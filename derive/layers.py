@@ -71,7 +71,7 @@ def to_casadi(expr: sp.Expr, env: dict[sp.Basic, Any]) -> Any:
     """
     if expr in env:
         return env[expr]
-    if expr.is_Number:
+    if expr.is_number:  # numbers and constants such as pi
         out = ca.SX(float(expr))
     elif isinstance(expr, sp.Add):
         out = 0

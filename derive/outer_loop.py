@@ -96,36 +96,40 @@ def constraint_layer() -> Layer:
 
 
 def null_control_layer() -> Layer:
-    """The outer null control P_o lambda_o of (46)/(54), derived from (49)-(53).
+    """The outer null control P_o lambda_o of (46)/(54), derived from (48)-(53).
 
-    Delta_o = x_o' - M A_o^+ B_o - N (49). With V = e_o'^T R_o e_o' (50), V' = 2 e_o'^T R_o e_o''
-    (51) = -e_o'^T Q_o e_o' (52) holds through 2 R_o e_o'' + Q_o e_o' = 0, and with
-    e_o' = Delta_o - M w (49), w = P_o lambda_o: 2 R_o e_o'' + Q_o (Delta_o - M w) = 0 (53).
-    Solved for w: M^-1 (Delta_o + 2 Q_o^-1 R_o e_o''); the printed (54) is
-    M^-1 (2 R_o e_o'' + Q_o Delta_o), the same only for Q_o = I. `w_projected` = P_o w.
+    With u_o = A_o^+ B_o + w (45), w = P_o lambda_o, the model (36) predicts the velocity
+    error e_o' = x_o' - x_od' = N + M (A_o^+ B_o + w) - x_od' (48)-(49). The Lyapunov
+    function V = e_o'^T R_o e_o' (50) has V' = 2 e_o'^T R_o e_o'' (51) = -e_o'^T Q_o e_o' (52)
+    through the vector condition 2 R_o e_o'' + Q_o e_o' = 0 (53), solved here for w.
+    In the paper's terms, Delta_o = x_od' - M A_o^+ B_o - N (the printed "x_o'" is the
+    desired rate x_od': with the measured rate, x_o' = N at the linearisation point and
+    Delta_o would not depend on the reference velocity at all) and the errors are
+    desired - actual, so (49) reads e_o' = Delta_o - M w and the solution is
+    w = M^-1 (Delta_o + 2 Q_o^-1 R_o e_o''); the printed (54), M^-1 (2 R_o e_o'' + Q_o Delta_o),
+    is the same only for Q_o = I. `null_projected_o` applies P_o (PAPER-NOTES lead 10).
     """
     w_ = column("w0", "w1")
-    x_o_dot = column("xo_dot0", "xo_dot1")
     pinv = column("Ap0", "Ap1")
     B_o = sp.Symbol("B_o", real=True)
     x_o_ddot = column("xo_ddot0", "xo_ddot1")
-    e_ddot = x_o_ddot - X_OD_DDOT
     P = sp.Matrix(2, 2, list(column("P00", "P01", "P10", "P11")))
     gains = column("R_1", "R_2", "Qo_1", "Qo_2", "null_on_o", "null_projected_o",
                    "null_printed_o")
     R_1, R_2, Q_1, Q_2, on, projected, printed = gains
     R, Q = sp.diag(R_1, R_2), sp.diag(Q_1, Q_2)
-    delta_o = x_o_dot - M_SYM * pinv * B_o - N_SYM
-    condition = 2 * R * e_ddot + Q * (delta_o - M_SYM * w_)  # (53)
+    e_dot = N_SYM + M_SYM * (pinv * B_o + w_) - X_OD_DOT     # (36), (45), (48)
+    e_ddot = x_o_ddot - X_OD_DDOT
+    condition = 2 * R * e_ddot + Q * e_dot                     # (53)
     sol = sp.solve(list(condition), list(w_), dict=True)[0]
     w_sol = sp.Matrix([sp.together(sol[w_[0]]), sp.together(sol[w_[1]])])
-    w_printed = M_SYM.inv() * (2 * R * e_ddot + Q * delta_o)  # (54) as printed
+    delta_o = X_OD_DOT - M_SYM * pinv * B_o - N_SYM            # (49), desired rate
+    w_printed = M_SYM.inv() * (2 * R * (-e_ddot) + Q * delta_o)  # (54) as printed
     w_chosen = (1 - printed) * w_sol + printed * w_printed
     w_used = on * ((1 - projected) * w_chosen + projected * P * w_chosen)
     return Layer(
         "outer_null",
-        {"M": vec(M_SYM), "N": N_SYM, "x_o_dot": x_o_dot, "pinv": pinv,
-         "B": sp.Matrix([B_o]), "x_o_ddot": x_o_ddot, "ref": REF_O, "P": vec(P),
-         "gains": gains},
+        {"M": vec(M_SYM), "N": N_SYM, "pinv": pinv, "B": sp.Matrix([B_o]),
+         "x_o_ddot": x_o_ddot, "ref": REF_O, "P": vec(P), "gains": gains},
         {"w_used": w_used, "w": w_sol, "w_printed": w_printed, "Delta": delta_o},
     )

@@ -22,6 +22,10 @@ u_dot, v_dot, w_dot, p_dot, q_dot, r_dot = sp.symbols(
 )
 NU_DOT = sp.Matrix([u_dot, v_dot, w_dot, p_dot, q_dot, r_dot])
 
+# The water at the vehicle, in NED: velocity (current plus wave orbital velocity) and its
+# local acceleration. The plant sees it; the controller's model does not.
+FLOW = sp.Matrix(sp.symbols("vc_N vc_E vc_D ac_N ac_E ac_D", real=True))
+
 # Gimbal deflections u_i = [delta_theta, delta_psi] (paper, below (10)).
 delta_theta, delta_psi = sp.symbols("delta_theta delta_psi", real=True)
 DELTA = sp.Matrix([delta_theta, delta_psi])

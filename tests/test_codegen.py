@@ -41,7 +41,7 @@ def random_inputs(rng: np.random.Generator) -> dict[str, np.ndarray]:
         "x": x, "delta": rng.uniform(-0.2, 0.2, 2), "ref": rng.uniform(-0.5, 0.5, 6),
         "ref_o": np.concatenate([x[1:3] + rng.uniform(-5, 5, 2), rng.uniform(-0.5, 0.5, 4)]),
         "cs_i": np.concatenate([rng.uniform(-0.1, 0.1, 2), rng.uniform(0.1, 1, 3)]),
-        "cs_o": rng.uniform(0.1, 1, 3), "gains": gains,
+        "cs_o": rng.uniform(0.1, 1, 3), "gains": gains, "flow": rng.uniform(-0.3, 0.3, 6),
     }
 
 
@@ -59,8 +59,8 @@ def test_compiled_matches_sympy_numerics(compiled, p):
     f = compiled.functions
     for _ in range(20):
         a = random_inputs(rng)
-        plant = bk.call(L["plant"], x=a["x"], delta=a["delta"], p=p)["x_dot"]
-        assert_close(f["plant"](a["x"], a["delta"], p), plant)
+        plant = bk.call(L["plant"], x=a["x"], delta=a["delta"], p=p, flow=a["flow"])["x_dot"]
+        assert_close(f["plant"](a["x"], a["delta"], p, a["flow"]), plant)
         inner = controller.inner_control(bk, a["x"], a["delta"], a["ref"], a["cs_i"],
                                          a["gains"], p)
         c_inner = f["inner"](x=a["x"], delta=a["delta"], ref=a["ref"], cs=a["cs_i"],

@@ -137,15 +137,17 @@ def test_B_o_printed_literally_is_not_a_stable_constraint():
 
 
 def test_outer_null_control_derived_from_eq53():
-    """(53) solved for P_o lambda_o: M^-1 (Delta_o + 2 Q_o^-1 R_o e_o''); printed (54)
-    M^-1 (2 R_o e_o'' + Q_o Delta_o) agrees only for Q_o = I."""
+    """(48)-(53) solved for P_o lambda_o: with Delta_o = x_od' - M A_o^+ B_o - N (49, the
+    desired rate for the printed "x_o'") and e_o'' = x_od'' - x_o'' (desired - actual),
+    w = M^-1 (Delta_o + 2 Q_o^-1 R_o e_o''); the printed (54) M^-1 (2 R_o e_o'' + Q_o Delta_o)
+    agrees only for Q_o = I."""
     layer = ol.null_control_layer()
     ins = layer.inputs
     M = sp.Matrix(2, 2, list(ins["M"]))
     R1, R2, Q1, Q2, *_ = ins["gains"]
     R, Q = sp.diag(R1, R2), sp.diag(Q1, Q2)
-    e_ddot = ins["x_o_ddot"] - ol.X_OD_DDOT
-    delta_o = ins["x_o_dot"] - M * ins["pinv"] * ins["B"][0] - ins["N"]
+    e_ddot = ol.X_OD_DDOT - ins["x_o_ddot"]
+    delta_o = ol.X_OD_DOT - M * ins["pinv"] * ins["B"][0] - ins["N"]
     assert sp.expand(layer.outputs["Delta"] - delta_o) == sp.zeros(2, 1)
     derived = M.inv() * (delta_o + 2 * Q.inv() * R * e_ddot)
     assert sp.simplify(layer.outputs["w"] - derived) == sp.zeros(2, 1)
@@ -155,6 +157,16 @@ def test_outer_null_control_derived_from_eq53():
     assert sp.simplify((layer.outputs["w"] - layer.outputs["w_printed"]).xreplace(unit)) == \
         sp.zeros(2, 1)
     assert sp.simplify(layer.outputs["w"] - layer.outputs["w_printed"]) != sp.zeros(2, 1)
+
+
+def test_unprojected_outer_null_control_cancels_the_particular_part():
+    """With A_o* = A_o^+, u_o = A_o^+ B_o + w (54) loses A_o^+ B_o: the position feedback;
+    the projected P_o w keeps it (P_o A_o^+ = 0)."""
+    layer = ol.null_control_layer()
+    ins = layer.inputs
+    u_o = ins["pinv"] * ins["B"][0] + layer.outputs["w"]
+    assert sp.simplify(u_o.diff(ins["B"][0])) == sp.zeros(2, 1)
+    assert sp.simplify(layer.outputs["w"].diff(ins["B"][0])) != sp.zeros(2, 1)
 
 
 def test_acceleration_is_the_derivative_of_the_position_rate():
