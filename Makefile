@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 	@touch $(STAMP)
 
 run: $(STAMP)             ## the main job
-	$(BIN)/agdi vehicle mbari
+	$(BIN)/agdi run scenarios/helix.toml --out results/helix
 
 test: $(STAMP)            ## the test suite
 	$(BIN)/python -m pytest

@@ -1,11 +1,12 @@
-"""The `agdi` command line: generate, vehicle (and later run, bench)."""
+"""The `agdi` command line: generate, vehicle, run."""
 
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
-from agdi.errors import UserError
+from agdi.errors import SimulationStoppedError, UserError
 
 
 def _generate(args: argparse.Namespace) -> int:
@@ -32,6 +33,25 @@ def _vehicle(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run(args: argparse.Namespace) -> int:
+    from agdi import runner
+
+    summary = runner.run_scenario(args.scenario, Path(args.out) if args.out else None,
+                                  args.set or [], with_figures=not args.no_figures)
+    rms, peak = summary["rms_error_m"], summary["max_error_m"]
+    print(f"{summary['scenario']}: {summary['steps']} steps, {summary['sim_time_s']:.0f} s "
+          f"simulated in {summary['wall_time_s']:.3f} s ({summary['us_per_step']:.2f} us/step, "
+          f"{summary['kernels']})")
+    print(f"  after {summary['transient_s']:g} s: RMS error y {rms['y']:.3f} m, z {rms['z']:.3f} m,"
+          f" 3-D {rms['3d']:.3f} m; max 3-D {peak['3d']:.3f} m")
+    defl = summary["max_abs_deflection_deg"]
+    print(f"  max deflection {defl['theta']:.2f} / {defl['psi']:.2f} deg, "
+          f"saturated {100 * summary['saturated_fraction']:.1f}% of steps")
+    for entry in summary.get("settling_time_s", []):
+        print(f"  step {entry['step']}: settles in y {entry['y']} s, z {entry['z']} s")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="agdi", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -43,6 +63,13 @@ def build_parser() -> argparse.ArgumentParser:
     veh = sub.add_parser("vehicle", help="print a vehicle's parameters and open-loop cruise speed")
     veh.add_argument("name", help="a shipped vehicle name (e.g. mbari)")
     veh.set_defaults(func=_vehicle)
+    run = sub.add_parser("run", help="run a scenario file and write its results")
+    run.add_argument("scenario", help="scenario TOML file (see scenarios/README.md)")
+    run.add_argument("--out", help="results folder (default results/<scenario name>)")
+    run.add_argument("--set", action="append", metavar="KEY=VALUE",
+                     help="override a scenario field by dotted key, e.g. controller.c_3=0.2")
+    run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    run.set_defaults(func=_run)
     return parser
 
 
@@ -55,6 +82,9 @@ def main(argv: list[str] | None = None) -> int:
     except UserError as exc:
         print(f"agdi: error: {exc}", file=sys.stderr)
         return 2
+    except SimulationStoppedError as exc:
+        print(f"agdi: {exc}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("agdi: interrupted", file=sys.stderr)
         return 130

@@ -24,7 +24,7 @@ class Inputs:
     """Everything one run needs, as arrays in manifest order."""
 
     z0: np.ndarray          # closed-loop state (manifest "z")
-    reference: np.ndarray   # N x 6 outer reference at each step's time: y, z, rates, accels
+    reference: np.ndarray   # (N + 1) x 6 outer reference at t_0..t_N: y, z, rates, accels
     gains: np.ndarray
     loop: np.ndarray
     env: np.ndarray
@@ -66,7 +66,7 @@ def divergence(z: np.ndarray, names: list[str], limits: dict[str, float]) -> str
 def run(kernels: Kernels, inputs: Inputs, progress: Callable[[int], None] | None = None) -> Run:
     """Step the closed loop over the reference's length; stop early on NaN or divergence."""
     names = kernels.manifest["z"]
-    n = inputs.reference.shape[0]
+    n = inputs.reference.shape[0] - 1
     log = np.empty((n + 1, len(names)))
     log[0] = inputs.z0
     t = np.arange(n + 1) * inputs.dt

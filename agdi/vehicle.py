@@ -99,19 +99,33 @@ def plant_parameters(data: dict[str, Any]) -> tuple[dict[str, float], dict[str, 
     return params, est
 
 
-def load_vehicle(name_or_path: str, plant_parameter_names: list[str]) -> Vehicle:
-    """Read, check and evaluate a vehicle file; [coefficients] overrides apply last."""
+def read_vehicle_file(name_or_path: str) -> dict[str, Any]:
+    """The TOML table of a vehicle file (a shipped name or a path), with its name checked."""
     path = vehicle_path(name_or_path)
     raw = read_toml(path, "vehicle")
+    if not isinstance(raw.get("name"), str):
+        raise UserError(f"vehicle file {str(path)!r}: name is {raw.get('name')!r}; "
+                        "allowed: a string")
+    return raw
+
+
+def load_vehicle(name_or_path: str, plant_parameter_names: list[str]) -> Vehicle:
+    """Read, check and evaluate a vehicle file; [coefficients] overrides apply last."""
+    return vehicle_from_table(read_vehicle_file(name_or_path), plant_parameter_names)
+
+
+def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: list[str]) -> Vehicle:
+    """Check a vehicle table and evaluate its parameters for the kernels."""
     schema = {**SCHEMA, "coefficients": dict.fromkeys(plant_parameter_names, float)}
     data = check_table(raw, schema, "")
+    where = f"vehicle {raw['name']}"
     for key in REQUIRED:
         if key not in data:
-            raise UserError(f"vehicle file {str(path)!r}: missing {key!r}")
+            raise UserError(f"{where}: missing {key!r}")
         if isinstance(SCHEMA[key], dict):
             missing = sorted(set(SCHEMA[key]) - set(data[key]))
             if missing:
-                raise UserError(f"vehicle file {str(path)!r}: [{key}] misses {', '.join(missing)}")
+                raise UserError(f"{where}: [{key}] misses {', '.join(missing)}")
     params, est = plant_parameters(data)
     params.update(data.get("coefficients", {}))
     if sorted(params) != sorted(plant_parameter_names):

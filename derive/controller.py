@@ -2,6 +2,9 @@
 
 Inner loop, per sample: model (10) -> constraint (11)-(17) -> inverse (19)-(20), (55)-(56)
 -> reference model (26) and Delta_i (28) -> null control (33) -> sliding term (61)-(64).
+(26) and (28) are printed with A_i^+; they are fed the scaled inverse A_i* of the applied
+law (57) instead: A_i^+ B_i is unbounded as A_i -> 0 and x_rd then diverges
+(docs/controller.md).
 Outer loop: kinematics (34)-(36) -> constraint (37)-(43) -> inverse (58)-(59)
 -> null control (46)/(54) -> sliding term (67)-(70).
 The glue below only routes values between layers; every formula lives in a layer.
@@ -24,6 +27,7 @@ GAIN_PORTS: dict[str, tuple[str, ...]] = {
     "inner_model": ("printed_B_r",),
     "inner_constraint": ("a_1", "a_2", "c_1", "c_2"),
     "inner_inverse": ("gamma_i", "nu_floor_i", "pinv_floor_i"),
+    "inner_reference": ("u_limit_i",),
     "inner_null": ("eps_i", "Q_i1", "Q_i2", "null_on_i", "null_projected_i"),
     "inner_sliding": ("c_1", "c_2", "eta_i", "k_1", "k_2", "eps_si", "boundary_i",
                       "sliding_on_i"),
@@ -79,7 +83,8 @@ def inner_control(bk: Backend, x: Any, delta: Any, ref: Any, cs: Any, gains: Any
     inv = bk.call(L["inner_inverse"], A=con["A"], A_dot=con["A_dot"], nu=nu, e=con["e"],
                   gains=_gains(bk, gains, "inner_inverse"))
     ref_model = bk.call(L["inner_reference"], A_r=model["A_r"], A_r_d=model["A_r_d"],
-                        B_r=model["B_r"], A_pinv=inv["pinv"], B_i=con["B"], B_i_d=con_d["B"])
+                        B_r=model["B_r"], A_pinv=inv["dsgi"], B_i=con["B"], B_i_d=con_d["B"],
+                        gains=_gains(bk, gains, "inner_reference"))
     null = bk.call(L["inner_null"], P=inv["P"], P_dot=inv["P_dot"], B_r=model["B_r"],
                    Delta=ref_model["Delta"], x_r=x_r, x_rd=x_rd,
                    gains=_gains(bk, gains, "inner_null"))

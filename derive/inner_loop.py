@@ -135,18 +135,26 @@ def reference_rate_layer() -> Layer:
 
     x_rd' = A_r(x_rd) + B_r A_i^+ B_i(x_rd);
     Delta_i = A_r - A_r(x_rd) + B_r A_i^+ (B_i - B_i(x_rd)),
-    with A_i^+ the (regularised) inverse supplied by the inverse layer.
+    with A_i^+ the inverse supplied by the controller (derive/controller.py feeds A_i*).
+    The particular control of the reference model is limited to the gimbal range
+    (`u_limit_i`), as the applied one is: B_i(x_rd) holds -2 e'^T D e' with e' = H x_rd - x_id',
+    so unlimited, x_rd' grows with |x_rd|^2 and escapes in finite time (docs/controller.md).
     """
     A_r_d = column("A_rd0", "A_rd1")
     A_pinv = column("Ap0", "Ap1")
     B_i, B_i_d = sp.symbols("B_i B_i_d", real=True)
-    x_rd_dot = A_r_d + B_R * A_pinv * B_i_d
-    x_r_dot_nominal = A_R + B_R * A_pinv * B_i  # (21) with lambda_i = 0
-    delta_i = sp.expand(x_r_dot_nominal - x_rd_dot)
+    u_limit = sp.Symbol("u_limit_i", real=True)
+
+    def limited(u: sp.Matrix) -> sp.Matrix:
+        return u.applyfunc(lambda c: sp.Min(sp.Max(c, -u_limit), u_limit))
+
+    x_rd_dot = A_r_d + B_R * limited(A_pinv * B_i_d)
+    x_r_dot_nominal = A_R + B_R * limited(A_pinv * B_i)  # (21) with lambda_i = 0
+    delta_i = x_r_dot_nominal - x_rd_dot
     return Layer(
         "inner_reference",
         {"A_r": A_R, "A_r_d": A_r_d, "B_r": vec(B_R), "A_pinv": A_pinv,
-         "B_i": sp.Matrix([B_i]), "B_i_d": sp.Matrix([B_i_d])},
+         "B_i": sp.Matrix([B_i]), "B_i_d": sp.Matrix([B_i_d]), "gains": sp.Matrix([u_limit])},
         {"x_rd_dot": x_rd_dot, "Delta": delta_i},
     )
 

@@ -350,9 +350,11 @@ def test_reference_model_and_delta_are_eq26_eq28():
     ins = layer.inputs
     B_r = sp.Matrix(2, 2, list(ins["B_r"]))
     Ap, Bi, Bid = ins["A_pinv"], ins["B_i"][0], ins["B_i_d"][0]
-    assert sp.expand(layer.outputs["x_rd_dot"] - (ins["A_r_d"] + B_r * Ap * Bid)) == sp.zeros(2, 1)
+    unlimited = {ins["gains"][0]: sp.oo}  # within the gimbal range the limit is inactive
+    x_rd_dot = layer.outputs["x_rd_dot"].xreplace(unlimited)
+    assert sp.expand(x_rd_dot - (ins["A_r_d"] + B_r * Ap * Bid)) == sp.zeros(2, 1)
     written = ins["A_r"] - ins["A_r_d"] + B_r * Ap * (Bi - Bid)
-    assert sp.expand(layer.outputs["Delta"] - written) == sp.zeros(2, 1)
+    assert sp.expand(layer.outputs["Delta"].xreplace(unlimited) - written) == sp.zeros(2, 1)
 
 
 def test_sliding_surface_matches_constraint_order():
