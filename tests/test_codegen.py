@@ -52,15 +52,24 @@ def assert_close(a, b, rtol=1e-12):
 
 
 def test_compiled_matches_sympy_numerics(compiled, p):
-    """Every kernel in C equals the same layers lambdified by SymPy (relative error < 1e-12)."""
+    """Every kernel in C equals the same layers lambdified by SymPy: relative error < 1e-12,
+    relative to each output's magnitude over the 20 random samples (a single sample's value
+    can be a near-cancellation of much larger terms, as B_o = -(2 e^T D (N - x_od') + c_3 xi))."""
     bk = NumpyBackend()
     rng = np.random.default_rng(RNG_SEED)
     L = controller.layers()
     f = compiled.functions
+    got: dict[str, list] = {}
+    want: dict[str, list] = {}
+
+    def record(key, c_value, np_value):
+        got.setdefault(key, []).append(np.asarray(c_value, float).ravel())
+        want.setdefault(key, []).append(np.asarray(np_value, float).ravel())
+
     for _ in range(20):
         a = random_inputs(rng)
         plant = bk.call(L["plant"], x=a["x"], delta=a["delta"], p=p, flow=a["flow"])["x_dot"]
-        assert_close(f["plant"](a["x"], a["delta"], p, a["flow"]), plant)
+        record("plant", f["plant"](a["x"], a["delta"], p, a["flow"]), plant)
         inner = controller.inner_control(bk, a["x"], a["delta"], a["ref"], a["cs_i"],
                                          a["gains"], p)
         c_inner = f["inner"](x=a["x"], delta=a["delta"], ref=a["ref"], cs=a["cs_i"],
@@ -70,8 +79,13 @@ def test_compiled_matches_sympy_numerics(compiled, p):
         c_outer = f["outer"](x=a["x"], delta=a["delta"], ref=a["ref_o"], cs=a["cs_o"],
                              gains=a["gains"], p=p)
         for key in ("u", "cs_dot", "s", "A", "B"):
-            assert_close(c_inner[key], inner[key])
-            assert_close(c_outer[key], outer[key])
+            record("inner " + key, c_inner[key], inner[key])
+            record("outer " + key, c_outer[key], outer[key])
+    for key in got:
+        c_values, np_values = np.array(got[key]), np.array(want[key])
+        scale = np.max(np.abs(np_values), axis=0) + 1e-300
+        worst = np.max(np.abs(c_values - np_values) / scale)
+        assert worst < 1e-12, f"{key}: relative error {worst:.2e}"
 
 
 def test_mass_inverse_inverts_the_mass_matrix(compiled, p):
