@@ -40,13 +40,13 @@ def _schema(gain_names: list[str]) -> dict[str, Any]:
         "name": str, "description": str, "vehicle": str, "seed": int,
         "time": {"duration": float, "dt": float, "transient": float},
         "initial": {"speed": float, "depth": float, "east": float, "heading_deg": float,
-                    "pitch_deg": float},
+                    "pitch_deg": float, "nu_i": float, "nu_o": float},
         "reference": {k: v for kind in REFERENCE_KINDS.values() for k, v in kind.items()},
         "controller": dict.fromkeys(gain_names, float),
         "loop": dict.fromkeys(LOOP_KEYS, float),
         "environment": dict.fromkeys(ENV_KEYS, float),
         "perturbation": {"table1_variation": float},
-        "limits": {"speed": float, "rate": float},
+        "limits": {"speed": float, "rate": float, "error": float},
     }
 
 
@@ -86,7 +86,8 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
                            **data["environment"]}
     data.setdefault("perturbation", {"table1_variation": 0.0})
     data.setdefault("limits", {})
-    data["limits"] = {"speed": 10.0, "rate": 3.0, **data["limits"]}
+    # divergence bounds: several times what a working run reaches (docs: scenarios/README.md)
+    data["limits"] = {"speed": 10.0, "rate": 3.0, "error": 500.0, **data["limits"]}
     data.setdefault("seed", 0)
     _check(data)
     return Scenario(path, data)
@@ -103,6 +104,9 @@ def _check(data: dict[str, Any]) -> None:
         if key not in data:
             raise UserError(f"scenario misses {key!r}")
     tm = data["time"]
+    for key in ("nu_i", "nu_o"):
+        if key in data["initial"]:
+            _require(data["initial"][key] > 0, f"initial.{key}", data["initial"][key], "> 0")
     for key in ("duration", "dt", "transient"):
         _require(key in tm, f"time.{key}", None, "a number (it is required)")
     _require(tm["dt"] > 0, "time.dt", tm["dt"], "> 0 [s]")
@@ -220,8 +224,9 @@ def build(sc: Scenario) -> tuple[kn.Kernels, simulate.Inputs, dict[str, Any]]:
 def initial_state(names: list[str], init: dict[str, float]) -> np.ndarray:
     """z at t = 0: the vehicle at cruise on the given heading and pitch, controller at rest.
 
-    The command filter starts at the current attitude; the DSGI factors nu start at 1 (any
-    nu(0) > 0 is allowed by (55), (59)).
+    The command filter starts at the current attitude. (55) and (59) allow any nu(0) > 0;
+    nu relaxes to gamma / ||e||^2 in about a second, and while it is large the scaled
+    inverse hardly acts (delta = A A*), so the default starts it small, 1e-6.
     """
     z = np.zeros(len(names))
     i = {n: k for k, n in enumerate(names)}
@@ -232,5 +237,6 @@ def initial_state(names: list[str], init: dict[str, float]) -> np.ndarray:
     z[i["y"]] = init.get("east", 0.0)
     z[i["theta"]] = z[i["theta_f"]] = z[i["theta_cmd"]] = theta
     z[i["psi"]] = z[i["psi_f"]] = z[i["psi_cmd"]] = psi
-    z[i["nu_i"]] = z[i["nu_o"]] = 1.0
+    z[i["nu_i"]] = init.get("nu_i", 1e-6)
+    z[i["nu_o"]] = init.get("nu_o", 1e-6)
     return z

@@ -32,7 +32,7 @@ class Inputs:
     p_ctrl: np.ndarray
     dt: float
     steps_per_sample: int
-    limits: dict[str, float]  # divergence bounds: "speed", "rate", "depth_error"
+    limits: dict[str, float]  # divergence bounds: "speed", "rate", "error"
 
 
 @dataclass(frozen=True)
@@ -46,12 +46,17 @@ class Run:
     wall_s: float
 
 
-def divergence(z: np.ndarray, names: list[str], limits: dict[str, float]) -> str | None:
+def divergence(z: np.ndarray, ref: np.ndarray, names: list[str],
+               limits: dict[str, float]) -> str | None:
     """The likely cause if a block of states is not finite or out of its bounds, else None."""
     idx = {n: i for i, n in enumerate(names)}
     if not np.all(np.isfinite(z)):
         bad = [names[i] for i in np.nonzero(~np.isfinite(z).all(axis=0))[0]]
-        return f"non-finite {', '.join(bad[:6])}"
+        return f"non-finite {', '.join(bad[:6])} (a singular or unstable controller)"
+    error = np.hypot(z[:, idx["y"]] - ref[:, 0], z[:, idx["z"]] - ref[:, 1])
+    if np.max(error) > limits["error"]:
+        return (f"tracking error {np.max(error):.4g} m beyond {limits['error']:g} m "
+                "(the loop is not tracking: unstable gains?)")
     speed = np.linalg.norm(z[:, [idx["u"], idx["v"], idx["w"]]], axis=1)
     if np.max(speed) > limits["speed"]:
         return f"speed {np.max(speed):.3g} m/s beyond {limits['speed']:g} m/s"
@@ -96,9 +101,10 @@ def run(kernels: Kernels, inputs: Inputs, progress: Callable[[int], None] | None
             buf.set_res(0, flat_log[(k + 1) * nz:(k + 2) * nz])
             trigger()
         k = block_end
-        cause = divergence(log[first + 1:k + 1], names, inputs.limits)
+        block = slice(first + 1, k + 1)
+        cause = divergence(log[block], ref[block], names, inputs.limits)
         if cause is not None:
-            bad = first + 1 + _first_bad_row(log[first + 1:k + 1], names, inputs.limits)
+            bad = first + 1 + _first_bad_row(log[block], ref[block], names, inputs.limits)
             stopped = f"stopped at t = {t[bad]:.3f} s: {cause}"
             log, t, ref = log[:bad + 1], t[:bad + 1], ref[:bad + 1]
             break
@@ -108,8 +114,9 @@ def run(kernels: Kernels, inputs: Inputs, progress: Callable[[int], None] | None
     return Run(t=t, z=log, reference=ref, stopped=stopped, wall_s=wall)
 
 
-def _first_bad_row(block: np.ndarray, names: list[str], limits: dict[str, float]) -> int:
+def _first_bad_row(block: np.ndarray, ref: np.ndarray, names: list[str],
+                   limits: dict[str, float]) -> int:
     for i in range(block.shape[0]):
-        if divergence(block[i:i + 1], names, limits) is not None:
+        if divergence(block[i:i + 1], ref[i:i + 1], names, limits) is not None:
             return i
     return block.shape[0] - 1

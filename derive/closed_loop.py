@@ -24,7 +24,8 @@ LOOP_NAMES = ("T_c", "delta_max", "gimbal_rate", "servo_tau", "theta_max", "psi_
               "dtheta_max", "dpsi_max", "filter_omega", "filter_zeta")
 LOOP = column(*LOOP_NAMES)
 FILTER_STATES = ("theta_f", "psi_f", "theta_f_dot", "psi_f_dot")
-DIAGNOSTICS = ("dtheta_d", "dpsi_d", "theta_cmd", "psi_cmd", "s_i", "s_o", "xi_i", "xi_o")
+DIAGNOSTICS = ("dtheta_d", "dpsi_d", "theta_cmd", "psi_cmd", "s_i", "s_o", "xi_i", "xi_o",
+               "dsgi_i", "dsgi_o")
 Z_NAMES: tuple[str, ...] = (
     *(str(s) for s in STATE), "delta_theta", "delta_psi", "delta_theta_cmd", "delta_psi_cmd",
     *FILTER_STATES, *controller.INNER_STATES, *controller.OUTER_STATES, *DIAGNOSTICS,
@@ -32,7 +33,7 @@ Z_NAMES: tuple[str, ...] = (
 SLICES = {
     "x": range(0, 12), "delta": range(12, 14), "delta_cmd": range(14, 16),
     "filter": range(16, 20), "cs_i": range(20, 25), "cs_o": range(25, 28),
-    "diag": range(28, 36),
+    "diag": range(28, 38),
 }
 
 
@@ -69,7 +70,10 @@ def update_layer() -> Layer:
     """The controller's states over one control period, and the held gimbal command.
 
     Forward Euler for x_rd, nu, C_hat and the integrals (their rates are those of the
-    sample); symplectic Euler for the command filter; the command saturated at +-delta_max.
+    sample). The command filter moves with its acceleration held over the period,
+    x_f + T x_f' + T^2/2 x_f'': the reference the inner loop sees then has, between
+    samples, exactly the derivatives it was given at the sample. The gimbal command is
+    saturated at +-delta_max.
     """
     n_i, n_o = len(controller.INNER_STATES), len(controller.OUTER_STATES)
     flt, accel = column(*FILTER_STATES), column("a_theta", "a_psi")
@@ -81,12 +85,13 @@ def update_layer() -> Layer:
     L = dict(zip(LOOP_NAMES, LOOP, strict=True))
     T = L["T_c"]
     rates = flt[2:4, 0] + T * accel
+    angles = flt[0:2, 0] + T * flt[2:4, 0] + T**2 / 2 * accel
     assert len(cs_i) == n_i and len(cs_o) == n_o
     return Layer(
         "update",
         {"filter": flt, "accel": accel, "cs_i": cs_i, "cs_i_dot": cs_i_dot, "cs_o": cs_o,
          "cs_o_dot": cs_o_dot, "u_i": u_i, "loop": LOOP},
-        {"filter_next": sp.Matrix.vstack(flt[0:2, 0] + T * rates, rates),
+        {"filter_next": sp.Matrix.vstack(angles, rates),
          "cs_i_next": cs_i + T * cs_i_dot, "cs_o_next": cs_o + T * cs_o_dot,
          "delta_cmd": u_i.applyfunc(lambda c: _clip(c, L["delta_max"]))},
     )
@@ -123,7 +128,7 @@ def sample(bk: Backend, z: Any, ref_o: Any, gains: Any, loop: Any, p_ctrl: Any) 
                   cs_i_dot=inner["cs_dot"], cs_o=_part(bk, z, "cs_o"), cs_o_dot=outer["cs_dot"],
                   u_i=inner["u"], loop=loop)
     diag = bk.vertcat(cmd["u_o_limited"], cmd["cmd"], inner["s"], outer["s"], inner["xi"],
-                      outer["xi"])
+                      outer["xi"], inner["delta_scale"], outer["delta_scale"])
     return bk.vertcat(x, delta, new["delta_cmd"], new["filter_next"], new["cs_i_next"],
                       new["cs_o_next"], diag)
 

@@ -1,0 +1,142 @@
+"""Scenario files and `agdi run`: bad input, overrides, determinism, references."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agdi import reference
+from agdi.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+STAIRCASE = (ROOT / "scenarios" / "staircase.toml").read_text()
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    return path
+
+
+def short(text: str, duration: float = 20.0) -> str:
+    return text.replace("duration = 900.0", f"duration = {duration}")
+
+
+@pytest.mark.parametrize("edit, message", [
+    (("seed = 0", "seed = 0\ncolour = 3"), "unknown key 'colour'"),
+    (("[time]", "[time]\nstep = 1"), "unknown key 'time.step'"),
+    (("dt = 0.05", 'dt = "fast"'), "time.dt is 'fast'; allowed: a number"),
+    (("dt = 0.05", "dt = nan"), "time.dt is nan; allowed: a finite number"),
+    (("dt = 0.05", "dt = 0.0"), "time.dt is 0.0; allowed: > 0"),
+    (("dt = 0.05", "dt = -0.05"), "time.dt is -0.05; allowed: > 0"),
+    (("dt = 0.05", "dt = 0.1"), "time.dt is 0.1; allowed: <= the control period 0.05 s"),
+    (("dt = 0.05", "dt = 0.03"), "time.dt is 0.03; allowed: a divisor of the control period"),
+    (('vehicle = "mbari"', 'vehicle = "nautilus"'), "vehicle 'nautilus' is unknown"),
+    (('kind = "staircase"', 'kind = "spiral"'), "reference.kind is 'spiral'"),
+    (("steps = 3", "steps = 3.5"), "reference.steps is 3.5; allowed: an integer"),
+    (("[reference]", "[controller]\nc_9 = 1.0\n[reference]"), "unknown key 'controller.c_9'"),
+])
+def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys, edit, message):
+    """Each user mistake: one line naming the field, the value and what is allowed; exit 2;
+    no result files."""
+    path = write(tmp_path, short(STAIRCASE).replace(*edit))
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err, err
+    assert not out.exists()
+
+
+def test_missing_scenario_file(tmp_path, capsys):
+    """A missing file is a one-line error with exit status 2."""
+    assert main(["run", str(tmp_path / "nope.toml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "does not exist" in err
+
+
+def test_bad_override(tmp_path, capsys):
+    """--set with an unknown key or a bad value is a user error too."""
+    path = write(tmp_path, short(STAIRCASE))
+    assert main(["run", str(path), "--set", "time.dtt=1"]) == 2
+    assert "unknown key 'time.dtt'" in capsys.readouterr().err
+    assert main(["run", str(path), "--set", "time.dt=-1"]) == 2
+    assert "time.dt is -1.0; allowed: > 0" in capsys.readouterr().err
+
+
+def test_run_writes_results_and_overrides_apply(tmp_path):
+    """`agdi run --set time.duration=10` writes the summary, trajectory and figures."""
+    path = write(tmp_path, STAIRCASE)
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out), "--set", "time.duration=10"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["steps"] == 200 and summary["sim_time_s"] == pytest.approx(10.0)
+    for key in ("scenario", "vehicle", "wall_time_s", "us_per_step", "rms_error_m",
+                "max_error_m", "max_abs_deflection_deg", "saturated_fraction",
+                "settling_time_s"):
+        assert key in summary
+    assert set(summary["rms_error_m"]) == {"y", "z", "3d"}
+    data = np.load(out / "trajectory.npz")
+    assert data["state"].shape == (201, 12) and data["delta"].shape == (201, 2)
+    assert data["reference"].shape == (201, 3) and data["t"].shape == (201,)
+    assert (out / "overview.png").exists() and (out / "errors.png").exists()
+    assert sorted(p.name for p in out.iterdir()) == ["errors.png", "overview.png",
+                                                    "summary.json", "trajectory.npz"]
+
+
+def test_same_inputs_same_bytes(tmp_path):
+    """Two runs of the same perturbed scenario and seed: identical trajectory and figures;
+    the summaries differ only in the wall-clock fields."""
+    text = (ROOT / "scenarios" / "helix.toml").read_text()
+    path = write(tmp_path, text.replace("duration = 6700.0", "duration = 30.0")
+                 .replace("transient = 500.0", "transient = 10.0"))
+    outs = [tmp_path / "a", tmp_path / "b"]
+    for out in outs:
+        assert main(["run", str(path), "--out", str(out)]) == 0
+    for name in ("trajectory.npz", "overview.png", "errors.png"):
+        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name
+    a, b = (json.loads((o / "summary.json").read_text()) for o in outs)
+    for doc in (a, b):
+        doc.pop("wall_time_s")
+        doc.pop("us_per_step")
+    assert a == b
+
+
+def test_seed_changes_the_perturbed_plant(tmp_path):
+    """A different seed draws different Table I variations."""
+    text = (ROOT / "scenarios" / "helix.toml").read_text().replace("duration = 6700.0",
+                                                                  "duration = 5.0").replace(
+        "transient = 500.0", "transient = 1.0")
+    path = write(tmp_path, text)
+    finals = []
+    for seed in ("1", "2"):
+        out = tmp_path / seed
+        assert main(["run", str(path), "--out", str(out), "--no-figures",
+                     "--set", f"seed={seed}"]) == 0
+        finals.append(np.load(out / "trajectory.npz")["state"][-1])
+    assert not np.allclose(finals[0], finals[1])
+
+
+def test_helix_reference_is_continuous_and_consistent():
+    """The helix reference has no jump where the sinusoids begin, and its rates are the
+    derivatives of its positions (central differences)."""
+    t = np.arange(0, 800, 0.01)
+    ref = reference.helix(t, 30.0, 10.0, 200.0, np.pi / 2, 150.0, 200.0)
+    assert np.max(np.abs(np.diff(ref[:, :2], axis=0))) < 0.01
+    fd = np.gradient(ref[:, :2], t, axis=0)
+    inside = (np.abs(t - 150.0) > 0.05) & (np.abs(t - 350.0) > 0.05)
+    np.testing.assert_allclose(fd[inside][1:-1], ref[inside][1:-1, 2:4], atol=2e-5)
+    fdd = np.gradient(ref[:, 2:4], t, axis=0)
+    np.testing.assert_allclose(fdd[inside][1:-1], ref[inside][1:-1, 4:6], atol=2e-5)
+    assert ref[t < 150, 1].max() == 30.0 and ref[t < 150, 0].max() == 0.0
+
+
+def test_staircase_reference():
+    """Staircase levels of step_y, step_z, held step_period each, up to `steps`."""
+    t = np.array([0.0, 299.9, 300.0, 650.0, 2000.0])
+    ref = reference.staircase(t, 25.0, 50.0, 300.0, 3)
+    assert list(ref[:, 0]) == [25.0, 25.0, 50.0, 75.0, 75.0]
+    assert list(ref[:, 1]) == [50.0, 50.0, 100.0, 150.0, 150.0]
+    assert not ref[:, 2:].any()
