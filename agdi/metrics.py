@@ -48,7 +48,7 @@ def settling_times(t: np.ndarray, state: np.ndarray, reference: np.ndarray,
             elif outside[-1] == err.size - 1:
                 entry[axis] = None
             else:
-                entry[axis] = float(t[window][outside[-1] + 1] - t0)
+                entry[axis] = round(float(t[window][outside[-1] + 1] - t0), 6)
         out.append(entry)
     return out
 
