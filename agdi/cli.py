@@ -20,8 +20,9 @@ def _generate(args: argparse.Namespace) -> int:
 def _vehicle(args: argparse.Namespace) -> int:
     from agdi import kernels, openloop, vehicle
 
-    manifest = kernels.read_manifest(args.name)
-    veh = vehicle.load_vehicle(args.name, manifest["plant_parameters"])
+    raw = vehicle.read_vehicle_file(args.name)
+    manifest = kernels.read_manifest(raw["name"])
+    veh = vehicle.vehicle_from_table(raw, manifest["plant_parameters"])
     k = kernels.load_kernels(veh.name)
     print(f"vehicle {veh.name} (structure {veh.structure}), kernels: {k.mode}")
     for name in manifest["plant_parameters"]:
@@ -61,7 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
     gen.add_argument("--vehicle", help="only this vehicle's kernels")
     gen.set_defaults(func=_generate)
     veh = sub.add_parser("vehicle", help="print a vehicle's parameters and open-loop cruise speed")
-    veh.add_argument("name", help="a shipped vehicle name (e.g. mbari)")
+    veh.add_argument("name", help="a shipped vehicle name (e.g. mbari) or a vehicle file")
     veh.set_defaults(func=_vehicle)
     run = sub.add_parser("run", help="run a scenario file and write its results")
     run.add_argument("scenario", help="scenario TOML file (see scenarios/README.md)")
