@@ -2,8 +2,8 @@
 
 Calling a CasADi function with NumPy arguments costs about 10-30 us of conversion; bound to
 preallocated float64 arrays through `Function.buffer()` the same call costs a fraction of a
-microsecond (docs in ../shared/design/ARCHITECTURE.md). The state log is the buffer: step k
-reads row k and writes row k + 1, so nothing is copied.
+microsecond. The state log is the buffer: a call reads row k and writes rows k + 1 ...
+k + chunk_steps, so nothing is copied and Python runs once per chunk, not per step.
 """
 
 from __future__ import annotations
@@ -15,8 +15,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from agdi.kernels import Kernels
-
-CHECK_EVERY = 500  # steps between NaN/divergence checks (vectorised over the block)
 
 
 @dataclass(frozen=True)
@@ -69,49 +67,54 @@ def divergence(z: np.ndarray, ref: np.ndarray, names: list[str],
 
 
 def run(kernels: Kernels, inputs: Inputs, progress: Callable[[int], None] | None = None) -> Run:
-    """Step the closed loop over the reference's length; stop early on NaN or divergence."""
+    """Step the closed loop over the reference's length; stop early on NaN or divergence.
+
+    The chunk kernel advances `chunk_steps` steps per call, reading the reference and the
+    sample schedule of those steps and writing their states straight into the log.
+    """
     names = kernels.manifest["z"]
+    chunk = kernels.manifest["chunk_steps"]
     n = inputs.reference.shape[0] - 1
-    log = np.empty((n + 1, len(names)))
+    padded = -(-n // chunk) * chunk  # whole chunks; the rows past n are dropped at the end
+    nz = len(names)
+    log = np.empty((padded + 1, nz))
     log[0] = inputs.z0
-    t = np.arange(n + 1) * inputs.dt
-    ref = np.ascontiguousarray(inputs.reference, dtype=float)
-    f = kernels.functions["step"]
+    t = np.arange(padded + 1) * inputs.dt
+    ref = np.empty((padded + 1, inputs.reference.shape[1]))
+    ref[:n + 1] = inputs.reference
+    ref[n + 1:] = inputs.reference[-1]
+    sample = (np.arange(padded) % inputs.steps_per_sample == 0).astype(float)
+    f = kernels.functions["chunk"]
     buf, trigger = f.buffer()
-    t_now, flag, dt = np.zeros(1), np.zeros(1), np.array([inputs.dt])
-    fixed = {"t": t_now, "sample": flag, "dt": dt, "gains": inputs.gains, "loop": inputs.loop,
+    fixed = {"dt": np.array([inputs.dt]), "gains": inputs.gains, "loop": inputs.loop,
              "env": inputs.env, "p_plant": inputs.p_plant, "p_ctrl": inputs.p_ctrl}
-    for name, arr in fixed.items():
-        buf.set_arg(f.index_in(name), memoryview(np.ascontiguousarray(arr, dtype=float)))
-    i_z, i_ref = f.index_in("z"), f.index_in("ref")
+    keep = {k: np.ascontiguousarray(v, dtype=float) for k, v in fixed.items()}
+    for name, arr in keep.items():
+        buf.set_arg(f.index_in(name), memoryview(arr))
+    i_z, i_t, i_s, i_ref = (f.index_in(k) for k in ("z", "t", "sample", "ref"))
     flat_log, flat_ref = memoryview(log.reshape(-1)), memoryview(ref.reshape(-1))
-    nz, nr = log.shape[1], ref.shape[1]
-    every = inputs.steps_per_sample
+    flat_t, flat_s = memoryview(t), memoryview(sample)
+    nr = ref.shape[1]
     stopped = None
     start = time.perf_counter()
-    k = 0
-    while k < n:
-        block_end = min(k + CHECK_EVERY, n)
-        first = k
-        for k in range(first, block_end):
-            t_now[0] = t[k]
-            flag[0] = 1.0 if k % every == 0 else 0.0
-            buf.set_arg(i_z, flat_log[k * nz:(k + 1) * nz])
-            buf.set_arg(i_ref, flat_ref[k * nr:(k + 1) * nr])
-            buf.set_res(0, flat_log[(k + 1) * nz:(k + 2) * nz])
-            trigger()
-        k = block_end
-        block = slice(first + 1, k + 1)
+    for k in range(0, padded, chunk):
+        buf.set_arg(i_z, flat_log[k * nz:(k + 1) * nz])
+        buf.set_arg(i_t, flat_t[k:k + chunk])
+        buf.set_arg(i_s, flat_s[k:k + chunk])
+        buf.set_arg(i_ref, flat_ref[k * nr:(k + chunk) * nr])
+        buf.set_res(0, flat_log[(k + 1) * nz:(k + chunk + 1) * nz])
+        trigger()
+        block = slice(k + 1, min(k + chunk, n) + 1)
         cause = divergence(log[block], ref[block], names, inputs.limits)
         if cause is not None:
-            bad = first + 1 + _first_bad_row(log[block], ref[block], names, inputs.limits)
+            bad = k + 1 + _first_bad_row(log[block], ref[block], names, inputs.limits)
             stopped = f"stopped at t = {t[bad]:.3f} s: {cause}"
-            log, t, ref = log[:bad + 1], t[:bad + 1], ref[:bad + 1]
+            n = bad
             break
         if progress is not None:
-            progress(k - first)
+            progress(block.stop - block.start)
     wall = time.perf_counter() - start
-    return Run(t=t, z=log, reference=ref, stopped=stopped, wall_s=wall)
+    return Run(t=t[:n + 1], z=log[:n + 1], reference=ref[:n + 1], stopped=stopped, wall_s=wall)
 
 
 def _first_bad_row(block: np.ndarray, ref: np.ndarray, names: list[str],

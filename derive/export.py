@@ -22,6 +22,9 @@ from derive.symbols import PLANT_PARAMETERS, STATE, parameter_names
 
 DERIVE_DIR = Path(__file__).resolve().parent
 N_STATE, N_DELTA, N_REF = len(STATE), 2, 6
+# Steps per call of the chunk kernel: the runtime calls it once per CHUNK_STEPS steps, so
+# the Python-side cost of a call (about a microsecond) is spread over that many steps.
+CHUNK_STEPS = 256
 
 
 @dataclass(frozen=True)
@@ -114,7 +117,25 @@ def step_kernels(bk: CasadiBackend, pre: str, n_p: int, n_g: int) -> list[ca.Fun
               "gains": mx["gains"], "loop": mx["loop"], "env": mx["env"], "p_plant": mx["p"],
               "p_ctrl": p_ctrl}
     step = ca.Function(pre + "step", list(inputs.values()), [z_next], list(inputs), ["z_next"])
-    return [sample, advance, step]
+    return [sample, advance, step, chunk_kernel(pre, step)]
+
+
+def chunk_kernel(pre: str, step: ca.Function) -> ca.Function:
+    """CHUNK_STEPS closed-loop steps in one call (mapaccum over step).
+
+    Inputs t, sample and ref have one column per step; the output holds the state after
+    each step, one column per step: column-major, that is the rows of the runtime's
+    (steps x nz) log, written in place. The constant inputs are repeated by the graph.
+    """
+    names = [step.name_in(i) for i in range(step.n_in())]
+    per_step = {"t", "sample", "ref"}
+    sym = {n: ca.MX.sym(n, step.size_in(i)[0], CHUNK_STEPS if n in per_step else 1)
+           for i, n in enumerate(names)}
+    repeated = step.mapaccum(pre + "steps", CHUNK_STEPS, [0], [0])
+    args = [sym[n] if n in per_step or n == "z" else ca.repmat(sym[n], 1, CHUNK_STEPS)
+            for n in names]
+    return ca.Function(pre + "chunk", [sym[n] for n in names], [repeated(*args)], names,
+                       ["z_steps"])
 
 
 def banner(kernels: KernelSet, source_hash: str, comment: str) -> str:
@@ -164,6 +185,7 @@ def manifest(kernels: KernelSet, source_hash: str) -> str:
         "z": list(closed_loop.Z_NAMES),
         "loop": list(closed_loop.LOOP_NAMES),
         "env": list(environment.ENV_NAMES),
+        "chunk_steps": CHUNK_STEPS,
         "functions": {
             f.name(): {
                 "inputs": {f.name_in(i): list(f.size_in(i)) for i in range(f.n_in())},

@@ -110,3 +110,19 @@ def test_unprojected_outer_null_control_cancels_position_feedback():
         e_z = r.z[:, i["z"]] - r.reference[:, 1]
         finals[projected] = abs(e_z[-1]) / abs(e_z[0])
     assert finals[1] < 0.5 and finals[0] > 0.9
+
+
+def test_chunk_kernel_equals_step_by_step():
+    """The runtime's chunked run gives the same states as calling the step kernel per step,
+    across a chunk boundary and a partial last chunk."""
+    sc = scenario.load(ROOT / "scenarios" / "helix.toml", ["time.duration=30",
+                                                            "time.transient=1"])
+    kernels, inp, _ = scenario.build(sc)
+    r = simulate.run(kernels, inp)
+    step = kernels.functions["step"]
+    z = inp.z0.copy()
+    for k in range(len(r.t) - 1):
+        flag = 1.0 if k % inp.steps_per_sample == 0 else 0.0
+        z = np.asarray(step(z, r.t[k], flag, inp.dt, inp.reference[k], inp.gains, inp.loop,
+                            inp.env, inp.p_plant, inp.p_ctrl)).ravel()
+        assert np.array_equal(z, r.z[k + 1]), k

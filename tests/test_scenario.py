@@ -28,12 +28,12 @@ def short(text: str, duration: float = 20.0) -> str:
 @pytest.mark.parametrize("edit, message", [
     (("seed = 0", "seed = 0\ncolour = 3"), "unknown key 'colour'"),
     (("[time]", "[time]\nstep = 1"), "unknown key 'time.step'"),
-    (("dt = 0.05", 'dt = "fast"'), "time.dt is 'fast'; allowed: a number"),
-    (("dt = 0.05", "dt = nan"), "time.dt is nan; allowed: a finite number"),
-    (("dt = 0.05", "dt = 0.0"), "time.dt is 0.0; allowed: > 0"),
-    (("dt = 0.05", "dt = -0.05"), "time.dt is -0.05; allowed: > 0"),
-    (("dt = 0.05", "dt = 0.1"), "time.dt is 0.1; allowed: <= the control period 0.05 s"),
-    (("dt = 0.05", "dt = 0.03"), "time.dt is 0.03; allowed: a divisor of the control period"),
+    (("dt = 0.1 ", 'dt = "fast" '), "time.dt is 'fast'; allowed: a number"),
+    (("dt = 0.1 ", "dt = nan "), "time.dt is nan; allowed: a finite number"),
+    (("dt = 0.1 ", "dt = 0.0 "), "time.dt is 0.0; allowed: > 0"),
+    (("dt = 0.1 ", "dt = -0.05 "), "time.dt is -0.05; allowed: > 0"),
+    (("dt = 0.1 ", "dt = 0.2 "), "time.dt is 0.2; allowed: <= the control period 0.1 s"),
+    (("dt = 0.1 ", "dt = 0.03 "), "time.dt is 0.03; allowed: a divisor of the control period"),
     (('vehicle = "mbari"', 'vehicle = "nautilus"'), "vehicle 'nautilus' is unknown"),
     (('kind = "staircase"', 'kind = "spiral"'), "reference.kind is 'spiral'"),
     (("steps = 3", "steps = 3.5"), "reference.steps is 3.5; allowed: an integer"),
@@ -72,15 +72,15 @@ def test_run_writes_results_and_overrides_apply(tmp_path):
     out = tmp_path / "out"
     assert main(["run", str(path), "--out", str(out), "--set", "time.duration=10"]) == 0
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["steps"] == 200 and summary["sim_time_s"] == pytest.approx(10.0)
+    assert summary["steps"] == 100 and summary["sim_time_s"] == pytest.approx(10.0)
     for key in ("scenario", "vehicle", "wall_time_s", "us_per_step", "rms_error_m",
                 "max_error_m", "max_abs_deflection_deg", "saturated_fraction",
                 "settling_time_s"):
         assert key in summary
     assert set(summary["rms_error_m"]) == {"y", "z", "3d"}
     data = np.load(out / "trajectory.npz")
-    assert data["state"].shape == (201, 12) and data["delta"].shape == (201, 2)
-    assert data["reference"].shape == (201, 3) and data["t"].shape == (201,)
+    assert data["state"].shape == (101, 12) and data["delta"].shape == (101, 2)
+    assert data["reference"].shape == (101, 3) and data["t"].shape == (101,)
     assert (out / "overview.png").exists() and (out / "errors.png").exists()
     assert sorted(p.name for p in out.iterdir()) == ["errors.png", "overview.png",
                                                     "summary.json", "trajectory.npz"]

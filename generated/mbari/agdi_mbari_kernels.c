@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: ba1371a3424ca1771996cd36ffa6523309a6274aea758b31df6982fb3b2393da
+ * derivation sources sha256: 3635a6c7481e72e5f3c666b04e9a987e0eef23a272fb37b8272e5e3cb3b6f7c6
  * agdi_mbari_mass_inverse: 576 instructions
  * agdi_mbari_plant: 619 instructions
  * agdi_mbari_inner: 4099 instructions
@@ -12,6 +12,7 @@
  * agdi_mbari_sample: 2638 instructions
  * agdi_mbari_advance: 2499 instructions
  * agdi_mbari_step: 13 instructions
+ * agdi_mbari_chunk: 18 instructions
  */
 /* How to prefix internal symbols */
 #ifdef CASADI_CODEGEN_PREFIX
@@ -36,6 +37,10 @@
 #define casadi_copy CASADI_PREFIX(copy)
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f10 CASADI_PREFIX(f10)
+#define casadi_f11 CASADI_PREFIX(f11)
+#define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -51,6 +56,9 @@
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
 #define casadi_s11 CASADI_PREFIX(s11)
+#define casadi_s12 CASADI_PREFIX(s12)
+#define casadi_s13 CASADI_PREFIX(s13)
+#define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -143,8 +151,11 @@ static const casadi_int casadi_s8[3] = {3, 1, 1};
 static const casadi_int casadi_s9[3] = {38, 1, 1};
 static const casadi_int casadi_s10[3] = {10, 1, 1};
 static const casadi_int casadi_s11[3] = {7, 1, 1};
+static const casadi_int casadi_s12[3] = {1, 256, 1};
+static const casadi_int casadi_s13[3] = {6, 256, 1};
+static const casadi_int casadi_s14[3] = {38, 256, 1};
 
-static const casadi_real casadi_zeros[77] = 
+static const casadi_real casadi_zeros[7700] = 
   {0.};
 
 /* agdi_mbari_mass_inverse:(p_plant[41])->(Minv[36]) */
@@ -12929,6 +12940,1309 @@ CASADI_SYMBOL_EXPORT int agdi_mbari_step_work_bytes(casadi_int *sz_arg, casadi_i
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 570*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_mbari_step_acc10:(z[38],t[1x10],sample[1x10],dt[1x10],ref[6x10],gains[41x10],loop[10x10],env[7x10],p_plant[77x10],p_ctrl[77x10])->(z_next[38x10]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w00=w+700, w01, w02, w03, *w04=w+738, *w07=w+744, *w10=w+751;
+  const casadi_real **arg1=arg+10, *wr00, *wr05, *wr06, *wr08, *wr09;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w01 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  w02 = arg[2] ? arg[2][0] : 0;
+  /* #3: @3 = input[3][0] */
+  w03 = arg[3] ? arg[3][0] : 0;
+  /* #4: @4 = input[4][0] */
+  casadi_copy(arg[4], 6, w04);
+  /* #5: @5 = input[5][0] */
+  wr05 = arg[5] ? arg[5] : casadi_zeros;
+  /* #6: @6 = input[6][0] */
+  wr06 = arg[6] ? arg[6] : casadi_zeros;
+  /* #7: @7 = input[7][0] */
+  casadi_copy(arg[7], 7, w07);
+  /* #8: @8 = input[8][0] */
+  wr08 = arg[8] ? arg[8] : casadi_zeros;
+  /* #9: @9 = input[9][0] */
+  wr09 = arg[9] ? arg[9] : casadi_zeros;
+  /* #10: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=wr00;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @10 */
+  casadi_copy(w10, 38, res[0]);
+  /* #12: @1 = input[1][1] */
+  w01 = arg[1] ? arg[1][1] : 0;
+  /* #13: @2 = input[2][1] */
+  w02 = arg[2] ? arg[2][1] : 0;
+  /* #14: @3 = input[3][1] */
+  w03 = arg[3] ? arg[3][1] : 0;
+  /* #15: @4 = input[4][1] */
+  casadi_copy(arg[4] ? arg[4]+6 : 0, 6, w04);
+  /* #16: @5 = input[5][1] */
+  wr05 = arg[5] ? arg[5]+41 : casadi_zeros;
+  /* #17: @6 = input[6][1] */
+  wr06 = arg[6] ? arg[6]+10 : casadi_zeros;
+  /* #18: @7 = input[7][1] */
+  casadi_copy(arg[7] ? arg[7]+7 : 0, 7, w07);
+  /* #19: @8 = input[8][1] */
+  wr08 = arg[8] ? arg[8]+77 : casadi_zeros;
+  /* #20: @9 = input[9][1] */
+  wr09 = arg[9] ? arg[9]+77 : casadi_zeros;
+  /* #21: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w10;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #22: output[0][1] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+38);
+  /* #23: @1 = input[1][2] */
+  w01 = arg[1] ? arg[1][2] : 0;
+  /* #24: @2 = input[2][2] */
+  w02 = arg[2] ? arg[2][2] : 0;
+  /* #25: @3 = input[3][2] */
+  w03 = arg[3] ? arg[3][2] : 0;
+  /* #26: @4 = input[4][2] */
+  casadi_copy(arg[4] ? arg[4]+12 : 0, 6, w04);
+  /* #27: @5 = input[5][2] */
+  wr05 = arg[5] ? arg[5]+82 : casadi_zeros;
+  /* #28: @6 = input[6][2] */
+  wr06 = arg[6] ? arg[6]+20 : casadi_zeros;
+  /* #29: @7 = input[7][2] */
+  casadi_copy(arg[7] ? arg[7]+14 : 0, 7, w07);
+  /* #30: @8 = input[8][2] */
+  wr08 = arg[8] ? arg[8]+154 : casadi_zeros;
+  /* #31: @9 = input[9][2] */
+  wr09 = arg[9] ? arg[9]+154 : casadi_zeros;
+  /* #32: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #33: output[0][2] = @10 */
+  if (res[0]) casadi_copy(w10, 38, res[0]+76);
+  /* #34: @1 = input[1][3] */
+  w01 = arg[1] ? arg[1][3] : 0;
+  /* #35: @2 = input[2][3] */
+  w02 = arg[2] ? arg[2][3] : 0;
+  /* #36: @3 = input[3][3] */
+  w03 = arg[3] ? arg[3][3] : 0;
+  /* #37: @4 = input[4][3] */
+  casadi_copy(arg[4] ? arg[4]+18 : 0, 6, w04);
+  /* #38: @5 = input[5][3] */
+  wr05 = arg[5] ? arg[5]+123 : casadi_zeros;
+  /* #39: @6 = input[6][3] */
+  wr06 = arg[6] ? arg[6]+30 : casadi_zeros;
+  /* #40: @7 = input[7][3] */
+  casadi_copy(arg[7] ? arg[7]+21 : 0, 7, w07);
+  /* #41: @8 = input[8][3] */
+  wr08 = arg[8] ? arg[8]+231 : casadi_zeros;
+  /* #42: @9 = input[9][3] */
+  wr09 = arg[9] ? arg[9]+231 : casadi_zeros;
+  /* #43: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w10;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #44: output[0][3] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+114);
+  /* #45: @1 = input[1][4] */
+  w01 = arg[1] ? arg[1][4] : 0;
+  /* #46: @2 = input[2][4] */
+  w02 = arg[2] ? arg[2][4] : 0;
+  /* #47: @3 = input[3][4] */
+  w03 = arg[3] ? arg[3][4] : 0;
+  /* #48: @4 = input[4][4] */
+  casadi_copy(arg[4] ? arg[4]+24 : 0, 6, w04);
+  /* #49: @5 = input[5][4] */
+  wr05 = arg[5] ? arg[5]+164 : casadi_zeros;
+  /* #50: @6 = input[6][4] */
+  wr06 = arg[6] ? arg[6]+40 : casadi_zeros;
+  /* #51: @7 = input[7][4] */
+  casadi_copy(arg[7] ? arg[7]+28 : 0, 7, w07);
+  /* #52: @8 = input[8][4] */
+  wr08 = arg[8] ? arg[8]+308 : casadi_zeros;
+  /* #53: @9 = input[9][4] */
+  wr09 = arg[9] ? arg[9]+308 : casadi_zeros;
+  /* #54: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #55: output[0][4] = @10 */
+  if (res[0]) casadi_copy(w10, 38, res[0]+152);
+  /* #56: @1 = input[1][5] */
+  w01 = arg[1] ? arg[1][5] : 0;
+  /* #57: @2 = input[2][5] */
+  w02 = arg[2] ? arg[2][5] : 0;
+  /* #58: @3 = input[3][5] */
+  w03 = arg[3] ? arg[3][5] : 0;
+  /* #59: @4 = input[4][5] */
+  casadi_copy(arg[4] ? arg[4]+30 : 0, 6, w04);
+  /* #60: @5 = input[5][5] */
+  wr05 = arg[5] ? arg[5]+205 : casadi_zeros;
+  /* #61: @6 = input[6][5] */
+  wr06 = arg[6] ? arg[6]+50 : casadi_zeros;
+  /* #62: @7 = input[7][5] */
+  casadi_copy(arg[7] ? arg[7]+35 : 0, 7, w07);
+  /* #63: @8 = input[8][5] */
+  wr08 = arg[8] ? arg[8]+385 : casadi_zeros;
+  /* #64: @9 = input[9][5] */
+  wr09 = arg[9] ? arg[9]+385 : casadi_zeros;
+  /* #65: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w10;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #66: output[0][5] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+190);
+  /* #67: @1 = input[1][6] */
+  w01 = arg[1] ? arg[1][6] : 0;
+  /* #68: @2 = input[2][6] */
+  w02 = arg[2] ? arg[2][6] : 0;
+  /* #69: @3 = input[3][6] */
+  w03 = arg[3] ? arg[3][6] : 0;
+  /* #70: @4 = input[4][6] */
+  casadi_copy(arg[4] ? arg[4]+36 : 0, 6, w04);
+  /* #71: @5 = input[5][6] */
+  wr05 = arg[5] ? arg[5]+246 : casadi_zeros;
+  /* #72: @6 = input[6][6] */
+  wr06 = arg[6] ? arg[6]+60 : casadi_zeros;
+  /* #73: @7 = input[7][6] */
+  casadi_copy(arg[7] ? arg[7]+42 : 0, 7, w07);
+  /* #74: @8 = input[8][6] */
+  wr08 = arg[8] ? arg[8]+462 : casadi_zeros;
+  /* #75: @9 = input[9][6] */
+  wr09 = arg[9] ? arg[9]+462 : casadi_zeros;
+  /* #76: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #77: output[0][6] = @10 */
+  if (res[0]) casadi_copy(w10, 38, res[0]+228);
+  /* #78: @1 = input[1][7] */
+  w01 = arg[1] ? arg[1][7] : 0;
+  /* #79: @2 = input[2][7] */
+  w02 = arg[2] ? arg[2][7] : 0;
+  /* #80: @3 = input[3][7] */
+  w03 = arg[3] ? arg[3][7] : 0;
+  /* #81: @4 = input[4][7] */
+  casadi_copy(arg[4] ? arg[4]+42 : 0, 6, w04);
+  /* #82: @5 = input[5][7] */
+  wr05 = arg[5] ? arg[5]+287 : casadi_zeros;
+  /* #83: @6 = input[6][7] */
+  wr06 = arg[6] ? arg[6]+70 : casadi_zeros;
+  /* #84: @7 = input[7][7] */
+  casadi_copy(arg[7] ? arg[7]+49 : 0, 7, w07);
+  /* #85: @8 = input[8][7] */
+  wr08 = arg[8] ? arg[8]+539 : casadi_zeros;
+  /* #86: @9 = input[9][7] */
+  wr09 = arg[9] ? arg[9]+539 : casadi_zeros;
+  /* #87: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w10;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #88: output[0][7] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+266);
+  /* #89: @1 = input[1][8] */
+  w01 = arg[1] ? arg[1][8] : 0;
+  /* #90: @2 = input[2][8] */
+  w02 = arg[2] ? arg[2][8] : 0;
+  /* #91: @3 = input[3][8] */
+  w03 = arg[3] ? arg[3][8] : 0;
+  /* #92: @4 = input[4][8] */
+  casadi_copy(arg[4] ? arg[4]+48 : 0, 6, w04);
+  /* #93: @5 = input[5][8] */
+  wr05 = arg[5] ? arg[5]+328 : casadi_zeros;
+  /* #94: @6 = input[6][8] */
+  wr06 = arg[6] ? arg[6]+80 : casadi_zeros;
+  /* #95: @7 = input[7][8] */
+  casadi_copy(arg[7] ? arg[7]+56 : 0, 7, w07);
+  /* #96: @8 = input[8][8] */
+  wr08 = arg[8] ? arg[8]+616 : casadi_zeros;
+  /* #97: @9 = input[9][8] */
+  wr09 = arg[9] ? arg[9]+616 : casadi_zeros;
+  /* #98: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #99: output[0][8] = @10 */
+  if (res[0]) casadi_copy(w10, 38, res[0]+304);
+  /* #100: @1 = input[1][9] */
+  w01 = arg[1] ? arg[1][9] : 0;
+  /* #101: @2 = input[2][9] */
+  w02 = arg[2] ? arg[2][9] : 0;
+  /* #102: @3 = input[3][9] */
+  w03 = arg[3] ? arg[3][9] : 0;
+  /* #103: @4 = input[4][9] */
+  casadi_copy(arg[4] ? arg[4]+54 : 0, 6, w04);
+  /* #104: @5 = input[5][9] */
+  wr05 = arg[5] ? arg[5]+369 : casadi_zeros;
+  /* #105: @6 = input[6][9] */
+  wr06 = arg[6] ? arg[6]+90 : casadi_zeros;
+  /* #106: @7 = input[7][9] */
+  casadi_copy(arg[7] ? arg[7]+63 : 0, 7, w07);
+  /* #107: @8 = input[8][9] */
+  wr08 = arg[8] ? arg[8]+693 : casadi_zeros;
+  /* #108: @9 = input[9][9] */
+  wr09 = arg[9] ? arg[9]+693 : casadi_zeros;
+  /* #109: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w10;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #110: output[0][9] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+342);
+  return 0;
+}
+
+/* agdi_mbari_step_acc10_acc10:(z[38],t[1x100],sample[1x100],dt[1x100],ref[6x100],gains[41x100],loop[10x100],env[7x100],p_plant[77x100],p_ctrl[77x100])->(z_next[38x100]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w00=w+997, *w10=w+1035;
+  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  wr01 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = input[2][0] */
+  wr02 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = input[3][0] */
+  wr03 = arg[3] ? arg[3] : casadi_zeros;
+  /* #4: @4 = input[4][0] */
+  wr04 = arg[4] ? arg[4] : casadi_zeros;
+  /* #5: @5 = input[5][0] */
+  wr05 = arg[5] ? arg[5] : casadi_zeros;
+  /* #6: @6 = input[6][0] */
+  wr06 = arg[6] ? arg[6] : casadi_zeros;
+  /* #7: @7 = input[7][0] */
+  wr07 = arg[7] ? arg[7] : casadi_zeros;
+  /* #8: @8 = input[8][0] */
+  wr08 = arg[8] ? arg[8] : casadi_zeros;
+  /* #9: @9 = input[9][0] */
+  wr09 = arg[9] ? arg[9] : casadi_zeros;
+  /* #10: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=wr00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @10 */
+  casadi_copy(w10, 380, res[0]);
+  /* #12: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #13: @1 = input[1][1] */
+  wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
+  /* #14: @2 = input[2][1] */
+  wr02 = arg[2] ? arg[2]+10 : casadi_zeros;
+  /* #15: @3 = input[3][1] */
+  wr03 = arg[3] ? arg[3]+10 : casadi_zeros;
+  /* #16: @4 = input[4][1] */
+  wr04 = arg[4] ? arg[4]+60 : casadi_zeros;
+  /* #17: @5 = input[5][1] */
+  wr05 = arg[5] ? arg[5]+410 : casadi_zeros;
+  /* #18: @6 = input[6][1] */
+  wr06 = arg[6] ? arg[6]+100 : casadi_zeros;
+  /* #19: @7 = input[7][1] */
+  wr07 = arg[7] ? arg[7]+70 : casadi_zeros;
+  /* #20: @8 = input[8][1] */
+  wr08 = arg[8] ? arg[8]+770 : casadi_zeros;
+  /* #21: @9 = input[9][1] */
+  wr09 = arg[9] ? arg[9]+770 : casadi_zeros;
+  /* #22: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #23: output[0][1] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+380);
+  /* #24: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #25: @1 = input[1][2] */
+  wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
+  /* #26: @2 = input[2][2] */
+  wr02 = arg[2] ? arg[2]+20 : casadi_zeros;
+  /* #27: @3 = input[3][2] */
+  wr03 = arg[3] ? arg[3]+20 : casadi_zeros;
+  /* #28: @4 = input[4][2] */
+  wr04 = arg[4] ? arg[4]+120 : casadi_zeros;
+  /* #29: @5 = input[5][2] */
+  wr05 = arg[5] ? arg[5]+820 : casadi_zeros;
+  /* #30: @6 = input[6][2] */
+  wr06 = arg[6] ? arg[6]+200 : casadi_zeros;
+  /* #31: @7 = input[7][2] */
+  wr07 = arg[7] ? arg[7]+140 : casadi_zeros;
+  /* #32: @8 = input[8][2] */
+  wr08 = arg[8] ? arg[8]+1540 : casadi_zeros;
+  /* #33: @9 = input[9][2] */
+  wr09 = arg[9] ? arg[9]+1540 : casadi_zeros;
+  /* #34: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #35: output[0][2] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+760);
+  /* #36: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #37: @1 = input[1][3] */
+  wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
+  /* #38: @2 = input[2][3] */
+  wr02 = arg[2] ? arg[2]+30 : casadi_zeros;
+  /* #39: @3 = input[3][3] */
+  wr03 = arg[3] ? arg[3]+30 : casadi_zeros;
+  /* #40: @4 = input[4][3] */
+  wr04 = arg[4] ? arg[4]+180 : casadi_zeros;
+  /* #41: @5 = input[5][3] */
+  wr05 = arg[5] ? arg[5]+1230 : casadi_zeros;
+  /* #42: @6 = input[6][3] */
+  wr06 = arg[6] ? arg[6]+300 : casadi_zeros;
+  /* #43: @7 = input[7][3] */
+  wr07 = arg[7] ? arg[7]+210 : casadi_zeros;
+  /* #44: @8 = input[8][3] */
+  wr08 = arg[8] ? arg[8]+2310 : casadi_zeros;
+  /* #45: @9 = input[9][3] */
+  wr09 = arg[9] ? arg[9]+2310 : casadi_zeros;
+  /* #46: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #47: output[0][3] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+1140);
+  /* #48: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #49: @1 = input[1][4] */
+  wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
+  /* #50: @2 = input[2][4] */
+  wr02 = arg[2] ? arg[2]+40 : casadi_zeros;
+  /* #51: @3 = input[3][4] */
+  wr03 = arg[3] ? arg[3]+40 : casadi_zeros;
+  /* #52: @4 = input[4][4] */
+  wr04 = arg[4] ? arg[4]+240 : casadi_zeros;
+  /* #53: @5 = input[5][4] */
+  wr05 = arg[5] ? arg[5]+1640 : casadi_zeros;
+  /* #54: @6 = input[6][4] */
+  wr06 = arg[6] ? arg[6]+400 : casadi_zeros;
+  /* #55: @7 = input[7][4] */
+  wr07 = arg[7] ? arg[7]+280 : casadi_zeros;
+  /* #56: @8 = input[8][4] */
+  wr08 = arg[8] ? arg[8]+3080 : casadi_zeros;
+  /* #57: @9 = input[9][4] */
+  wr09 = arg[9] ? arg[9]+3080 : casadi_zeros;
+  /* #58: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #59: output[0][4] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+1520);
+  /* #60: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #61: @1 = input[1][5] */
+  wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
+  /* #62: @2 = input[2][5] */
+  wr02 = arg[2] ? arg[2]+50 : casadi_zeros;
+  /* #63: @3 = input[3][5] */
+  wr03 = arg[3] ? arg[3]+50 : casadi_zeros;
+  /* #64: @4 = input[4][5] */
+  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  /* #65: @5 = input[5][5] */
+  wr05 = arg[5] ? arg[5]+2050 : casadi_zeros;
+  /* #66: @6 = input[6][5] */
+  wr06 = arg[6] ? arg[6]+500 : casadi_zeros;
+  /* #67: @7 = input[7][5] */
+  wr07 = arg[7] ? arg[7]+350 : casadi_zeros;
+  /* #68: @8 = input[8][5] */
+  wr08 = arg[8] ? arg[8]+3850 : casadi_zeros;
+  /* #69: @9 = input[9][5] */
+  wr09 = arg[9] ? arg[9]+3850 : casadi_zeros;
+  /* #70: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #71: output[0][5] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+1900);
+  /* #72: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #73: @1 = input[1][6] */
+  wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
+  /* #74: @2 = input[2][6] */
+  wr02 = arg[2] ? arg[2]+60 : casadi_zeros;
+  /* #75: @3 = input[3][6] */
+  wr03 = arg[3] ? arg[3]+60 : casadi_zeros;
+  /* #76: @4 = input[4][6] */
+  wr04 = arg[4] ? arg[4]+360 : casadi_zeros;
+  /* #77: @5 = input[5][6] */
+  wr05 = arg[5] ? arg[5]+2460 : casadi_zeros;
+  /* #78: @6 = input[6][6] */
+  wr06 = arg[6] ? arg[6]+600 : casadi_zeros;
+  /* #79: @7 = input[7][6] */
+  wr07 = arg[7] ? arg[7]+420 : casadi_zeros;
+  /* #80: @8 = input[8][6] */
+  wr08 = arg[8] ? arg[8]+4620 : casadi_zeros;
+  /* #81: @9 = input[9][6] */
+  wr09 = arg[9] ? arg[9]+4620 : casadi_zeros;
+  /* #82: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #83: output[0][6] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+2280);
+  /* #84: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #85: @1 = input[1][7] */
+  wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
+  /* #86: @2 = input[2][7] */
+  wr02 = arg[2] ? arg[2]+70 : casadi_zeros;
+  /* #87: @3 = input[3][7] */
+  wr03 = arg[3] ? arg[3]+70 : casadi_zeros;
+  /* #88: @4 = input[4][7] */
+  wr04 = arg[4] ? arg[4]+420 : casadi_zeros;
+  /* #89: @5 = input[5][7] */
+  wr05 = arg[5] ? arg[5]+2870 : casadi_zeros;
+  /* #90: @6 = input[6][7] */
+  wr06 = arg[6] ? arg[6]+700 : casadi_zeros;
+  /* #91: @7 = input[7][7] */
+  wr07 = arg[7] ? arg[7]+490 : casadi_zeros;
+  /* #92: @8 = input[8][7] */
+  wr08 = arg[8] ? arg[8]+5390 : casadi_zeros;
+  /* #93: @9 = input[9][7] */
+  wr09 = arg[9] ? arg[9]+5390 : casadi_zeros;
+  /* #94: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #95: output[0][7] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+2660);
+  /* #96: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #97: @1 = input[1][8] */
+  wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
+  /* #98: @2 = input[2][8] */
+  wr02 = arg[2] ? arg[2]+80 : casadi_zeros;
+  /* #99: @3 = input[3][8] */
+  wr03 = arg[3] ? arg[3]+80 : casadi_zeros;
+  /* #100: @4 = input[4][8] */
+  wr04 = arg[4] ? arg[4]+480 : casadi_zeros;
+  /* #101: @5 = input[5][8] */
+  wr05 = arg[5] ? arg[5]+3280 : casadi_zeros;
+  /* #102: @6 = input[6][8] */
+  wr06 = arg[6] ? arg[6]+800 : casadi_zeros;
+  /* #103: @7 = input[7][8] */
+  wr07 = arg[7] ? arg[7]+560 : casadi_zeros;
+  /* #104: @8 = input[8][8] */
+  wr08 = arg[8] ? arg[8]+6160 : casadi_zeros;
+  /* #105: @9 = input[9][8] */
+  wr09 = arg[9] ? arg[9]+6160 : casadi_zeros;
+  /* #106: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #107: output[0][8] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+3040);
+  /* #108: {NULL, @0} = horzsplit(@10) */
+  casadi_copy(w10+342, 38, w00);
+  /* #109: @1 = input[1][9] */
+  wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
+  /* #110: @2 = input[2][9] */
+  wr02 = arg[2] ? arg[2]+90 : casadi_zeros;
+  /* #111: @3 = input[3][9] */
+  wr03 = arg[3] ? arg[3]+90 : casadi_zeros;
+  /* #112: @4 = input[4][9] */
+  wr04 = arg[4] ? arg[4]+540 : casadi_zeros;
+  /* #113: @5 = input[5][9] */
+  wr05 = arg[5] ? arg[5]+3690 : casadi_zeros;
+  /* #114: @6 = input[6][9] */
+  wr06 = arg[6] ? arg[6]+900 : casadi_zeros;
+  /* #115: @7 = input[7][9] */
+  wr07 = arg[7] ? arg[7]+630 : casadi_zeros;
+  /* #116: @8 = input[8][9] */
+  wr08 = arg[8] ? arg[8]+6930 : casadi_zeros;
+  /* #117: @9 = input[9][9] */
+  wr09 = arg[9] ? arg[9]+6930 : casadi_zeros;
+  /* #118: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #119: output[0][9] = @10 */
+  if (res[0]) casadi_copy(w10, 380, res[0]+3420);
+  return 0;
+}
+
+/* agdi_mbari_steps:(z[38],t[1x256],sample[1x256],dt[1x256],ref[6x256],gains[41x256],loop[10x256],env[7x256],p_plant[77x256],p_ctrl[77x256])->(z_next[38x256]) */
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w00=w+3625, w01, w02, w03, *w04=w+3663, *w07=w+3669, *w10=w+3676, *w19=w+3714, *w28=w+4094;
+  const casadi_real **arg1=arg+10, *wr00, *wr05, *wr06, *wr08, *wr09, *wr11, *wr12, *wr13, *wr14, *wr15, *wr16;
+  const casadi_real *wr17, *wr18, *wr20, *wr21, *wr22, *wr23, *wr24, *wr25, *wr26, *wr27;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w01 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  w02 = arg[2] ? arg[2][0] : 0;
+  /* #3: @3 = input[3][0] */
+  w03 = arg[3] ? arg[3][0] : 0;
+  /* #4: @4 = input[4][0] */
+  casadi_copy(arg[4], 6, w04);
+  /* #5: @5 = input[5][0] */
+  wr05 = arg[5] ? arg[5] : casadi_zeros;
+  /* #6: @6 = input[6][0] */
+  wr06 = arg[6] ? arg[6] : casadi_zeros;
+  /* #7: @7 = input[7][0] */
+  casadi_copy(arg[7], 7, w07);
+  /* #8: @8 = input[8][0] */
+  wr08 = arg[8] ? arg[8] : casadi_zeros;
+  /* #9: @9 = input[9][0] */
+  wr09 = arg[9] ? arg[9] : casadi_zeros;
+  /* #10: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=wr00;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @10 */
+  casadi_copy(w10, 38, res[0]);
+  /* #12: @1 = input[1][1] */
+  w01 = arg[1] ? arg[1][1] : 0;
+  /* #13: @2 = input[2][1] */
+  w02 = arg[2] ? arg[2][1] : 0;
+  /* #14: @3 = input[3][1] */
+  w03 = arg[3] ? arg[3][1] : 0;
+  /* #15: @4 = input[4][1] */
+  casadi_copy(arg[4] ? arg[4]+6 : 0, 6, w04);
+  /* #16: @5 = input[5][1] */
+  wr05 = arg[5] ? arg[5]+41 : casadi_zeros;
+  /* #17: @6 = input[6][1] */
+  wr06 = arg[6] ? arg[6]+10 : casadi_zeros;
+  /* #18: @7 = input[7][1] */
+  casadi_copy(arg[7] ? arg[7]+7 : 0, 7, w07);
+  /* #19: @8 = input[8][1] */
+  wr08 = arg[8] ? arg[8]+77 : casadi_zeros;
+  /* #20: @9 = input[9][1] */
+  wr09 = arg[9] ? arg[9]+77 : casadi_zeros;
+  /* #21: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w10;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #22: output[0][1] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+38);
+  /* #23: @1 = input[1][2] */
+  w01 = arg[1] ? arg[1][2] : 0;
+  /* #24: @2 = input[2][2] */
+  w02 = arg[2] ? arg[2][2] : 0;
+  /* #25: @3 = input[3][2] */
+  w03 = arg[3] ? arg[3][2] : 0;
+  /* #26: @4 = input[4][2] */
+  casadi_copy(arg[4] ? arg[4]+12 : 0, 6, w04);
+  /* #27: @5 = input[5][2] */
+  wr05 = arg[5] ? arg[5]+82 : casadi_zeros;
+  /* #28: @6 = input[6][2] */
+  wr06 = arg[6] ? arg[6]+20 : casadi_zeros;
+  /* #29: @7 = input[7][2] */
+  casadi_copy(arg[7] ? arg[7]+14 : 0, 7, w07);
+  /* #30: @8 = input[8][2] */
+  wr08 = arg[8] ? arg[8]+154 : casadi_zeros;
+  /* #31: @9 = input[9][2] */
+  wr09 = arg[9] ? arg[9]+154 : casadi_zeros;
+  /* #32: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #33: output[0][2] = @10 */
+  if (res[0]) casadi_copy(w10, 38, res[0]+76);
+  /* #34: @1 = input[1][3] */
+  w01 = arg[1] ? arg[1][3] : 0;
+  /* #35: @2 = input[2][3] */
+  w02 = arg[2] ? arg[2][3] : 0;
+  /* #36: @3 = input[3][3] */
+  w03 = arg[3] ? arg[3][3] : 0;
+  /* #37: @4 = input[4][3] */
+  casadi_copy(arg[4] ? arg[4]+18 : 0, 6, w04);
+  /* #38: @5 = input[5][3] */
+  wr05 = arg[5] ? arg[5]+123 : casadi_zeros;
+  /* #39: @6 = input[6][3] */
+  wr06 = arg[6] ? arg[6]+30 : casadi_zeros;
+  /* #40: @7 = input[7][3] */
+  casadi_copy(arg[7] ? arg[7]+21 : 0, 7, w07);
+  /* #41: @8 = input[8][3] */
+  wr08 = arg[8] ? arg[8]+231 : casadi_zeros;
+  /* #42: @9 = input[9][3] */
+  wr09 = arg[9] ? arg[9]+231 : casadi_zeros;
+  /* #43: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w10;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #44: output[0][3] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+114);
+  /* #45: @1 = input[1][4] */
+  w01 = arg[1] ? arg[1][4] : 0;
+  /* #46: @2 = input[2][4] */
+  w02 = arg[2] ? arg[2][4] : 0;
+  /* #47: @3 = input[3][4] */
+  w03 = arg[3] ? arg[3][4] : 0;
+  /* #48: @4 = input[4][4] */
+  casadi_copy(arg[4] ? arg[4]+24 : 0, 6, w04);
+  /* #49: @5 = input[5][4] */
+  wr05 = arg[5] ? arg[5]+164 : casadi_zeros;
+  /* #50: @6 = input[6][4] */
+  wr06 = arg[6] ? arg[6]+40 : casadi_zeros;
+  /* #51: @7 = input[7][4] */
+  casadi_copy(arg[7] ? arg[7]+28 : 0, 7, w07);
+  /* #52: @8 = input[8][4] */
+  wr08 = arg[8] ? arg[8]+308 : casadi_zeros;
+  /* #53: @9 = input[9][4] */
+  wr09 = arg[9] ? arg[9]+308 : casadi_zeros;
+  /* #54: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #55: output[0][4] = @10 */
+  if (res[0]) casadi_copy(w10, 38, res[0]+152);
+  /* #56: @1 = input[1][5] */
+  w01 = arg[1] ? arg[1][5] : 0;
+  /* #57: @2 = input[2][5] */
+  w02 = arg[2] ? arg[2][5] : 0;
+  /* #58: @3 = input[3][5] */
+  w03 = arg[3] ? arg[3][5] : 0;
+  /* #59: @4 = input[4][5] */
+  casadi_copy(arg[4] ? arg[4]+30 : 0, 6, w04);
+  /* #60: @5 = input[5][5] */
+  wr05 = arg[5] ? arg[5]+205 : casadi_zeros;
+  /* #61: @6 = input[6][5] */
+  wr06 = arg[6] ? arg[6]+50 : casadi_zeros;
+  /* #62: @7 = input[7][5] */
+  casadi_copy(arg[7] ? arg[7]+35 : 0, 7, w07);
+  /* #63: @8 = input[8][5] */
+  wr08 = arg[8] ? arg[8]+385 : casadi_zeros;
+  /* #64: @9 = input[9][5] */
+  wr09 = arg[9] ? arg[9]+385 : casadi_zeros;
+  /* #65: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=w10;
+  arg1[1]=(&w01);
+  arg1[2]=(&w02);
+  arg1[3]=(&w03);
+  arg1[4]=w04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=w07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #66: output[0][5] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+190);
+  /* #67: @6 = input[1][6] */
+  wr06 = arg[1] ? arg[1]+6 : casadi_zeros;
+  /* #68: @11 = input[2][6] */
+  wr11 = arg[2] ? arg[2]+6 : casadi_zeros;
+  /* #69: @12 = input[3][6] */
+  wr12 = arg[3] ? arg[3]+6 : casadi_zeros;
+  /* #70: @13 = input[4][6] */
+  wr13 = arg[4] ? arg[4]+36 : casadi_zeros;
+  /* #71: @14 = input[5][6] */
+  wr14 = arg[5] ? arg[5]+246 : casadi_zeros;
+  /* #72: @15 = input[6][6] */
+  wr15 = arg[6] ? arg[6]+60 : casadi_zeros;
+  /* #73: @16 = input[7][6] */
+  wr16 = arg[7] ? arg[7]+42 : casadi_zeros;
+  /* #74: @17 = input[8][6] */
+  wr17 = arg[8] ? arg[8]+462 : casadi_zeros;
+  /* #75: @18 = input[9][6] */
+  wr18 = arg[9] ? arg[9]+462 : casadi_zeros;
+  /* #76: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
+  arg1[0]=w00;
+  arg1[1]=wr06;
+  arg1[2]=wr11;
+  arg1[3]=wr12;
+  arg1[4]=wr13;
+  arg1[5]=wr14;
+  arg1[6]=wr15;
+  arg1[7]=wr16;
+  arg1[8]=wr17;
+  arg1[9]=wr18;
+  res1[0]=w19;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #77: output[0][6] = @19 */
+  if (res[0]) casadi_copy(w19, 380, res[0]+228);
+  /* #78: {NULL, @0} = horzsplit(@19) */
+  casadi_copy(w19+342, 38, w00);
+  /* #79: @6 = input[1][7] */
+  wr06 = arg[1] ? arg[1]+16 : casadi_zeros;
+  /* #80: @11 = input[2][7] */
+  wr11 = arg[2] ? arg[2]+16 : casadi_zeros;
+  /* #81: @12 = input[3][7] */
+  wr12 = arg[3] ? arg[3]+16 : casadi_zeros;
+  /* #82: @13 = input[4][7] */
+  wr13 = arg[4] ? arg[4]+96 : casadi_zeros;
+  /* #83: @14 = input[5][7] */
+  wr14 = arg[5] ? arg[5]+656 : casadi_zeros;
+  /* #84: @15 = input[6][7] */
+  wr15 = arg[6] ? arg[6]+160 : casadi_zeros;
+  /* #85: @16 = input[7][7] */
+  wr16 = arg[7] ? arg[7]+112 : casadi_zeros;
+  /* #86: @17 = input[8][7] */
+  wr17 = arg[8] ? arg[8]+1232 : casadi_zeros;
+  /* #87: @18 = input[9][7] */
+  wr18 = arg[9] ? arg[9]+1232 : casadi_zeros;
+  /* #88: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
+  arg1[0]=w00;
+  arg1[1]=wr06;
+  arg1[2]=wr11;
+  arg1[3]=wr12;
+  arg1[4]=wr13;
+  arg1[5]=wr14;
+  arg1[6]=wr15;
+  arg1[7]=wr16;
+  arg1[8]=wr17;
+  arg1[9]=wr18;
+  res1[0]=w19;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #89: output[0][7] = @19 */
+  if (res[0]) casadi_copy(w19, 380, res[0]+608);
+  /* #90: {NULL, @0} = horzsplit(@19) */
+  casadi_copy(w19+342, 38, w00);
+  /* #91: @6 = input[1][8] */
+  wr06 = arg[1] ? arg[1]+26 : casadi_zeros;
+  /* #92: @11 = input[2][8] */
+  wr11 = arg[2] ? arg[2]+26 : casadi_zeros;
+  /* #93: @12 = input[3][8] */
+  wr12 = arg[3] ? arg[3]+26 : casadi_zeros;
+  /* #94: @13 = input[4][8] */
+  wr13 = arg[4] ? arg[4]+156 : casadi_zeros;
+  /* #95: @14 = input[5][8] */
+  wr14 = arg[5] ? arg[5]+1066 : casadi_zeros;
+  /* #96: @15 = input[6][8] */
+  wr15 = arg[6] ? arg[6]+260 : casadi_zeros;
+  /* #97: @16 = input[7][8] */
+  wr16 = arg[7] ? arg[7]+182 : casadi_zeros;
+  /* #98: @17 = input[8][8] */
+  wr17 = arg[8] ? arg[8]+2002 : casadi_zeros;
+  /* #99: @18 = input[9][8] */
+  wr18 = arg[9] ? arg[9]+2002 : casadi_zeros;
+  /* #100: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
+  arg1[0]=w00;
+  arg1[1]=wr06;
+  arg1[2]=wr11;
+  arg1[3]=wr12;
+  arg1[4]=wr13;
+  arg1[5]=wr14;
+  arg1[6]=wr15;
+  arg1[7]=wr16;
+  arg1[8]=wr17;
+  arg1[9]=wr18;
+  res1[0]=w19;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #101: output[0][8] = @19 */
+  if (res[0]) casadi_copy(w19, 380, res[0]+988);
+  /* #102: {NULL, @0} = horzsplit(@19) */
+  casadi_copy(w19+342, 38, w00);
+  /* #103: @6 = input[1][9] */
+  wr06 = arg[1] ? arg[1]+36 : casadi_zeros;
+  /* #104: @11 = input[2][9] */
+  wr11 = arg[2] ? arg[2]+36 : casadi_zeros;
+  /* #105: @12 = input[3][9] */
+  wr12 = arg[3] ? arg[3]+36 : casadi_zeros;
+  /* #106: @13 = input[4][9] */
+  wr13 = arg[4] ? arg[4]+216 : casadi_zeros;
+  /* #107: @14 = input[5][9] */
+  wr14 = arg[5] ? arg[5]+1476 : casadi_zeros;
+  /* #108: @15 = input[6][9] */
+  wr15 = arg[6] ? arg[6]+360 : casadi_zeros;
+  /* #109: @16 = input[7][9] */
+  wr16 = arg[7] ? arg[7]+252 : casadi_zeros;
+  /* #110: @17 = input[8][9] */
+  wr17 = arg[8] ? arg[8]+2772 : casadi_zeros;
+  /* #111: @18 = input[9][9] */
+  wr18 = arg[9] ? arg[9]+2772 : casadi_zeros;
+  /* #112: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
+  arg1[0]=w00;
+  arg1[1]=wr06;
+  arg1[2]=wr11;
+  arg1[3]=wr12;
+  arg1[4]=wr13;
+  arg1[5]=wr14;
+  arg1[6]=wr15;
+  arg1[7]=wr16;
+  arg1[8]=wr17;
+  arg1[9]=wr18;
+  res1[0]=w19;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #113: output[0][9] = @19 */
+  if (res[0]) casadi_copy(w19, 380, res[0]+1368);
+  /* #114: {NULL, @0} = horzsplit(@19) */
+  casadi_copy(w19+342, 38, w00);
+  /* #115: @6 = input[1][10] */
+  wr06 = arg[1] ? arg[1]+46 : casadi_zeros;
+  /* #116: @11 = input[2][10] */
+  wr11 = arg[2] ? arg[2]+46 : casadi_zeros;
+  /* #117: @12 = input[3][10] */
+  wr12 = arg[3] ? arg[3]+46 : casadi_zeros;
+  /* #118: @13 = input[4][10] */
+  wr13 = arg[4] ? arg[4]+276 : casadi_zeros;
+  /* #119: @14 = input[5][10] */
+  wr14 = arg[5] ? arg[5]+1886 : casadi_zeros;
+  /* #120: @15 = input[6][10] */
+  wr15 = arg[6] ? arg[6]+460 : casadi_zeros;
+  /* #121: @16 = input[7][10] */
+  wr16 = arg[7] ? arg[7]+322 : casadi_zeros;
+  /* #122: @17 = input[8][10] */
+  wr17 = arg[8] ? arg[8]+3542 : casadi_zeros;
+  /* #123: @18 = input[9][10] */
+  wr18 = arg[9] ? arg[9]+3542 : casadi_zeros;
+  /* #124: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
+  arg1[0]=w00;
+  arg1[1]=wr06;
+  arg1[2]=wr11;
+  arg1[3]=wr12;
+  arg1[4]=wr13;
+  arg1[5]=wr14;
+  arg1[6]=wr15;
+  arg1[7]=wr16;
+  arg1[8]=wr17;
+  arg1[9]=wr18;
+  res1[0]=w19;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #125: output[0][10] = @19 */
+  if (res[0]) casadi_copy(w19, 380, res[0]+1748);
+  /* #126: {NULL, @0} = horzsplit(@19) */
+  casadi_copy(w19+342, 38, w00);
+  /* #127: @15 = input[1][11] */
+  wr15 = arg[1] ? arg[1]+56 : casadi_zeros;
+  /* #128: @20 = input[2][11] */
+  wr20 = arg[2] ? arg[2]+56 : casadi_zeros;
+  /* #129: @21 = input[3][11] */
+  wr21 = arg[3] ? arg[3]+56 : casadi_zeros;
+  /* #130: @22 = input[4][11] */
+  wr22 = arg[4] ? arg[4]+336 : casadi_zeros;
+  /* #131: @23 = input[5][11] */
+  wr23 = arg[5] ? arg[5]+2296 : casadi_zeros;
+  /* #132: @24 = input[6][11] */
+  wr24 = arg[6] ? arg[6]+560 : casadi_zeros;
+  /* #133: @25 = input[7][11] */
+  wr25 = arg[7] ? arg[7]+392 : casadi_zeros;
+  /* #134: @26 = input[8][11] */
+  wr26 = arg[8] ? arg[8]+4312 : casadi_zeros;
+  /* #135: @27 = input[9][11] */
+  wr27 = arg[9] ? arg[9]+4312 : casadi_zeros;
+  /* #136: @28 = agdi_mbari_step_acc10_acc10(@0, @15, @20, @21, @22, @23, @24, @25, @26, @27) */
+  arg1[0]=w00;
+  arg1[1]=wr15;
+  arg1[2]=wr20;
+  arg1[3]=wr21;
+  arg1[4]=wr22;
+  arg1[5]=wr23;
+  arg1[6]=wr24;
+  arg1[7]=wr25;
+  arg1[8]=wr26;
+  arg1[9]=wr27;
+  res1[0]=w28;
+  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+  /* #137: output[0][11] = @28 */
+  if (res[0]) casadi_copy(w28, 3800, res[0]+2128);
+  /* #138: {NULL, @0} = horzsplit(@28) */
+  casadi_copy(w28+3762, 38, w00);
+  /* #139: @15 = input[1][12] */
+  wr15 = arg[1] ? arg[1]+156 : casadi_zeros;
+  /* #140: @20 = input[2][12] */
+  wr20 = arg[2] ? arg[2]+156 : casadi_zeros;
+  /* #141: @21 = input[3][12] */
+  wr21 = arg[3] ? arg[3]+156 : casadi_zeros;
+  /* #142: @22 = input[4][12] */
+  wr22 = arg[4] ? arg[4]+936 : casadi_zeros;
+  /* #143: @23 = input[5][12] */
+  wr23 = arg[5] ? arg[5]+6396 : casadi_zeros;
+  /* #144: @24 = input[6][12] */
+  wr24 = arg[6] ? arg[6]+1560 : casadi_zeros;
+  /* #145: @25 = input[7][12] */
+  wr25 = arg[7] ? arg[7]+1092 : casadi_zeros;
+  /* #146: @26 = input[8][12] */
+  wr26 = arg[8] ? arg[8]+12012 : casadi_zeros;
+  /* #147: @27 = input[9][12] */
+  wr27 = arg[9] ? arg[9]+12012 : casadi_zeros;
+  /* #148: @28 = agdi_mbari_step_acc10_acc10(@0, @15, @20, @21, @22, @23, @24, @25, @26, @27) */
+  arg1[0]=w00;
+  arg1[1]=wr15;
+  arg1[2]=wr20;
+  arg1[3]=wr21;
+  arg1[4]=wr22;
+  arg1[5]=wr23;
+  arg1[6]=wr24;
+  arg1[7]=wr25;
+  arg1[8]=wr26;
+  arg1[9]=wr27;
+  res1[0]=w28;
+  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+  /* #149: output[0][12] = @28 */
+  if (res[0]) casadi_copy(w28, 3800, res[0]+5928);
+  return 0;
+}
+
+/* agdi_mbari_chunk:(z[38],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7],p_plant[77],p_ctrl[77])->(z_steps[38x256]) */
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+1, w03, *w04=w+32302, *w07=w+32558, *w09=w+43054, *w10=w+45614, *w11=w+45621, *w13=w+47413, *w14=w+67125, *w15=w+86837;
+  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr05, *wr06, *wr08, *wr12;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  wr01 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = input[2][0] */
+  wr02 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = input[3][0] */
+  w03 = arg[3] ? arg[3][0] : 0;
+  /* #4: @4 = repmat(@3, 256) */
+  for (i=0;i<256;++i) {
+    casadi_copy((&w03), 1, w04+ i*1);
+  }
+  /* #5: @5 = input[4][0] */
+  wr05 = arg[4] ? arg[4] : casadi_zeros;
+  /* #6: @6 = input[5][0] */
+  wr06 = arg[5] ? arg[5] : casadi_zeros;
+  /* #7: @7 = repmat(@6, 256) */
+  for (i=0;i<256;++i) {
+    casadi_copy(wr06, 41, w07+ i*41);
+  }
+  /* #8: @8 = input[6][0] */
+  wr08 = arg[6] ? arg[6] : casadi_zeros;
+  /* #9: @9 = repmat(@8, 256) */
+  for (i=0;i<256;++i) {
+    casadi_copy(wr08, 10, w09+ i*10);
+  }
+  /* #10: @10 = input[7][0] */
+  casadi_copy(arg[7], 7, w10);
+  /* #11: @11 = repmat(@10, 256) */
+  for (i=0;i<256;++i) {
+    casadi_copy(w10, 7, w11+ i*7);
+  }
+  /* #12: @12 = input[8][0] */
+  wr12 = arg[8] ? arg[8] : casadi_zeros;
+  /* #13: @13 = repmat(@12, 256) */
+  for (i=0;i<256;++i) {
+    casadi_copy(wr12, 77, w13+ i*77);
+  }
+  /* #14: @12 = input[9][0] */
+  wr12 = arg[9] ? arg[9] : casadi_zeros;
+  /* #15: @14 = repmat(@12, 256) */
+  for (i=0;i<256;++i) {
+    casadi_copy(wr12, 77, w14+ i*77);
+  }
+  /* #16: @15 = agdi_mbari_steps(@0, @1, @2, @4, @5, @7, @9, @11, @13, @14) */
+  arg1[0]=wr00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=w04;
+  arg1[4]=wr05;
+  arg1[5]=w07;
+  arg1[6]=w09;
+  arg1[7]=w11;
+  arg1[8]=w13;
+  arg1[9]=w14;
+  res1[0]=w15;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  /* #17: output[0][0] = @15 */
+  casadi_copy(w15, 9728, res[0]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_chunk(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f10(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_chunk_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_chunk_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_chunk_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_chunk_n_in(void) { return 10;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_chunk_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_mbari_chunk_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_chunk_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "t";
+    case 2: return "sample";
+    case 3: return "dt";
+    case 4: return "ref";
+    case 5: return "gains";
+    case 6: return "loop";
+    case 7: return "env";
+    case 8: return "p_plant";
+    case 9: return "p_ctrl";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_chunk_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_steps";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_chunk_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s7;
+    case 4: return casadi_s13;
+    case 5: return casadi_s0;
+    case 6: return casadi_s10;
+    case 7: return casadi_s11;
+    case 8: return casadi_s4;
+    case 9: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_chunk_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s14;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 66;
+  if (sz_res) *sz_res = 8;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 96565;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 66*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 96565*sizeof(casadi_real);
   return 0;
 }
 
