@@ -26,6 +26,9 @@ generate: $(STAMP)        ## regenerate generated/ from derive/
 check: $(STAMP)           ## fail when generated/ is stale
 	$(BIN)/agdi generate --check
 
+bench: $(STAMP)           ## time the closed loop (agdi bench)
+	$(BIN)/agdi bench --json results/bench.json
+
 lint: $(STAMP)
 	$(BIN)/ruff check .
 

@@ -1,4 +1,4 @@
-"""The `agdi` command line: generate, vehicle, run."""
+"""The `agdi` command line: generate, vehicle, run, bench."""
 
 from __future__ import annotations
 
@@ -53,6 +53,12 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from agdi import bench
+
+    return bench.main(quick=args.quick, json_path=args.json)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="agdi", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -71,6 +77,10 @@ def build_parser() -> argparse.ArgumentParser:
                      help="override a scenario field by dotted key, e.g. controller.c_3=0.2")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     run.set_defaults(func=_run)
+    ben = sub.add_parser("bench", help="time the closed loop on four paths (needs SymPy and cc)")
+    ben.add_argument("--quick", action="store_true", help="fewer steps and repeats (< 1 min)")
+    ben.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
+    ben.set_defaults(func=_bench)
     return parser
 
 

@@ -46,21 +46,27 @@ class Run:
 
 def divergence(z: np.ndarray, ref: np.ndarray, names: list[str],
                limits: dict[str, float]) -> str | None:
-    """The likely cause if a block of states is not finite or out of its bounds, else None."""
+    """The likely cause if a block of states is not finite or out of its bounds, else None.
+
+    Cheap reductions only (it runs once per chunk, on the hot path): a sum is finite only
+    if every entry is.
+    """
     idx = {n: i for i, n in enumerate(names)}
-    if not np.all(np.isfinite(z)):
+    if not np.isfinite(z.sum()):
         bad = [names[i] for i in np.nonzero(~np.isfinite(z).all(axis=0))[0]]
         return f"non-finite {', '.join(bad[:6])} (a singular or unstable controller)"
-    error = np.hypot(z[:, idx["y"]] - ref[:, 0], z[:, idx["z"]] - ref[:, 1])
-    if np.max(error) > limits["error"]:
-        return (f"tracking error {np.max(error):.4g} m beyond {limits['error']:g} m "
+    dy, dz = z[:, idx["y"]] - ref[:, 0], z[:, idx["z"]] - ref[:, 1]
+    error2 = np.max(dy * dy + dz * dz)
+    if error2 > limits["error"] ** 2:
+        return (f"tracking error {np.sqrt(error2):.4g} m beyond {limits['error']:g} m "
                 "(the loop is not tracking: unstable gains?)")
-    speed = np.linalg.norm(z[:, [idx["u"], idx["v"], idx["w"]]], axis=1)
-    if np.max(speed) > limits["speed"]:
-        return f"speed {np.max(speed):.3g} m/s beyond {limits['speed']:g} m/s"
-    rates = np.abs(z[:, [idx["p"], idx["q"], idx["r"]]])
-    if np.max(rates) > limits["rate"]:
-        return f"body rate {np.max(rates):.3g} rad/s beyond {limits['rate']:g} rad/s"
+    vel = z[:, idx["u"]:idx["w"] + 1]
+    speed2 = np.max(np.einsum("ij,ij->i", vel, vel))
+    if speed2 > limits["speed"] ** 2:
+        return f"speed {np.sqrt(speed2):.3g} m/s beyond {limits['speed']:g} m/s"
+    rate = np.max(np.abs(z[:, idx["p"]:idx["r"] + 1]))
+    if rate > limits["rate"]:
+        return f"body rate {rate:.3g} rad/s beyond {limits['rate']:g} rad/s"
     if np.max(np.abs(z[:, idx["theta"]])) > np.radians(85):
         return "pitch beyond 85 deg (Euler-angle singularity ahead)"
     return None

@@ -12,6 +12,7 @@ controller states and the last sample's diagnostics.
 
 from __future__ import annotations
 
+from functools import cache
 from typing import Any
 
 import sympy as sp
@@ -105,8 +106,9 @@ def actuator_layer() -> Layer:
     return Layer("actuator", {"delta": delta, "cmd": cmd, "loop": LOOP}, {"delta_dot": rate})
 
 
+@cache
 def layers() -> dict[str, Layer]:
-    """The layers of the loop around the two controllers."""
+    """The layers of the loop around the two controllers (derived once per process)."""
     built = [command_layer(), update_layer(), actuator_layer(), environment.flow_layer()]
     return {layer.name: layer for layer in built}
 

@@ -121,20 +121,26 @@ def step_kernels(bk: CasadiBackend, pre: str, n_p: int, n_g: int) -> list[ca.Fun
 
 
 def chunk_kernel(pre: str, step: ca.Function) -> ca.Function:
-    """CHUNK_STEPS closed-loop steps in one call (mapaccum over step).
+    """CHUNK_STEPS closed-loop steps in one call: a chain of step calls.
 
     Inputs t, sample and ref have one column per step; the output holds the state after
     each step, one column per step: column-major, that is the rows of the runtime's
-    (steps x nz) log, written in place. The constant inputs are repeated by the graph.
+    (steps x nz) log, written in place. The chain is unrolled rather than a mapaccum:
+    every call then reads the constant inputs where they are, and the measured cost per
+    step is that of calling step from C (a mapaccum copied the constants per step and
+    cost 1.8 times as much).
     """
     names = [step.name_in(i) for i in range(step.n_in())]
     per_step = {"t", "sample", "ref"}
     sym = {n: ca.MX.sym(n, step.size_in(i)[0], CHUNK_STEPS if n in per_step else 1)
            for i, n in enumerate(names)}
-    repeated = step.mapaccum(pre + "steps", CHUNK_STEPS, [0], [0])
-    args = [sym[n] if n in per_step or n == "z" else ca.repmat(sym[n], 1, CHUNK_STEPS)
-            for n in names]
-    return ca.Function(pre + "chunk", [sym[n] for n in names], [repeated(*args)], names,
+    z = sym["z"]
+    states = []
+    for k in range(CHUNK_STEPS):
+        z = step(*[z if n == "z" else sym[n][:, k] if n in per_step else sym[n]
+                   for n in names])
+        states.append(z)
+    return ca.Function(pre + "chunk", [sym[n] for n in names], [ca.horzcat(*states)], names,
                        ["z_steps"])
 
 

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 3635a6c7481e72e5f3c666b04e9a987e0eef23a272fb37b8272e5e3cb3b6f7c6
+ * derivation sources sha256: 20c6bf2ea128db31adfcdf49b36301c040fff8be6b2c13517d5afd77a7f4d201
  * agdi_mbari_mass_inverse: 576 instructions
  * agdi_mbari_plant: 619 instructions
  * agdi_mbari_inner: 4099 instructions
@@ -12,7 +12,7 @@
  * agdi_mbari_sample: 2638 instructions
  * agdi_mbari_advance: 2499 instructions
  * agdi_mbari_step: 13 instructions
- * agdi_mbari_chunk: 18 instructions
+ * agdi_mbari_chunk: 1290 instructions
  */
 /* How to prefix internal symbols */
 #ifdef CASADI_CODEGEN_PREFIX
@@ -38,9 +38,6 @@
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f10 CASADI_PREFIX(f10)
-#define casadi_f11 CASADI_PREFIX(f11)
-#define casadi_f12 CASADI_PREFIX(f12)
-#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -155,7 +152,7 @@ static const casadi_int casadi_s12[3] = {1, 256, 1};
 static const casadi_int casadi_s13[3] = {6, 256, 1};
 static const casadi_int casadi_s14[3] = {38, 256, 1};
 
-static const casadi_real casadi_zeros[7700] = 
+static const casadi_real casadi_zeros[1536] = 
   {0.};
 
 /* agdi_mbari_mass_inverse:(p_plant[41])->(Minv[36]) */
@@ -12943,1217 +12940,5406 @@ CASADI_SYMBOL_EXPORT int agdi_mbari_step_work_bytes(casadi_int *sz_arg, casadi_i
   return 0;
 }
 
-/* agdi_mbari_step_acc10:(z[38],t[1x10],sample[1x10],dt[1x10],ref[6x10],gains[41x10],loop[10x10],env[7x10],p_plant[77x10],p_ctrl[77x10])->(z_next[38x10]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w00=w+700, w01, w02, w03, *w04=w+738, *w07=w+744, *w10=w+751;
-  const casadi_real **arg1=arg+10, *wr00, *wr05, *wr06, *wr08, *wr09;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = input[1][0] */
-  w01 = arg[1] ? arg[1][0] : 0;
-  /* #2: @2 = input[2][0] */
-  w02 = arg[2] ? arg[2][0] : 0;
-  /* #3: @3 = input[3][0] */
-  w03 = arg[3] ? arg[3][0] : 0;
-  /* #4: @4 = input[4][0] */
-  casadi_copy(arg[4], 6, w04);
-  /* #5: @5 = input[5][0] */
-  wr05 = arg[5] ? arg[5] : casadi_zeros;
-  /* #6: @6 = input[6][0] */
-  wr06 = arg[6] ? arg[6] : casadi_zeros;
-  /* #7: @7 = input[7][0] */
-  casadi_copy(arg[7], 7, w07);
-  /* #8: @8 = input[8][0] */
-  wr08 = arg[8] ? arg[8] : casadi_zeros;
-  /* #9: @9 = input[9][0] */
-  wr09 = arg[9] ? arg[9] : casadi_zeros;
-  /* #10: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=wr00;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 38, res[0]);
-  /* #12: @1 = input[1][1] */
-  w01 = arg[1] ? arg[1][1] : 0;
-  /* #13: @2 = input[2][1] */
-  w02 = arg[2] ? arg[2][1] : 0;
-  /* #14: @3 = input[3][1] */
-  w03 = arg[3] ? arg[3][1] : 0;
-  /* #15: @4 = input[4][1] */
-  casadi_copy(arg[4] ? arg[4]+6 : 0, 6, w04);
-  /* #16: @5 = input[5][1] */
-  wr05 = arg[5] ? arg[5]+41 : casadi_zeros;
-  /* #17: @6 = input[6][1] */
-  wr06 = arg[6] ? arg[6]+10 : casadi_zeros;
-  /* #18: @7 = input[7][1] */
-  casadi_copy(arg[7] ? arg[7]+7 : 0, 7, w07);
-  /* #19: @8 = input[8][1] */
-  wr08 = arg[8] ? arg[8]+77 : casadi_zeros;
-  /* #20: @9 = input[9][1] */
-  wr09 = arg[9] ? arg[9]+77 : casadi_zeros;
-  /* #21: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w10;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #22: output[0][1] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+38);
-  /* #23: @1 = input[1][2] */
-  w01 = arg[1] ? arg[1][2] : 0;
-  /* #24: @2 = input[2][2] */
-  w02 = arg[2] ? arg[2][2] : 0;
-  /* #25: @3 = input[3][2] */
-  w03 = arg[3] ? arg[3][2] : 0;
-  /* #26: @4 = input[4][2] */
-  casadi_copy(arg[4] ? arg[4]+12 : 0, 6, w04);
-  /* #27: @5 = input[5][2] */
-  wr05 = arg[5] ? arg[5]+82 : casadi_zeros;
-  /* #28: @6 = input[6][2] */
-  wr06 = arg[6] ? arg[6]+20 : casadi_zeros;
-  /* #29: @7 = input[7][2] */
-  casadi_copy(arg[7] ? arg[7]+14 : 0, 7, w07);
-  /* #30: @8 = input[8][2] */
-  wr08 = arg[8] ? arg[8]+154 : casadi_zeros;
-  /* #31: @9 = input[9][2] */
-  wr09 = arg[9] ? arg[9]+154 : casadi_zeros;
-  /* #32: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #33: output[0][2] = @10 */
-  if (res[0]) casadi_copy(w10, 38, res[0]+76);
-  /* #34: @1 = input[1][3] */
-  w01 = arg[1] ? arg[1][3] : 0;
-  /* #35: @2 = input[2][3] */
-  w02 = arg[2] ? arg[2][3] : 0;
-  /* #36: @3 = input[3][3] */
-  w03 = arg[3] ? arg[3][3] : 0;
-  /* #37: @4 = input[4][3] */
-  casadi_copy(arg[4] ? arg[4]+18 : 0, 6, w04);
-  /* #38: @5 = input[5][3] */
-  wr05 = arg[5] ? arg[5]+123 : casadi_zeros;
-  /* #39: @6 = input[6][3] */
-  wr06 = arg[6] ? arg[6]+30 : casadi_zeros;
-  /* #40: @7 = input[7][3] */
-  casadi_copy(arg[7] ? arg[7]+21 : 0, 7, w07);
-  /* #41: @8 = input[8][3] */
-  wr08 = arg[8] ? arg[8]+231 : casadi_zeros;
-  /* #42: @9 = input[9][3] */
-  wr09 = arg[9] ? arg[9]+231 : casadi_zeros;
-  /* #43: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w10;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #44: output[0][3] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+114);
-  /* #45: @1 = input[1][4] */
-  w01 = arg[1] ? arg[1][4] : 0;
-  /* #46: @2 = input[2][4] */
-  w02 = arg[2] ? arg[2][4] : 0;
-  /* #47: @3 = input[3][4] */
-  w03 = arg[3] ? arg[3][4] : 0;
-  /* #48: @4 = input[4][4] */
-  casadi_copy(arg[4] ? arg[4]+24 : 0, 6, w04);
-  /* #49: @5 = input[5][4] */
-  wr05 = arg[5] ? arg[5]+164 : casadi_zeros;
-  /* #50: @6 = input[6][4] */
-  wr06 = arg[6] ? arg[6]+40 : casadi_zeros;
-  /* #51: @7 = input[7][4] */
-  casadi_copy(arg[7] ? arg[7]+28 : 0, 7, w07);
-  /* #52: @8 = input[8][4] */
-  wr08 = arg[8] ? arg[8]+308 : casadi_zeros;
-  /* #53: @9 = input[9][4] */
-  wr09 = arg[9] ? arg[9]+308 : casadi_zeros;
-  /* #54: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #55: output[0][4] = @10 */
-  if (res[0]) casadi_copy(w10, 38, res[0]+152);
-  /* #56: @1 = input[1][5] */
-  w01 = arg[1] ? arg[1][5] : 0;
-  /* #57: @2 = input[2][5] */
-  w02 = arg[2] ? arg[2][5] : 0;
-  /* #58: @3 = input[3][5] */
-  w03 = arg[3] ? arg[3][5] : 0;
-  /* #59: @4 = input[4][5] */
-  casadi_copy(arg[4] ? arg[4]+30 : 0, 6, w04);
-  /* #60: @5 = input[5][5] */
-  wr05 = arg[5] ? arg[5]+205 : casadi_zeros;
-  /* #61: @6 = input[6][5] */
-  wr06 = arg[6] ? arg[6]+50 : casadi_zeros;
-  /* #62: @7 = input[7][5] */
-  casadi_copy(arg[7] ? arg[7]+35 : 0, 7, w07);
-  /* #63: @8 = input[8][5] */
-  wr08 = arg[8] ? arg[8]+385 : casadi_zeros;
-  /* #64: @9 = input[9][5] */
-  wr09 = arg[9] ? arg[9]+385 : casadi_zeros;
-  /* #65: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w10;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #66: output[0][5] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+190);
-  /* #67: @1 = input[1][6] */
-  w01 = arg[1] ? arg[1][6] : 0;
-  /* #68: @2 = input[2][6] */
-  w02 = arg[2] ? arg[2][6] : 0;
-  /* #69: @3 = input[3][6] */
-  w03 = arg[3] ? arg[3][6] : 0;
-  /* #70: @4 = input[4][6] */
-  casadi_copy(arg[4] ? arg[4]+36 : 0, 6, w04);
-  /* #71: @5 = input[5][6] */
-  wr05 = arg[5] ? arg[5]+246 : casadi_zeros;
-  /* #72: @6 = input[6][6] */
-  wr06 = arg[6] ? arg[6]+60 : casadi_zeros;
-  /* #73: @7 = input[7][6] */
-  casadi_copy(arg[7] ? arg[7]+42 : 0, 7, w07);
-  /* #74: @8 = input[8][6] */
-  wr08 = arg[8] ? arg[8]+462 : casadi_zeros;
-  /* #75: @9 = input[9][6] */
-  wr09 = arg[9] ? arg[9]+462 : casadi_zeros;
-  /* #76: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #77: output[0][6] = @10 */
-  if (res[0]) casadi_copy(w10, 38, res[0]+228);
-  /* #78: @1 = input[1][7] */
-  w01 = arg[1] ? arg[1][7] : 0;
-  /* #79: @2 = input[2][7] */
-  w02 = arg[2] ? arg[2][7] : 0;
-  /* #80: @3 = input[3][7] */
-  w03 = arg[3] ? arg[3][7] : 0;
-  /* #81: @4 = input[4][7] */
-  casadi_copy(arg[4] ? arg[4]+42 : 0, 6, w04);
-  /* #82: @5 = input[5][7] */
-  wr05 = arg[5] ? arg[5]+287 : casadi_zeros;
-  /* #83: @6 = input[6][7] */
-  wr06 = arg[6] ? arg[6]+70 : casadi_zeros;
-  /* #84: @7 = input[7][7] */
-  casadi_copy(arg[7] ? arg[7]+49 : 0, 7, w07);
-  /* #85: @8 = input[8][7] */
-  wr08 = arg[8] ? arg[8]+539 : casadi_zeros;
-  /* #86: @9 = input[9][7] */
-  wr09 = arg[9] ? arg[9]+539 : casadi_zeros;
-  /* #87: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w10;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #88: output[0][7] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+266);
-  /* #89: @1 = input[1][8] */
-  w01 = arg[1] ? arg[1][8] : 0;
-  /* #90: @2 = input[2][8] */
-  w02 = arg[2] ? arg[2][8] : 0;
-  /* #91: @3 = input[3][8] */
-  w03 = arg[3] ? arg[3][8] : 0;
-  /* #92: @4 = input[4][8] */
-  casadi_copy(arg[4] ? arg[4]+48 : 0, 6, w04);
-  /* #93: @5 = input[5][8] */
-  wr05 = arg[5] ? arg[5]+328 : casadi_zeros;
-  /* #94: @6 = input[6][8] */
-  wr06 = arg[6] ? arg[6]+80 : casadi_zeros;
-  /* #95: @7 = input[7][8] */
-  casadi_copy(arg[7] ? arg[7]+56 : 0, 7, w07);
-  /* #96: @8 = input[8][8] */
-  wr08 = arg[8] ? arg[8]+616 : casadi_zeros;
-  /* #97: @9 = input[9][8] */
-  wr09 = arg[9] ? arg[9]+616 : casadi_zeros;
-  /* #98: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #99: output[0][8] = @10 */
-  if (res[0]) casadi_copy(w10, 38, res[0]+304);
-  /* #100: @1 = input[1][9] */
-  w01 = arg[1] ? arg[1][9] : 0;
-  /* #101: @2 = input[2][9] */
-  w02 = arg[2] ? arg[2][9] : 0;
-  /* #102: @3 = input[3][9] */
-  w03 = arg[3] ? arg[3][9] : 0;
-  /* #103: @4 = input[4][9] */
-  casadi_copy(arg[4] ? arg[4]+54 : 0, 6, w04);
-  /* #104: @5 = input[5][9] */
-  wr05 = arg[5] ? arg[5]+369 : casadi_zeros;
-  /* #105: @6 = input[6][9] */
-  wr06 = arg[6] ? arg[6]+90 : casadi_zeros;
-  /* #106: @7 = input[7][9] */
-  casadi_copy(arg[7] ? arg[7]+63 : 0, 7, w07);
-  /* #107: @8 = input[8][9] */
-  wr08 = arg[8] ? arg[8]+693 : casadi_zeros;
-  /* #108: @9 = input[9][9] */
-  wr09 = arg[9] ? arg[9]+693 : casadi_zeros;
-  /* #109: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w10;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #110: output[0][9] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+342);
-  return 0;
-}
-
-/* agdi_mbari_step_acc10_acc10:(z[38],t[1x100],sample[1x100],dt[1x100],ref[6x100],gains[41x100],loop[10x100],env[7x100],p_plant[77x100],p_ctrl[77x100])->(z_next[38x100]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w00=w+997, *w10=w+1035;
-  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = input[1][0] */
-  wr01 = arg[1] ? arg[1] : casadi_zeros;
-  /* #2: @2 = input[2][0] */
-  wr02 = arg[2] ? arg[2] : casadi_zeros;
-  /* #3: @3 = input[3][0] */
-  wr03 = arg[3] ? arg[3] : casadi_zeros;
-  /* #4: @4 = input[4][0] */
-  wr04 = arg[4] ? arg[4] : casadi_zeros;
-  /* #5: @5 = input[5][0] */
-  wr05 = arg[5] ? arg[5] : casadi_zeros;
-  /* #6: @6 = input[6][0] */
-  wr06 = arg[6] ? arg[6] : casadi_zeros;
-  /* #7: @7 = input[7][0] */
-  wr07 = arg[7] ? arg[7] : casadi_zeros;
-  /* #8: @8 = input[8][0] */
-  wr08 = arg[8] ? arg[8] : casadi_zeros;
-  /* #9: @9 = input[9][0] */
-  wr09 = arg[9] ? arg[9] : casadi_zeros;
-  /* #10: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=wr00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 380, res[0]);
-  /* #12: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #13: @1 = input[1][1] */
-  wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
-  /* #14: @2 = input[2][1] */
-  wr02 = arg[2] ? arg[2]+10 : casadi_zeros;
-  /* #15: @3 = input[3][1] */
-  wr03 = arg[3] ? arg[3]+10 : casadi_zeros;
-  /* #16: @4 = input[4][1] */
-  wr04 = arg[4] ? arg[4]+60 : casadi_zeros;
-  /* #17: @5 = input[5][1] */
-  wr05 = arg[5] ? arg[5]+410 : casadi_zeros;
-  /* #18: @6 = input[6][1] */
-  wr06 = arg[6] ? arg[6]+100 : casadi_zeros;
-  /* #19: @7 = input[7][1] */
-  wr07 = arg[7] ? arg[7]+70 : casadi_zeros;
-  /* #20: @8 = input[8][1] */
-  wr08 = arg[8] ? arg[8]+770 : casadi_zeros;
-  /* #21: @9 = input[9][1] */
-  wr09 = arg[9] ? arg[9]+770 : casadi_zeros;
-  /* #22: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #23: output[0][1] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+380);
-  /* #24: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #25: @1 = input[1][2] */
-  wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
-  /* #26: @2 = input[2][2] */
-  wr02 = arg[2] ? arg[2]+20 : casadi_zeros;
-  /* #27: @3 = input[3][2] */
-  wr03 = arg[3] ? arg[3]+20 : casadi_zeros;
-  /* #28: @4 = input[4][2] */
-  wr04 = arg[4] ? arg[4]+120 : casadi_zeros;
-  /* #29: @5 = input[5][2] */
-  wr05 = arg[5] ? arg[5]+820 : casadi_zeros;
-  /* #30: @6 = input[6][2] */
-  wr06 = arg[6] ? arg[6]+200 : casadi_zeros;
-  /* #31: @7 = input[7][2] */
-  wr07 = arg[7] ? arg[7]+140 : casadi_zeros;
-  /* #32: @8 = input[8][2] */
-  wr08 = arg[8] ? arg[8]+1540 : casadi_zeros;
-  /* #33: @9 = input[9][2] */
-  wr09 = arg[9] ? arg[9]+1540 : casadi_zeros;
-  /* #34: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #35: output[0][2] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+760);
-  /* #36: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #37: @1 = input[1][3] */
-  wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
-  /* #38: @2 = input[2][3] */
-  wr02 = arg[2] ? arg[2]+30 : casadi_zeros;
-  /* #39: @3 = input[3][3] */
-  wr03 = arg[3] ? arg[3]+30 : casadi_zeros;
-  /* #40: @4 = input[4][3] */
-  wr04 = arg[4] ? arg[4]+180 : casadi_zeros;
-  /* #41: @5 = input[5][3] */
-  wr05 = arg[5] ? arg[5]+1230 : casadi_zeros;
-  /* #42: @6 = input[6][3] */
-  wr06 = arg[6] ? arg[6]+300 : casadi_zeros;
-  /* #43: @7 = input[7][3] */
-  wr07 = arg[7] ? arg[7]+210 : casadi_zeros;
-  /* #44: @8 = input[8][3] */
-  wr08 = arg[8] ? arg[8]+2310 : casadi_zeros;
-  /* #45: @9 = input[9][3] */
-  wr09 = arg[9] ? arg[9]+2310 : casadi_zeros;
-  /* #46: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #47: output[0][3] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+1140);
-  /* #48: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #49: @1 = input[1][4] */
-  wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
-  /* #50: @2 = input[2][4] */
-  wr02 = arg[2] ? arg[2]+40 : casadi_zeros;
-  /* #51: @3 = input[3][4] */
-  wr03 = arg[3] ? arg[3]+40 : casadi_zeros;
-  /* #52: @4 = input[4][4] */
-  wr04 = arg[4] ? arg[4]+240 : casadi_zeros;
-  /* #53: @5 = input[5][4] */
-  wr05 = arg[5] ? arg[5]+1640 : casadi_zeros;
-  /* #54: @6 = input[6][4] */
-  wr06 = arg[6] ? arg[6]+400 : casadi_zeros;
-  /* #55: @7 = input[7][4] */
-  wr07 = arg[7] ? arg[7]+280 : casadi_zeros;
-  /* #56: @8 = input[8][4] */
-  wr08 = arg[8] ? arg[8]+3080 : casadi_zeros;
-  /* #57: @9 = input[9][4] */
-  wr09 = arg[9] ? arg[9]+3080 : casadi_zeros;
-  /* #58: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #59: output[0][4] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+1520);
-  /* #60: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #61: @1 = input[1][5] */
-  wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
-  /* #62: @2 = input[2][5] */
-  wr02 = arg[2] ? arg[2]+50 : casadi_zeros;
-  /* #63: @3 = input[3][5] */
-  wr03 = arg[3] ? arg[3]+50 : casadi_zeros;
-  /* #64: @4 = input[4][5] */
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
-  /* #65: @5 = input[5][5] */
-  wr05 = arg[5] ? arg[5]+2050 : casadi_zeros;
-  /* #66: @6 = input[6][5] */
-  wr06 = arg[6] ? arg[6]+500 : casadi_zeros;
-  /* #67: @7 = input[7][5] */
-  wr07 = arg[7] ? arg[7]+350 : casadi_zeros;
-  /* #68: @8 = input[8][5] */
-  wr08 = arg[8] ? arg[8]+3850 : casadi_zeros;
-  /* #69: @9 = input[9][5] */
-  wr09 = arg[9] ? arg[9]+3850 : casadi_zeros;
-  /* #70: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #71: output[0][5] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+1900);
-  /* #72: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #73: @1 = input[1][6] */
-  wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
-  /* #74: @2 = input[2][6] */
-  wr02 = arg[2] ? arg[2]+60 : casadi_zeros;
-  /* #75: @3 = input[3][6] */
-  wr03 = arg[3] ? arg[3]+60 : casadi_zeros;
-  /* #76: @4 = input[4][6] */
-  wr04 = arg[4] ? arg[4]+360 : casadi_zeros;
-  /* #77: @5 = input[5][6] */
-  wr05 = arg[5] ? arg[5]+2460 : casadi_zeros;
-  /* #78: @6 = input[6][6] */
-  wr06 = arg[6] ? arg[6]+600 : casadi_zeros;
-  /* #79: @7 = input[7][6] */
-  wr07 = arg[7] ? arg[7]+420 : casadi_zeros;
-  /* #80: @8 = input[8][6] */
-  wr08 = arg[8] ? arg[8]+4620 : casadi_zeros;
-  /* #81: @9 = input[9][6] */
-  wr09 = arg[9] ? arg[9]+4620 : casadi_zeros;
-  /* #82: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #83: output[0][6] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+2280);
-  /* #84: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #85: @1 = input[1][7] */
-  wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
-  /* #86: @2 = input[2][7] */
-  wr02 = arg[2] ? arg[2]+70 : casadi_zeros;
-  /* #87: @3 = input[3][7] */
-  wr03 = arg[3] ? arg[3]+70 : casadi_zeros;
-  /* #88: @4 = input[4][7] */
-  wr04 = arg[4] ? arg[4]+420 : casadi_zeros;
-  /* #89: @5 = input[5][7] */
-  wr05 = arg[5] ? arg[5]+2870 : casadi_zeros;
-  /* #90: @6 = input[6][7] */
-  wr06 = arg[6] ? arg[6]+700 : casadi_zeros;
-  /* #91: @7 = input[7][7] */
-  wr07 = arg[7] ? arg[7]+490 : casadi_zeros;
-  /* #92: @8 = input[8][7] */
-  wr08 = arg[8] ? arg[8]+5390 : casadi_zeros;
-  /* #93: @9 = input[9][7] */
-  wr09 = arg[9] ? arg[9]+5390 : casadi_zeros;
-  /* #94: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #95: output[0][7] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+2660);
-  /* #96: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #97: @1 = input[1][8] */
-  wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
-  /* #98: @2 = input[2][8] */
-  wr02 = arg[2] ? arg[2]+80 : casadi_zeros;
-  /* #99: @3 = input[3][8] */
-  wr03 = arg[3] ? arg[3]+80 : casadi_zeros;
-  /* #100: @4 = input[4][8] */
-  wr04 = arg[4] ? arg[4]+480 : casadi_zeros;
-  /* #101: @5 = input[5][8] */
-  wr05 = arg[5] ? arg[5]+3280 : casadi_zeros;
-  /* #102: @6 = input[6][8] */
-  wr06 = arg[6] ? arg[6]+800 : casadi_zeros;
-  /* #103: @7 = input[7][8] */
-  wr07 = arg[7] ? arg[7]+560 : casadi_zeros;
-  /* #104: @8 = input[8][8] */
-  wr08 = arg[8] ? arg[8]+6160 : casadi_zeros;
-  /* #105: @9 = input[9][8] */
-  wr09 = arg[9] ? arg[9]+6160 : casadi_zeros;
-  /* #106: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #107: output[0][8] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+3040);
-  /* #108: {NULL, @0} = horzsplit(@10) */
-  casadi_copy(w10+342, 38, w00);
-  /* #109: @1 = input[1][9] */
-  wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
-  /* #110: @2 = input[2][9] */
-  wr02 = arg[2] ? arg[2]+90 : casadi_zeros;
-  /* #111: @3 = input[3][9] */
-  wr03 = arg[3] ? arg[3]+90 : casadi_zeros;
-  /* #112: @4 = input[4][9] */
-  wr04 = arg[4] ? arg[4]+540 : casadi_zeros;
-  /* #113: @5 = input[5][9] */
-  wr05 = arg[5] ? arg[5]+3690 : casadi_zeros;
-  /* #114: @6 = input[6][9] */
-  wr06 = arg[6] ? arg[6]+900 : casadi_zeros;
-  /* #115: @7 = input[7][9] */
-  wr07 = arg[7] ? arg[7]+630 : casadi_zeros;
-  /* #116: @8 = input[8][9] */
-  wr08 = arg[8] ? arg[8]+6930 : casadi_zeros;
-  /* #117: @9 = input[9][9] */
-  wr09 = arg[9] ? arg[9]+6930 : casadi_zeros;
-  /* #118: @10 = agdi_mbari_step_acc10(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=wr03;
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #119: output[0][9] = @10 */
-  if (res[0]) casadi_copy(w10, 380, res[0]+3420);
-  return 0;
-}
-
-/* agdi_mbari_steps:(z[38],t[1x256],sample[1x256],dt[1x256],ref[6x256],gains[41x256],loop[10x256],env[7x256],p_plant[77x256],p_ctrl[77x256])->(z_next[38x256]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w00=w+3625, w01, w02, w03, *w04=w+3663, *w07=w+3669, *w10=w+3676, *w19=w+3714, *w28=w+4094;
-  const casadi_real **arg1=arg+10, *wr00, *wr05, *wr06, *wr08, *wr09, *wr11, *wr12, *wr13, *wr14, *wr15, *wr16;
-  const casadi_real *wr17, *wr18, *wr20, *wr21, *wr22, *wr23, *wr24, *wr25, *wr26, *wr27;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = input[1][0] */
-  w01 = arg[1] ? arg[1][0] : 0;
-  /* #2: @2 = input[2][0] */
-  w02 = arg[2] ? arg[2][0] : 0;
-  /* #3: @3 = input[3][0] */
-  w03 = arg[3] ? arg[3][0] : 0;
-  /* #4: @4 = input[4][0] */
-  casadi_copy(arg[4], 6, w04);
-  /* #5: @5 = input[5][0] */
-  wr05 = arg[5] ? arg[5] : casadi_zeros;
-  /* #6: @6 = input[6][0] */
-  wr06 = arg[6] ? arg[6] : casadi_zeros;
-  /* #7: @7 = input[7][0] */
-  casadi_copy(arg[7], 7, w07);
-  /* #8: @8 = input[8][0] */
-  wr08 = arg[8] ? arg[8] : casadi_zeros;
-  /* #9: @9 = input[9][0] */
-  wr09 = arg[9] ? arg[9] : casadi_zeros;
-  /* #10: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=wr00;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 38, res[0]);
-  /* #12: @1 = input[1][1] */
-  w01 = arg[1] ? arg[1][1] : 0;
-  /* #13: @2 = input[2][1] */
-  w02 = arg[2] ? arg[2][1] : 0;
-  /* #14: @3 = input[3][1] */
-  w03 = arg[3] ? arg[3][1] : 0;
-  /* #15: @4 = input[4][1] */
-  casadi_copy(arg[4] ? arg[4]+6 : 0, 6, w04);
-  /* #16: @5 = input[5][1] */
-  wr05 = arg[5] ? arg[5]+41 : casadi_zeros;
-  /* #17: @6 = input[6][1] */
-  wr06 = arg[6] ? arg[6]+10 : casadi_zeros;
-  /* #18: @7 = input[7][1] */
-  casadi_copy(arg[7] ? arg[7]+7 : 0, 7, w07);
-  /* #19: @8 = input[8][1] */
-  wr08 = arg[8] ? arg[8]+77 : casadi_zeros;
-  /* #20: @9 = input[9][1] */
-  wr09 = arg[9] ? arg[9]+77 : casadi_zeros;
-  /* #21: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w10;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #22: output[0][1] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+38);
-  /* #23: @1 = input[1][2] */
-  w01 = arg[1] ? arg[1][2] : 0;
-  /* #24: @2 = input[2][2] */
-  w02 = arg[2] ? arg[2][2] : 0;
-  /* #25: @3 = input[3][2] */
-  w03 = arg[3] ? arg[3][2] : 0;
-  /* #26: @4 = input[4][2] */
-  casadi_copy(arg[4] ? arg[4]+12 : 0, 6, w04);
-  /* #27: @5 = input[5][2] */
-  wr05 = arg[5] ? arg[5]+82 : casadi_zeros;
-  /* #28: @6 = input[6][2] */
-  wr06 = arg[6] ? arg[6]+20 : casadi_zeros;
-  /* #29: @7 = input[7][2] */
-  casadi_copy(arg[7] ? arg[7]+14 : 0, 7, w07);
-  /* #30: @8 = input[8][2] */
-  wr08 = arg[8] ? arg[8]+154 : casadi_zeros;
-  /* #31: @9 = input[9][2] */
-  wr09 = arg[9] ? arg[9]+154 : casadi_zeros;
-  /* #32: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #33: output[0][2] = @10 */
-  if (res[0]) casadi_copy(w10, 38, res[0]+76);
-  /* #34: @1 = input[1][3] */
-  w01 = arg[1] ? arg[1][3] : 0;
-  /* #35: @2 = input[2][3] */
-  w02 = arg[2] ? arg[2][3] : 0;
-  /* #36: @3 = input[3][3] */
-  w03 = arg[3] ? arg[3][3] : 0;
-  /* #37: @4 = input[4][3] */
-  casadi_copy(arg[4] ? arg[4]+18 : 0, 6, w04);
-  /* #38: @5 = input[5][3] */
-  wr05 = arg[5] ? arg[5]+123 : casadi_zeros;
-  /* #39: @6 = input[6][3] */
-  wr06 = arg[6] ? arg[6]+30 : casadi_zeros;
-  /* #40: @7 = input[7][3] */
-  casadi_copy(arg[7] ? arg[7]+21 : 0, 7, w07);
-  /* #41: @8 = input[8][3] */
-  wr08 = arg[8] ? arg[8]+231 : casadi_zeros;
-  /* #42: @9 = input[9][3] */
-  wr09 = arg[9] ? arg[9]+231 : casadi_zeros;
-  /* #43: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w10;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #44: output[0][3] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+114);
-  /* #45: @1 = input[1][4] */
-  w01 = arg[1] ? arg[1][4] : 0;
-  /* #46: @2 = input[2][4] */
-  w02 = arg[2] ? arg[2][4] : 0;
-  /* #47: @3 = input[3][4] */
-  w03 = arg[3] ? arg[3][4] : 0;
-  /* #48: @4 = input[4][4] */
-  casadi_copy(arg[4] ? arg[4]+24 : 0, 6, w04);
-  /* #49: @5 = input[5][4] */
-  wr05 = arg[5] ? arg[5]+164 : casadi_zeros;
-  /* #50: @6 = input[6][4] */
-  wr06 = arg[6] ? arg[6]+40 : casadi_zeros;
-  /* #51: @7 = input[7][4] */
-  casadi_copy(arg[7] ? arg[7]+28 : 0, 7, w07);
-  /* #52: @8 = input[8][4] */
-  wr08 = arg[8] ? arg[8]+308 : casadi_zeros;
-  /* #53: @9 = input[9][4] */
-  wr09 = arg[9] ? arg[9]+308 : casadi_zeros;
-  /* #54: @10 = agdi_mbari_step(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w00;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #55: output[0][4] = @10 */
-  if (res[0]) casadi_copy(w10, 38, res[0]+152);
-  /* #56: @1 = input[1][5] */
-  w01 = arg[1] ? arg[1][5] : 0;
-  /* #57: @2 = input[2][5] */
-  w02 = arg[2] ? arg[2][5] : 0;
-  /* #58: @3 = input[3][5] */
-  w03 = arg[3] ? arg[3][5] : 0;
-  /* #59: @4 = input[4][5] */
-  casadi_copy(arg[4] ? arg[4]+30 : 0, 6, w04);
-  /* #60: @5 = input[5][5] */
-  wr05 = arg[5] ? arg[5]+205 : casadi_zeros;
-  /* #61: @6 = input[6][5] */
-  wr06 = arg[6] ? arg[6]+50 : casadi_zeros;
-  /* #62: @7 = input[7][5] */
-  casadi_copy(arg[7] ? arg[7]+35 : 0, 7, w07);
-  /* #63: @8 = input[8][5] */
-  wr08 = arg[8] ? arg[8]+385 : casadi_zeros;
-  /* #64: @9 = input[9][5] */
-  wr09 = arg[9] ? arg[9]+385 : casadi_zeros;
-  /* #65: @0 = agdi_mbari_step(@10, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=w10;
-  arg1[1]=(&w01);
-  arg1[2]=(&w02);
-  arg1[3]=(&w03);
-  arg1[4]=w04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=w07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #66: output[0][5] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+190);
-  /* #67: @6 = input[1][6] */
-  wr06 = arg[1] ? arg[1]+6 : casadi_zeros;
-  /* #68: @11 = input[2][6] */
-  wr11 = arg[2] ? arg[2]+6 : casadi_zeros;
-  /* #69: @12 = input[3][6] */
-  wr12 = arg[3] ? arg[3]+6 : casadi_zeros;
-  /* #70: @13 = input[4][6] */
-  wr13 = arg[4] ? arg[4]+36 : casadi_zeros;
-  /* #71: @14 = input[5][6] */
-  wr14 = arg[5] ? arg[5]+246 : casadi_zeros;
-  /* #72: @15 = input[6][6] */
-  wr15 = arg[6] ? arg[6]+60 : casadi_zeros;
-  /* #73: @16 = input[7][6] */
-  wr16 = arg[7] ? arg[7]+42 : casadi_zeros;
-  /* #74: @17 = input[8][6] */
-  wr17 = arg[8] ? arg[8]+462 : casadi_zeros;
-  /* #75: @18 = input[9][6] */
-  wr18 = arg[9] ? arg[9]+462 : casadi_zeros;
-  /* #76: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
-  arg1[0]=w00;
-  arg1[1]=wr06;
-  arg1[2]=wr11;
-  arg1[3]=wr12;
-  arg1[4]=wr13;
-  arg1[5]=wr14;
-  arg1[6]=wr15;
-  arg1[7]=wr16;
-  arg1[8]=wr17;
-  arg1[9]=wr18;
-  res1[0]=w19;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #77: output[0][6] = @19 */
-  if (res[0]) casadi_copy(w19, 380, res[0]+228);
-  /* #78: {NULL, @0} = horzsplit(@19) */
-  casadi_copy(w19+342, 38, w00);
-  /* #79: @6 = input[1][7] */
-  wr06 = arg[1] ? arg[1]+16 : casadi_zeros;
-  /* #80: @11 = input[2][7] */
-  wr11 = arg[2] ? arg[2]+16 : casadi_zeros;
-  /* #81: @12 = input[3][7] */
-  wr12 = arg[3] ? arg[3]+16 : casadi_zeros;
-  /* #82: @13 = input[4][7] */
-  wr13 = arg[4] ? arg[4]+96 : casadi_zeros;
-  /* #83: @14 = input[5][7] */
-  wr14 = arg[5] ? arg[5]+656 : casadi_zeros;
-  /* #84: @15 = input[6][7] */
-  wr15 = arg[6] ? arg[6]+160 : casadi_zeros;
-  /* #85: @16 = input[7][7] */
-  wr16 = arg[7] ? arg[7]+112 : casadi_zeros;
-  /* #86: @17 = input[8][7] */
-  wr17 = arg[8] ? arg[8]+1232 : casadi_zeros;
-  /* #87: @18 = input[9][7] */
-  wr18 = arg[9] ? arg[9]+1232 : casadi_zeros;
-  /* #88: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
-  arg1[0]=w00;
-  arg1[1]=wr06;
-  arg1[2]=wr11;
-  arg1[3]=wr12;
-  arg1[4]=wr13;
-  arg1[5]=wr14;
-  arg1[6]=wr15;
-  arg1[7]=wr16;
-  arg1[8]=wr17;
-  arg1[9]=wr18;
-  res1[0]=w19;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #89: output[0][7] = @19 */
-  if (res[0]) casadi_copy(w19, 380, res[0]+608);
-  /* #90: {NULL, @0} = horzsplit(@19) */
-  casadi_copy(w19+342, 38, w00);
-  /* #91: @6 = input[1][8] */
-  wr06 = arg[1] ? arg[1]+26 : casadi_zeros;
-  /* #92: @11 = input[2][8] */
-  wr11 = arg[2] ? arg[2]+26 : casadi_zeros;
-  /* #93: @12 = input[3][8] */
-  wr12 = arg[3] ? arg[3]+26 : casadi_zeros;
-  /* #94: @13 = input[4][8] */
-  wr13 = arg[4] ? arg[4]+156 : casadi_zeros;
-  /* #95: @14 = input[5][8] */
-  wr14 = arg[5] ? arg[5]+1066 : casadi_zeros;
-  /* #96: @15 = input[6][8] */
-  wr15 = arg[6] ? arg[6]+260 : casadi_zeros;
-  /* #97: @16 = input[7][8] */
-  wr16 = arg[7] ? arg[7]+182 : casadi_zeros;
-  /* #98: @17 = input[8][8] */
-  wr17 = arg[8] ? arg[8]+2002 : casadi_zeros;
-  /* #99: @18 = input[9][8] */
-  wr18 = arg[9] ? arg[9]+2002 : casadi_zeros;
-  /* #100: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
-  arg1[0]=w00;
-  arg1[1]=wr06;
-  arg1[2]=wr11;
-  arg1[3]=wr12;
-  arg1[4]=wr13;
-  arg1[5]=wr14;
-  arg1[6]=wr15;
-  arg1[7]=wr16;
-  arg1[8]=wr17;
-  arg1[9]=wr18;
-  res1[0]=w19;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #101: output[0][8] = @19 */
-  if (res[0]) casadi_copy(w19, 380, res[0]+988);
-  /* #102: {NULL, @0} = horzsplit(@19) */
-  casadi_copy(w19+342, 38, w00);
-  /* #103: @6 = input[1][9] */
-  wr06 = arg[1] ? arg[1]+36 : casadi_zeros;
-  /* #104: @11 = input[2][9] */
-  wr11 = arg[2] ? arg[2]+36 : casadi_zeros;
-  /* #105: @12 = input[3][9] */
-  wr12 = arg[3] ? arg[3]+36 : casadi_zeros;
-  /* #106: @13 = input[4][9] */
-  wr13 = arg[4] ? arg[4]+216 : casadi_zeros;
-  /* #107: @14 = input[5][9] */
-  wr14 = arg[5] ? arg[5]+1476 : casadi_zeros;
-  /* #108: @15 = input[6][9] */
-  wr15 = arg[6] ? arg[6]+360 : casadi_zeros;
-  /* #109: @16 = input[7][9] */
-  wr16 = arg[7] ? arg[7]+252 : casadi_zeros;
-  /* #110: @17 = input[8][9] */
-  wr17 = arg[8] ? arg[8]+2772 : casadi_zeros;
-  /* #111: @18 = input[9][9] */
-  wr18 = arg[9] ? arg[9]+2772 : casadi_zeros;
-  /* #112: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
-  arg1[0]=w00;
-  arg1[1]=wr06;
-  arg1[2]=wr11;
-  arg1[3]=wr12;
-  arg1[4]=wr13;
-  arg1[5]=wr14;
-  arg1[6]=wr15;
-  arg1[7]=wr16;
-  arg1[8]=wr17;
-  arg1[9]=wr18;
-  res1[0]=w19;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #113: output[0][9] = @19 */
-  if (res[0]) casadi_copy(w19, 380, res[0]+1368);
-  /* #114: {NULL, @0} = horzsplit(@19) */
-  casadi_copy(w19+342, 38, w00);
-  /* #115: @6 = input[1][10] */
-  wr06 = arg[1] ? arg[1]+46 : casadi_zeros;
-  /* #116: @11 = input[2][10] */
-  wr11 = arg[2] ? arg[2]+46 : casadi_zeros;
-  /* #117: @12 = input[3][10] */
-  wr12 = arg[3] ? arg[3]+46 : casadi_zeros;
-  /* #118: @13 = input[4][10] */
-  wr13 = arg[4] ? arg[4]+276 : casadi_zeros;
-  /* #119: @14 = input[5][10] */
-  wr14 = arg[5] ? arg[5]+1886 : casadi_zeros;
-  /* #120: @15 = input[6][10] */
-  wr15 = arg[6] ? arg[6]+460 : casadi_zeros;
-  /* #121: @16 = input[7][10] */
-  wr16 = arg[7] ? arg[7]+322 : casadi_zeros;
-  /* #122: @17 = input[8][10] */
-  wr17 = arg[8] ? arg[8]+3542 : casadi_zeros;
-  /* #123: @18 = input[9][10] */
-  wr18 = arg[9] ? arg[9]+3542 : casadi_zeros;
-  /* #124: @19 = agdi_mbari_step_acc10(@0, @6, @11, @12, @13, @14, @15, @16, @17, @18) */
-  arg1[0]=w00;
-  arg1[1]=wr06;
-  arg1[2]=wr11;
-  arg1[3]=wr12;
-  arg1[4]=wr13;
-  arg1[5]=wr14;
-  arg1[6]=wr15;
-  arg1[7]=wr16;
-  arg1[8]=wr17;
-  arg1[9]=wr18;
-  res1[0]=w19;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #125: output[0][10] = @19 */
-  if (res[0]) casadi_copy(w19, 380, res[0]+1748);
-  /* #126: {NULL, @0} = horzsplit(@19) */
-  casadi_copy(w19+342, 38, w00);
-  /* #127: @15 = input[1][11] */
-  wr15 = arg[1] ? arg[1]+56 : casadi_zeros;
-  /* #128: @20 = input[2][11] */
-  wr20 = arg[2] ? arg[2]+56 : casadi_zeros;
-  /* #129: @21 = input[3][11] */
-  wr21 = arg[3] ? arg[3]+56 : casadi_zeros;
-  /* #130: @22 = input[4][11] */
-  wr22 = arg[4] ? arg[4]+336 : casadi_zeros;
-  /* #131: @23 = input[5][11] */
-  wr23 = arg[5] ? arg[5]+2296 : casadi_zeros;
-  /* #132: @24 = input[6][11] */
-  wr24 = arg[6] ? arg[6]+560 : casadi_zeros;
-  /* #133: @25 = input[7][11] */
-  wr25 = arg[7] ? arg[7]+392 : casadi_zeros;
-  /* #134: @26 = input[8][11] */
-  wr26 = arg[8] ? arg[8]+4312 : casadi_zeros;
-  /* #135: @27 = input[9][11] */
-  wr27 = arg[9] ? arg[9]+4312 : casadi_zeros;
-  /* #136: @28 = agdi_mbari_step_acc10_acc10(@0, @15, @20, @21, @22, @23, @24, @25, @26, @27) */
-  arg1[0]=w00;
-  arg1[1]=wr15;
-  arg1[2]=wr20;
-  arg1[3]=wr21;
-  arg1[4]=wr22;
-  arg1[5]=wr23;
-  arg1[6]=wr24;
-  arg1[7]=wr25;
-  arg1[8]=wr26;
-  arg1[9]=wr27;
-  res1[0]=w28;
-  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #137: output[0][11] = @28 */
-  if (res[0]) casadi_copy(w28, 3800, res[0]+2128);
-  /* #138: {NULL, @0} = horzsplit(@28) */
-  casadi_copy(w28+3762, 38, w00);
-  /* #139: @15 = input[1][12] */
-  wr15 = arg[1] ? arg[1]+156 : casadi_zeros;
-  /* #140: @20 = input[2][12] */
-  wr20 = arg[2] ? arg[2]+156 : casadi_zeros;
-  /* #141: @21 = input[3][12] */
-  wr21 = arg[3] ? arg[3]+156 : casadi_zeros;
-  /* #142: @22 = input[4][12] */
-  wr22 = arg[4] ? arg[4]+936 : casadi_zeros;
-  /* #143: @23 = input[5][12] */
-  wr23 = arg[5] ? arg[5]+6396 : casadi_zeros;
-  /* #144: @24 = input[6][12] */
-  wr24 = arg[6] ? arg[6]+1560 : casadi_zeros;
-  /* #145: @25 = input[7][12] */
-  wr25 = arg[7] ? arg[7]+1092 : casadi_zeros;
-  /* #146: @26 = input[8][12] */
-  wr26 = arg[8] ? arg[8]+12012 : casadi_zeros;
-  /* #147: @27 = input[9][12] */
-  wr27 = arg[9] ? arg[9]+12012 : casadi_zeros;
-  /* #148: @28 = agdi_mbari_step_acc10_acc10(@0, @15, @20, @21, @22, @23, @24, @25, @26, @27) */
-  arg1[0]=w00;
-  arg1[1]=wr15;
-  arg1[2]=wr20;
-  arg1[3]=wr21;
-  arg1[4]=wr22;
-  arg1[5]=wr23;
-  arg1[6]=wr24;
-  arg1[7]=wr25;
-  arg1[8]=wr26;
-  arg1[9]=wr27;
-  res1[0]=w28;
-  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #149: output[0][12] = @28 */
-  if (res[0]) casadi_copy(w28, 3800, res[0]+5928);
-  return 0;
-}
-
 /* agdi_mbari_chunk:(z[38],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7],p_plant[77],p_ctrl[77])->(z_steps[38x256]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+1, w03, *w04=w+32302, *w07=w+32558, *w09=w+43054, *w10=w+45614, *w11=w+45621, *w13=w+47413, *w14=w+67125, *w15=w+86837;
-  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr05, *wr06, *wr08, *wr12;
+  casadi_real **res1=res+1, *w00=w+700, w02, w04, w05, *w10=w+738, *w13=w+745;
+  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr03, *wr06, *wr07, *wr08, *wr09, *wr11, *wr12;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = input[1][0] */
   wr01 = arg[1] ? arg[1] : casadi_zeros;
-  /* #2: @2 = input[2][0] */
-  wr02 = arg[2] ? arg[2] : casadi_zeros;
-  /* #3: @3 = input[3][0] */
-  w03 = arg[3] ? arg[3][0] : 0;
-  /* #4: @4 = repmat(@3, 256) */
-  for (i=0;i<256;++i) {
-    casadi_copy((&w03), 1, w04+ i*1);
-  }
-  /* #5: @5 = input[4][0] */
-  wr05 = arg[4] ? arg[4] : casadi_zeros;
-  /* #6: @6 = input[5][0] */
-  wr06 = arg[5] ? arg[5] : casadi_zeros;
-  /* #7: @7 = repmat(@6, 256) */
-  for (i=0;i<256;++i) {
-    casadi_copy(wr06, 41, w07+ i*41);
-  }
-  /* #8: @8 = input[6][0] */
-  wr08 = arg[6] ? arg[6] : casadi_zeros;
-  /* #9: @9 = repmat(@8, 256) */
-  for (i=0;i<256;++i) {
-    casadi_copy(wr08, 10, w09+ i*10);
-  }
+  /* #2: @2 = @1[0] */
+  w02 = wr01[0];
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = @3[0] */
+  w04 = wr03[0];
+  /* #5: @5 = input[3][0] */
+  w05 = arg[3] ? arg[3][0] : 0;
+  /* #6: @6 = input[4][0] */
+  wr06 = arg[4] ? arg[4] : casadi_zeros;
+  /* #7: @7 = @6[:6] */
+  wr07 = wr06+0;
+  /* #8: @8 = input[5][0] */
+  wr08 = arg[5] ? arg[5] : casadi_zeros;
+  /* #9: @9 = input[6][0] */
+  wr09 = arg[6] ? arg[6] : casadi_zeros;
   /* #10: @10 = input[7][0] */
   casadi_copy(arg[7], 7, w10);
-  /* #11: @11 = repmat(@10, 256) */
-  for (i=0;i<256;++i) {
-    casadi_copy(w10, 7, w11+ i*7);
-  }
-  /* #12: @12 = input[8][0] */
-  wr12 = arg[8] ? arg[8] : casadi_zeros;
-  /* #13: @13 = repmat(@12, 256) */
-  for (i=0;i<256;++i) {
-    casadi_copy(wr12, 77, w13+ i*77);
-  }
-  /* #14: @12 = input[9][0] */
+  /* #11: @11 = input[8][0] */
+  wr11 = arg[8] ? arg[8] : casadi_zeros;
+  /* #12: @12 = input[9][0] */
   wr12 = arg[9] ? arg[9] : casadi_zeros;
-  /* #15: @14 = repmat(@12, 256) */
-  for (i=0;i<256;++i) {
-    casadi_copy(wr12, 77, w14+ i*77);
-  }
-  /* #16: @15 = agdi_mbari_steps(@0, @1, @2, @4, @5, @7, @9, @11, @13, @14) */
+  /* #13: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=wr00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=w04;
-  arg1[4]=wr05;
-  arg1[5]=w07;
-  arg1[6]=w09;
-  arg1[7]=w11;
-  arg1[8]=w13;
-  arg1[9]=w14;
-  res1[0]=w15;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
-  /* #17: output[0][0] = @15 */
-  casadi_copy(w15, 9728, res[0]);
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #14: output[0][0] = @13 */
+  casadi_copy(w13, 38, res[0]);
+  /* #15: @2 = @1[1] */
+  w02 = wr01[1];
+  /* #16: @4 = @3[1] */
+  w04 = wr03[1];
+  /* #17: @7 = @6[6:12] */
+  wr07 = wr06+6;
+  /* #18: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #19: output[0][1] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+38);
+  /* #20: @2 = @1[2] */
+  w02 = wr01[2];
+  /* #21: @4 = @3[2] */
+  w04 = wr03[2];
+  /* #22: @7 = @6[12:18] */
+  wr07 = wr06+12;
+  /* #23: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #24: output[0][2] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+76);
+  /* #25: @2 = @1[3] */
+  w02 = wr01[3];
+  /* #26: @4 = @3[3] */
+  w04 = wr03[3];
+  /* #27: @7 = @6[18:24] */
+  wr07 = wr06+18;
+  /* #28: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #29: output[0][3] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+114);
+  /* #30: @2 = @1[4] */
+  w02 = wr01[4];
+  /* #31: @4 = @3[4] */
+  w04 = wr03[4];
+  /* #32: @7 = @6[24:30] */
+  wr07 = wr06+24;
+  /* #33: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #34: output[0][4] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+152);
+  /* #35: @2 = @1[5] */
+  w02 = wr01[5];
+  /* #36: @4 = @3[5] */
+  w04 = wr03[5];
+  /* #37: @7 = @6[30:36] */
+  wr07 = wr06+30;
+  /* #38: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #39: output[0][5] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+190);
+  /* #40: @2 = @1[6] */
+  w02 = wr01[6];
+  /* #41: @4 = @3[6] */
+  w04 = wr03[6];
+  /* #42: @7 = @6[36:42] */
+  wr07 = wr06+36;
+  /* #43: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #44: output[0][6] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+228);
+  /* #45: @2 = @1[7] */
+  w02 = wr01[7];
+  /* #46: @4 = @3[7] */
+  w04 = wr03[7];
+  /* #47: @7 = @6[42:48] */
+  wr07 = wr06+42;
+  /* #48: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #49: output[0][7] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+266);
+  /* #50: @2 = @1[8] */
+  w02 = wr01[8];
+  /* #51: @4 = @3[8] */
+  w04 = wr03[8];
+  /* #52: @7 = @6[48:54] */
+  wr07 = wr06+48;
+  /* #53: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #54: output[0][8] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+304);
+  /* #55: @2 = @1[9] */
+  w02 = wr01[9];
+  /* #56: @4 = @3[9] */
+  w04 = wr03[9];
+  /* #57: @7 = @6[54:60] */
+  wr07 = wr06+54;
+  /* #58: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #59: output[0][9] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+342);
+  /* #60: @2 = @1[10] */
+  w02 = wr01[10];
+  /* #61: @4 = @3[10] */
+  w04 = wr03[10];
+  /* #62: @7 = @6[60:66] */
+  wr07 = wr06+60;
+  /* #63: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #64: output[0][10] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+380);
+  /* #65: @2 = @1[11] */
+  w02 = wr01[11];
+  /* #66: @4 = @3[11] */
+  w04 = wr03[11];
+  /* #67: @7 = @6[66:72] */
+  wr07 = wr06+66;
+  /* #68: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #69: output[0][11] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+418);
+  /* #70: @2 = @1[12] */
+  w02 = wr01[12];
+  /* #71: @4 = @3[12] */
+  w04 = wr03[12];
+  /* #72: @7 = @6[72:78] */
+  wr07 = wr06+72;
+  /* #73: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #74: output[0][12] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+456);
+  /* #75: @2 = @1[13] */
+  w02 = wr01[13];
+  /* #76: @4 = @3[13] */
+  w04 = wr03[13];
+  /* #77: @7 = @6[78:84] */
+  wr07 = wr06+78;
+  /* #78: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #79: output[0][13] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+494);
+  /* #80: @2 = @1[14] */
+  w02 = wr01[14];
+  /* #81: @4 = @3[14] */
+  w04 = wr03[14];
+  /* #82: @7 = @6[84:90] */
+  wr07 = wr06+84;
+  /* #83: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #84: output[0][14] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+532);
+  /* #85: @2 = @1[15] */
+  w02 = wr01[15];
+  /* #86: @4 = @3[15] */
+  w04 = wr03[15];
+  /* #87: @7 = @6[90:96] */
+  wr07 = wr06+90;
+  /* #88: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #89: output[0][15] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+570);
+  /* #90: @2 = @1[16] */
+  w02 = wr01[16];
+  /* #91: @4 = @3[16] */
+  w04 = wr03[16];
+  /* #92: @7 = @6[96:102] */
+  wr07 = wr06+96;
+  /* #93: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #94: output[0][16] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+608);
+  /* #95: @2 = @1[17] */
+  w02 = wr01[17];
+  /* #96: @4 = @3[17] */
+  w04 = wr03[17];
+  /* #97: @7 = @6[102:108] */
+  wr07 = wr06+102;
+  /* #98: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #99: output[0][17] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+646);
+  /* #100: @2 = @1[18] */
+  w02 = wr01[18];
+  /* #101: @4 = @3[18] */
+  w04 = wr03[18];
+  /* #102: @7 = @6[108:114] */
+  wr07 = wr06+108;
+  /* #103: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #104: output[0][18] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+684);
+  /* #105: @2 = @1[19] */
+  w02 = wr01[19];
+  /* #106: @4 = @3[19] */
+  w04 = wr03[19];
+  /* #107: @7 = @6[114:120] */
+  wr07 = wr06+114;
+  /* #108: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #109: output[0][19] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+722);
+  /* #110: @2 = @1[20] */
+  w02 = wr01[20];
+  /* #111: @4 = @3[20] */
+  w04 = wr03[20];
+  /* #112: @7 = @6[120:126] */
+  wr07 = wr06+120;
+  /* #113: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #114: output[0][20] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+760);
+  /* #115: @2 = @1[21] */
+  w02 = wr01[21];
+  /* #116: @4 = @3[21] */
+  w04 = wr03[21];
+  /* #117: @7 = @6[126:132] */
+  wr07 = wr06+126;
+  /* #118: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #119: output[0][21] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+798);
+  /* #120: @2 = @1[22] */
+  w02 = wr01[22];
+  /* #121: @4 = @3[22] */
+  w04 = wr03[22];
+  /* #122: @7 = @6[132:138] */
+  wr07 = wr06+132;
+  /* #123: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #124: output[0][22] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+836);
+  /* #125: @2 = @1[23] */
+  w02 = wr01[23];
+  /* #126: @4 = @3[23] */
+  w04 = wr03[23];
+  /* #127: @7 = @6[138:144] */
+  wr07 = wr06+138;
+  /* #128: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #129: output[0][23] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+874);
+  /* #130: @2 = @1[24] */
+  w02 = wr01[24];
+  /* #131: @4 = @3[24] */
+  w04 = wr03[24];
+  /* #132: @7 = @6[144:150] */
+  wr07 = wr06+144;
+  /* #133: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #134: output[0][24] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+912);
+  /* #135: @2 = @1[25] */
+  w02 = wr01[25];
+  /* #136: @4 = @3[25] */
+  w04 = wr03[25];
+  /* #137: @7 = @6[150:156] */
+  wr07 = wr06+150;
+  /* #138: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #139: output[0][25] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+950);
+  /* #140: @2 = @1[26] */
+  w02 = wr01[26];
+  /* #141: @4 = @3[26] */
+  w04 = wr03[26];
+  /* #142: @7 = @6[156:162] */
+  wr07 = wr06+156;
+  /* #143: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #144: output[0][26] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+988);
+  /* #145: @2 = @1[27] */
+  w02 = wr01[27];
+  /* #146: @4 = @3[27] */
+  w04 = wr03[27];
+  /* #147: @7 = @6[162:168] */
+  wr07 = wr06+162;
+  /* #148: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #149: output[0][27] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1026);
+  /* #150: @2 = @1[28] */
+  w02 = wr01[28];
+  /* #151: @4 = @3[28] */
+  w04 = wr03[28];
+  /* #152: @7 = @6[168:174] */
+  wr07 = wr06+168;
+  /* #153: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #154: output[0][28] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1064);
+  /* #155: @2 = @1[29] */
+  w02 = wr01[29];
+  /* #156: @4 = @3[29] */
+  w04 = wr03[29];
+  /* #157: @7 = @6[174:180] */
+  wr07 = wr06+174;
+  /* #158: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #159: output[0][29] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1102);
+  /* #160: @2 = @1[30] */
+  w02 = wr01[30];
+  /* #161: @4 = @3[30] */
+  w04 = wr03[30];
+  /* #162: @7 = @6[180:186] */
+  wr07 = wr06+180;
+  /* #163: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #164: output[0][30] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1140);
+  /* #165: @2 = @1[31] */
+  w02 = wr01[31];
+  /* #166: @4 = @3[31] */
+  w04 = wr03[31];
+  /* #167: @7 = @6[186:192] */
+  wr07 = wr06+186;
+  /* #168: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #169: output[0][31] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1178);
+  /* #170: @2 = @1[32] */
+  w02 = wr01[32];
+  /* #171: @4 = @3[32] */
+  w04 = wr03[32];
+  /* #172: @7 = @6[192:198] */
+  wr07 = wr06+192;
+  /* #173: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #174: output[0][32] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1216);
+  /* #175: @2 = @1[33] */
+  w02 = wr01[33];
+  /* #176: @4 = @3[33] */
+  w04 = wr03[33];
+  /* #177: @7 = @6[198:204] */
+  wr07 = wr06+198;
+  /* #178: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #179: output[0][33] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1254);
+  /* #180: @2 = @1[34] */
+  w02 = wr01[34];
+  /* #181: @4 = @3[34] */
+  w04 = wr03[34];
+  /* #182: @7 = @6[204:210] */
+  wr07 = wr06+204;
+  /* #183: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #184: output[0][34] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1292);
+  /* #185: @2 = @1[35] */
+  w02 = wr01[35];
+  /* #186: @4 = @3[35] */
+  w04 = wr03[35];
+  /* #187: @7 = @6[210:216] */
+  wr07 = wr06+210;
+  /* #188: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #189: output[0][35] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1330);
+  /* #190: @2 = @1[36] */
+  w02 = wr01[36];
+  /* #191: @4 = @3[36] */
+  w04 = wr03[36];
+  /* #192: @7 = @6[216:222] */
+  wr07 = wr06+216;
+  /* #193: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #194: output[0][36] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1368);
+  /* #195: @2 = @1[37] */
+  w02 = wr01[37];
+  /* #196: @4 = @3[37] */
+  w04 = wr03[37];
+  /* #197: @7 = @6[222:228] */
+  wr07 = wr06+222;
+  /* #198: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #199: output[0][37] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1406);
+  /* #200: @2 = @1[38] */
+  w02 = wr01[38];
+  /* #201: @4 = @3[38] */
+  w04 = wr03[38];
+  /* #202: @7 = @6[228:234] */
+  wr07 = wr06+228;
+  /* #203: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #204: output[0][38] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1444);
+  /* #205: @2 = @1[39] */
+  w02 = wr01[39];
+  /* #206: @4 = @3[39] */
+  w04 = wr03[39];
+  /* #207: @7 = @6[234:240] */
+  wr07 = wr06+234;
+  /* #208: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #209: output[0][39] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1482);
+  /* #210: @2 = @1[40] */
+  w02 = wr01[40];
+  /* #211: @4 = @3[40] */
+  w04 = wr03[40];
+  /* #212: @7 = @6[240:246] */
+  wr07 = wr06+240;
+  /* #213: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #214: output[0][40] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1520);
+  /* #215: @2 = @1[41] */
+  w02 = wr01[41];
+  /* #216: @4 = @3[41] */
+  w04 = wr03[41];
+  /* #217: @7 = @6[246:252] */
+  wr07 = wr06+246;
+  /* #218: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #219: output[0][41] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1558);
+  /* #220: @2 = @1[42] */
+  w02 = wr01[42];
+  /* #221: @4 = @3[42] */
+  w04 = wr03[42];
+  /* #222: @7 = @6[252:258] */
+  wr07 = wr06+252;
+  /* #223: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #224: output[0][42] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1596);
+  /* #225: @2 = @1[43] */
+  w02 = wr01[43];
+  /* #226: @4 = @3[43] */
+  w04 = wr03[43];
+  /* #227: @7 = @6[258:264] */
+  wr07 = wr06+258;
+  /* #228: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #229: output[0][43] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1634);
+  /* #230: @2 = @1[44] */
+  w02 = wr01[44];
+  /* #231: @4 = @3[44] */
+  w04 = wr03[44];
+  /* #232: @7 = @6[264:270] */
+  wr07 = wr06+264;
+  /* #233: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #234: output[0][44] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1672);
+  /* #235: @2 = @1[45] */
+  w02 = wr01[45];
+  /* #236: @4 = @3[45] */
+  w04 = wr03[45];
+  /* #237: @7 = @6[270:276] */
+  wr07 = wr06+270;
+  /* #238: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #239: output[0][45] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1710);
+  /* #240: @2 = @1[46] */
+  w02 = wr01[46];
+  /* #241: @4 = @3[46] */
+  w04 = wr03[46];
+  /* #242: @7 = @6[276:282] */
+  wr07 = wr06+276;
+  /* #243: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #244: output[0][46] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1748);
+  /* #245: @2 = @1[47] */
+  w02 = wr01[47];
+  /* #246: @4 = @3[47] */
+  w04 = wr03[47];
+  /* #247: @7 = @6[282:288] */
+  wr07 = wr06+282;
+  /* #248: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #249: output[0][47] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1786);
+  /* #250: @2 = @1[48] */
+  w02 = wr01[48];
+  /* #251: @4 = @3[48] */
+  w04 = wr03[48];
+  /* #252: @7 = @6[288:294] */
+  wr07 = wr06+288;
+  /* #253: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #254: output[0][48] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1824);
+  /* #255: @2 = @1[49] */
+  w02 = wr01[49];
+  /* #256: @4 = @3[49] */
+  w04 = wr03[49];
+  /* #257: @7 = @6[294:300] */
+  wr07 = wr06+294;
+  /* #258: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #259: output[0][49] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1862);
+  /* #260: @2 = @1[50] */
+  w02 = wr01[50];
+  /* #261: @4 = @3[50] */
+  w04 = wr03[50];
+  /* #262: @7 = @6[300:306] */
+  wr07 = wr06+300;
+  /* #263: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #264: output[0][50] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1900);
+  /* #265: @2 = @1[51] */
+  w02 = wr01[51];
+  /* #266: @4 = @3[51] */
+  w04 = wr03[51];
+  /* #267: @7 = @6[306:312] */
+  wr07 = wr06+306;
+  /* #268: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #269: output[0][51] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+1938);
+  /* #270: @2 = @1[52] */
+  w02 = wr01[52];
+  /* #271: @4 = @3[52] */
+  w04 = wr03[52];
+  /* #272: @7 = @6[312:318] */
+  wr07 = wr06+312;
+  /* #273: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #274: output[0][52] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+1976);
+  /* #275: @2 = @1[53] */
+  w02 = wr01[53];
+  /* #276: @4 = @3[53] */
+  w04 = wr03[53];
+  /* #277: @7 = @6[318:324] */
+  wr07 = wr06+318;
+  /* #278: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #279: output[0][53] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2014);
+  /* #280: @2 = @1[54] */
+  w02 = wr01[54];
+  /* #281: @4 = @3[54] */
+  w04 = wr03[54];
+  /* #282: @7 = @6[324:330] */
+  wr07 = wr06+324;
+  /* #283: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #284: output[0][54] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2052);
+  /* #285: @2 = @1[55] */
+  w02 = wr01[55];
+  /* #286: @4 = @3[55] */
+  w04 = wr03[55];
+  /* #287: @7 = @6[330:336] */
+  wr07 = wr06+330;
+  /* #288: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #289: output[0][55] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2090);
+  /* #290: @2 = @1[56] */
+  w02 = wr01[56];
+  /* #291: @4 = @3[56] */
+  w04 = wr03[56];
+  /* #292: @7 = @6[336:342] */
+  wr07 = wr06+336;
+  /* #293: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #294: output[0][56] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2128);
+  /* #295: @2 = @1[57] */
+  w02 = wr01[57];
+  /* #296: @4 = @3[57] */
+  w04 = wr03[57];
+  /* #297: @7 = @6[342:348] */
+  wr07 = wr06+342;
+  /* #298: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #299: output[0][57] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2166);
+  /* #300: @2 = @1[58] */
+  w02 = wr01[58];
+  /* #301: @4 = @3[58] */
+  w04 = wr03[58];
+  /* #302: @7 = @6[348:354] */
+  wr07 = wr06+348;
+  /* #303: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #304: output[0][58] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2204);
+  /* #305: @2 = @1[59] */
+  w02 = wr01[59];
+  /* #306: @4 = @3[59] */
+  w04 = wr03[59];
+  /* #307: @7 = @6[354:360] */
+  wr07 = wr06+354;
+  /* #308: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #309: output[0][59] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2242);
+  /* #310: @2 = @1[60] */
+  w02 = wr01[60];
+  /* #311: @4 = @3[60] */
+  w04 = wr03[60];
+  /* #312: @7 = @6[360:366] */
+  wr07 = wr06+360;
+  /* #313: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #314: output[0][60] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2280);
+  /* #315: @2 = @1[61] */
+  w02 = wr01[61];
+  /* #316: @4 = @3[61] */
+  w04 = wr03[61];
+  /* #317: @7 = @6[366:372] */
+  wr07 = wr06+366;
+  /* #318: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #319: output[0][61] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2318);
+  /* #320: @2 = @1[62] */
+  w02 = wr01[62];
+  /* #321: @4 = @3[62] */
+  w04 = wr03[62];
+  /* #322: @7 = @6[372:378] */
+  wr07 = wr06+372;
+  /* #323: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #324: output[0][62] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2356);
+  /* #325: @2 = @1[63] */
+  w02 = wr01[63];
+  /* #326: @4 = @3[63] */
+  w04 = wr03[63];
+  /* #327: @7 = @6[378:384] */
+  wr07 = wr06+378;
+  /* #328: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #329: output[0][63] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2394);
+  /* #330: @2 = @1[64] */
+  w02 = wr01[64];
+  /* #331: @4 = @3[64] */
+  w04 = wr03[64];
+  /* #332: @7 = @6[384:390] */
+  wr07 = wr06+384;
+  /* #333: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #334: output[0][64] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2432);
+  /* #335: @2 = @1[65] */
+  w02 = wr01[65];
+  /* #336: @4 = @3[65] */
+  w04 = wr03[65];
+  /* #337: @7 = @6[390:396] */
+  wr07 = wr06+390;
+  /* #338: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #339: output[0][65] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2470);
+  /* #340: @2 = @1[66] */
+  w02 = wr01[66];
+  /* #341: @4 = @3[66] */
+  w04 = wr03[66];
+  /* #342: @7 = @6[396:402] */
+  wr07 = wr06+396;
+  /* #343: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #344: output[0][66] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2508);
+  /* #345: @2 = @1[67] */
+  w02 = wr01[67];
+  /* #346: @4 = @3[67] */
+  w04 = wr03[67];
+  /* #347: @7 = @6[402:408] */
+  wr07 = wr06+402;
+  /* #348: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #349: output[0][67] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2546);
+  /* #350: @2 = @1[68] */
+  w02 = wr01[68];
+  /* #351: @4 = @3[68] */
+  w04 = wr03[68];
+  /* #352: @7 = @6[408:414] */
+  wr07 = wr06+408;
+  /* #353: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #354: output[0][68] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2584);
+  /* #355: @2 = @1[69] */
+  w02 = wr01[69];
+  /* #356: @4 = @3[69] */
+  w04 = wr03[69];
+  /* #357: @7 = @6[414:420] */
+  wr07 = wr06+414;
+  /* #358: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #359: output[0][69] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2622);
+  /* #360: @2 = @1[70] */
+  w02 = wr01[70];
+  /* #361: @4 = @3[70] */
+  w04 = wr03[70];
+  /* #362: @7 = @6[420:426] */
+  wr07 = wr06+420;
+  /* #363: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #364: output[0][70] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2660);
+  /* #365: @2 = @1[71] */
+  w02 = wr01[71];
+  /* #366: @4 = @3[71] */
+  w04 = wr03[71];
+  /* #367: @7 = @6[426:432] */
+  wr07 = wr06+426;
+  /* #368: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #369: output[0][71] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2698);
+  /* #370: @2 = @1[72] */
+  w02 = wr01[72];
+  /* #371: @4 = @3[72] */
+  w04 = wr03[72];
+  /* #372: @7 = @6[432:438] */
+  wr07 = wr06+432;
+  /* #373: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #374: output[0][72] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2736);
+  /* #375: @2 = @1[73] */
+  w02 = wr01[73];
+  /* #376: @4 = @3[73] */
+  w04 = wr03[73];
+  /* #377: @7 = @6[438:444] */
+  wr07 = wr06+438;
+  /* #378: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #379: output[0][73] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2774);
+  /* #380: @2 = @1[74] */
+  w02 = wr01[74];
+  /* #381: @4 = @3[74] */
+  w04 = wr03[74];
+  /* #382: @7 = @6[444:450] */
+  wr07 = wr06+444;
+  /* #383: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #384: output[0][74] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2812);
+  /* #385: @2 = @1[75] */
+  w02 = wr01[75];
+  /* #386: @4 = @3[75] */
+  w04 = wr03[75];
+  /* #387: @7 = @6[450:456] */
+  wr07 = wr06+450;
+  /* #388: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #389: output[0][75] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2850);
+  /* #390: @2 = @1[76] */
+  w02 = wr01[76];
+  /* #391: @4 = @3[76] */
+  w04 = wr03[76];
+  /* #392: @7 = @6[456:462] */
+  wr07 = wr06+456;
+  /* #393: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #394: output[0][76] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2888);
+  /* #395: @2 = @1[77] */
+  w02 = wr01[77];
+  /* #396: @4 = @3[77] */
+  w04 = wr03[77];
+  /* #397: @7 = @6[462:468] */
+  wr07 = wr06+462;
+  /* #398: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #399: output[0][77] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+2926);
+  /* #400: @2 = @1[78] */
+  w02 = wr01[78];
+  /* #401: @4 = @3[78] */
+  w04 = wr03[78];
+  /* #402: @7 = @6[468:474] */
+  wr07 = wr06+468;
+  /* #403: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #404: output[0][78] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+2964);
+  /* #405: @2 = @1[79] */
+  w02 = wr01[79];
+  /* #406: @4 = @3[79] */
+  w04 = wr03[79];
+  /* #407: @7 = @6[474:480] */
+  wr07 = wr06+474;
+  /* #408: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #409: output[0][79] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3002);
+  /* #410: @2 = @1[80] */
+  w02 = wr01[80];
+  /* #411: @4 = @3[80] */
+  w04 = wr03[80];
+  /* #412: @7 = @6[480:486] */
+  wr07 = wr06+480;
+  /* #413: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #414: output[0][80] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3040);
+  /* #415: @2 = @1[81] */
+  w02 = wr01[81];
+  /* #416: @4 = @3[81] */
+  w04 = wr03[81];
+  /* #417: @7 = @6[486:492] */
+  wr07 = wr06+486;
+  /* #418: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #419: output[0][81] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3078);
+  /* #420: @2 = @1[82] */
+  w02 = wr01[82];
+  /* #421: @4 = @3[82] */
+  w04 = wr03[82];
+  /* #422: @7 = @6[492:498] */
+  wr07 = wr06+492;
+  /* #423: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #424: output[0][82] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3116);
+  /* #425: @2 = @1[83] */
+  w02 = wr01[83];
+  /* #426: @4 = @3[83] */
+  w04 = wr03[83];
+  /* #427: @7 = @6[498:504] */
+  wr07 = wr06+498;
+  /* #428: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #429: output[0][83] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3154);
+  /* #430: @2 = @1[84] */
+  w02 = wr01[84];
+  /* #431: @4 = @3[84] */
+  w04 = wr03[84];
+  /* #432: @7 = @6[504:510] */
+  wr07 = wr06+504;
+  /* #433: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #434: output[0][84] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3192);
+  /* #435: @2 = @1[85] */
+  w02 = wr01[85];
+  /* #436: @4 = @3[85] */
+  w04 = wr03[85];
+  /* #437: @7 = @6[510:516] */
+  wr07 = wr06+510;
+  /* #438: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #439: output[0][85] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3230);
+  /* #440: @2 = @1[86] */
+  w02 = wr01[86];
+  /* #441: @4 = @3[86] */
+  w04 = wr03[86];
+  /* #442: @7 = @6[516:522] */
+  wr07 = wr06+516;
+  /* #443: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #444: output[0][86] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3268);
+  /* #445: @2 = @1[87] */
+  w02 = wr01[87];
+  /* #446: @4 = @3[87] */
+  w04 = wr03[87];
+  /* #447: @7 = @6[522:528] */
+  wr07 = wr06+522;
+  /* #448: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #449: output[0][87] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3306);
+  /* #450: @2 = @1[88] */
+  w02 = wr01[88];
+  /* #451: @4 = @3[88] */
+  w04 = wr03[88];
+  /* #452: @7 = @6[528:534] */
+  wr07 = wr06+528;
+  /* #453: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #454: output[0][88] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3344);
+  /* #455: @2 = @1[89] */
+  w02 = wr01[89];
+  /* #456: @4 = @3[89] */
+  w04 = wr03[89];
+  /* #457: @7 = @6[534:540] */
+  wr07 = wr06+534;
+  /* #458: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #459: output[0][89] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3382);
+  /* #460: @2 = @1[90] */
+  w02 = wr01[90];
+  /* #461: @4 = @3[90] */
+  w04 = wr03[90];
+  /* #462: @7 = @6[540:546] */
+  wr07 = wr06+540;
+  /* #463: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #464: output[0][90] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3420);
+  /* #465: @2 = @1[91] */
+  w02 = wr01[91];
+  /* #466: @4 = @3[91] */
+  w04 = wr03[91];
+  /* #467: @7 = @6[546:552] */
+  wr07 = wr06+546;
+  /* #468: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #469: output[0][91] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3458);
+  /* #470: @2 = @1[92] */
+  w02 = wr01[92];
+  /* #471: @4 = @3[92] */
+  w04 = wr03[92];
+  /* #472: @7 = @6[552:558] */
+  wr07 = wr06+552;
+  /* #473: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #474: output[0][92] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3496);
+  /* #475: @2 = @1[93] */
+  w02 = wr01[93];
+  /* #476: @4 = @3[93] */
+  w04 = wr03[93];
+  /* #477: @7 = @6[558:564] */
+  wr07 = wr06+558;
+  /* #478: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #479: output[0][93] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3534);
+  /* #480: @2 = @1[94] */
+  w02 = wr01[94];
+  /* #481: @4 = @3[94] */
+  w04 = wr03[94];
+  /* #482: @7 = @6[564:570] */
+  wr07 = wr06+564;
+  /* #483: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #484: output[0][94] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3572);
+  /* #485: @2 = @1[95] */
+  w02 = wr01[95];
+  /* #486: @4 = @3[95] */
+  w04 = wr03[95];
+  /* #487: @7 = @6[570:576] */
+  wr07 = wr06+570;
+  /* #488: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #489: output[0][95] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3610);
+  /* #490: @2 = @1[96] */
+  w02 = wr01[96];
+  /* #491: @4 = @3[96] */
+  w04 = wr03[96];
+  /* #492: @7 = @6[576:582] */
+  wr07 = wr06+576;
+  /* #493: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #494: output[0][96] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3648);
+  /* #495: @2 = @1[97] */
+  w02 = wr01[97];
+  /* #496: @4 = @3[97] */
+  w04 = wr03[97];
+  /* #497: @7 = @6[582:588] */
+  wr07 = wr06+582;
+  /* #498: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #499: output[0][97] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3686);
+  /* #500: @2 = @1[98] */
+  w02 = wr01[98];
+  /* #501: @4 = @3[98] */
+  w04 = wr03[98];
+  /* #502: @7 = @6[588:594] */
+  wr07 = wr06+588;
+  /* #503: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #504: output[0][98] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3724);
+  /* #505: @2 = @1[99] */
+  w02 = wr01[99];
+  /* #506: @4 = @3[99] */
+  w04 = wr03[99];
+  /* #507: @7 = @6[594:600] */
+  wr07 = wr06+594;
+  /* #508: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #509: output[0][99] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3762);
+  /* #510: @2 = @1[100] */
+  w02 = wr01[100];
+  /* #511: @4 = @3[100] */
+  w04 = wr03[100];
+  /* #512: @7 = @6[600:606] */
+  wr07 = wr06+600;
+  /* #513: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #514: output[0][100] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3800);
+  /* #515: @2 = @1[101] */
+  w02 = wr01[101];
+  /* #516: @4 = @3[101] */
+  w04 = wr03[101];
+  /* #517: @7 = @6[606:612] */
+  wr07 = wr06+606;
+  /* #518: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #519: output[0][101] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3838);
+  /* #520: @2 = @1[102] */
+  w02 = wr01[102];
+  /* #521: @4 = @3[102] */
+  w04 = wr03[102];
+  /* #522: @7 = @6[612:618] */
+  wr07 = wr06+612;
+  /* #523: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #524: output[0][102] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3876);
+  /* #525: @2 = @1[103] */
+  w02 = wr01[103];
+  /* #526: @4 = @3[103] */
+  w04 = wr03[103];
+  /* #527: @7 = @6[618:624] */
+  wr07 = wr06+618;
+  /* #528: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #529: output[0][103] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3914);
+  /* #530: @2 = @1[104] */
+  w02 = wr01[104];
+  /* #531: @4 = @3[104] */
+  w04 = wr03[104];
+  /* #532: @7 = @6[624:630] */
+  wr07 = wr06+624;
+  /* #533: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #534: output[0][104] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+3952);
+  /* #535: @2 = @1[105] */
+  w02 = wr01[105];
+  /* #536: @4 = @3[105] */
+  w04 = wr03[105];
+  /* #537: @7 = @6[630:636] */
+  wr07 = wr06+630;
+  /* #538: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #539: output[0][105] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+3990);
+  /* #540: @2 = @1[106] */
+  w02 = wr01[106];
+  /* #541: @4 = @3[106] */
+  w04 = wr03[106];
+  /* #542: @7 = @6[636:642] */
+  wr07 = wr06+636;
+  /* #543: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #544: output[0][106] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4028);
+  /* #545: @2 = @1[107] */
+  w02 = wr01[107];
+  /* #546: @4 = @3[107] */
+  w04 = wr03[107];
+  /* #547: @7 = @6[642:648] */
+  wr07 = wr06+642;
+  /* #548: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #549: output[0][107] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4066);
+  /* #550: @2 = @1[108] */
+  w02 = wr01[108];
+  /* #551: @4 = @3[108] */
+  w04 = wr03[108];
+  /* #552: @7 = @6[648:654] */
+  wr07 = wr06+648;
+  /* #553: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #554: output[0][108] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4104);
+  /* #555: @2 = @1[109] */
+  w02 = wr01[109];
+  /* #556: @4 = @3[109] */
+  w04 = wr03[109];
+  /* #557: @7 = @6[654:660] */
+  wr07 = wr06+654;
+  /* #558: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #559: output[0][109] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4142);
+  /* #560: @2 = @1[110] */
+  w02 = wr01[110];
+  /* #561: @4 = @3[110] */
+  w04 = wr03[110];
+  /* #562: @7 = @6[660:666] */
+  wr07 = wr06+660;
+  /* #563: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #564: output[0][110] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4180);
+  /* #565: @2 = @1[111] */
+  w02 = wr01[111];
+  /* #566: @4 = @3[111] */
+  w04 = wr03[111];
+  /* #567: @7 = @6[666:672] */
+  wr07 = wr06+666;
+  /* #568: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #569: output[0][111] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4218);
+  /* #570: @2 = @1[112] */
+  w02 = wr01[112];
+  /* #571: @4 = @3[112] */
+  w04 = wr03[112];
+  /* #572: @7 = @6[672:678] */
+  wr07 = wr06+672;
+  /* #573: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #574: output[0][112] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4256);
+  /* #575: @2 = @1[113] */
+  w02 = wr01[113];
+  /* #576: @4 = @3[113] */
+  w04 = wr03[113];
+  /* #577: @7 = @6[678:684] */
+  wr07 = wr06+678;
+  /* #578: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #579: output[0][113] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4294);
+  /* #580: @2 = @1[114] */
+  w02 = wr01[114];
+  /* #581: @4 = @3[114] */
+  w04 = wr03[114];
+  /* #582: @7 = @6[684:690] */
+  wr07 = wr06+684;
+  /* #583: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #584: output[0][114] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4332);
+  /* #585: @2 = @1[115] */
+  w02 = wr01[115];
+  /* #586: @4 = @3[115] */
+  w04 = wr03[115];
+  /* #587: @7 = @6[690:696] */
+  wr07 = wr06+690;
+  /* #588: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #589: output[0][115] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4370);
+  /* #590: @2 = @1[116] */
+  w02 = wr01[116];
+  /* #591: @4 = @3[116] */
+  w04 = wr03[116];
+  /* #592: @7 = @6[696:702] */
+  wr07 = wr06+696;
+  /* #593: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #594: output[0][116] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4408);
+  /* #595: @2 = @1[117] */
+  w02 = wr01[117];
+  /* #596: @4 = @3[117] */
+  w04 = wr03[117];
+  /* #597: @7 = @6[702:708] */
+  wr07 = wr06+702;
+  /* #598: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #599: output[0][117] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4446);
+  /* #600: @2 = @1[118] */
+  w02 = wr01[118];
+  /* #601: @4 = @3[118] */
+  w04 = wr03[118];
+  /* #602: @7 = @6[708:714] */
+  wr07 = wr06+708;
+  /* #603: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #604: output[0][118] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4484);
+  /* #605: @2 = @1[119] */
+  w02 = wr01[119];
+  /* #606: @4 = @3[119] */
+  w04 = wr03[119];
+  /* #607: @7 = @6[714:720] */
+  wr07 = wr06+714;
+  /* #608: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #609: output[0][119] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4522);
+  /* #610: @2 = @1[120] */
+  w02 = wr01[120];
+  /* #611: @4 = @3[120] */
+  w04 = wr03[120];
+  /* #612: @7 = @6[720:726] */
+  wr07 = wr06+720;
+  /* #613: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #614: output[0][120] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4560);
+  /* #615: @2 = @1[121] */
+  w02 = wr01[121];
+  /* #616: @4 = @3[121] */
+  w04 = wr03[121];
+  /* #617: @7 = @6[726:732] */
+  wr07 = wr06+726;
+  /* #618: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #619: output[0][121] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4598);
+  /* #620: @2 = @1[122] */
+  w02 = wr01[122];
+  /* #621: @4 = @3[122] */
+  w04 = wr03[122];
+  /* #622: @7 = @6[732:738] */
+  wr07 = wr06+732;
+  /* #623: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #624: output[0][122] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4636);
+  /* #625: @2 = @1[123] */
+  w02 = wr01[123];
+  /* #626: @4 = @3[123] */
+  w04 = wr03[123];
+  /* #627: @7 = @6[738:744] */
+  wr07 = wr06+738;
+  /* #628: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #629: output[0][123] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4674);
+  /* #630: @2 = @1[124] */
+  w02 = wr01[124];
+  /* #631: @4 = @3[124] */
+  w04 = wr03[124];
+  /* #632: @7 = @6[744:750] */
+  wr07 = wr06+744;
+  /* #633: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #634: output[0][124] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4712);
+  /* #635: @2 = @1[125] */
+  w02 = wr01[125];
+  /* #636: @4 = @3[125] */
+  w04 = wr03[125];
+  /* #637: @7 = @6[750:756] */
+  wr07 = wr06+750;
+  /* #638: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #639: output[0][125] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4750);
+  /* #640: @2 = @1[126] */
+  w02 = wr01[126];
+  /* #641: @4 = @3[126] */
+  w04 = wr03[126];
+  /* #642: @7 = @6[756:762] */
+  wr07 = wr06+756;
+  /* #643: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #644: output[0][126] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4788);
+  /* #645: @2 = @1[127] */
+  w02 = wr01[127];
+  /* #646: @4 = @3[127] */
+  w04 = wr03[127];
+  /* #647: @7 = @6[762:768] */
+  wr07 = wr06+762;
+  /* #648: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #649: output[0][127] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4826);
+  /* #650: @2 = @1[128] */
+  w02 = wr01[128];
+  /* #651: @4 = @3[128] */
+  w04 = wr03[128];
+  /* #652: @7 = @6[768:774] */
+  wr07 = wr06+768;
+  /* #653: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #654: output[0][128] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4864);
+  /* #655: @2 = @1[129] */
+  w02 = wr01[129];
+  /* #656: @4 = @3[129] */
+  w04 = wr03[129];
+  /* #657: @7 = @6[774:780] */
+  wr07 = wr06+774;
+  /* #658: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #659: output[0][129] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4902);
+  /* #660: @2 = @1[130] */
+  w02 = wr01[130];
+  /* #661: @4 = @3[130] */
+  w04 = wr03[130];
+  /* #662: @7 = @6[780:786] */
+  wr07 = wr06+780;
+  /* #663: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #664: output[0][130] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+4940);
+  /* #665: @2 = @1[131] */
+  w02 = wr01[131];
+  /* #666: @4 = @3[131] */
+  w04 = wr03[131];
+  /* #667: @7 = @6[786:792] */
+  wr07 = wr06+786;
+  /* #668: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #669: output[0][131] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+4978);
+  /* #670: @2 = @1[132] */
+  w02 = wr01[132];
+  /* #671: @4 = @3[132] */
+  w04 = wr03[132];
+  /* #672: @7 = @6[792:798] */
+  wr07 = wr06+792;
+  /* #673: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #674: output[0][132] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5016);
+  /* #675: @2 = @1[133] */
+  w02 = wr01[133];
+  /* #676: @4 = @3[133] */
+  w04 = wr03[133];
+  /* #677: @7 = @6[798:804] */
+  wr07 = wr06+798;
+  /* #678: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #679: output[0][133] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5054);
+  /* #680: @2 = @1[134] */
+  w02 = wr01[134];
+  /* #681: @4 = @3[134] */
+  w04 = wr03[134];
+  /* #682: @7 = @6[804:810] */
+  wr07 = wr06+804;
+  /* #683: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #684: output[0][134] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5092);
+  /* #685: @2 = @1[135] */
+  w02 = wr01[135];
+  /* #686: @4 = @3[135] */
+  w04 = wr03[135];
+  /* #687: @7 = @6[810:816] */
+  wr07 = wr06+810;
+  /* #688: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #689: output[0][135] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5130);
+  /* #690: @2 = @1[136] */
+  w02 = wr01[136];
+  /* #691: @4 = @3[136] */
+  w04 = wr03[136];
+  /* #692: @7 = @6[816:822] */
+  wr07 = wr06+816;
+  /* #693: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #694: output[0][136] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5168);
+  /* #695: @2 = @1[137] */
+  w02 = wr01[137];
+  /* #696: @4 = @3[137] */
+  w04 = wr03[137];
+  /* #697: @7 = @6[822:828] */
+  wr07 = wr06+822;
+  /* #698: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #699: output[0][137] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5206);
+  /* #700: @2 = @1[138] */
+  w02 = wr01[138];
+  /* #701: @4 = @3[138] */
+  w04 = wr03[138];
+  /* #702: @7 = @6[828:834] */
+  wr07 = wr06+828;
+  /* #703: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #704: output[0][138] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5244);
+  /* #705: @2 = @1[139] */
+  w02 = wr01[139];
+  /* #706: @4 = @3[139] */
+  w04 = wr03[139];
+  /* #707: @7 = @6[834:840] */
+  wr07 = wr06+834;
+  /* #708: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #709: output[0][139] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5282);
+  /* #710: @2 = @1[140] */
+  w02 = wr01[140];
+  /* #711: @4 = @3[140] */
+  w04 = wr03[140];
+  /* #712: @7 = @6[840:846] */
+  wr07 = wr06+840;
+  /* #713: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #714: output[0][140] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5320);
+  /* #715: @2 = @1[141] */
+  w02 = wr01[141];
+  /* #716: @4 = @3[141] */
+  w04 = wr03[141];
+  /* #717: @7 = @6[846:852] */
+  wr07 = wr06+846;
+  /* #718: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #719: output[0][141] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5358);
+  /* #720: @2 = @1[142] */
+  w02 = wr01[142];
+  /* #721: @4 = @3[142] */
+  w04 = wr03[142];
+  /* #722: @7 = @6[852:858] */
+  wr07 = wr06+852;
+  /* #723: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #724: output[0][142] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5396);
+  /* #725: @2 = @1[143] */
+  w02 = wr01[143];
+  /* #726: @4 = @3[143] */
+  w04 = wr03[143];
+  /* #727: @7 = @6[858:864] */
+  wr07 = wr06+858;
+  /* #728: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #729: output[0][143] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5434);
+  /* #730: @2 = @1[144] */
+  w02 = wr01[144];
+  /* #731: @4 = @3[144] */
+  w04 = wr03[144];
+  /* #732: @7 = @6[864:870] */
+  wr07 = wr06+864;
+  /* #733: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #734: output[0][144] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5472);
+  /* #735: @2 = @1[145] */
+  w02 = wr01[145];
+  /* #736: @4 = @3[145] */
+  w04 = wr03[145];
+  /* #737: @7 = @6[870:876] */
+  wr07 = wr06+870;
+  /* #738: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #739: output[0][145] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5510);
+  /* #740: @2 = @1[146] */
+  w02 = wr01[146];
+  /* #741: @4 = @3[146] */
+  w04 = wr03[146];
+  /* #742: @7 = @6[876:882] */
+  wr07 = wr06+876;
+  /* #743: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #744: output[0][146] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5548);
+  /* #745: @2 = @1[147] */
+  w02 = wr01[147];
+  /* #746: @4 = @3[147] */
+  w04 = wr03[147];
+  /* #747: @7 = @6[882:888] */
+  wr07 = wr06+882;
+  /* #748: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #749: output[0][147] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5586);
+  /* #750: @2 = @1[148] */
+  w02 = wr01[148];
+  /* #751: @4 = @3[148] */
+  w04 = wr03[148];
+  /* #752: @7 = @6[888:894] */
+  wr07 = wr06+888;
+  /* #753: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #754: output[0][148] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5624);
+  /* #755: @2 = @1[149] */
+  w02 = wr01[149];
+  /* #756: @4 = @3[149] */
+  w04 = wr03[149];
+  /* #757: @7 = @6[894:900] */
+  wr07 = wr06+894;
+  /* #758: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #759: output[0][149] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5662);
+  /* #760: @2 = @1[150] */
+  w02 = wr01[150];
+  /* #761: @4 = @3[150] */
+  w04 = wr03[150];
+  /* #762: @7 = @6[900:906] */
+  wr07 = wr06+900;
+  /* #763: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #764: output[0][150] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5700);
+  /* #765: @2 = @1[151] */
+  w02 = wr01[151];
+  /* #766: @4 = @3[151] */
+  w04 = wr03[151];
+  /* #767: @7 = @6[906:912] */
+  wr07 = wr06+906;
+  /* #768: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #769: output[0][151] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5738);
+  /* #770: @2 = @1[152] */
+  w02 = wr01[152];
+  /* #771: @4 = @3[152] */
+  w04 = wr03[152];
+  /* #772: @7 = @6[912:918] */
+  wr07 = wr06+912;
+  /* #773: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #774: output[0][152] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5776);
+  /* #775: @2 = @1[153] */
+  w02 = wr01[153];
+  /* #776: @4 = @3[153] */
+  w04 = wr03[153];
+  /* #777: @7 = @6[918:924] */
+  wr07 = wr06+918;
+  /* #778: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #779: output[0][153] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5814);
+  /* #780: @2 = @1[154] */
+  w02 = wr01[154];
+  /* #781: @4 = @3[154] */
+  w04 = wr03[154];
+  /* #782: @7 = @6[924:930] */
+  wr07 = wr06+924;
+  /* #783: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #784: output[0][154] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5852);
+  /* #785: @2 = @1[155] */
+  w02 = wr01[155];
+  /* #786: @4 = @3[155] */
+  w04 = wr03[155];
+  /* #787: @7 = @6[930:936] */
+  wr07 = wr06+930;
+  /* #788: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #789: output[0][155] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5890);
+  /* #790: @2 = @1[156] */
+  w02 = wr01[156];
+  /* #791: @4 = @3[156] */
+  w04 = wr03[156];
+  /* #792: @7 = @6[936:942] */
+  wr07 = wr06+936;
+  /* #793: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #794: output[0][156] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+5928);
+  /* #795: @2 = @1[157] */
+  w02 = wr01[157];
+  /* #796: @4 = @3[157] */
+  w04 = wr03[157];
+  /* #797: @7 = @6[942:948] */
+  wr07 = wr06+942;
+  /* #798: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #799: output[0][157] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+5966);
+  /* #800: @2 = @1[158] */
+  w02 = wr01[158];
+  /* #801: @4 = @3[158] */
+  w04 = wr03[158];
+  /* #802: @7 = @6[948:954] */
+  wr07 = wr06+948;
+  /* #803: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #804: output[0][158] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6004);
+  /* #805: @2 = @1[159] */
+  w02 = wr01[159];
+  /* #806: @4 = @3[159] */
+  w04 = wr03[159];
+  /* #807: @7 = @6[954:960] */
+  wr07 = wr06+954;
+  /* #808: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #809: output[0][159] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6042);
+  /* #810: @2 = @1[160] */
+  w02 = wr01[160];
+  /* #811: @4 = @3[160] */
+  w04 = wr03[160];
+  /* #812: @7 = @6[960:966] */
+  wr07 = wr06+960;
+  /* #813: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #814: output[0][160] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6080);
+  /* #815: @2 = @1[161] */
+  w02 = wr01[161];
+  /* #816: @4 = @3[161] */
+  w04 = wr03[161];
+  /* #817: @7 = @6[966:972] */
+  wr07 = wr06+966;
+  /* #818: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #819: output[0][161] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6118);
+  /* #820: @2 = @1[162] */
+  w02 = wr01[162];
+  /* #821: @4 = @3[162] */
+  w04 = wr03[162];
+  /* #822: @7 = @6[972:978] */
+  wr07 = wr06+972;
+  /* #823: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #824: output[0][162] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6156);
+  /* #825: @2 = @1[163] */
+  w02 = wr01[163];
+  /* #826: @4 = @3[163] */
+  w04 = wr03[163];
+  /* #827: @7 = @6[978:984] */
+  wr07 = wr06+978;
+  /* #828: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #829: output[0][163] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6194);
+  /* #830: @2 = @1[164] */
+  w02 = wr01[164];
+  /* #831: @4 = @3[164] */
+  w04 = wr03[164];
+  /* #832: @7 = @6[984:990] */
+  wr07 = wr06+984;
+  /* #833: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #834: output[0][164] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6232);
+  /* #835: @2 = @1[165] */
+  w02 = wr01[165];
+  /* #836: @4 = @3[165] */
+  w04 = wr03[165];
+  /* #837: @7 = @6[990:996] */
+  wr07 = wr06+990;
+  /* #838: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #839: output[0][165] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6270);
+  /* #840: @2 = @1[166] */
+  w02 = wr01[166];
+  /* #841: @4 = @3[166] */
+  w04 = wr03[166];
+  /* #842: @7 = @6[996:1002] */
+  wr07 = wr06+996;
+  /* #843: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #844: output[0][166] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6308);
+  /* #845: @2 = @1[167] */
+  w02 = wr01[167];
+  /* #846: @4 = @3[167] */
+  w04 = wr03[167];
+  /* #847: @7 = @6[1002:1008] */
+  wr07 = wr06+1002;
+  /* #848: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #849: output[0][167] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6346);
+  /* #850: @2 = @1[168] */
+  w02 = wr01[168];
+  /* #851: @4 = @3[168] */
+  w04 = wr03[168];
+  /* #852: @7 = @6[1008:1014] */
+  wr07 = wr06+1008;
+  /* #853: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #854: output[0][168] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6384);
+  /* #855: @2 = @1[169] */
+  w02 = wr01[169];
+  /* #856: @4 = @3[169] */
+  w04 = wr03[169];
+  /* #857: @7 = @6[1014:1020] */
+  wr07 = wr06+1014;
+  /* #858: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #859: output[0][169] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6422);
+  /* #860: @2 = @1[170] */
+  w02 = wr01[170];
+  /* #861: @4 = @3[170] */
+  w04 = wr03[170];
+  /* #862: @7 = @6[1020:1026] */
+  wr07 = wr06+1020;
+  /* #863: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #864: output[0][170] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6460);
+  /* #865: @2 = @1[171] */
+  w02 = wr01[171];
+  /* #866: @4 = @3[171] */
+  w04 = wr03[171];
+  /* #867: @7 = @6[1026:1032] */
+  wr07 = wr06+1026;
+  /* #868: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #869: output[0][171] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6498);
+  /* #870: @2 = @1[172] */
+  w02 = wr01[172];
+  /* #871: @4 = @3[172] */
+  w04 = wr03[172];
+  /* #872: @7 = @6[1032:1038] */
+  wr07 = wr06+1032;
+  /* #873: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #874: output[0][172] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6536);
+  /* #875: @2 = @1[173] */
+  w02 = wr01[173];
+  /* #876: @4 = @3[173] */
+  w04 = wr03[173];
+  /* #877: @7 = @6[1038:1044] */
+  wr07 = wr06+1038;
+  /* #878: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #879: output[0][173] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6574);
+  /* #880: @2 = @1[174] */
+  w02 = wr01[174];
+  /* #881: @4 = @3[174] */
+  w04 = wr03[174];
+  /* #882: @7 = @6[1044:1050] */
+  wr07 = wr06+1044;
+  /* #883: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #884: output[0][174] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6612);
+  /* #885: @2 = @1[175] */
+  w02 = wr01[175];
+  /* #886: @4 = @3[175] */
+  w04 = wr03[175];
+  /* #887: @7 = @6[1050:1056] */
+  wr07 = wr06+1050;
+  /* #888: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #889: output[0][175] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6650);
+  /* #890: @2 = @1[176] */
+  w02 = wr01[176];
+  /* #891: @4 = @3[176] */
+  w04 = wr03[176];
+  /* #892: @7 = @6[1056:1062] */
+  wr07 = wr06+1056;
+  /* #893: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #894: output[0][176] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6688);
+  /* #895: @2 = @1[177] */
+  w02 = wr01[177];
+  /* #896: @4 = @3[177] */
+  w04 = wr03[177];
+  /* #897: @7 = @6[1062:1068] */
+  wr07 = wr06+1062;
+  /* #898: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #899: output[0][177] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6726);
+  /* #900: @2 = @1[178] */
+  w02 = wr01[178];
+  /* #901: @4 = @3[178] */
+  w04 = wr03[178];
+  /* #902: @7 = @6[1068:1074] */
+  wr07 = wr06+1068;
+  /* #903: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #904: output[0][178] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6764);
+  /* #905: @2 = @1[179] */
+  w02 = wr01[179];
+  /* #906: @4 = @3[179] */
+  w04 = wr03[179];
+  /* #907: @7 = @6[1074:1080] */
+  wr07 = wr06+1074;
+  /* #908: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #909: output[0][179] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6802);
+  /* #910: @2 = @1[180] */
+  w02 = wr01[180];
+  /* #911: @4 = @3[180] */
+  w04 = wr03[180];
+  /* #912: @7 = @6[1080:1086] */
+  wr07 = wr06+1080;
+  /* #913: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #914: output[0][180] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6840);
+  /* #915: @2 = @1[181] */
+  w02 = wr01[181];
+  /* #916: @4 = @3[181] */
+  w04 = wr03[181];
+  /* #917: @7 = @6[1086:1092] */
+  wr07 = wr06+1086;
+  /* #918: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #919: output[0][181] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6878);
+  /* #920: @2 = @1[182] */
+  w02 = wr01[182];
+  /* #921: @4 = @3[182] */
+  w04 = wr03[182];
+  /* #922: @7 = @6[1092:1098] */
+  wr07 = wr06+1092;
+  /* #923: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #924: output[0][182] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6916);
+  /* #925: @2 = @1[183] */
+  w02 = wr01[183];
+  /* #926: @4 = @3[183] */
+  w04 = wr03[183];
+  /* #927: @7 = @6[1098:1104] */
+  wr07 = wr06+1098;
+  /* #928: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #929: output[0][183] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+6954);
+  /* #930: @2 = @1[184] */
+  w02 = wr01[184];
+  /* #931: @4 = @3[184] */
+  w04 = wr03[184];
+  /* #932: @7 = @6[1104:1110] */
+  wr07 = wr06+1104;
+  /* #933: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #934: output[0][184] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+6992);
+  /* #935: @2 = @1[185] */
+  w02 = wr01[185];
+  /* #936: @4 = @3[185] */
+  w04 = wr03[185];
+  /* #937: @7 = @6[1110:1116] */
+  wr07 = wr06+1110;
+  /* #938: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #939: output[0][185] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7030);
+  /* #940: @2 = @1[186] */
+  w02 = wr01[186];
+  /* #941: @4 = @3[186] */
+  w04 = wr03[186];
+  /* #942: @7 = @6[1116:1122] */
+  wr07 = wr06+1116;
+  /* #943: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #944: output[0][186] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7068);
+  /* #945: @2 = @1[187] */
+  w02 = wr01[187];
+  /* #946: @4 = @3[187] */
+  w04 = wr03[187];
+  /* #947: @7 = @6[1122:1128] */
+  wr07 = wr06+1122;
+  /* #948: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #949: output[0][187] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7106);
+  /* #950: @2 = @1[188] */
+  w02 = wr01[188];
+  /* #951: @4 = @3[188] */
+  w04 = wr03[188];
+  /* #952: @7 = @6[1128:1134] */
+  wr07 = wr06+1128;
+  /* #953: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #954: output[0][188] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7144);
+  /* #955: @2 = @1[189] */
+  w02 = wr01[189];
+  /* #956: @4 = @3[189] */
+  w04 = wr03[189];
+  /* #957: @7 = @6[1134:1140] */
+  wr07 = wr06+1134;
+  /* #958: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #959: output[0][189] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7182);
+  /* #960: @2 = @1[190] */
+  w02 = wr01[190];
+  /* #961: @4 = @3[190] */
+  w04 = wr03[190];
+  /* #962: @7 = @6[1140:1146] */
+  wr07 = wr06+1140;
+  /* #963: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #964: output[0][190] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7220);
+  /* #965: @2 = @1[191] */
+  w02 = wr01[191];
+  /* #966: @4 = @3[191] */
+  w04 = wr03[191];
+  /* #967: @7 = @6[1146:1152] */
+  wr07 = wr06+1146;
+  /* #968: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #969: output[0][191] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7258);
+  /* #970: @2 = @1[192] */
+  w02 = wr01[192];
+  /* #971: @4 = @3[192] */
+  w04 = wr03[192];
+  /* #972: @7 = @6[1152:1158] */
+  wr07 = wr06+1152;
+  /* #973: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #974: output[0][192] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7296);
+  /* #975: @2 = @1[193] */
+  w02 = wr01[193];
+  /* #976: @4 = @3[193] */
+  w04 = wr03[193];
+  /* #977: @7 = @6[1158:1164] */
+  wr07 = wr06+1158;
+  /* #978: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #979: output[0][193] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7334);
+  /* #980: @2 = @1[194] */
+  w02 = wr01[194];
+  /* #981: @4 = @3[194] */
+  w04 = wr03[194];
+  /* #982: @7 = @6[1164:1170] */
+  wr07 = wr06+1164;
+  /* #983: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #984: output[0][194] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7372);
+  /* #985: @2 = @1[195] */
+  w02 = wr01[195];
+  /* #986: @4 = @3[195] */
+  w04 = wr03[195];
+  /* #987: @7 = @6[1170:1176] */
+  wr07 = wr06+1170;
+  /* #988: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #989: output[0][195] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7410);
+  /* #990: @2 = @1[196] */
+  w02 = wr01[196];
+  /* #991: @4 = @3[196] */
+  w04 = wr03[196];
+  /* #992: @7 = @6[1176:1182] */
+  wr07 = wr06+1176;
+  /* #993: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #994: output[0][196] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7448);
+  /* #995: @2 = @1[197] */
+  w02 = wr01[197];
+  /* #996: @4 = @3[197] */
+  w04 = wr03[197];
+  /* #997: @7 = @6[1182:1188] */
+  wr07 = wr06+1182;
+  /* #998: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #999: output[0][197] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7486);
+  /* #1000: @2 = @1[198] */
+  w02 = wr01[198];
+  /* #1001: @4 = @3[198] */
+  w04 = wr03[198];
+  /* #1002: @7 = @6[1188:1194] */
+  wr07 = wr06+1188;
+  /* #1003: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1004: output[0][198] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7524);
+  /* #1005: @2 = @1[199] */
+  w02 = wr01[199];
+  /* #1006: @4 = @3[199] */
+  w04 = wr03[199];
+  /* #1007: @7 = @6[1194:1200] */
+  wr07 = wr06+1194;
+  /* #1008: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1009: output[0][199] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7562);
+  /* #1010: @2 = @1[200] */
+  w02 = wr01[200];
+  /* #1011: @4 = @3[200] */
+  w04 = wr03[200];
+  /* #1012: @7 = @6[1200:1206] */
+  wr07 = wr06+1200;
+  /* #1013: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1014: output[0][200] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7600);
+  /* #1015: @2 = @1[201] */
+  w02 = wr01[201];
+  /* #1016: @4 = @3[201] */
+  w04 = wr03[201];
+  /* #1017: @7 = @6[1206:1212] */
+  wr07 = wr06+1206;
+  /* #1018: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1019: output[0][201] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7638);
+  /* #1020: @2 = @1[202] */
+  w02 = wr01[202];
+  /* #1021: @4 = @3[202] */
+  w04 = wr03[202];
+  /* #1022: @7 = @6[1212:1218] */
+  wr07 = wr06+1212;
+  /* #1023: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1024: output[0][202] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7676);
+  /* #1025: @2 = @1[203] */
+  w02 = wr01[203];
+  /* #1026: @4 = @3[203] */
+  w04 = wr03[203];
+  /* #1027: @7 = @6[1218:1224] */
+  wr07 = wr06+1218;
+  /* #1028: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1029: output[0][203] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7714);
+  /* #1030: @2 = @1[204] */
+  w02 = wr01[204];
+  /* #1031: @4 = @3[204] */
+  w04 = wr03[204];
+  /* #1032: @7 = @6[1224:1230] */
+  wr07 = wr06+1224;
+  /* #1033: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1034: output[0][204] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7752);
+  /* #1035: @2 = @1[205] */
+  w02 = wr01[205];
+  /* #1036: @4 = @3[205] */
+  w04 = wr03[205];
+  /* #1037: @7 = @6[1230:1236] */
+  wr07 = wr06+1230;
+  /* #1038: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1039: output[0][205] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7790);
+  /* #1040: @2 = @1[206] */
+  w02 = wr01[206];
+  /* #1041: @4 = @3[206] */
+  w04 = wr03[206];
+  /* #1042: @7 = @6[1236:1242] */
+  wr07 = wr06+1236;
+  /* #1043: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1044: output[0][206] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7828);
+  /* #1045: @2 = @1[207] */
+  w02 = wr01[207];
+  /* #1046: @4 = @3[207] */
+  w04 = wr03[207];
+  /* #1047: @7 = @6[1242:1248] */
+  wr07 = wr06+1242;
+  /* #1048: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1049: output[0][207] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7866);
+  /* #1050: @2 = @1[208] */
+  w02 = wr01[208];
+  /* #1051: @4 = @3[208] */
+  w04 = wr03[208];
+  /* #1052: @7 = @6[1248:1254] */
+  wr07 = wr06+1248;
+  /* #1053: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1054: output[0][208] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7904);
+  /* #1055: @2 = @1[209] */
+  w02 = wr01[209];
+  /* #1056: @4 = @3[209] */
+  w04 = wr03[209];
+  /* #1057: @7 = @6[1254:1260] */
+  wr07 = wr06+1254;
+  /* #1058: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1059: output[0][209] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+7942);
+  /* #1060: @2 = @1[210] */
+  w02 = wr01[210];
+  /* #1061: @4 = @3[210] */
+  w04 = wr03[210];
+  /* #1062: @7 = @6[1260:1266] */
+  wr07 = wr06+1260;
+  /* #1063: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1064: output[0][210] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+7980);
+  /* #1065: @2 = @1[211] */
+  w02 = wr01[211];
+  /* #1066: @4 = @3[211] */
+  w04 = wr03[211];
+  /* #1067: @7 = @6[1266:1272] */
+  wr07 = wr06+1266;
+  /* #1068: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1069: output[0][211] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8018);
+  /* #1070: @2 = @1[212] */
+  w02 = wr01[212];
+  /* #1071: @4 = @3[212] */
+  w04 = wr03[212];
+  /* #1072: @7 = @6[1272:1278] */
+  wr07 = wr06+1272;
+  /* #1073: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1074: output[0][212] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8056);
+  /* #1075: @2 = @1[213] */
+  w02 = wr01[213];
+  /* #1076: @4 = @3[213] */
+  w04 = wr03[213];
+  /* #1077: @7 = @6[1278:1284] */
+  wr07 = wr06+1278;
+  /* #1078: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1079: output[0][213] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8094);
+  /* #1080: @2 = @1[214] */
+  w02 = wr01[214];
+  /* #1081: @4 = @3[214] */
+  w04 = wr03[214];
+  /* #1082: @7 = @6[1284:1290] */
+  wr07 = wr06+1284;
+  /* #1083: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1084: output[0][214] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8132);
+  /* #1085: @2 = @1[215] */
+  w02 = wr01[215];
+  /* #1086: @4 = @3[215] */
+  w04 = wr03[215];
+  /* #1087: @7 = @6[1290:1296] */
+  wr07 = wr06+1290;
+  /* #1088: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1089: output[0][215] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8170);
+  /* #1090: @2 = @1[216] */
+  w02 = wr01[216];
+  /* #1091: @4 = @3[216] */
+  w04 = wr03[216];
+  /* #1092: @7 = @6[1296:1302] */
+  wr07 = wr06+1296;
+  /* #1093: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1094: output[0][216] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8208);
+  /* #1095: @2 = @1[217] */
+  w02 = wr01[217];
+  /* #1096: @4 = @3[217] */
+  w04 = wr03[217];
+  /* #1097: @7 = @6[1302:1308] */
+  wr07 = wr06+1302;
+  /* #1098: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1099: output[0][217] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8246);
+  /* #1100: @2 = @1[218] */
+  w02 = wr01[218];
+  /* #1101: @4 = @3[218] */
+  w04 = wr03[218];
+  /* #1102: @7 = @6[1308:1314] */
+  wr07 = wr06+1308;
+  /* #1103: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1104: output[0][218] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8284);
+  /* #1105: @2 = @1[219] */
+  w02 = wr01[219];
+  /* #1106: @4 = @3[219] */
+  w04 = wr03[219];
+  /* #1107: @7 = @6[1314:1320] */
+  wr07 = wr06+1314;
+  /* #1108: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1109: output[0][219] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8322);
+  /* #1110: @2 = @1[220] */
+  w02 = wr01[220];
+  /* #1111: @4 = @3[220] */
+  w04 = wr03[220];
+  /* #1112: @7 = @6[1320:1326] */
+  wr07 = wr06+1320;
+  /* #1113: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1114: output[0][220] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8360);
+  /* #1115: @2 = @1[221] */
+  w02 = wr01[221];
+  /* #1116: @4 = @3[221] */
+  w04 = wr03[221];
+  /* #1117: @7 = @6[1326:1332] */
+  wr07 = wr06+1326;
+  /* #1118: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1119: output[0][221] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8398);
+  /* #1120: @2 = @1[222] */
+  w02 = wr01[222];
+  /* #1121: @4 = @3[222] */
+  w04 = wr03[222];
+  /* #1122: @7 = @6[1332:1338] */
+  wr07 = wr06+1332;
+  /* #1123: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1124: output[0][222] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8436);
+  /* #1125: @2 = @1[223] */
+  w02 = wr01[223];
+  /* #1126: @4 = @3[223] */
+  w04 = wr03[223];
+  /* #1127: @7 = @6[1338:1344] */
+  wr07 = wr06+1338;
+  /* #1128: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1129: output[0][223] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8474);
+  /* #1130: @2 = @1[224] */
+  w02 = wr01[224];
+  /* #1131: @4 = @3[224] */
+  w04 = wr03[224];
+  /* #1132: @7 = @6[1344:1350] */
+  wr07 = wr06+1344;
+  /* #1133: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1134: output[0][224] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8512);
+  /* #1135: @2 = @1[225] */
+  w02 = wr01[225];
+  /* #1136: @4 = @3[225] */
+  w04 = wr03[225];
+  /* #1137: @7 = @6[1350:1356] */
+  wr07 = wr06+1350;
+  /* #1138: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1139: output[0][225] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8550);
+  /* #1140: @2 = @1[226] */
+  w02 = wr01[226];
+  /* #1141: @4 = @3[226] */
+  w04 = wr03[226];
+  /* #1142: @7 = @6[1356:1362] */
+  wr07 = wr06+1356;
+  /* #1143: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1144: output[0][226] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8588);
+  /* #1145: @2 = @1[227] */
+  w02 = wr01[227];
+  /* #1146: @4 = @3[227] */
+  w04 = wr03[227];
+  /* #1147: @7 = @6[1362:1368] */
+  wr07 = wr06+1362;
+  /* #1148: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1149: output[0][227] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8626);
+  /* #1150: @2 = @1[228] */
+  w02 = wr01[228];
+  /* #1151: @4 = @3[228] */
+  w04 = wr03[228];
+  /* #1152: @7 = @6[1368:1374] */
+  wr07 = wr06+1368;
+  /* #1153: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1154: output[0][228] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8664);
+  /* #1155: @2 = @1[229] */
+  w02 = wr01[229];
+  /* #1156: @4 = @3[229] */
+  w04 = wr03[229];
+  /* #1157: @7 = @6[1374:1380] */
+  wr07 = wr06+1374;
+  /* #1158: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1159: output[0][229] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8702);
+  /* #1160: @2 = @1[230] */
+  w02 = wr01[230];
+  /* #1161: @4 = @3[230] */
+  w04 = wr03[230];
+  /* #1162: @7 = @6[1380:1386] */
+  wr07 = wr06+1380;
+  /* #1163: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1164: output[0][230] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8740);
+  /* #1165: @2 = @1[231] */
+  w02 = wr01[231];
+  /* #1166: @4 = @3[231] */
+  w04 = wr03[231];
+  /* #1167: @7 = @6[1386:1392] */
+  wr07 = wr06+1386;
+  /* #1168: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1169: output[0][231] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8778);
+  /* #1170: @2 = @1[232] */
+  w02 = wr01[232];
+  /* #1171: @4 = @3[232] */
+  w04 = wr03[232];
+  /* #1172: @7 = @6[1392:1398] */
+  wr07 = wr06+1392;
+  /* #1173: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1174: output[0][232] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8816);
+  /* #1175: @2 = @1[233] */
+  w02 = wr01[233];
+  /* #1176: @4 = @3[233] */
+  w04 = wr03[233];
+  /* #1177: @7 = @6[1398:1404] */
+  wr07 = wr06+1398;
+  /* #1178: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1179: output[0][233] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8854);
+  /* #1180: @2 = @1[234] */
+  w02 = wr01[234];
+  /* #1181: @4 = @3[234] */
+  w04 = wr03[234];
+  /* #1182: @7 = @6[1404:1410] */
+  wr07 = wr06+1404;
+  /* #1183: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1184: output[0][234] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8892);
+  /* #1185: @2 = @1[235] */
+  w02 = wr01[235];
+  /* #1186: @4 = @3[235] */
+  w04 = wr03[235];
+  /* #1187: @7 = @6[1410:1416] */
+  wr07 = wr06+1410;
+  /* #1188: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1189: output[0][235] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+8930);
+  /* #1190: @2 = @1[236] */
+  w02 = wr01[236];
+  /* #1191: @4 = @3[236] */
+  w04 = wr03[236];
+  /* #1192: @7 = @6[1416:1422] */
+  wr07 = wr06+1416;
+  /* #1193: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1194: output[0][236] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+8968);
+  /* #1195: @2 = @1[237] */
+  w02 = wr01[237];
+  /* #1196: @4 = @3[237] */
+  w04 = wr03[237];
+  /* #1197: @7 = @6[1422:1428] */
+  wr07 = wr06+1422;
+  /* #1198: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1199: output[0][237] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9006);
+  /* #1200: @2 = @1[238] */
+  w02 = wr01[238];
+  /* #1201: @4 = @3[238] */
+  w04 = wr03[238];
+  /* #1202: @7 = @6[1428:1434] */
+  wr07 = wr06+1428;
+  /* #1203: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1204: output[0][238] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9044);
+  /* #1205: @2 = @1[239] */
+  w02 = wr01[239];
+  /* #1206: @4 = @3[239] */
+  w04 = wr03[239];
+  /* #1207: @7 = @6[1434:1440] */
+  wr07 = wr06+1434;
+  /* #1208: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1209: output[0][239] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9082);
+  /* #1210: @2 = @1[240] */
+  w02 = wr01[240];
+  /* #1211: @4 = @3[240] */
+  w04 = wr03[240];
+  /* #1212: @7 = @6[1440:1446] */
+  wr07 = wr06+1440;
+  /* #1213: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1214: output[0][240] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9120);
+  /* #1215: @2 = @1[241] */
+  w02 = wr01[241];
+  /* #1216: @4 = @3[241] */
+  w04 = wr03[241];
+  /* #1217: @7 = @6[1446:1452] */
+  wr07 = wr06+1446;
+  /* #1218: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1219: output[0][241] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9158);
+  /* #1220: @2 = @1[242] */
+  w02 = wr01[242];
+  /* #1221: @4 = @3[242] */
+  w04 = wr03[242];
+  /* #1222: @7 = @6[1452:1458] */
+  wr07 = wr06+1452;
+  /* #1223: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1224: output[0][242] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9196);
+  /* #1225: @2 = @1[243] */
+  w02 = wr01[243];
+  /* #1226: @4 = @3[243] */
+  w04 = wr03[243];
+  /* #1227: @7 = @6[1458:1464] */
+  wr07 = wr06+1458;
+  /* #1228: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1229: output[0][243] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9234);
+  /* #1230: @2 = @1[244] */
+  w02 = wr01[244];
+  /* #1231: @4 = @3[244] */
+  w04 = wr03[244];
+  /* #1232: @7 = @6[1464:1470] */
+  wr07 = wr06+1464;
+  /* #1233: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1234: output[0][244] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9272);
+  /* #1235: @2 = @1[245] */
+  w02 = wr01[245];
+  /* #1236: @4 = @3[245] */
+  w04 = wr03[245];
+  /* #1237: @7 = @6[1470:1476] */
+  wr07 = wr06+1470;
+  /* #1238: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1239: output[0][245] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9310);
+  /* #1240: @2 = @1[246] */
+  w02 = wr01[246];
+  /* #1241: @4 = @3[246] */
+  w04 = wr03[246];
+  /* #1242: @7 = @6[1476:1482] */
+  wr07 = wr06+1476;
+  /* #1243: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1244: output[0][246] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9348);
+  /* #1245: @2 = @1[247] */
+  w02 = wr01[247];
+  /* #1246: @4 = @3[247] */
+  w04 = wr03[247];
+  /* #1247: @7 = @6[1482:1488] */
+  wr07 = wr06+1482;
+  /* #1248: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1249: output[0][247] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9386);
+  /* #1250: @2 = @1[248] */
+  w02 = wr01[248];
+  /* #1251: @4 = @3[248] */
+  w04 = wr03[248];
+  /* #1252: @7 = @6[1488:1494] */
+  wr07 = wr06+1488;
+  /* #1253: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1254: output[0][248] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9424);
+  /* #1255: @2 = @1[249] */
+  w02 = wr01[249];
+  /* #1256: @4 = @3[249] */
+  w04 = wr03[249];
+  /* #1257: @7 = @6[1494:1500] */
+  wr07 = wr06+1494;
+  /* #1258: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1259: output[0][249] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9462);
+  /* #1260: @2 = @1[250] */
+  w02 = wr01[250];
+  /* #1261: @4 = @3[250] */
+  w04 = wr03[250];
+  /* #1262: @7 = @6[1500:1506] */
+  wr07 = wr06+1500;
+  /* #1263: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1264: output[0][250] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9500);
+  /* #1265: @2 = @1[251] */
+  w02 = wr01[251];
+  /* #1266: @4 = @3[251] */
+  w04 = wr03[251];
+  /* #1267: @7 = @6[1506:1512] */
+  wr07 = wr06+1506;
+  /* #1268: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1269: output[0][251] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9538);
+  /* #1270: @2 = @1[252] */
+  w02 = wr01[252];
+  /* #1271: @4 = @3[252] */
+  w04 = wr03[252];
+  /* #1272: @7 = @6[1512:1518] */
+  wr07 = wr06+1512;
+  /* #1273: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1274: output[0][252] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9576);
+  /* #1275: @2 = @1[253] */
+  w02 = wr01[253];
+  /* #1276: @4 = @3[253] */
+  w04 = wr03[253];
+  /* #1277: @7 = @6[1518:1524] */
+  wr07 = wr06+1518;
+  /* #1278: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1279: output[0][253] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9614);
+  /* #1280: @2 = @1[254] */
+  w02 = wr01[254];
+  /* #1281: @4 = @3[254] */
+  w04 = wr03[254];
+  /* #1282: @7 = @6[1524:1530] */
+  wr07 = wr06+1524;
+  /* #1283: @13 = agdi_mbari_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w13;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1284: output[0][254] = @13 */
+  if (res[0]) casadi_copy(w13, 38, res[0]+9652);
+  /* #1285: @2 = @1[255] */
+  w02 = wr01[255];
+  /* #1286: @4 = @3[255] */
+  w04 = wr03[255];
+  /* #1287: @7 = @6[1530:1536] */
+  wr07 = wr06+1530;
+  /* #1288: @0 = agdi_mbari_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  arg1[0]=w13;
+  arg1[1]=(&w02);
+  arg1[2]=(&w04);
+  arg1[3]=(&w05);
+  arg1[4]=wr07;
+  arg1[5]=wr08;
+  arg1[6]=wr09;
+  arg1[7]=w10;
+  arg1[8]=wr11;
+  arg1[9]=wr12;
+  res1[0]=w00;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #1289: output[0][255] = @0 */
+  if (res[0]) casadi_copy(w00, 38, res[0]+9690);
   return 0;
 }
 
@@ -14231,18 +18417,18 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_chunk_sparsity_out(casadi_int 
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 66;
-  if (sz_res) *sz_res = 8;
+  if (sz_arg) *sz_arg = 36;
+  if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 96565;
+  if (sz_w) *sz_w = 783;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 66*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 36*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 96565*sizeof(casadi_real);
+  if (sz_w) *sz_w = 783*sizeof(casadi_real);
   return 0;
 }
 
