@@ -207,6 +207,7 @@ def bench(quick: bool) -> dict[str, Any]:
         "helix_steps": len(helix[0].t) - 1,
         "generate_s": generate_s(),
         "compile_s": compile_s(compiled.vehicle),
+        "batch": batch_speedups(runs=4, repeats=repeats),
     }
 
 
@@ -223,6 +224,9 @@ def report(doc: dict[str, Any]) -> str:
         f"{doc['helix_wall_s']:.3f} s wall  (goal < 0.5 s)",
         f"generation from scratch {doc['generate_s']:.1f} s  (goal < 30 s); "
         f"C compile {doc['compile_s']:.1f} s",
+        f"{doc['batch']['runs']} helix runs, serial {doc['batch']['serial_s']:.2f} s: "
+        f"OpenMP batch kernel {doc['batch']['openmp_speedup']:.2f}x, worker processes "
+        f"{doc['batch']['processes_speedup']:.2f}x",
     ]
     return "\n".join(lines)
 
@@ -235,3 +239,44 @@ def main(quick: bool, json_path: str | None) -> int:
         write_json(Path(json_path), doc)
     return 0
 
+
+
+def _one_run(args: tuple[str, int]) -> float:
+    """A worker process's run: load, build and step one seeded variant (seconds inside)."""
+    path, seed = args
+    sc = scenario.with_seed(scenario.load(path), seed)
+    k, inputs, _ = scenario.build(sc, draw_disturbances=True)
+    return simulate.run(k, inputs).wall_s
+
+
+def batch_speedups(runs: int, repeats: int) -> dict[str, float]:
+    """Speedup over serial runs of the same seeded variants: the OpenMP batch kernel (what
+    `agdi run --runs` uses) and a pool of worker processes, whole wall times, medians."""
+    import multiprocessing
+
+    from agdi import batch
+
+    sc = scenario.load(HELIX)
+    k, _, _ = scenario.build(sc)
+    group = [scenario.build(scenario.with_seed(sc, i), k, draw_disturbances=True)[1]
+             for i in range(runs)]
+    width = k.manifest["batch_runs"]
+
+    def serial() -> None:
+        for inputs in group:
+            simulate.run(k, inputs)
+
+    def openmp() -> None:
+        for g in range(0, runs, width):
+            batch._advance_group(k, group[g:g + width], None)
+
+    ctx = multiprocessing.get_context("spawn")
+
+    def processes() -> None:
+        with ctx.Pool(width) as pool:
+            pool.map(_one_run, [(str(HELIX), i) for i in range(runs)])
+
+    base = _median_us(serial, 1, repeats)
+    return {"runs": runs, "serial_s": base / 1e6,
+            "openmp_speedup": base / _median_us(openmp, 1, repeats),
+            "processes_speedup": base / _median_us(processes, 1, repeats)}

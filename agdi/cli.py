@@ -37,6 +37,10 @@ def _vehicle(args: argparse.Namespace) -> int:
 def _run(args: argparse.Namespace) -> int:
     from agdi import runner
 
+    if args.runs is not None:
+        return _runs(args)
+    if args.seed is not None:
+        args.set = [*(args.set or []), f"seed={args.seed}"]
     summary = runner.run_scenario(args.scenario, Path(args.out) if args.out else None,
                                   args.set or [], with_figures=not args.no_figures)
     rms, peak = summary["rms_error_m"], summary["max_error_m"]
@@ -50,6 +54,28 @@ def _run(args: argparse.Namespace) -> int:
           f"saturated {100 * summary['saturated_fraction']:.1f}% of steps")
     for entry in summary.get("settling_time_s", []):
         print(f"  step {entry['step']}: settles in y {entry['y']} s, z {entry['z']} s")
+    return 0
+
+
+def _runs(args: argparse.Namespace) -> int:
+    from agdi import batch
+
+    if args.runs < 1:
+        raise UserError(f"--runs {args.runs}; allowed: an integer >= 1")
+    out = Path(args.out) if args.out else None
+    try:
+        doc = batch.run_batch(args.scenario, out, args.set or [], args.runs, args.seed)
+    except KeyboardInterrupt:
+        print("agdi: interrupted; the finished runs and their aggregate are kept",
+              file=sys.stderr)
+        return 130
+    m = doc["metrics"]
+    print(f"{doc['scenario']}: {doc['runs']} runs in {doc['wall_time_s']:.2f} s "
+          f"({doc['kernels']}, {doc['batch_runs']} at a time); stepping {doc['stepping_s']:.2f} s,"
+          f" {doc['speedup_over_serial']:.2f}x the serial path")
+    rms = m["rms_error_m.3d"]
+    print(f"  RMS 3-D error: mean {rms['mean']:.3f} m, p95 {rms['p95']:.3f} m, "
+          f"max {rms['max']:.3f} m; stopped runs: {doc['stopped_runs'] or 'none'}")
     return 0
 
 
@@ -76,6 +102,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--set", action="append", metavar="KEY=VALUE",
                      help="override a scenario field by dotted key, e.g. controller.c_3=0.2")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    run.add_argument("--runs", type=int, help="run N seeded variants, batched")
+    run.add_argument("--seed", type=int, help="the (first) seed; overrides the file's")
     run.set_defaults(func=_run)
     ben = sub.add_parser("bench", help="time the closed loop on four paths (needs SymPy and cc)")
     ben.add_argument("--quick", action="store_true", help="fewer steps and repeats (< 1 min)")

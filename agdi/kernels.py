@@ -26,6 +26,7 @@ from agdi.errors import UserError
 
 GENERATED = Path(__file__).resolve().parent.parent / "generated"
 CFLAGS = ("-O2", "-fPIC", "-shared")  # no -ffast-math: results must match the VM bit for bit
+OPENMP = "-fopenmp"  # for the batch kernel's parallel map; dropped if the compiler lacks it
 
 
 @dataclass(frozen=True)
@@ -76,13 +77,31 @@ def compile_library(source: Path, compiler: str) -> tuple[Path, float]:
     fd, tmp = tempfile.mkstemp(dir=target.parent, suffix=".so")
     os.close(fd)
     start = time.perf_counter()
-    proc = subprocess.run([compiler, *CFLAGS, str(source), "-o", tmp, "-lm"],
-                          capture_output=True, text=True)
-    if proc.returncode != 0:
+    for flags in ((*CFLAGS, OPENMP), CFLAGS):
+        proc = subprocess.run([compiler, *flags, str(source), "-o", tmp, "-lm"],
+                              capture_output=True, text=True)
+        if proc.returncode == 0:
+            break
+    else:
         os.unlink(tmp)
         raise RuntimeError(f"compiling {source.name} failed:\n{proc.stderr}")
     os.replace(tmp, target)  # atomic: a concurrent run sees the whole library or none
     return target, time.perf_counter() - start
+
+
+_LOADED: dict[str, dict[str, ca.Function]] = {}
+
+
+def _external(library: str, names: tuple[str, ...]) -> dict[str, ca.Function]:
+    """The functions of a compiled library, loaded once per process and never unloaded.
+
+    The library links libgomp (the batch kernel's OpenMP loop). Unloading it while the
+    OpenMP worker threads live crashes the process later (CasADi issue #2447, seen here as
+    intermittent segfaults), so the loaded functions are kept for the process's lifetime.
+    """
+    if library not in _LOADED:
+        _LOADED[library] = {n: ca.external(n, library) for n in names}
+    return _LOADED[library]
 
 
 def load_kernels(vehicle: str, mode: str = "compiled") -> Kernels:
@@ -97,14 +116,15 @@ def load_kernels(vehicle: str, mode: str = "compiled") -> Kernels:
               "CasADi virtual machine, slower", file=sys.stderr)
     if compiler is not None:
         library, compile_s = compile_library(folder / manifest["c_file"], compiler)
-        functions = {n: ca.external(n, str(library)) for n in names}
+        functions = _external(str(library), tuple(names))
         mode = "compiled"
     else:
         functions = {}
         for line in (folder / manifest["vm_file"]).read_text().splitlines():
             if line and not line.startswith("#"):
                 name, blob = line.split(" ", 1)
-                functions[name] = ca.Function.deserialize(blob)
+                if not name.endswith("_batch"):  # the VM runs batches one run at a time
+                    functions[name] = ca.Function.deserialize(blob)
         mode = "vm"
     prefix = f"agdi_{vehicle}_"
     short = {n[len(prefix):]: f for n, f in functions.items()}

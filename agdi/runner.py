@@ -30,7 +30,7 @@ def trajectory_arrays(run: simulate.Run, names: list[str]) -> dict[str, np.ndarr
     return out
 
 
-def _progress_bar(total: int) -> Any:
+def progress_bar(total: int) -> Any:
     if total < PROGRESS_MIN_STEPS:
         return None
     from tqdm import tqdm
@@ -52,7 +52,7 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
     kernels, inputs, facts = scenario.build(sc)
     out = out or Path("results") / sc.name
     names = kernels.manifest["z"]
-    bar = _progress_bar(inputs.reference.shape[0] - 1)
+    bar = progress_bar(inputs.reference.shape[0] - 1)
     run = simulate.run(kernels, inputs, progress=bar.update if bar else None)
     if bar is not None:
         bar.close()

@@ -175,11 +175,22 @@ def perturbed_vehicle_table(raw: dict[str, Any], fraction: float,
     return out
 
 
-def build(sc: Scenario) -> tuple[kn.Kernels, simulate.Inputs, dict[str, Any]]:
-    """Kernels, run inputs and run facts (vehicle, parameters) of a scenario."""
+def with_seed(sc: Scenario, seed: int) -> Scenario:
+    """The same scenario drawn with another seed."""
+    return Scenario(sc.path, {**sc.data, "seed": seed})
+
+
+def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bool = False
+          ) -> tuple[kn.Kernels, simulate.Inputs, dict[str, Any]]:
+    """Kernels, run inputs and run facts (vehicle, parameters) of a scenario.
+
+    draw_disturbances (batched runs): besides the Table I variations, the seed also draws
+    the wave's phase, uniform over a period, and turns the current about the vertical by
+    up to +-45 deg.
+    """
     d = sc.data
     raw = vehicle.read_vehicle_file(d["vehicle"])
-    k = kn.load_kernels(raw["name"])
+    k = kernels or kn.load_kernels(raw["name"])
     man = k.manifest
     nominal = vehicle.load_vehicle(d["vehicle"], man["plant_parameters"])
     rng = np.random.default_rng(d["seed"])
@@ -204,7 +215,13 @@ def build(sc: Scenario) -> tuple[kn.Kernels, simulate.Inputs, dict[str, Any]]:
         "dpsi_max": math.radians(lp["dpsi_max_deg"]),
         "filter_omega": lp["filter_omega"], "filter_zeta": lp["filter_zeta"],
     }
-    env = d["environment"]
+    env = dict(d["environment"])
+    if draw_disturbances:
+        env["wave_phase_deg"] = rng.uniform(0.0, 360.0)
+        turn = rng.uniform(-np.pi / 4, np.pi / 4)
+        north, east = env["current_N"], env["current_E"]
+        env["current_N"] = north * math.cos(turn) - east * math.sin(turn)
+        env["current_E"] = north * math.sin(turn) + east * math.cos(turn)
     env_values = {**env, "wave_direction": math.radians(env["wave_direction_deg"]),
                   "wave_phase": math.radians(env["wave_phase_deg"])}
     inputs = simulate.Inputs(

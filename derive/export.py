@@ -8,7 +8,9 @@ compiler is found. Output is deterministic: same derivation, same bytes.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
+import io
 import json
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -25,6 +27,11 @@ N_STATE, N_DELTA, N_REF = len(STATE), 2, 6
 # Steps per call of the chunk kernel: the runtime calls it once per CHUNK_STEPS steps, so
 # the Python-side cost of a call (about a microsecond) is spread over that many steps.
 CHUNK_STEPS = 256
+# Runs advanced together by the batch kernel, one OpenMP thread each: the machine's 2 cores.
+BATCH_RUNS = 2
+# Inputs the runs of a batch share (the same scenario and controller); the others
+# (z, the water, the perturbed plant) are per run.
+BATCH_SHARED = ("t", "sample", "dt", "ref", "gains", "loop", "p_ctrl")
 
 
 @dataclass(frozen=True)
@@ -117,7 +124,8 @@ def step_kernels(bk: CasadiBackend, pre: str, n_p: int, n_g: int) -> list[ca.Fun
               "gains": mx["gains"], "loop": mx["loop"], "env": mx["env"], "p_plant": mx["p"],
               "p_ctrl": p_ctrl}
     step = ca.Function(pre + "step", list(inputs.values()), [z_next], list(inputs), ["z_next"])
-    return [sample, advance, step, chunk_kernel(pre, step)]
+    chunk = chunk_kernel(pre, step)
+    return [sample, advance, step, chunk, batch_kernel(pre, chunk)]
 
 
 def chunk_kernel(pre: str, step: ca.Function) -> ca.Function:
@@ -142,6 +150,22 @@ def chunk_kernel(pre: str, step: ca.Function) -> ca.Function:
         states.append(z)
     return ca.Function(pre + "chunk", [sym[n] for n in names], [ca.horzcat(*states)], names,
                        ["z_steps"])
+
+
+def batch_kernel(pre: str, chunk: ca.Function) -> ca.Function:
+    """BATCH_RUNS runs of one chunk side by side, in parallel with OpenMP.
+
+    Per-run inputs (z, env, p_plant) and the output have one block of columns per run;
+    the BATCH_SHARED inputs are given once. Compiled without OpenMP it runs serially.
+    """
+    names = [chunk.name_in(i) for i in range(chunk.n_in())]
+    shared = [i for i, n in enumerate(names) if n in BATCH_SHARED]
+    # The pip build of CasADi warns that its own VM would evaluate this map serially; the
+    # generated C carries the OpenMP pragma all the same, so the warning is held back.
+    with contextlib.redirect_stderr(io.StringIO()):
+        mapped = chunk.map(pre + "batch_map", "openmp", BATCH_RUNS, shared, [])
+    sym = [ca.MX.sym(n, *mapped.size_in(i)) for i, n in enumerate(names)]
+    return ca.Function(pre + "batch", sym, [mapped(*sym)], names, ["z_steps"])
 
 
 def banner(kernels: KernelSet, source_hash: str, comment: str) -> str:
@@ -192,6 +216,8 @@ def manifest(kernels: KernelSet, source_hash: str) -> str:
         "loop": list(closed_loop.LOOP_NAMES),
         "env": list(environment.ENV_NAMES),
         "chunk_steps": CHUNK_STEPS,
+        "batch_runs": BATCH_RUNS,
+        "batch_shared": list(BATCH_SHARED),
         "functions": {
             f.name(): {
                 "inputs": {f.name_in(i): list(f.size_in(i)) for i in range(f.n_in())},

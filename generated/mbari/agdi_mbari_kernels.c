@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 20c6bf2ea128db31adfcdf49b36301c040fff8be6b2c13517d5afd77a7f4d201
+ * derivation sources sha256: 8da5dd2669ee703e1e3cbbb77412443635a28219da8dde5f78aa31e3db6d0d3e
  * agdi_mbari_mass_inverse: 576 instructions
  * agdi_mbari_plant: 619 instructions
  * agdi_mbari_inner: 4099 instructions
@@ -13,6 +13,7 @@
  * agdi_mbari_advance: 2499 instructions
  * agdi_mbari_step: 13 instructions
  * agdi_mbari_chunk: 1290 instructions
+ * agdi_mbari_batch: 12 instructions
  */
 /* How to prefix internal symbols */
 #ifdef CASADI_CODEGEN_PREFIX
@@ -38,6 +39,9 @@
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f10 CASADI_PREFIX(f10)
+#define casadi_f11 CASADI_PREFIX(f11)
+#define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -56,6 +60,10 @@
 #define casadi_s12 CASADI_PREFIX(s12)
 #define casadi_s13 CASADI_PREFIX(s13)
 #define casadi_s14 CASADI_PREFIX(s14)
+#define casadi_s15 CASADI_PREFIX(s15)
+#define casadi_s16 CASADI_PREFIX(s16)
+#define casadi_s17 CASADI_PREFIX(s17)
+#define casadi_s18 CASADI_PREFIX(s18)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -151,6 +159,10 @@ static const casadi_int casadi_s11[3] = {7, 1, 1};
 static const casadi_int casadi_s12[3] = {1, 256, 1};
 static const casadi_int casadi_s13[3] = {6, 256, 1};
 static const casadi_int casadi_s14[3] = {38, 256, 1};
+static const casadi_int casadi_s15[3] = {38, 2, 1};
+static const casadi_int casadi_s16[3] = {7, 2, 1};
+static const casadi_int casadi_s17[3] = {77, 2, 1};
+static const casadi_int casadi_s18[3] = {38, 512, 1};
 
 static const casadi_real casadi_zeros[1536] = 
   {0.};
@@ -18429,6 +18441,234 @@ CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_work_bytes(casadi_int *sz_arg, casadi_
   if (sz_res) *sz_res = 5*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 783*sizeof(casadi_real);
+  return 0;
+}
+
+/* ompmap2_agdi_mbari_chunk:(z[38x2],t[1x512],sample[1x512],dt[1x2],ref[6x512],gains[41x2],loop[10x2],env[7x2],p_plant[77x2],p_ctrl[77x2])->(z_steps[38x512]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int cflag=0, i;
+  const double* *arg1;
+  double* *res1;
+  #pragma omp parallel for private(i,arg1,res1) reduction(||:cflag)
+  for (i=0; i<2; ++i) {
+    arg1 = arg + 10+i*36;
+    arg1[0] = arg[0] ? arg[0]+i*38: 0;
+    arg1[1] = arg[1] ? arg[1]+i*256: 0;
+    arg1[2] = arg[2] ? arg[2]+i*256: 0;
+    arg1[3] = arg[3] ? arg[3]+i*1: 0;
+    arg1[4] = arg[4] ? arg[4]+i*1536: 0;
+    arg1[5] = arg[5] ? arg[5]+i*41: 0;
+    arg1[6] = arg[6] ? arg[6]+i*10: 0;
+    arg1[7] = arg[7] ? arg[7]+i*7: 0;
+    arg1[8] = arg[8] ? arg[8]+i*77: 0;
+    arg1[9] = arg[9] ? arg[9]+i*77: 0;
+    res1 = res + 1+i*5;
+    res1[0] = res[0] ?res[0]+i*9728: 0;
+    cflag = casadi_f10(arg1, res1, iw+i*0, w+i*3045, 0) || cflag;
+  }
+  if (cflag) return 1;
+  return 0;
+}
+
+/* agdi_mbari_batch_map:(z[38x2],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[38x512]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+1, *w02=w+6090, *w03=w+6602, w04, *w05=w+7114, *w07=w+7116, *w09=w+10188, *w11=w+10270, *w15=w+10290, *w16=w+10444;
+  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr06, *wr08, *wr10, *wr12, *wr13, *wr14;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  wr01 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = repmat(@1, 2) */
+  for (i=0;i<2;++i) {
+    casadi_copy(wr01, 256, w02+ i*256);
+  }
+  /* #3: @1 = input[2][0] */
+  wr01 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @3 = repmat(@1, 2) */
+  for (i=0;i<2;++i) {
+    casadi_copy(wr01, 256, w03+ i*256);
+  }
+  /* #5: @4 = input[3][0] */
+  w04 = arg[3] ? arg[3][0] : 0;
+  /* #6: @5 = repmat(@4, 2) */
+  for (i=0;i<2;++i) {
+    casadi_copy((&w04), 1, w05+ i*1);
+  }
+  /* #7: @6 = input[4][0] */
+  wr06 = arg[4] ? arg[4] : casadi_zeros;
+  /* #8: @7 = repmat(@6, 2) */
+  for (i=0;i<2;++i) {
+    casadi_copy(wr06, 1536, w07+ i*1536);
+  }
+  /* #9: @8 = input[5][0] */
+  wr08 = arg[5] ? arg[5] : casadi_zeros;
+  /* #10: @9 = repmat(@8, 2) */
+  for (i=0;i<2;++i) {
+    casadi_copy(wr08, 41, w09+ i*41);
+  }
+  /* #11: @10 = input[6][0] */
+  wr10 = arg[6] ? arg[6] : casadi_zeros;
+  /* #12: @11 = repmat(@10, 2) */
+  for (i=0;i<2;++i) {
+    casadi_copy(wr10, 10, w11+ i*10);
+  }
+  /* #13: @12 = input[7][0] */
+  wr12 = arg[7] ? arg[7] : casadi_zeros;
+  /* #14: @13 = input[8][0] */
+  wr13 = arg[8] ? arg[8] : casadi_zeros;
+  /* #15: @14 = input[9][0] */
+  wr14 = arg[9] ? arg[9] : casadi_zeros;
+  /* #16: @15 = repmat(@14, 2) */
+  for (i=0;i<2;++i) {
+    casadi_copy(wr14, 77, w15+ i*77);
+  }
+  /* #17: @16 = ompmap2_agdi_mbari_chunk(@0, @2, @3, @5, @7, @9, @11, @12, @13, @15) */
+  arg1[0]=wr00;
+  arg1[1]=w02;
+  arg1[2]=w03;
+  arg1[3]=w05;
+  arg1[4]=w07;
+  arg1[5]=w09;
+  arg1[6]=w11;
+  arg1[7]=wr12;
+  arg1[8]=wr13;
+  arg1[9]=w15;
+  res1[0]=w16;
+  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+  /* #18: output[0][0] = @16 */
+  casadi_copy(w16, 19456, res[0]);
+  return 0;
+}
+
+/* agdi_mbari_batch:(z[38x2],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[38x512]) */
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w03, *w10=w+32065;
+  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  wr01 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = input[2][0] */
+  wr02 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = input[3][0] */
+  w03 = arg[3] ? arg[3][0] : 0;
+  /* #4: @4 = input[4][0] */
+  wr04 = arg[4] ? arg[4] : casadi_zeros;
+  /* #5: @5 = input[5][0] */
+  wr05 = arg[5] ? arg[5] : casadi_zeros;
+  /* #6: @6 = input[6][0] */
+  wr06 = arg[6] ? arg[6] : casadi_zeros;
+  /* #7: @7 = input[7][0] */
+  wr07 = arg[7] ? arg[7] : casadi_zeros;
+  /* #8: @8 = input[8][0] */
+  wr08 = arg[8] ? arg[8] : casadi_zeros;
+  /* #9: @9 = input[9][0] */
+  wr09 = arg[9] ? arg[9] : casadi_zeros;
+  /* #10: @10 = agdi_mbari_batch_map(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
+  arg1[0]=wr00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=(&w03);
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  res1[0]=w10;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @10 */
+  casadi_copy(w10, 19456, res[0]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f11(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_batch_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_batch_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_batch_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_batch_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_batch_n_in(void) { return 10;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_batch_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_mbari_batch_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_batch_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "t";
+    case 2: return "sample";
+    case 3: return "dt";
+    case 4: return "ref";
+    case 5: return "gains";
+    case 6: return "loop";
+    case 7: return "env";
+    case 8: return "p_plant";
+    case 9: return "p_ctrl";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_batch_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_steps";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_batch_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s15;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s7;
+    case 4: return casadi_s13;
+    case 5: return casadi_s0;
+    case 6: return casadi_s10;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
+    case 9: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_batch_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s18;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_batch_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 102;
+  if (sz_res) *sz_res = 13;
+  if (sz_iw) *sz_iw = 2;
+  if (sz_w) *sz_w = 51521;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 102*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 2*sizeof(casadi_int);
+  if (sz_w) *sz_w = 51521*sizeof(casadi_real);
   return 0;
 }
 
