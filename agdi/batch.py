@@ -27,17 +27,11 @@ def _advance_group(k: Kernels, group: list[simulate.Inputs], progress: Any) -> l
     chunk, names = man["chunk_steps"], man["z"]
     nz = len(names)
     lead = group[0]
-    n = lead.reference.shape[0] - 1
-    padded = -(-n // chunk) * chunk
+    n, padded, t, ref, sample = simulate.schedule(lead, chunk)
     members = group + [group[-1]] * (width - len(group))
     logs = [np.empty((padded + 1, nz)) for _ in members]
     for log, inp in zip(logs, members, strict=True):
         log[0] = inp.z0
-    t = np.arange(padded + 1) * lead.dt
-    ref = np.empty((padded + 1, lead.reference.shape[1]))
-    ref[:n + 1] = lead.reference
-    ref[n + 1:] = lead.reference[-1]
-    sample = (np.arange(padded) % lead.steps_per_sample == 0).astype(float)
     f = k.functions["batch"]
     buf, trigger = f.buffer()
     held = {

@@ -11,7 +11,6 @@ Timings belong here, never in an asserted test.
 
 from __future__ import annotations
 
-import os
 import statistics
 import subprocess
 import sys
@@ -170,15 +169,8 @@ def compile_s(vehicle: str) -> float:
         raise RuntimeError("no C compiler")
     manifest = kn.read_manifest(vehicle)
     with tempfile.TemporaryDirectory() as tmp:
-        os.environ["AGDI_CACHE"], saved = tmp, os.environ.get("AGDI_CACHE")
-        try:
-            _, seconds = kn.compile_library(kn.GENERATED / vehicle / manifest["c_file"],
-                                            compiler)
-        finally:
-            if saved is None:
-                del os.environ["AGDI_CACHE"]
-            else:
-                os.environ["AGDI_CACHE"] = saved
+        _, seconds = kn.compile_library(kn.GENERATED / vehicle / manifest["c_file"], compiler,
+                                        cache=Path(tmp))
         return seconds
 
 

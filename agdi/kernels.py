@@ -67,10 +67,11 @@ def read_manifest(vehicle: str) -> dict[str, Any]:
     return json.loads(path.read_text())
 
 
-def compile_library(source: Path, compiler: str) -> tuple[Path, float]:
+def compile_library(source: Path, compiler: str, cache: Path | None = None
+                    ) -> tuple[Path, float]:
     """The shared library of a C source, compiled into the cache unless already there."""
     digest = hashlib.sha256(source.read_bytes() + " ".join(CFLAGS).encode()).hexdigest()[:16]
-    target = cache_dir() / digest / (source.stem + ".so")
+    target = (cache or cache_dir()) / digest / (source.stem + ".so")
     if target.exists():
         return target, 0.0
     target.parent.mkdir(parents=True, exist_ok=True)

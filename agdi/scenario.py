@@ -125,12 +125,12 @@ def _check(data: dict[str, Any]) -> None:
     kind = ref.get("kind")
     _require(kind in REFERENCE_KINDS, "reference.kind", kind, " or ".join(REFERENCE_KINDS))
     need = set(REFERENCE_KINDS[kind]) - {"kind"}
-    extra = sorted(set(ref) - set(REFERENCE_KINDS[kind]))
-    _require(not extra, f"reference.{extra[0] if extra else ''}", ref.get(extra[0]) if extra
-             else None, f"only {', '.join(sorted(need))} for kind {kind!r}")
-    missing = sorted(need - set(ref))
-    _require(not missing, f"reference.{missing[0] if missing else ''}", None,
-             f"a value (required for kind {kind!r})")
+    extra, missing = sorted(set(ref) - set(REFERENCE_KINDS[kind])), sorted(need - set(ref))
+    if extra:
+        raise UserError(f"unknown key 'reference.{extra[0]}' for kind {kind!r}; allowed: "
+                        f"{', '.join(sorted(need))}")
+    if missing:
+        raise UserError(f"reference.{missing[0]} is missing; it is required for kind {kind!r}")
     if kind == "staircase":
         _require(ref["steps"] >= 1, "reference.steps", ref["steps"], ">= 1")
         _require(ref["step_period"] > 0, "reference.step_period", ref["step_period"], "> 0")

@@ -72,6 +72,20 @@ def divergence(z: np.ndarray, ref: np.ndarray, names: list[str],
     return None
 
 
+def schedule(inputs: Inputs, chunk: int) -> tuple[int, int, np.ndarray, np.ndarray,
+                                                   np.ndarray]:
+    """Steps n, steps padded to whole chunks, and for the padded run: times, reference
+    (the last row repeated) and sample flags. The rows past n are dropped at the end."""
+    n = inputs.reference.shape[0] - 1
+    padded = -(-n // chunk) * chunk
+    t = np.arange(padded + 1) * inputs.dt
+    ref = np.empty((padded + 1, inputs.reference.shape[1]))
+    ref[:n + 1] = inputs.reference
+    ref[n + 1:] = inputs.reference[-1]
+    sample = (np.arange(padded) % inputs.steps_per_sample == 0).astype(float)
+    return n, padded, t, ref, sample
+
+
 def run(kernels: Kernels, inputs: Inputs, progress: Callable[[int], None] | None = None) -> Run:
     """Step the closed loop over the reference's length; stop early on NaN or divergence.
 
@@ -80,16 +94,10 @@ def run(kernels: Kernels, inputs: Inputs, progress: Callable[[int], None] | None
     """
     names = kernels.manifest["z"]
     chunk = kernels.manifest["chunk_steps"]
-    n = inputs.reference.shape[0] - 1
-    padded = -(-n // chunk) * chunk  # whole chunks; the rows past n are dropped at the end
+    n, padded, t, ref, sample = schedule(inputs, chunk)
     nz = len(names)
     log = np.empty((padded + 1, nz))
     log[0] = inputs.z0
-    t = np.arange(padded + 1) * inputs.dt
-    ref = np.empty((padded + 1, inputs.reference.shape[1]))
-    ref[:n + 1] = inputs.reference
-    ref[n + 1:] = inputs.reference[-1]
-    sample = (np.arange(padded) % inputs.steps_per_sample == 0).astype(float)
     f = kernels.functions["chunk"]
     buf, trigger = f.buffer()
     fixed = {"dt": np.array([inputs.dt]), "gains": inputs.gains, "loop": inputs.loop,

@@ -392,8 +392,8 @@ def test_adaptive_gain_is_eq62_eq63():
     assert sp.simplify(layer.outputs["C_hat_dot"][0].xreplace(pure) - written_rate) == 0
 
 
-def test_gain_symbols_are_declared():
-    """Every controller port input is a declared symbol column (layers check this on build)."""
+def test_layer_refuses_undeclared_symbols():
+    """A layer whose output uses a symbol that no input declares is refused when built."""
     bad = column("a", "b")
     with pytest.raises(ValueError, match="undeclared"):
         from derive.layers import Layer

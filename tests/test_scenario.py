@@ -37,6 +37,9 @@ def short(text: str, duration: float = 20.0) -> str:
     (('vehicle = "mbari"', 'vehicle = "nautilus"'), "vehicle 'nautilus' is unknown"),
     (('kind = "staircase"', 'kind = "spiral"'), "reference.kind is 'spiral'"),
     (("steps = 3", "steps = 3.5"), "reference.steps is 3.5; allowed: an integer"),
+    (("steps = 3", "steps = 3\namplitude = 1.0"),
+     "unknown key 'reference.amplitude' for kind 'staircase'"),
+    (("steps = 3", ""), "reference.steps is missing; it is required for kind 'staircase'"),
     (("[reference]", "[controller]\nc_9 = 1.0\n[reference]"), "unknown key 'controller.c_9'"),
 ])
 def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys, edit, message):
