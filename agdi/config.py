@@ -1,7 +1,8 @@
 """Reading and checking TOML input files against a schema, and dotted-key overrides.
 
-A schema maps each key to a type (float, int, str, bool, list) or to a nested schema
-(a TOML table). Anything else in the file is an error naming the key and what is allowed.
+A schema maps each key to a type (float, int, str, bool), to a nested schema (a TOML table)
+or to [schema] (a list of tables). Anything else in the file is an error naming the key and
+what is allowed.
 """
 
 from __future__ import annotations
@@ -31,8 +32,8 @@ def read_toml(path: Path, what: str) -> dict[str, Any]:
 
 
 def _type_name(kind: Any) -> str:
-    return {float: "a number", int: "an integer", str: "a string", bool: "true or false",
-            list: "a list of numbers"}.get(kind, "a table")
+    return {float: "a number", int: "an integer", str: "a string",
+            bool: "true or false"}.get(kind, "a table")
 
 
 def check_value(where: str, value: Any, kind: Any) -> Any:
@@ -47,10 +48,11 @@ def check_value(where: str, value: Any, kind: Any) -> Any:
         if not math.isfinite(value):
             raise UserError(f"{where} is {value!r}; allowed: a finite number")
         return float(value)
-    if kind is list:
-        if not isinstance(value, list) or not value:
-            raise UserError(f"{where} is {value!r}; allowed: a non-empty list of numbers")
-        return [check_value(f"{where}[{i}]", v, float) for i, v in enumerate(value)]
+    if isinstance(kind, list):  # [schema]: a list of tables, each checked against schema
+        if not isinstance(value, list):
+            raise UserError(f"{where} is {value!r}; allowed: a list of tables of "
+                            f"{', '.join(kind[0])}")
+        return [check_value(f"{where}[{i}]", v, kind[0]) for i, v in enumerate(value)]
     if kind is int and (isinstance(value, bool) or not isinstance(value, int)):
         raise UserError(f"{where} is {value!r}; allowed: an integer")
     if kind in (str, bool) and not isinstance(value, kind):

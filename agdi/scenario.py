@@ -38,6 +38,7 @@ VARIED = (("table1", "length"), ("table1", "diameter"), ("table1", "mass"), ("ta
 def _schema(gain_names: list[str]) -> dict[str, Any]:
     return {
         "name": str, "description": str, "vehicle": str, "seed": int,
+        "vehicle_sections": [{"length": float, "mass": float}],
         "time": {"duration": float, "dt": float, "transient": float},
         "initial": {"speed": float, "depth": float, "east": float, "heading_deg": float,
                     "pitch_deg": float, "nu_i": float, "nu_o": float},
@@ -190,9 +191,12 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
     """
     d = sc.data
     raw = vehicle.read_vehicle_file(d["vehicle"])
+    if d.get("vehicle_sections"):  # midbody sections added for this scenario
+        raw = {**raw, "midbody_sections": [*raw.get("midbody_sections", []),
+                                           *d["vehicle_sections"]]}
     k = kernels or kn.load_kernels(raw["name"])
     man = k.manifest
-    nominal = vehicle.load_vehicle(d["vehicle"], man["plant_parameters"])
+    nominal = vehicle.vehicle_from_table(raw, man["plant_parameters"])
     rng = np.random.default_rng(d["seed"])
     fraction = d["perturbation"]["table1_variation"]
     plant = nominal

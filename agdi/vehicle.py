@@ -16,6 +16,7 @@ from typing import Any
 from agdi import hull
 from agdi.config import check_table, read_toml
 from agdi.errors import UserError
+from agdi.sections import Section, insert_sections
 
 SCHEMA: dict[str, Any] = {
     "name": str, "structure": str, "description": str,
@@ -31,6 +32,7 @@ SCHEMA: dict[str, Any] = {
                   "s_center": float},
     "mass_properties": {"x_g": float, "y_g": float, "z_g": float, "net_buoyancy": float},
     "propulsion": {"gimbal_s": float, "K_prop": float, "gimbal_rate_limit_deg_s": float},
+    "midbody_sections": [{"length": float, "mass": float}],
     "coefficients": {},  # filled with the model's parameter names at load time
 }
 REQUIRED = ("name", "structure", "environment", "table1", "hull", "hydrodynamics", "ring_wing",
@@ -126,7 +128,12 @@ def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: list[str]) ->
             missing = sorted(set(SCHEMA[key]) - set(data[key]))
             if missing:
                 raise UserError(f"{where}: [{key}] misses {', '.join(missing)}")
-    params, est = plant_parameters(data)
+    for i, sec in enumerate(data.get("midbody_sections", [])):
+        if set(sec) != {"length", "mass"}:
+            raise UserError(f"{where}: midbody_sections[{i}] is {sec!r}; allowed: a table "
+                            "with length [m] and mass [kg]")
+    sections = [Section(**s) for s in data.get("midbody_sections", [])]
+    params, est = plant_parameters(insert_sections(data, sections))
     params.update(data.get("coefficients", {}))
     if sorted(params) != sorted(plant_parameter_names):
         raise UserError(f"vehicle {data['name']}: structure {data['structure']!r} needs "
