@@ -48,13 +48,6 @@ class Layer:
                 names = ", ".join(sorted(map(str, missing)))
                 raise ValueError(f"layer {self.name}: output {key} uses undeclared {names}")
 
-    def substitute(self, values: Mapping[str, sp.Matrix]) -> dict[str, sp.Matrix]:
-        """The outputs with inputs replaced by SymPy expressions (for symbolic tests)."""
-        subs = {}
-        for key, expr in values.items():
-            subs.update(dict(zip(self.inputs[key], expr, strict=True)))
-        return {k: v.xreplace(subs) for k, v in self.outputs.items()}
-
 
 # --- SymPy -> CasADi ---------------------------------------------------------------------
 

@@ -13,7 +13,6 @@ import sympy as sp
 x, y, z, phi, theta, psi = sp.symbols("x y z phi theta psi", real=True)
 u, v, w, p, q, r = sp.symbols("u v w p q r", real=True)
 STATE = (x, y, z, phi, theta, psi, u, v, w, p, q, r)
-ETA = sp.Matrix(STATE[:6])
 NU = sp.Matrix(STATE[6:])
 
 # Body accelerations, the unknowns of the Newton-Euler equations (2)-(7).

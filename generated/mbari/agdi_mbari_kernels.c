@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 8da5dd2669ee703e1e3cbbb77412443635a28219da8dde5f78aa31e3db6d0d3e
+ * derivation sources sha256: 655c89ca38e06ee4097eb57f09cc106c393fa2d56a353d30bb27e1279f49bcdc
  * agdi_mbari_mass_inverse: 576 instructions
  * agdi_mbari_plant: 619 instructions
  * agdi_mbari_inner: 4099 instructions
