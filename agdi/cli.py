@@ -124,6 +124,10 @@ def main(argv: list[str] | None = None) -> int:
     except SimulationStoppedError as exc:
         print(f"agdi: {exc}", file=sys.stderr)
         return 1
+    except OSError as exc:  # an output folder that cannot be written, a full disk
+        where = f" {exc.filename!r}" if exc.filename else ""
+        print(f"agdi: error: cannot write{where}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("agdi: interrupted", file=sys.stderr)
         return 130

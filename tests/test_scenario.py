@@ -143,3 +143,13 @@ def test_staircase_reference():
     assert list(ref[:, 0]) == [25.0, 25.0, 50.0, 75.0, 75.0]
     assert list(ref[:, 1]) == [50.0, 50.0, 100.0, 150.0, 150.0]
     assert not ref[:, 2:].any()
+
+
+def test_unwritable_output_folder(tmp_path, capsys):
+    """--out under a file: one line naming the path, exit 2, no traceback."""
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    path = write(tmp_path, short(STAIRCASE, 1.0))
+    assert main(["run", str(path), "--out", str(blocker / "out"), "--no-figures"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "cannot write" in err and "Traceback" not in err
