@@ -76,7 +76,10 @@ def test_wave_field_is_a_linear_deep_water_wave():
     omega = 2 * sp.pi / period
     k = omega**2 / P["g"]
     vel = sp.Matrix([phi.diff(x), phi.diff(y), phi.diff(depth)])
-    assert sp.simplify(vel.dot(vel) - (a * omega * sp.exp(-k * depth)) ** 2) == 0
+    gap = sp.lambdify(sorted(phi.free_symbols, key=str),
+                      vel.dot(vel) - (a * omega * sp.exp(-k * depth)) ** 2)
+    for _ in range(50):  # numerically: simplify needs about 30 s for this identity
+        assert abs(gap(*RNG.uniform(0.5, 2.0, len(phi.free_symbols)))) < 1e-12
 
 
 def test_flow_layer_acceleration_is_the_time_derivative():
