@@ -101,8 +101,8 @@ def run_batch(path: str, out: Path | None, overrides: list[str], runs: int,
     out = out or Path("results") / f"{base.name}-runs"
     k, _, _ = scenario.build(base)
     width = k.manifest["batch_runs"] if "batch" in k.functions else 1
-    bar = runner.progress_bar(runs * (round(base.data["time"]["duration"]
-                                            / base.data["time"]["dt"])))
+    bar = runner.progress_bar(runs * round(base.data["time"]["duration"]
+                                           / base.data["time"]["dt"]), k.mode)
     summaries: list[dict[str, Any]] = []
     errors: list[np.ndarray] = []
     start = time.perf_counter()

@@ -11,7 +11,10 @@ import numpy as np
 from agdi import figures, metrics, results, scenario, simulate
 from agdi.errors import SimulationStoppedError
 
-PROGRESS_MIN_STEPS = 100_000  # below this a run takes well under a few seconds
+# Measured cost of a step (docs/performance.md), to show a progress bar only for runs that
+# take more than a couple of seconds.
+US_PER_STEP = {"compiled": 3.0, "vm": 40.0}
+PROGRESS_MIN_S = 2.0
 
 
 def trajectory_arrays(run: simulate.Run, names: list[str]) -> dict[str, np.ndarray]:
@@ -30,8 +33,9 @@ def trajectory_arrays(run: simulate.Run, names: list[str]) -> dict[str, np.ndarr
     return out
 
 
-def progress_bar(total: int) -> Any:
-    if total < PROGRESS_MIN_STEPS:
+def progress_bar(total: int, mode: str) -> Any:
+    """A tqdm bar over `total` steps when the run should take more than PROGRESS_MIN_S."""
+    if total * US_PER_STEP[mode] * 1e-6 < PROGRESS_MIN_S:
         return None
     from tqdm import tqdm
 
@@ -52,7 +56,7 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
     kernels, inputs, facts = scenario.build(sc)
     out = out or Path("results") / sc.name
     names = kernels.manifest["z"]
-    bar = progress_bar(inputs.reference.shape[0] - 1)
+    bar = progress_bar(inputs.reference.shape[0] - 1, kernels.mode)
     run = simulate.run(kernels, inputs, progress=bar.update if bar else None)
     if bar is not None:
         bar.close()
