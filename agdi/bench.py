@@ -98,7 +98,7 @@ def _truncated(inputs: simulate.Inputs, steps: int) -> simulate.Inputs:
     return simulate.Inputs(**{**inputs.__dict__, "reference": inputs.reference[:steps + 1]})
 
 
-def lambdify_us(inputs: simulate.Inputs, steps: int, repeats: int) -> float:
+def lambdify_us(structure: str, inputs: simulate.Inputs, steps: int, repeats: int) -> float:
     """The layers lambdified by SymPy, composed and stepped in Python (the same loop)."""
     from derive import closed_loop
     from derive.layers import NumpyBackend
@@ -109,14 +109,14 @@ def lambdify_us(inputs: simulate.Inputs, steps: int, repeats: int) -> float:
         z = inputs.z0.copy()
         for k in range(steps):
             if k % inputs.steps_per_sample == 0:
-                z = closed_loop.sample(bk, z, inputs.reference[k], inputs.gains, inputs.loop,
-                                       inputs.p_ctrl)
-            z = closed_loop.advance(bk, z, k * inputs.dt, inputs.dt, inputs.loop, inputs.env,
-                                    inputs.p_plant)
+                z = closed_loop.sample(bk, structure, z, inputs.reference[k], inputs.gains,
+                                       inputs.loop, inputs.p_ctrl)
+            z = closed_loop.advance(bk, structure, z, k * inputs.dt, inputs.dt, inputs.loop,
+                                    inputs.env, inputs.p_plant)
 
-    closed_loop.advance(bk, inputs.z0, 0.0, inputs.dt, inputs.loop, inputs.env,
+    closed_loop.advance(bk, structure, inputs.z0, 0.0, inputs.dt, inputs.loop, inputs.env,
                         inputs.p_plant)  # lambdify every layer before timing
-    closed_loop.sample(bk, inputs.z0, inputs.reference[0], inputs.gains, inputs.loop,
+    closed_loop.sample(bk, structure, inputs.z0, inputs.reference[0], inputs.gains, inputs.loop,
                        inputs.p_ctrl)
     return _median_us(loop, steps, repeats)
 
@@ -183,7 +183,8 @@ def bench(quick: bool) -> dict[str, Any]:
     steps = {"lambdify": 100 if quick else 1000, "casadi_vm": 2000 if quick else 20000,
              "compiled": 20000 if quick else 60000, "c_loop": 20000 if quick else 60000}
     us = {
-        "lambdify": lambdify_us(inputs, steps["lambdify"], repeats),
+        "lambdify": lambdify_us(compiled.manifest["structure"], inputs, steps["lambdify"],
+                                repeats),
         "casadi_vm": runtime_us(vm, inputs, steps["casadi_vm"], repeats),
         "compiled": runtime_us(compiled, inputs, steps["compiled"], repeats),
         "c_loop": c_loop_us(compiled, inputs, steps["c_loop"], repeats),

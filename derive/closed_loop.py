@@ -117,14 +117,16 @@ def _part(bk: Backend, z: Any, name: str) -> Any:
     return bk.take(z, list(SLICES[name]))
 
 
-def sample(bk: Backend, z: Any, ref_o: Any, gains: Any, loop: Any, p_ctrl: Any) -> Any:
+def sample(bk: Backend, structure: str, z: Any, ref_o: Any, gains: Any, loop: Any,
+           p_ctrl: Any) -> Any:
     """One controller sample: the new z (held command, controller states, diagnostics)."""
-    L = layers()
+    L, C = layers(), controller.layers(structure)
     x, delta = _part(bk, z, "x"), _part(bk, z, "delta")
-    outer = controller.outer_control(bk, x, delta, ref_o, _part(bk, z, "cs_o"), gains, p_ctrl)
-    cmd = bk.call(L["command"], x=x, u_o=outer["u"], filter=_part(bk, z, "filter"), loop=loop)
-    inner = controller.inner_control(bk, x, delta, cmd["ref_i"], _part(bk, z, "cs_i"), gains,
+    outer = controller.outer_control(bk, C, x, delta, ref_o, _part(bk, z, "cs_o"), gains,
                                      p_ctrl)
+    cmd = bk.call(L["command"], x=x, u_o=outer["u"], filter=_part(bk, z, "filter"), loop=loop)
+    inner = controller.inner_control(bk, C, x, delta, cmd["ref_i"], _part(bk, z, "cs_i"),
+                                     gains, p_ctrl)
     new = bk.call(L["update"], filter=_part(bk, z, "filter"),
                   accel=bk.take(cmd["ref_i"], [4, 5]), cs_i=_part(bk, z, "cs_i"),
                   cs_i_dot=inner["cs_dot"], cs_o=_part(bk, z, "cs_o"), cs_o_dot=outer["cs_dot"],
@@ -135,9 +137,11 @@ def sample(bk: Backend, z: Any, ref_o: Any, gains: Any, loop: Any, p_ctrl: Any) 
                       new["cs_o_next"], diag)
 
 
-def advance(bk: Backend, z: Any, t: Any, dt: Any, loop: Any, env: Any, p: Any) -> Any:
+def advance(bk: Backend, structure: str, z: Any, t: Any, dt: Any, loop: Any, env: Any,
+            p: Any) -> Any:
     """Classical RK4 over dt of the plant and gimbal, the command held, in the water `env`."""
-    plant, flow, servo = controller.layers()["plant"], layers()["flow"], layers()["actuator"]
+    plant = controller.layers(structure)["plant"]
+    flow, servo = layers()["flow"], layers()["actuator"]
     cmd = _part(bk, z, "delta_cmd")
     g = bk.take(p, [parameter_names().index("g")])
 

@@ -42,11 +42,12 @@ GAIN_NAMES: tuple[str, ...] = tuple(dict.fromkeys(g for port in GAIN_PORTS.value
 
 
 @cache
-def layers() -> dict[str, Layer]:
-    """Every layer of the plant and both loops, by name (derived once per process)."""
+def layers(structure: str) -> dict[str, Layer]:
+    """Every layer of the plant and both loops of a model structure, by name (derived once
+    per process and structure)."""
     built = [
-        eom.plant_layer(), eom.mass_matrix_layer(),
-        inner_loop.model_layer(), inner_loop.constraint_layer(),
+        eom.plant_layer(structure), eom.mass_matrix_layer(),
+        inner_loop.model_layer(structure), inner_loop.constraint_layer(),
         inverse.inverse_layer("inner_inverse"), inner_loop.reference_rate_layer(),
         inner_loop.null_control_layer(), sliding.sliding_layer("inner_sliding", order=2),
         outer_loop.kinematics_layer(), outer_loop.constraint_layer(),
@@ -64,14 +65,13 @@ def _gains(bk: Backend, gains: Any, layer: str) -> Any:
     return bk.take(gains, [GAIN_NAMES.index(g) for g in GAIN_PORTS[layer]])
 
 
-def inner_control(bk: Backend, x: Any, delta: Any, ref: Any, cs: Any, gains: Any,
-                  p: Any) -> dict[str, Any]:
+def inner_control(bk: Backend, L: dict[str, Layer], x: Any, delta: Any, ref: Any, cs: Any,
+                  gains: Any, p: Any) -> dict[str, Any]:
     """Inner AGDI (61): gimbal command u_i* and the rates of the inner controller states.
 
     ref = [theta_d, psi_d] and their first and second derivatives (command filter);
-    cs = INNER_STATES; delta = measured gimbal angles (for B_r-dot).
+    cs = INNER_STATES; delta = measured gimbal angles (for B_r-dot); L = layers(structure).
     """
-    L = layers()
     x_r, x_rd = bk.take(x, [10, 11]), bk.take(cs, [0, 1])
     nu, c_hat, xi_int = bk.take(cs, [2]), bk.take(cs, [3]), bk.take(cs, [4])
     model = bk.call(L["inner_model"], x=x, delta=delta, x_rd=x_rd, p=p,
@@ -96,13 +96,12 @@ def inner_control(bk: Backend, x: Any, delta: Any, ref: Any, cs: Any, gains: Any
             "A": con["A"], "B": con["B"], "delta_scale": inv["delta"]}
 
 
-def outer_control(bk: Backend, x: Any, delta: Any, ref: Any, cs: Any, gains: Any,
-                  p: Any) -> dict[str, Any]:
+def outer_control(bk: Backend, L: dict[str, Layer], x: Any, delta: Any, ref: Any, cs: Any,
+                  gains: Any, p: Any) -> dict[str, Any]:
     """Outer AGDI (67): attitude increments u_o* = [dtheta_d, dpsi_d] and controller rates.
 
     ref = [y_d, z_d] and their first and second derivatives; cs = OUTER_STATES.
     """
-    L = layers()
     nu, c_hat, xi_int = bk.take(cs, [0]), bk.take(cs, [1]), bk.take(cs, [2])
     still_water = bk.vertcat(*[0.0] * 6)  # the controller's model knows no current
     x_dot = bk.call(L["plant"], x=x, delta=delta, p=p, flow=still_water)["x_dot"]

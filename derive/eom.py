@@ -15,7 +15,16 @@ from derive.hydrodynamics import added_mass_matrix, external_forces
 from derive.kinematics import eta_dot
 from derive.layers import Layer
 from derive.rigid_body import rigid_body_coriolis, rigid_body_mass_matrix
-from derive.symbols import DELTA, FLOW, MINV, PARAM, PLANT_PARAMETERS, STATE, parameter_vector
+from derive.symbols import (
+    DELTA,
+    FLOW,
+    MINV,
+    PARAM,
+    PLANT_PARAMETERS,
+    RING_WING,
+    STATE,
+    parameter_vector,
+)
 
 
 def mass_matrix() -> sp.Matrix:
@@ -23,30 +32,30 @@ def mass_matrix() -> sp.Matrix:
     return rigid_body_mass_matrix() + added_mass_matrix()
 
 
-def generalized_force(with_flow: bool = False) -> sp.Matrix:
+def generalized_force(with_flow: bool = False, structure: str = RING_WING) -> sp.Matrix:
     """f = tau - C_RB(nu) nu, so that M nu_dot = f (in moving water with `with_flow`)."""
-    return external_forces(with_flow) - rigid_body_coriolis()
+    return external_forces(with_flow, structure) - rigid_body_coriolis()
 
 
-def nu_dot(with_flow: bool = False) -> sp.Matrix:
+def nu_dot(with_flow: bool = False, structure: str = RING_WING) -> sp.Matrix:
     """Body accelerations M^-1 f, with M^-1 as the symbols MINV."""
-    return MINV * generalized_force(with_flow)
+    return MINV * generalized_force(with_flow, structure)
 
 
-def state_derivative(with_flow: bool = False) -> sp.Matrix:
+def state_derivative(with_flow: bool = False, structure: str = RING_WING) -> sp.Matrix:
     """The 12-state plant x_dot(x, delta, p[, flow]), state order of derive/symbols.STATE.
 
     nu is the velocity over ground (what a DVL in bottom lock measures), so the kinematics
     (1) integrate it directly; the hydrodynamics see the velocity through the water.
     """
-    return sp.Matrix.vstack(eta_dot(), nu_dot(with_flow))
+    return sp.Matrix.vstack(eta_dot(), nu_dot(with_flow, structure))
 
 
-def plant_layer() -> Layer:
+def plant_layer(structure: str = RING_WING) -> Layer:
     """The plant x' = f(x, delta, p, flow) as a layer; flow = NED water velocity, acceleration."""
     return Layer("plant", {"x": sp.Matrix(STATE), "delta": sp.Matrix(DELTA),
                            "p": parameter_vector(), "flow": FLOW},
-                 {"x_dot": state_derivative(with_flow=True)})
+                 {"x_dot": state_derivative(with_flow=True, structure=structure)})
 
 
 def mass_matrix_layer() -> Layer:

@@ -20,7 +20,7 @@ import casadi as ca
 
 from derive import closed_loop, controller, environment
 from derive.layers import CasadiBackend
-from derive.symbols import PLANT_PARAMETERS, STATE, parameter_names
+from derive.symbols import PLANT_PARAMETERS, STATE, STRUCTURES, parameter_names
 
 DERIVE_DIR = Path(__file__).resolve().parent
 N_STATE, N_DELTA, N_REF = len(STATE), 2, 6
@@ -63,10 +63,10 @@ def _function(name: str, inputs: dict[str, ca.SX], outputs: dict[str, ca.SX]) ->
 
 def build_kernels(vehicle: str, structure: str) -> KernelSet:
     """Compose the layers into the runtime kernels of a thrust-vectored ring-wing vehicle."""
-    if structure != "thrust_vector_ring_wing":
-        raise ValueError(f"vehicle structure {structure!r}; allowed: 'thrust_vector_ring_wing'")
+    if structure not in STRUCTURES:
+        raise ValueError(f"vehicle structure {structure!r}; allowed: {', '.join(STRUCTURES)}")
     bk = CasadiBackend()
-    L = controller.layers()
+    L = controller.layers(structure)
     pre = f"agdi_{vehicle}_"
     n_p, n_plant = len(parameter_names()), len(PLANT_PARAMETERS)
     n_g = len(controller.GAIN_NAMES)
@@ -88,15 +88,16 @@ def build_kernels(vehicle: str, structure: str) -> KernelSet:
     ]
     for name, law, n_cs in loops:
         ref, cs = ca.SX.sym("ref", N_REF), ca.SX.sym("cs", n_cs)
-        out = law(bk, x, delta, ref, cs, gains, p)
+        out = law(bk, L, x, delta, ref, cs, gains, p)
         functions.append(_function(
             pre + name, {"x": x, "delta": delta, "ref": ref, "cs": cs, "gains": gains, "p": p},
             {k: out[k] for k in ("u", "cs_dot", "s", "xi", "A", "B", "delta_scale")}))
-    functions.extend(step_kernels(bk, pre, n_p, n_g))
+    functions.extend(step_kernels(bk, structure, pre, n_p, n_g))
     return KernelSet(vehicle, structure, tuple(functions))
 
 
-def step_kernels(bk: CasadiBackend, pre: str, n_p: int, n_g: int) -> list[ca.Function]:
+def step_kernels(bk: CasadiBackend, structure: str, pre: str, n_p: int, n_g: int
+                 ) -> list[ca.Function]:
     """The controller sample, the RK4 advance, and the closed-loop step that joins them.
 
     step: at a sample (sample = 1) the controller, then RK4 over dt. The controller branch
@@ -109,12 +110,13 @@ def step_kernels(bk: CasadiBackend, pre: str, n_p: int, n_g: int) -> list[ca.Fun
           "env": ca.SX.sym("env", n_env), "p": ca.SX.sym("p", n_p),
           "t": ca.SX.sym("t"), "dt": ca.SX.sym("dt")}
     sample = _function(pre + "sample", {k: sx[k] for k in ("z", "ref", "gains", "loop", "p")},
-                       {"z_sampled": closed_loop.sample(bk, sx["z"], sx["ref"], sx["gains"],
-                                                        sx["loop"], sx["p"])})
+                       {"z_sampled": closed_loop.sample(bk, structure, sx["z"], sx["ref"],
+                                                        sx["gains"], sx["loop"], sx["p"])})
     advance = _function(pre + "advance",
                         {k: sx[k] for k in ("z", "t", "dt", "loop", "env", "p")},
-                        {"z_next": closed_loop.advance(bk, sx["z"], sx["t"], sx["dt"], sx["loop"],
-                                                  sx["env"], sx["p"])})
+                        {"z_next": closed_loop.advance(bk, structure, sx["z"], sx["t"],
+                                                       sx["dt"], sx["loop"], sx["env"],
+                                                       sx["p"])})
     mx = {k: ca.MX.sym(k, v.shape[0]) for k, v in sx.items()}
     flag, p_ctrl = ca.MX.sym("sample"), ca.MX.sym("p_ctrl", n_p)
     sampled = sample(mx["z"], mx["ref"], mx["gains"], mx["loop"], p_ctrl)

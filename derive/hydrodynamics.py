@@ -18,7 +18,22 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.kinematics import T1
-from derive.symbols import DELTA, FLOW, NU, PARAM, delta_psi, delta_theta, p, q, r, u, v, w
+from derive.symbols import (
+    DELTA,
+    FLOW,
+    NU,
+    PARAM,
+    RING_WING,
+    STRUCTURES,
+    delta_psi,
+    delta_theta,
+    p,
+    q,
+    r,
+    u,
+    v,
+    w,
+)
 
 P = PARAM
 
@@ -93,15 +108,24 @@ def gimbal_axis() -> sp.Matrix:
     ])
 
 
-def thrust_forces() -> sp.Matrix:
-    """Thrust T_p along the gimbal axis at the gimbal point [x_R, 0, 0], plus propeller torque."""
-    tau = force_at(sp.Matrix([P["x_R"], 0, 0]), P["T_p"] * gimbal_axis())
+def thrust_forces(structure: str = RING_WING) -> sp.Matrix:
+    """Thrust T_p and the propeller torque K_prop.
+
+    Ring-wing vehicle: along the gimbal axis, at the gimbal point [x_R, 0, 0].
+    Fins: along the body axis (a fixed propeller on the axis makes no moment).
+    """
+    if structure not in STRUCTURES:
+        raise ValueError(f"structure {structure!r}; allowed: {', '.join(STRUCTURES)}")
+    axis = gimbal_axis() if structure == RING_WING else sp.Matrix([1, 0, 0])
+    tau = force_at(sp.Matrix([P["x_R"], 0, 0]), P["T_p"] * axis)
     tau[3] += P["K_prop"]
     return tau
 
 
 def ring_wing_forces() -> sp.Matrix:
-    """Lift of the ring-wing, which turns with the gimbal (paper, Section II).
+    """Lift of the tail surface that turns with the deflections: the MBARI ring-wing on the
+    gimbal (paper, Section II), or the REMUS fins (delta_theta the stern planes, positive
+    nose up; delta_psi the rudder, positive nose to port).
 
     At its centre of pressure [x_w, 0, 0] the local velocity is v + omega x r_w =
     [u, v + r x_w, w - q x_w]. Its angles of attack relative to the wing axis are
@@ -146,19 +170,20 @@ def flow_acceleration_forces() -> sp.Matrix:
     return added_mass_matrix() * nu_c_dot + froude_krylov
 
 
-def external_forces(with_flow: bool = False) -> sp.Matrix:
+def external_forces(with_flow: bool = False, structure: str = RING_WING) -> sp.Matrix:
     """Sum of (2)-(7)'s right-hand sides except the added-mass acceleration terms.
 
     with_flow: the plant in moving water (inputs FLOW); without, still water (the
     controller's model, and the printed equations).
     """
     hydro = added_mass_coriolis() + viscous_forces() + ring_wing_forces()
-    rest = restoring_forces() + thrust_forces()
+    rest = restoring_forces() + thrust_forces(structure)
     if not with_flow:
         return hydro + rest
     return hydro.xreplace(relative_velocity()) + rest + flow_acceleration_forces()
 
 
-def control_derivative() -> sp.Matrix:
+def control_derivative(structure: str = RING_WING) -> sp.Matrix:
     """d(external forces)/d(delta) at delta = 0: the 6x2 control effectiveness."""
-    return sp.simplify(external_forces().jacobian(DELTA).subs({d: 0 for d in DELTA}))
+    forces = external_forces(structure=structure)
+    return sp.simplify(forces.jacobian(DELTA).subs({d: 0 for d in DELTA}))

@@ -17,6 +17,7 @@ from derive.symbols import (
     DELTA,
     MINV,
     PARAM,
+    RING_WING,
     STATE,
     d_dt,
     parameter_vector,
@@ -25,6 +26,7 @@ from derive.symbols import (
     q,
     r,
     theta,
+    u,
 )
 
 X_I = sp.Matrix([theta, psi])
@@ -50,33 +52,40 @@ def D(a: sp.Expr, b: sp.Expr) -> sp.Matrix:
     return sp.diag(a, b)
 
 
-def attitude_rate_model() -> tuple[sp.Matrix, sp.Matrix]:
+def attitude_rate_model(structure: str = RING_WING) -> tuple[sp.Matrix, sp.Matrix]:
     """A_r and B_r of (10) from the full model: the q, r rows of M^-1 f, affine in delta.
 
     The thrust force is exact in sin/cos; A_r is the q_dot, r_dot rows at delta = 0 and
     B_r their derivative with respect to delta at delta = 0 (the ring-wing part makes it
     speed-dependent). No accelerations remain: the full mass matrix has been inverted.
     """
-    f0 = generalized_force().subs({d: 0 for d in DELTA})
+    f0 = generalized_force(structure=structure).subs({d: 0 for d in DELTA})
     rows = MINV[4:6, :]
-    return rows * f0, rows * control_derivative()
+    return rows * f0, rows * control_derivative(structure)
 
 
-def printed_B_r() -> sp.Matrix:
-    """B_r as printed under (10): diag(-T_p x_R / (J_y - M_qdot), T_p x_R / (J_z - N_rdot))."""
+def printed_B_r(structure: str = RING_WING) -> sp.Matrix:
+    """B_r as printed under (10): diag(-T_p x_R / (J_y - M_qdot), T_p x_R / (J_z - N_rdot)).
+
+    For the fins, the same form with their own direct moments: the fin lift
+    k u^2 delta at x_w, k = rho/2 S_w CLa_w (the printed form assumes the thrust moment).
+    """
     P = PARAM
-    return sp.diag(-P["T_p"] * P["x_R"] / (P["J_y"] - P["M_qdot"]),
-                   P["T_p"] * P["x_R"] / (P["J_z"] - P["N_rdot"]))
+    if structure == RING_WING:
+        arm = P["T_p"] * P["x_R"]
+    else:
+        arm = sp.Rational(1, 2) * P["rho"] * P["S_w"] * P["CLa_w"] * u**2 * P["x_w"]
+    return sp.diag(-arm / (P["J_y"] - P["M_qdot"]), arm / (P["J_z"] - P["N_rdot"]))
 
 
-def model_layer() -> Layer:
+def model_layer(structure: str = RING_WING) -> Layer:
     """The controller's model: A_r at x_r and at x_rd (for (26), (28)), B_r and B_r-dot.
 
     B_r-dot is the chain rule along the model, with the measured gimbal angles as input.
     Also returns the printed diagonal B_r, selectable in the controller.
     """
-    A_r, B_r = attitude_rate_model()
-    rates = dict(zip(STATE, state_derivative(), strict=True))
+    A_r, B_r = attitude_rate_model(structure)
+    rates = dict(zip(STATE, state_derivative(structure=structure), strict=True))
     B_r_dot = d_dt(B_r, rates)
     printed = sp.Symbol("printed_B_r", real=True)
     return Layer(
@@ -84,9 +93,9 @@ def model_layer() -> Layer:
         {"x": STATE_COL, "delta": DELTA_COL, "x_rd": X_RD, "p": parameter_vector(),
          "gains": sp.Matrix([printed])},
         {"A_r": A_r, "A_r_d": A_r.xreplace({q: X_RD[0], r: X_RD[1]}),
-         "B_r": vec((1 - printed) * B_r + printed * printed_B_r()),
-         "B_r_dot": vec((1 - printed) * B_r_dot), "B_r_derived": vec(B_r),
-         "B_r_printed": vec(printed_B_r())},
+         "B_r": vec((1 - printed) * B_r + printed * printed_B_r(structure)),
+         "B_r_dot": vec((1 - printed) * B_r_dot + printed * d_dt(printed_B_r(structure), rates)),
+         "B_r_derived": vec(B_r), "B_r_printed": vec(printed_B_r(structure))},
     )
 
 

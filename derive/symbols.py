@@ -76,6 +76,13 @@ PLANT_PARAMETERS: tuple[tuple[str, str], ...] = (
 
 PARAM = {name: sp.Symbol(name, real=True) for name, _ in PLANT_PARAMETERS}
 
+# Model structures: how the two deflections act. Both have a lifting surface at the tail
+# that turns with them (the MBARI ring-wing, the REMUS fins: x_w, S_w, CLa_w); only the
+# thrust differs. The MBARI vehicle is the default of every derivation function.
+RING_WING = "thrust_vector_ring_wing"  # propeller and ring-wing on the double gimbal
+FINS = "fixed_thrust_fins"             # propeller fixed on the axis, the fins deflect
+STRUCTURES = (RING_WING, FINS)
+
 # Inverse of the 6x6 mass matrix, entered as symbols: it is a function of the parameters
 # only, so the runtime evaluates it once per parameter set (kernel `mass_inverse`) instead
 # of solving a 6x6 system at every step. derive/eom.py states the identity it must satisfy.

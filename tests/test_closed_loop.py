@@ -28,6 +28,7 @@ def test_step_kernel_matches_sympy_numerics():
     sc = scenario.load(ROOT / "scenarios" / "helix.toml", ["time.duration=10",
                                                             "time.transient=1"])
     kernels, inp, _ = scenario.build(sc)
+    structure = kernels.manifest["structure"]
     bk = NumpyBackend()
     rng = np.random.default_rng(5)
     f = kernels.functions["step"]
@@ -36,9 +37,9 @@ def test_step_kernel_matches_sympy_numerics():
         z[:12] += rng.uniform(-0.1, 0.1, 12)
         z[12:16] = rng.uniform(-0.1, 0.1, 4)
         t = 3.0
-        want = closed_loop.sample(bk, z, inp.reference[60], inp.gains, inp.loop,
+        want = closed_loop.sample(bk, structure, z, inp.reference[60], inp.gains, inp.loop,
                                   inp.p_ctrl) if sample else z
-        want = closed_loop.advance(bk, want, t, inp.dt, inp.loop, inp.env, inp.p_plant)
+        want = closed_loop.advance(bk, structure, want, t, inp.dt, inp.loop, inp.env, inp.p_plant)
         got = np.asarray(f(z, t, sample, inp.dt, inp.reference[60], inp.gains, inp.loop,
                            inp.env, inp.p_plant, inp.p_ctrl)).ravel()
         scale = np.maximum(np.abs(want), 1.0)

@@ -57,7 +57,7 @@ def test_compiled_matches_sympy_numerics(compiled, p):
     can be a near-cancellation of much larger terms, as B_o = -(2 e^T D (N - x_od') + c_3 xi))."""
     bk = NumpyBackend()
     rng = np.random.default_rng(RNG_SEED)
-    L = controller.layers()
+    L = controller.layers(compiled.manifest["structure"])
     f = compiled.functions
     got: dict[str, list] = {}
     want: dict[str, list] = {}
@@ -70,11 +70,11 @@ def test_compiled_matches_sympy_numerics(compiled, p):
         a = random_inputs(rng)
         plant = bk.call(L["plant"], x=a["x"], delta=a["delta"], p=p, flow=a["flow"])["x_dot"]
         record("plant", f["plant"](a["x"], a["delta"], p, a["flow"]), plant)
-        inner = controller.inner_control(bk, a["x"], a["delta"], a["ref"], a["cs_i"],
+        inner = controller.inner_control(bk, L, a["x"], a["delta"], a["ref"], a["cs_i"],
                                          a["gains"], p)
         c_inner = f["inner"](x=a["x"], delta=a["delta"], ref=a["ref"], cs=a["cs_i"],
                              gains=a["gains"], p=p)
-        outer = controller.outer_control(bk, a["x"], a["delta"], a["ref_o"], a["cs_o"],
+        outer = controller.outer_control(bk, L, a["x"], a["delta"], a["ref_o"], a["cs_o"],
                                          a["gains"], p)
         c_outer = f["outer"](x=a["x"], delta=a["delta"], ref=a["ref_o"], cs=a["cs_o"],
                              gains=a["gains"], p=p)
@@ -91,7 +91,8 @@ def test_compiled_matches_sympy_numerics(compiled, p):
 def test_mass_inverse_inverts_the_mass_matrix(compiled, p):
     """agdi_<v>_mass_inverse(p) times the derived mass matrix is the identity."""
     n_plant = len(compiled.manifest["plant_parameters"])
-    M = NumpyBackend().call(controller.layers()["mass_matrix"], p=p[:n_plant])["M"]
+    layer = controller.layers(compiled.manifest["structure"])["mass_matrix"]
+    M = NumpyBackend().call(layer, p=p[:n_plant])["M"]
     assert_close(M.reshape(6, 6) @ p[n_plant:].reshape(6, 6), np.eye(6), rtol=1e-12)
 
 

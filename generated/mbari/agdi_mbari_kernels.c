@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 655c89ca38e06ee4097eb57f09cc106c393fa2d56a353d30bb27e1279f49bcdc
+ * derivation sources sha256: 012f1daac3738506a81a7deb257b1fc90c6219adf64ac95ccb11401077712eb1
  * agdi_mbari_mass_inverse: 576 instructions
  * agdi_mbari_plant: 619 instructions
  * agdi_mbari_inner: 4099 instructions
