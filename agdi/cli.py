@@ -27,8 +27,9 @@ def _vehicle(args: argparse.Namespace) -> int:
     print(f"vehicle {veh.name} (structure {veh.structure}), kernels: {k.mode}")
     for name in manifest["plant_parameters"]:
         print(f"  {name:8s} {veh.params[name]: .6g}")
-    print(f"  hull volume {veh.estimated['volume']:.4f} m^3, CB {veh.estimated['origin_s']:.4f} m "
-          "from the nose")
+    if veh.estimated:  # a vehicle whose coefficients are estimated from its hull
+        print(f"  hull volume {veh.estimated['volume']:.4f} m^3, CB "
+              f"{veh.estimated['origin_s']:.4f} m from the nose")
     p = kernels.parameter_vector(k, veh.params)
     print(f"  open-loop cruise speed, gimbal centred: {openloop.cruise_speed(k, p):.4f} m/s")
     return 0

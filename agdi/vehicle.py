@@ -37,6 +37,25 @@ SCHEMA: dict[str, Any] = {
 }
 REQUIRED = ("name", "structure", "environment", "table1", "hull", "hydrodynamics", "ring_wing",
             "mass_properties", "propulsion")
+RING_WING, FINS = "thrust_vector_ring_wing", "fixed_thrust_fins"
+
+# A vehicle with fins gives its coefficients directly (Prestero's REMUS tables).
+FINS_SCHEMA: dict[str, Any] = {
+    "name": str, "structure": str, "description": str,
+    "environment": {"rho": float, "g": float},
+    "mass_properties": {"mass": float, "J_x": float, "J_y": float, "J_z": float, "x_g": float,
+                        "y_g": float, "z_g": float, "buoyancy": float},
+    "added_mass": dict.fromkeys(("X_udot", "Y_vdot", "Z_wdot", "K_pdot", "M_qdot", "N_rdot",
+                                 "M_wdot", "N_vdot"), float),
+    "crossflow_drag": dict.fromkeys(("X_uu", "Y_vv", "Z_ww", "Y_rr", "Z_qq", "M_ww", "N_vv",
+                                     "M_qq", "N_rr", "K_pp"), float),
+    "fins": {"x_fin": float, "lift": float},
+    "body_lift": dict.fromkeys(("Y_uvl", "Z_uwl", "M_uwl", "N_uvl"), float),
+    "propulsion": {"X_prop": float, "K_prop": float},
+    "limits": {"max_deflection_deg": float, "fin_rate_limit_deg_s": float},
+    "coefficients": {},
+}
+FINS_REQUIRED = tuple(k for k in FINS_SCHEMA if k not in ("description", "coefficients"))
 
 
 @dataclass(frozen=True)
@@ -116,8 +135,28 @@ def load_vehicle(name_or_path: str, plant_parameter_names: list[str]) -> Vehicle
     return vehicle_from_table(read_vehicle_file(name_or_path), plant_parameter_names)
 
 
+def fins_parameters(data: dict[str, Any]) -> dict[str, float]:
+    """Plant parameters of a vehicle with fins from its checked table.
+
+    The fin lift k = rho/2 S_w CLa_w enters the model as the tail-surface lift at x_w; the
+    propeller thrust is T_p along the axis (no moment arm: x_R = 0 is unused).
+    """
+    env, mp = data["environment"], data["mass_properties"]
+    return {
+        "rho": env["rho"], "g": env["g"], "m": mp["mass"], "J_x": mp["J_x"],
+        "J_y": mp["J_y"], "J_z": mp["J_z"], "x_g": mp["x_g"], "y_g": mp["y_g"],
+        "z_g": mp["z_g"], "x_b": 0.0, "y_b": 0.0, "z_b": 0.0, "B": mp["buoyancy"],
+        **data["added_mass"], **data["crossflow_drag"], **data["body_lift"],
+        "x_w": data["fins"]["x_fin"], "S_w": 2.0 * data["fins"]["lift"] / env["rho"],
+        "CLa_w": 1.0, "T_p": data["propulsion"]["X_prop"], "x_R": 0.0,
+        "K_prop": data["propulsion"]["K_prop"],
+    }
+
+
 def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: list[str]) -> Vehicle:
     """Check a vehicle table and evaluate its parameters for the kernels."""
+    if raw.get("structure") == FINS:
+        return _fins_vehicle(raw, plant_parameter_names)
     schema = {**SCHEMA, "coefficients": dict.fromkeys(plant_parameter_names, float)}
     data = check_table(raw, schema, "")
     where = f"vehicle {raw['name']}"
@@ -144,4 +183,27 @@ def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: list[str]) ->
         max_deflection_rad=math.radians(data["table1"]["max_deflection_deg"]),
         gimbal_rate_limit_rad_s=math.radians(data["propulsion"]["gimbal_rate_limit_deg_s"]),
         estimated=est,
+    )
+
+
+def _fins_vehicle(raw: dict[str, Any], plant_parameter_names: list[str]) -> Vehicle:
+    schema = {**FINS_SCHEMA, "coefficients": dict.fromkeys(plant_parameter_names, float)}
+    data = check_table(raw, schema, "")
+    where = f"vehicle {raw['name']}"
+    for key in FINS_REQUIRED:
+        if key not in data:
+            raise UserError(f"{where}: missing {key!r}")
+        if isinstance(FINS_SCHEMA[key], dict):
+            missing = sorted(set(FINS_SCHEMA[key]) - set(data[key]))
+            if missing:
+                raise UserError(f"{where}: [{key}] misses {', '.join(missing)}")
+    params = {**fins_parameters(data), **data.get("coefficients", {})}
+    if sorted(params) != sorted(plant_parameter_names):
+        raise UserError(f"{where}: structure {FINS!r} needs parameters "
+                        f"{sorted(set(plant_parameter_names) - set(params))}")
+    limits = data["limits"]
+    return Vehicle(
+        name=data["name"], structure=FINS, params={k: params[k] for k in plant_parameter_names},
+        max_deflection_rad=math.radians(limits["max_deflection_deg"]),
+        gimbal_rate_limit_rad_s=math.radians(limits["fin_rate_limit_deg_s"]),
     )

@@ -11,7 +11,7 @@ from pathlib import Path
 from derive import export
 
 # Vehicles whose kernels are generated, with their model structure.
-VEHICLES: dict[str, str] = {"mbari": "thrust_vector_ring_wing"}
+VEHICLES: dict[str, str] = {"mbari": "thrust_vector_ring_wing", "remus": "fixed_thrust_fins"}
 
 
 def generated_root() -> Path:

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 012f1daac3738506a81a7deb257b1fc90c6219adf64ac95ccb11401077712eb1
+ * derivation sources sha256: cd50a8f3c2b2e8498bca5eed91256433ecc262add73a1ec9737483b6065130a8
  * agdi_mbari_mass_inverse: 576 instructions
  * agdi_mbari_plant: 619 instructions
  * agdi_mbari_inner: 4099 instructions
