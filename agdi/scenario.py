@@ -200,6 +200,9 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
     rng = np.random.default_rng(d["seed"])
     fraction = d["perturbation"]["table1_variation"]
     plant = nominal
+    if fraction > 0 and "table1" not in raw:
+        raise UserError(f"perturbation.table1_variation is {fraction!r}; allowed: 0 for vehicle "
+                        f"{raw['name']!r}, whose file has no [table1] to vary")
     if fraction > 0:
         plant = vehicle.vehicle_from_table(perturbed_vehicle_table(raw, fraction, rng),
                                            man["plant_parameters"])

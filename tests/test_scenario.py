@@ -153,3 +153,13 @@ def test_unwritable_output_folder(tmp_path, capsys):
     assert main(["run", str(path), "--out", str(blocker / "out"), "--no-figures"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "cannot write" in err and "Traceback" not in err
+
+
+def test_remus_rejects_mbari_only_options(capsys):
+    """Table I variations and midbody sections belong to the MBARI file format: for REMUS
+    each is a one-line error with exit 2."""
+    remus = str(ROOT / "scenarios" / "remus-staircase.toml")
+    assert main(["run", remus, "--set", "perturbation.table1_variation=0.1"]) == 2
+    assert "no [table1] to vary" in capsys.readouterr().err
+    assert main(["run", remus, "--set", "vehicle_sections=[{length=1.0, mass=1.0}]"]) == 2
+    assert "unknown key 'midbody_sections'" in capsys.readouterr().err
