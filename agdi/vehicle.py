@@ -153,57 +153,53 @@ def fins_parameters(data: dict[str, Any]) -> dict[str, float]:
     }
 
 
+def _checked(raw: dict[str, Any], schema: dict[str, Any], required: tuple[str, ...],
+             names: list[str]) -> dict[str, Any]:
+    """The vehicle table checked against its format: known keys, required tables complete."""
+    data = check_table(raw, {**schema, "coefficients": dict.fromkeys(names, float)}, "")
+    where = f"vehicle {raw['name']}"
+    for key in required:
+        if key not in data:
+            raise UserError(f"{where}: missing {key!r}")
+        if isinstance(schema[key], dict):
+            missing = sorted(set(schema[key]) - set(data[key]))
+            if missing:
+                raise UserError(f"{where}: [{key}] misses {', '.join(missing)}")
+    return data
+
+
+def _complete(data: dict[str, Any], params: dict[str, float], names: list[str]
+              ) -> dict[str, float]:
+    """The parameters with the [coefficients] overrides, in manifest order, all present."""
+    params = {**params, **data.get("coefficients", {})}
+    if sorted(params) != sorted(names):
+        raise UserError(f"vehicle {data['name']}: structure {data['structure']!r} needs "
+                        f"parameters {sorted(set(names) - set(params))}")
+    return {k: params[k] for k in names}
+
+
 def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: list[str]) -> Vehicle:
     """Check a vehicle table and evaluate its parameters for the kernels."""
     if raw.get("structure") == FINS:
-        return _fins_vehicle(raw, plant_parameter_names)
-    schema = {**SCHEMA, "coefficients": dict.fromkeys(plant_parameter_names, float)}
-    data = check_table(raw, schema, "")
-    where = f"vehicle {raw['name']}"
-    for key in REQUIRED:
-        if key not in data:
-            raise UserError(f"{where}: missing {key!r}")
-        if isinstance(SCHEMA[key], dict):
-            missing = sorted(set(SCHEMA[key]) - set(data[key]))
-            if missing:
-                raise UserError(f"{where}: [{key}] misses {', '.join(missing)}")
+        data = _checked(raw, FINS_SCHEMA, FINS_REQUIRED, plant_parameter_names)
+        limits = data["limits"]
+        return Vehicle(
+            name=data["name"], structure=FINS,
+            params=_complete(data, fins_parameters(data), plant_parameter_names),
+            max_deflection_rad=math.radians(limits["max_deflection_deg"]),
+            gimbal_rate_limit_rad_s=math.radians(limits["fin_rate_limit_deg_s"]),
+        )
+    data = _checked(raw, SCHEMA, REQUIRED, plant_parameter_names)
     for i, sec in enumerate(data.get("midbody_sections", [])):
         if set(sec) != {"length", "mass"}:
-            raise UserError(f"{where}: midbody_sections[{i}] is {sec!r}; allowed: a table "
-                            "with length [m] and mass [kg]")
+            raise UserError(f"vehicle {data['name']}: midbody_sections[{i}] is {sec!r}; "
+                            "allowed: a table with length [m] and mass [kg]")
     sections = [Section(**s) for s in data.get("midbody_sections", [])]
     params, est = plant_parameters(insert_sections(data, sections))
-    params.update(data.get("coefficients", {}))
-    if sorted(params) != sorted(plant_parameter_names):
-        raise UserError(f"vehicle {data['name']}: structure {data['structure']!r} needs "
-                        f"parameters {sorted(set(plant_parameter_names) - set(params))}")
     return Vehicle(
         name=data["name"], structure=data["structure"],
-        params={k: params[k] for k in plant_parameter_names},
+        params=_complete(data, params, plant_parameter_names),
         max_deflection_rad=math.radians(data["table1"]["max_deflection_deg"]),
         gimbal_rate_limit_rad_s=math.radians(data["propulsion"]["gimbal_rate_limit_deg_s"]),
         estimated=est,
-    )
-
-
-def _fins_vehicle(raw: dict[str, Any], plant_parameter_names: list[str]) -> Vehicle:
-    schema = {**FINS_SCHEMA, "coefficients": dict.fromkeys(plant_parameter_names, float)}
-    data = check_table(raw, schema, "")
-    where = f"vehicle {raw['name']}"
-    for key in FINS_REQUIRED:
-        if key not in data:
-            raise UserError(f"{where}: missing {key!r}")
-        if isinstance(FINS_SCHEMA[key], dict):
-            missing = sorted(set(FINS_SCHEMA[key]) - set(data[key]))
-            if missing:
-                raise UserError(f"{where}: [{key}] misses {', '.join(missing)}")
-    params = {**fins_parameters(data), **data.get("coefficients", {})}
-    if sorted(params) != sorted(plant_parameter_names):
-        raise UserError(f"{where}: structure {FINS!r} needs parameters "
-                        f"{sorted(set(plant_parameter_names) - set(params))}")
-    limits = data["limits"]
-    return Vehicle(
-        name=data["name"], structure=FINS, params={k: params[k] for k in plant_parameter_names},
-        max_deflection_rad=math.radians(limits["max_deflection_deg"]),
-        gimbal_rate_limit_rad_s=math.radians(limits["fin_rate_limit_deg_s"]),
     )
