@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import numpy as np
@@ -78,11 +77,13 @@ def test_overwrite_in_place_is_identical(tmp_path):
 
 
 def test_long_run_is_decimated(tmp_path):
-    """150,000 samples render quickly (a loose guard against plotting every sample)."""
+    """150,000 samples are plotted as at most MAX_POINTS + 1 per line, first and last kept,
+    and still make valid figures."""
     data = synthetic_run(150_000, duration=1500.0)
-    start = time.perf_counter()
+    kept = figures._decimated(data)
+    assert len(kept["t"]) <= figures.MAX_POINTS + 1
+    assert kept["t"][0] == data["t"][0] and kept["t"][-1] == data["t"][-1]
     paths = write(tmp_path, data)
-    assert time.perf_counter() - start < 10.0
     assert all(p.read_bytes().startswith(PNG_MAGIC) for p in paths)
 
 
