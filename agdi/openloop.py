@@ -1,4 +1,9 @@
-"""Open-loop runs of the plant kernel with fixed gimbal angles (vehicle checks, no controller)."""
+"""Open-loop runs of the plant with fixed gimbal angles (vehicle checks, no controller).
+
+They use the generated RK4 step of the closed loop, `advance`, with the deflection held at
+its command (the servo then does not move) in still water: the same integrator as every
+closed-loop run, not a second one.
+"""
 
 from __future__ import annotations
 
@@ -10,35 +15,29 @@ from agdi.kernels import Kernels
 def simulate(kernels: Kernels, p: np.ndarray, x0: np.ndarray, delta: np.ndarray,
              dt: float, duration: float) -> tuple[np.ndarray, np.ndarray]:
     """RK4 of the plant x' = f(x, delta, p) with delta held; returns (t, states N x 12)."""
-    f = kernels.functions["plant"]
+    man = kernels.manifest
+    names = {n: i for i, n in enumerate(man["z"])}
     n = round(duration / dt)
-    out = np.empty((n + 1, 12))
-    out[0] = x0
-    x = np.array(x0, dtype=float)
-    xin = np.empty(12)
-    xdot = np.empty(12)
-    d = np.array(delta, dtype=float)
-    still_water = np.zeros(6)
+    z = np.zeros((n + 1, len(names)))
+    z[0, :12] = x0
+    z[:, [names["delta_theta"], names["delta_psi"]]] = delta
+    z[:, [names["delta_theta_cmd"], names["delta_psi_cmd"]]] = delta
+    loop = np.ones(len(man["loop"]))  # positive servo settings; the servo rate is zero here
+    env = np.zeros(len(man["env"]))
+    env[man["env"].index("wave_period")] = 1.0  # no wave (zero amplitude), a valid period
+    f = kernels.functions["advance"]
     buf, trigger = f.buffer()
-    buf.set_arg(0, memoryview(xin))
-    buf.set_arg(1, memoryview(d))
-    buf.set_arg(2, memoryview(p))
-    buf.set_arg(3, memoryview(still_water))
-    buf.set_res(0, memoryview(xdot))
-
-    def rate(state: np.ndarray) -> np.ndarray:
-        xin[:] = state
+    t_now, step = np.zeros(1), np.array([dt])
+    for name, arr in {"t": t_now, "dt": step, "loop": loop, "env": env,
+                      "p": np.ascontiguousarray(p, dtype=float)}.items():
+        buf.set_arg(f.index_in(name), memoryview(arr))
+    flat, nz = memoryview(z.reshape(-1)), z.shape[1]
+    for k in range(n):
+        t_now[0] = k * dt
+        buf.set_arg(f.index_in("z"), flat[k * nz:(k + 1) * nz])
+        buf.set_res(0, flat[(k + 1) * nz:(k + 2) * nz])
         trigger()
-        return xdot.copy()
-
-    for i in range(n):
-        k1 = rate(x)
-        k2 = rate(x + 0.5 * dt * k1)
-        k3 = rate(x + 0.5 * dt * k2)
-        k4 = rate(x + dt * k3)
-        x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-        out[i + 1] = x
-    return np.linspace(0.0, n * dt, n + 1), out
+    return np.arange(n + 1) * dt, z[:, :12].copy()
 
 
 def cruise_speed(kernels: Kernels, p: np.ndarray, duration: float = 300.0) -> float:
