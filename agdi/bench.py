@@ -3,7 +3,7 @@
 - lambdify: the same derived layers lambdified by SymPy and composed in a Python loop,
   what a SymPy user without CasADi would write (derive/layers.py NumpyBackend);
 - casadi_vm: the serialised CasADi functions on the virtual machine, driven like the runtime;
-- compiled: the runtime's own path (agdi/simulate.py on the compiled chunk kernel);
+- compiled: the runtime's own path (agdi/driver.py on the compiled chunk kernel);
 - c_loop: a small C driver, compiled here, calling the generated step N times: the limit.
 Every figure is the median of repeated runs on the same scenario (scenarios/helix.toml).
 Timings belong here, never in an asserted test.
@@ -21,12 +21,15 @@ from typing import Any
 
 import numpy as np
 
+from agdi import driver, scenario
 from agdi import kernels as kn
-from agdi import scenario, simulate
+from agdi.contract import Contract
 from agdi.results import write_json
 
 HELIX = Path(__file__).resolve().parent.parent / "scenarios" / "helix.toml"
 
+# A C driver calling the generated step N times: its argument list is written from the
+# step kernel's signature in the contract (c_driver), the rest is fixed.
 C_DRIVER = r"""
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,41 +41,37 @@ int PREFIXstep(const casadi_real** arg, casadi_real** res, casadi_int* iw, casad
 int PREFIXstep_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw,
                     casadi_int* sz_w);
 int PREFIXstep_checkout(void);
-/* inputs file: n_steps, every, nz, nref, then z0, dt, gains, loop, env, p_plant, p_ctrl
-   (sizes given as a header), then the reference table n_steps x nref */
+static double* read_array(FILE* f, long long n) {
+  double* a = malloc((n > 0 ? n : 1) * 8);
+  if (fread(a, 8, n, f) != (size_t)n) exit(2);
+  return a;
+}
+/* inputs file: n_steps, every, repeats, then each held input and the state, then the
+   per-step reference table (n_steps rows), in the order READS gives */
 int main(int argc, char** argv) {
   FILE* f = fopen(argv[1], "rb");
-  long long head[9];
-  if (fread(head, sizeof head, 1, f) != 1) return 2;
-  long long n = head[0], every = head[1], nz = head[2], nref = head[3];
-  long long ng = head[4], nl = head[5], ne = head[6], np_ = head[7], repeats = head[8];
-  double *z0 = malloc(nz * 8), dt, *g = malloc(ng * 8), *l = malloc(nl * 8);
-  double *e = malloc(ne * 8), *pp = malloc(np_ * 8), *pc = malloc(np_ * 8);
-  double *ref = malloc(n * nref * 8);
-  if (fread(z0, 8, nz, f) != (size_t)nz || fread(&dt, 8, 1, f) != 1 ||
-      fread(g, 8, ng, f) != (size_t)ng || fread(l, 8, nl, f) != (size_t)nl ||
-      fread(e, 8, ne, f) != (size_t)ne || fread(pp, 8, np_, f) != (size_t)np_ ||
-      fread(pc, 8, np_, f) != (size_t)np_ || fread(ref, 8, n * nref, f) != (size_t)(n * nref))
-    return 2;
+  long long head[3];
+  if (!f || fread(head, sizeof head, 1, f) != 1) return 2;
+  long long n = head[0], every = head[1], repeats = head[2];
+READS
   casadi_int sz_arg, sz_res, sz_iw, sz_w;
   PREFIXstep_work(&sz_arg, &sz_res, &sz_iw, &sz_w);
-  const casadi_real** arg = malloc(sizeof(casadi_real*) * (sz_arg > 10 ? sz_arg : 10));
+  const casadi_real** arg = malloc(sizeof(casadi_real*) * (sz_arg > NARG ? sz_arg : NARG));
   casadi_real** res = malloc(sizeof(casadi_real*) * (sz_res > 1 ? sz_res : 1));
   casadi_int* iw = malloc(sizeof(casadi_int) * (sz_iw + 1));
   casadi_real* w = malloc(sizeof(casadi_real) * (sz_w + 1));
-  double *za = malloc(nz * 8), *zb = malloc(nz * 8), t, flag;
+  double *za = malloc(NZ * 8), *zb = malloc(NZ * 8), t, flag;
   int mem = PREFIXstep_checkout();
   for (long long rep = 0; rep < repeats; rep++) {
-    for (long long i = 0; i < nz; i++) za[i] = z0[i];
+    for (long long i = 0; i < NZ; i++) za[i] = z0[i];
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     for (long long k = 0; k < n; k++) {
       double* zin = (k % 2) ? zb : za;
       double* zout = (k % 2) ? za : zb;
-      t = k * dt;
+      t = k * dt[0];
       flag = (k % every == 0) ? 1.0 : 0.0;
-      arg[0] = zin; arg[1] = &t; arg[2] = &flag; arg[3] = &dt; arg[4] = ref + k * nref;
-      arg[5] = g; arg[6] = l; arg[7] = e; arg[8] = pp; arg[9] = pc;
+ARGS
       res[0] = zout;
       PREFIXstep(arg, res, iw, w, mem);
     }
@@ -83,6 +82,31 @@ int main(int argc, char** argv) {
   return 0;
 }
 """
+# Inputs of the step the driver computes per step; the others are read from the file.
+PER_STEP_C = {"z": "zin", "t": "&t", "sample": "&flag"}
+
+
+def c_driver(con: Contract, inputs: driver.Inputs, steps: int, repeats: int
+             ) -> tuple[str, bytes]:
+    """The C driver's source and its input file, from the step kernel's signature."""
+    step = con.kernels["step"]
+    held = {"z0": inputs.z0, "dt": np.array([inputs.dt]), "gains": inputs.gains,
+            "loop": inputs.loop, "env": inputs.env, "p_plant": inputs.p_plant,
+            "p_ctrl": inputs.p_ctrl}
+    nref = step.input("ref").shape[0]
+    reads = [f"  double* {name} = read_array(f, {arr.size});" for name, arr in held.items()]
+    reads.append(f"  double* ref = read_array(f, n * {nref});")
+    args = []
+    for i, port in enumerate(step.inputs):
+        where = PER_STEP_C.get(port.name, f"ref + k * {nref}" if port.name == "ref"
+                               else port.name)
+        args.append(f"      arg[{i}] = {where};")
+    source = (C_DRIVER.replace("READS", "\n".join(reads)).replace("ARGS", "\n".join(args))
+              .replace("NARG", str(len(step.inputs))).replace("NZ", str(inputs.z0.size))
+              .replace("PREFIX", con.prefix))
+    head = np.array([steps, inputs.steps_per_sample, repeats], dtype=np.int64)
+    body = np.concatenate([*held.values(), inputs.reference[:steps].reshape(-1)])
+    return source, head.tobytes() + body.astype(np.float64).tobytes()
 
 
 def _median_us(fn: Any, steps: int, repeats: int) -> float:
@@ -94,11 +118,12 @@ def _median_us(fn: Any, steps: int, repeats: int) -> float:
     return statistics.median(times)
 
 
-def _truncated(inputs: simulate.Inputs, steps: int) -> simulate.Inputs:
-    return simulate.Inputs(**{**inputs.__dict__, "reference": inputs.reference[:steps + 1]})
+def _truncated(inputs: driver.Inputs, steps: int) -> driver.Inputs:
+    return driver.Inputs(**{**inputs.__dict__, "reference": inputs.reference[:steps + 1]})
 
 
-def lambdify_us(structure: str, inputs: simulate.Inputs, steps: int, repeats: int) -> float:
+def lambdify_us(structure: str, law: str, inputs: driver.Inputs, steps: int, repeats: int
+                ) -> float:
     """The layers lambdified by SymPy, composed and stepped in Python (the same loop)."""
     from derive import closed_loop
     from derive.layers import NumpyBackend
@@ -109,46 +134,43 @@ def lambdify_us(structure: str, inputs: simulate.Inputs, steps: int, repeats: in
         z = inputs.z0.copy()
         for k in range(steps):
             if k % inputs.steps_per_sample == 0:
-                z = closed_loop.sample(bk, structure, z, inputs.reference[k], inputs.gains,
+                z = closed_loop.sample(bk, structure, law, z, inputs.reference[k], inputs.gains,
                                        inputs.loop, inputs.p_ctrl)
             z = closed_loop.advance(bk, structure, z, k * inputs.dt, inputs.dt, inputs.loop,
                                     inputs.env, inputs.p_plant)
 
     closed_loop.advance(bk, structure, inputs.z0, 0.0, inputs.dt, inputs.loop, inputs.env,
                         inputs.p_plant)  # lambdify every layer before timing
-    closed_loop.sample(bk, structure, inputs.z0, inputs.reference[0], inputs.gains, inputs.loop,
-                       inputs.p_ctrl)
+    closed_loop.sample(bk, structure, law, inputs.z0, inputs.reference[0], inputs.gains,
+                       inputs.loop, inputs.p_ctrl)
     return _median_us(loop, steps, repeats)
 
 
-def runtime_us(k: kn.Kernels, inputs: simulate.Inputs, steps: int, repeats: int) -> float:
-    """agdi/simulate.py's path on the given kernels (compiled or VM)."""
+def law_of(con: Contract, inputs: driver.Inputs) -> str:
+    """The name of the law a run's loop settings select."""
+    return con.laws[round(inputs.loop[con.layout("loop").index("law")])]
+
+
+def runtime_us(k: kn.Kernels, inputs: driver.Inputs, steps: int, repeats: int) -> float:
+    """agdi/driver.py's path on the given kernels (compiled or VM)."""
     short = _truncated(inputs, steps)
-    return _median_us(lambda: simulate.run(k, short), steps, repeats)
+    return _median_us(lambda: driver.run(k, short), steps, repeats)
 
 
-def c_loop_us(k: kn.Kernels, inputs: simulate.Inputs, steps: int, repeats: int) -> float:
+def c_loop_us(k: kn.Kernels, inputs: driver.Inputs, steps: int, repeats: int) -> float:
     """A C driver calling the generated step `steps` times; the median of `repeats`."""
     compiler = kn.find_compiler()
     if compiler is None:
         raise RuntimeError("no C compiler: the c_loop figure needs one")
-    prefix = f"agdi_{k.vehicle}_"
-    source = kn.GENERATED / k.vehicle / k.manifest["c_file"]
+    source, data = c_driver(k.contract, inputs, steps, repeats)
     with tempfile.TemporaryDirectory() as tmp:
-        driver = Path(tmp) / "driver.c"
-        driver.write_text(C_DRIVER.replace("PREFIX", prefix))
-        exe = Path(tmp) / "driver"
-        subprocess.run([compiler, *kn.CFLAGS[:1], str(driver), str(source), "-o", str(exe),
-                        "-lm"], check=True, capture_output=True)
-        data = Path(tmp) / "inputs.bin"
-        head = np.array([steps, inputs.steps_per_sample, inputs.z0.size,
-                         inputs.reference.shape[1], inputs.gains.size, inputs.loop.size,
-                         inputs.env.size, inputs.p_plant.size, repeats], dtype=np.int64)
-        body = np.concatenate([inputs.z0, [inputs.dt], inputs.gains, inputs.loop, inputs.env,
-                               inputs.p_plant, inputs.p_ctrl,
-                               inputs.reference[:steps].reshape(-1)]).astype(np.float64)
-        data.write_bytes(head.tobytes() + body.tobytes())
-        out = subprocess.run([str(exe), str(data)], check=True, capture_output=True, text=True)
+        main_c, exe, data_file = Path(tmp) / "driver.c", Path(tmp) / "driver", Path(tmp) / "in"
+        main_c.write_text(source)
+        data_file.write_bytes(data)
+        subprocess.run([compiler, *kn.CFLAGS[:1], str(main_c), str(k.contract.path("c")),
+                        "-o", str(exe), "-lm"], check=True, capture_output=True)
+        out = subprocess.run([str(exe), str(data_file)], check=True, capture_output=True,
+                             text=True)
     return statistics.median(float(line.split()[0]) for line in out.stdout.splitlines())
 
 
@@ -162,15 +184,13 @@ def generate_s() -> float:
         return time.perf_counter() - start
 
 
-def compile_s(vehicle: str) -> float:
+def compile_s(con: Contract) -> float:
     """The C compile of the kernels into an empty cache."""
     compiler = kn.find_compiler()
     if compiler is None:
         raise RuntimeError("no C compiler")
-    manifest = kn.read_manifest(vehicle)
     with tempfile.TemporaryDirectory() as tmp:
-        _, seconds = kn.compile_library(kn.GENERATED / vehicle / manifest["c_file"], compiler,
-                                        cache=Path(tmp))
+        _, seconds = kn.compile_library(con.path("c"), compiler, cache=Path(tmp))
         return seconds
 
 
@@ -178,18 +198,18 @@ def bench(quick: bool) -> dict[str, Any]:
     """All figures of the bench as a JSON-ready dict."""
     sc = scenario.load(HELIX)
     compiled, inputs, _ = scenario.build(sc)
-    vm = kn.load_kernels(compiled.vehicle, mode="vm")
+    vm = kn.load_kernels(compiled.structure, mode="vm")
     repeats = 3 if quick else 5
     steps = {"lambdify": 100 if quick else 1000, "casadi_vm": 2000 if quick else 20000,
              "compiled": 20000 if quick else 60000, "c_loop": 20000 if quick else 60000}
     us = {
-        "lambdify": lambdify_us(compiled.manifest["structure"], inputs, steps["lambdify"],
-                                repeats),
+        "lambdify": lambdify_us(compiled.structure, law_of(compiled.contract, inputs), inputs,
+                                steps["lambdify"], repeats),
         "casadi_vm": runtime_us(vm, inputs, steps["casadi_vm"], repeats),
         "compiled": runtime_us(compiled, inputs, steps["compiled"], repeats),
         "c_loop": c_loop_us(compiled, inputs, steps["c_loop"], repeats),
     }
-    helix = [simulate.run(compiled, inputs) for _ in range(repeats)]
+    helix = [driver.run(compiled, inputs) for _ in range(repeats)]
     return {
         "scenario": str(HELIX.name), "quick": quick, "repeats": repeats, "steps": steps,
         "us_per_step": us,
@@ -199,8 +219,7 @@ def bench(quick: bool) -> dict[str, Any]:
         "helix_sim_s": float(helix[0].t[-1]),
         "helix_steps": len(helix[0].t) - 1,
         "generate_s": generate_s(),
-        "compile_s": compile_s(compiled.vehicle),
-        "batch": batch_speedups(runs=4, repeats=repeats),
+        "compile_s": compile_s(compiled.contract),
     }
 
 
@@ -217,9 +236,6 @@ def report(doc: dict[str, Any]) -> str:
         f"{doc['helix_wall_s']:.3f} s wall  (goal < 0.5 s)",
         f"generation from scratch {doc['generate_s']:.1f} s  (goal < 30 s); "
         f"C compile {doc['compile_s']:.1f} s",
-        f"{doc['batch']['runs']} helix runs, serial {doc['batch']['serial_s']:.2f} s: "
-        f"OpenMP batch kernel {doc['batch']['openmp_speedup']:.2f}x, worker processes "
-        f"{doc['batch']['processes_speedup']:.2f}x",
     ]
     return "\n".join(lines)
 
@@ -233,43 +249,3 @@ def main(quick: bool, json_path: str | None) -> int:
     return 0
 
 
-
-def _one_run(args: tuple[str, int]) -> float:
-    """A worker process's run: load, build and step one seeded variant (seconds inside)."""
-    path, seed = args
-    sc = scenario.with_seed(scenario.load(path), seed)
-    k, inputs, _ = scenario.build(sc, draw_disturbances=True)
-    return simulate.run(k, inputs).wall_s
-
-
-def batch_speedups(runs: int, repeats: int) -> dict[str, float]:
-    """Speedup over serial runs of the same seeded variants: the OpenMP batch kernel (what
-    `agdi run --runs` uses) and a pool of worker processes, whole wall times, medians."""
-    import multiprocessing
-
-    from agdi import batch
-
-    sc = scenario.load(HELIX)
-    k, _, _ = scenario.build(sc)
-    group = [scenario.build(scenario.with_seed(sc, i), k, draw_disturbances=True)[1]
-             for i in range(runs)]
-    width = k.manifest["batch_runs"]
-
-    def serial() -> None:
-        for inputs in group:
-            simulate.run(k, inputs)
-
-    def openmp() -> None:
-        for g in range(0, runs, width):
-            batch._advance_group(k, group[g:g + width], None)
-
-    ctx = multiprocessing.get_context("spawn")
-
-    def processes() -> None:
-        with ctx.Pool(width) as pool:
-            pool.map(_one_run, [(str(HELIX), i) for i in range(runs)])
-
-    base = _median_us(serial, 1, repeats)
-    return {"runs": runs, "serial_s": base / 1e6,
-            "openmp_speedup": base / _median_us(openmp, 1, repeats),
-            "processes_speedup": base / _median_us(processes, 1, repeats)}

@@ -3,35 +3,45 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
+from types import FrameType
 
 from agdi.errors import SimulationStoppedError, UserError
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, handled as SIGINT: what is finished is kept, nothing half-written."""
+
+
+def _terminate(signum: int, frame: FrameType | None) -> None:
+    raise Terminated
+
+
 def _generate(args: argparse.Namespace) -> int:
     from derive import generate  # SymPy is needed here only
+    from derive.symbols import STRUCTURES
 
-    if args.vehicle and args.vehicle not in generate.VEHICLES:
-        raise UserError(f"--vehicle {args.vehicle!r}; allowed: {', '.join(generate.VEHICLES)}")
-    return generate.main(check=args.check, vehicle=args.vehicle)
+    if args.structure and args.structure not in STRUCTURES:
+        raise UserError(f"--structure {args.structure!r}; allowed: {', '.join(STRUCTURES)}")
+    return generate.main(check=args.check, structure=args.structure)
 
 
 def _vehicle(args: argparse.Namespace) -> int:
     from agdi import kernels, openloop, vehicle
 
     raw = vehicle.read_vehicle_file(args.name)
-    manifest = kernels.read_manifest(raw["name"])
-    veh = vehicle.vehicle_from_table(raw, manifest["plant_parameters"])
-    k = kernels.load_kernels(veh.name)
+    k = kernels.load_kernels(raw["structure"])
+    veh = vehicle.vehicle_from_table(raw, k.contract.plant_parameters)
     print(f"vehicle {veh.name} (structure {veh.structure}), kernels: {k.mode}")
-    for name in manifest["plant_parameters"]:
+    for name in k.contract.plant_parameters:
         print(f"  {name:8s} {veh.params[name]: .6g}")
     if veh.estimated:  # a vehicle whose coefficients are estimated from its hull
         print(f"  hull volume {veh.estimated['volume']:.4f} m^3, CB "
               f"{veh.estimated['origin_s']:.4f} m from the nose")
-    p = kernels.parameter_vector(k, veh.params)
-    print(f"  open-loop cruise speed, gimbal centred: {openloop.cruise_speed(k, p):.4f} m/s")
+    print(f"  open-loop cruise speed, deflections centred: {openloop.cruise_speed(k, veh):.4f} "
+          "m/s")
     return 0
 
 
@@ -66,17 +76,20 @@ def _runs(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else None
     try:
         doc = batch.run_batch(args.scenario, out, args.set or [], args.runs, args.seed)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         print("agdi: interrupted; the finished runs and their aggregate are kept",
               file=sys.stderr)
-        return 130
-    m = doc["metrics"]
+        return 143 if isinstance(exc, Terminated) else 130
     print(f"{doc['scenario']}: {doc['runs']} runs in {doc['wall_time_s']:.2f} s "
-          f"({doc['kernels']}, {doc['batch_runs']} at a time); stepping {doc['stepping_s']:.2f} s,"
-          f" {doc['speedup_over_serial']:.2f}x the serial path")
-    rms = m["rms_error_m.3d"]
-    print(f"  RMS 3-D error: mean {rms['mean']:.3f} m, p95 {rms['p95']:.3f} m, "
-          f"max {rms['max']:.3f} m; stopped runs: {doc['stopped_runs'] or 'none'}")
+          f"({doc['kernels']})")
+    if "rms_error_m.3d" in doc["metrics"]:
+        rms = doc["metrics"]["rms_error_m.3d"]
+        print(f"  RMS 3-D error of the finished runs: mean {rms['mean']:.3f} m, p95 "
+              f"{rms['p95']:.3f} m, max {rms['max']:.3f} m")
+    print(f"  stopped runs (seeds): {doc['stopped_runs'] or 'none'}")
+    if len(doc["stopped_runs"]) == doc["runs"]:
+        print("agdi: every run stopped early (see run_*/summary.json)", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -92,7 +105,7 @@ def build_parser() -> argparse.ArgumentParser:
     gen = sub.add_parser("generate", help="regenerate generated/ from derive/ (needs SymPy)")
     gen.add_argument("--check", action="store_true",
                      help="exit 1 with the diff when generated/ is stale, 0 when current")
-    gen.add_argument("--vehicle", help="only this vehicle's kernels")
+    gen.add_argument("--structure", help="only this model structure's kernels")
     gen.set_defaults(func=_generate)
     veh = sub.add_parser("vehicle", help="print a vehicle's parameters and open-loop cruise speed")
     veh.add_argument("name", help="a shipped vehicle name (e.g. mbari) or a vehicle file")
@@ -103,7 +116,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--set", action="append", metavar="KEY=VALUE",
                      help="override a scenario field by dotted key, e.g. controller.c_3=0.2")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
-    run.add_argument("--runs", type=int, help="run N seeded variants, batched")
+    run.add_argument("--runs", type=int, help="run N seeded variants")
     run.add_argument("--seed", type=int, help="the (first) seed; overrides the file's")
     run.set_defaults(func=_run)
     ben = sub.add_parser("bench", help="time the closed loop on four paths (needs SymPy and cc)")
@@ -117,6 +130,7 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script; user mistakes exit 2 with one line."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    signal.signal(signal.SIGTERM, _terminate)
     try:
         return int(args.func(args))
     except UserError as exc:
@@ -129,6 +143,6 @@ def main(argv: list[str] | None = None) -> int:
         where = f" {exc.filename!r}" if exc.filename else ""
         print(f"agdi: error: cannot write{where}: {exc.strerror or exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("agdi: interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:
+        print("agdi: interrupted; nothing half-written was kept", file=sys.stderr)
+        return 143 if isinstance(exc, Terminated) else 130

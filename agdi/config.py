@@ -29,6 +29,11 @@ def read_toml(path: Path, what: str) -> dict[str, Any]:
         raise UserError(f"{what} file {str(path)!r} is a directory, not a TOML file") from None
     except tomllib.TOMLDecodeError as exc:
         raise UserError(f"{what} file {str(path)!r} is not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise UserError(f"{what} file {str(path)!r} is not UTF-8 text (byte {exc.start}); "
+                        "allowed: a UTF-8 TOML file") from None
+    except PermissionError:
+        raise UserError(f"{what} file {str(path)!r} cannot be read (permission denied)") from None
 
 
 def _type_name(kind: Any) -> str:

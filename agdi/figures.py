@@ -189,21 +189,24 @@ def write_spread_figure(out_dir: pathlib.Path, t: np.ndarray, errors: np.ndarray
     """`spread.png` of a batch: the cross-track error over time across the runs (median and
     the band from the smallest to the largest) and the spread of the runs' RMS errors.
 
-    `errors` is (runs, N) on the common time base `t` (N,), `rms` the runs' RMS 3-D errors.
+    `errors` is (runs, N) on the common time base `t` (N,), NaN after a run stopped; `rms`
+    the runs' RMS 3-D errors, NaN for a stopped run (left out of the histogram).
     """
     out_dir.mkdir(parents=True, exist_ok=True)
     step = max(1, t.size // MAX_POINTS)
-    ts, es = t[::step], np.maximum(errors[:, ::step], ERROR_FLOOR)
+    with np.errstate(invalid="ignore"):
+        ts, es = t[::step], np.fmax(errors[:, ::step], ERROR_FLOOR)
     fig = Figure(figsize=(11, 7.5), dpi=DPI, layout="constrained")
     top, bottom = fig.subplots(2, 1, height_ratios=[2, 1])
-    top.fill_between(ts, es.min(axis=0), es.max(axis=0), color="C2", alpha=0.3,
+    top.fill_between(ts, np.nanmin(es, axis=0), np.nanmax(es, axis=0), color="C2", alpha=0.3,
                      label=f"min - max of {errors.shape[0]} runs")
-    top.plot(ts, np.median(es, axis=0), color="C2", label="median")
+    top.plot(ts, np.nanmedian(es, axis=0), color="C2", label="median")
     top.axvline(transient_s, color="k", ls="--", lw=1, label="metrics window starts")
     top.set_yscale("log")
     _label(top, "cross-track error across runs", "error [m] (log)")
     _legend_outside(top)
-    bottom.hist(rms, bins=min(20, max(5, rms.size)), color="C2", edgecolor="k")
+    finished = rms[np.isfinite(rms)]
+    bottom.hist(finished, bins=min(20, max(5, finished.size)), color="C2", edgecolor="k")
     _label(bottom, "RMS 3-D error after the transient, per run", "runs", "RMS error [m]")
     fig.suptitle(title)
     return _save_atomically(fig, out_dir / "spread.png")

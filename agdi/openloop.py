@@ -1,46 +1,61 @@
-"""Open-loop runs of the plant with fixed gimbal angles (vehicle checks, no controller).
+"""Open-loop runs of the plant with held deflections (vehicle checks, no controller).
 
-They use the generated RK4 step of the closed loop, `advance`, with the deflection held at
-its command (the servo then does not move) in still water: the same integrator as every
-closed-loop run, not a second one.
+They step the same driver and kernels as every closed-loop run (agdi/driver.py), with the
+kernels' `open_loop` law: at each sample the held command is the scheduled deflection, the
+servo moves towards it, and no controller runs. Still water, the shipped loop defaults.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from agdi.kernels import Kernels
+from agdi import driver, packing, scenario
+from agdi.errors import SimulationStoppedError
+from agdi.kernels import Kernels, parameter_vector
+from agdi.vehicle import Vehicle
+
+# Divergence bounds of a vehicle check: generous, the vehicle is not controlled.
+LIMITS = {"speed": 10.0, "rate": 3.0, "error": 1e9}
 
 
-def simulate(kernels: Kernels, p: np.ndarray, x0: np.ndarray, delta: np.ndarray,
-             dt: float, duration: float) -> tuple[np.ndarray, np.ndarray]:
-    """RK4 of the plant x' = f(x, delta, p) with delta held; returns (t, states N x 12)."""
-    man = kernels.manifest
-    names = {n: i for i, n in enumerate(man["z"])}
+def inputs(kernels: Kernels, veh: Vehicle, x0: np.ndarray, schedule: np.ndarray, dt: float,
+           p: np.ndarray | None = None) -> driver.Inputs:
+    """The driver's inputs of an open-loop run: the plant from x0 (12 states) with the
+    deflection command of each step given by `schedule` (N + 1 x 2, rad); one sample per
+    step, so the command changes at the step it is scheduled."""
+    con = kernels.contract
+    base = scenario.defaults()
+    sources = {f"{table}.{key}": value for table in ("controller", "loop", "environment")
+               for key, value in base[table].items()} | veh.sources()
+    sources["controller.law"] = "open_loop"
+    sources["loop.control_rate_hz"] = 1.0 / dt
+    z_layout, ref_layout = con.layout("z"), con.layout("ref")
+    plant = dict(zip(z_layout.block_names_of("plant"), x0, strict=True))
+    first = dict(zip(z_layout.block_names_of("actuator"), schedule[0], strict=True))
+    held = dict(zip(z_layout.block_names_of("command"), schedule[0], strict=True))
+    ref = np.zeros((schedule.shape[0], len(ref_layout)))
+    ref[:, ref_layout.indices("schedule")] = schedule
+    p = parameter_vector(kernels, veh.params) if p is None else p
+    return driver.Inputs(
+        z0=packing.by_name(z_layout, {**plant, **first, **held}), reference=ref,
+        gains=packing.pack(con.layout("gains"), sources),
+        loop=packing.pack(con.layout("loop"), sources, con.laws),
+        env=packing.pack(con.layout("env"), sources), p_plant=p, p_ctrl=p, dt=dt,
+        steps_per_sample=1, limits=LIMITS)
+
+
+def simulate(kernels: Kernels, veh: Vehicle, x0: np.ndarray, delta: np.ndarray, dt: float,
+             duration: float, p: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The plant from x0 with the deflections held at `delta` [rad]; (t, states N x 12)."""
     n = round(duration / dt)
-    z = np.zeros((n + 1, len(names)))
-    z[0, :12] = x0
-    z[:, [names["delta_theta"], names["delta_psi"]]] = delta
-    z[:, [names["delta_theta_cmd"], names["delta_psi_cmd"]]] = delta
-    loop = np.ones(len(man["loop"]))  # positive servo settings; the servo rate is zero here
-    env = np.zeros(len(man["env"]))
-    env[man["env"].index("wave_period")] = 1.0  # no wave (zero amplitude), a valid period
-    f = kernels.functions["advance"]
-    buf, trigger = f.buffer()
-    t_now, step = np.zeros(1), np.array([dt])
-    for name, arr in {"t": t_now, "dt": step, "loop": loop, "env": env,
-                      "p": np.ascontiguousarray(p, dtype=float)}.items():
-        buf.set_arg(f.index_in(name), memoryview(arr))
-    flat, nz = memoryview(z.reshape(-1)), z.shape[1]
-    for k in range(n):
-        t_now[0] = k * dt
-        buf.set_arg(f.index_in("z"), flat[k * nz:(k + 1) * nz])
-        buf.set_res(0, flat[(k + 1) * nz:(k + 2) * nz])
-        trigger()
-    return np.arange(n + 1) * dt, z[:, :12].copy()
+    schedule = np.tile(np.asarray(delta, dtype=float), (n + 1, 1))
+    run = driver.run(kernels, inputs(kernels, veh, np.asarray(x0, dtype=float), schedule, dt, p))
+    if run.stopped:
+        raise SimulationStoppedError(f"open-loop run of vehicle {veh.name}: {run.stopped}")
+    return run.t, run.z[:, kernels.contract.layout("z").indices("plant")]
 
 
-def cruise_speed(kernels: Kernels, p: np.ndarray, duration: float = 300.0) -> float:
-    """Steady forward speed with the gimbal centred, from rest."""
-    _, xs = simulate(kernels, p, np.zeros(12), np.zeros(2), 0.05, duration)
-    return float(xs[-1, 6])
+def cruise_speed(kernels: Kernels, veh: Vehicle, duration: float = 300.0) -> float:
+    """Steady forward speed with the deflections centred, from rest."""
+    _, xs = simulate(kernels, veh, np.zeros(12), np.zeros(2), 0.05, duration)
+    return float(xs[-1, kernels.contract.layout("x").index("u")])

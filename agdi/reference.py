@@ -1,27 +1,29 @@
-"""Outer-loop references: [y_d, z_d, y_d', z_d', y_d'', z_d''] at the step times.
+"""Outer-loop references: y_d, z_d and their first and second derivatives at the step times.
 
 The paper's Section VII gives the shapes (a staircase of 50 m in depth and 25 m in east; a
 descent to 30 m, then sinusoids of 10 m in y and z with a phase shift) but no timing; the
-scenario files choose it.
+scenario files choose it. Each function returns the columns by the names of the kernels'
+reference layout ("ref" in the manifest), so they are packed by name.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+Columns = dict[str, np.ndarray]
+
 
 def staircase(t: np.ndarray, step_y: float, step_z: float, step_period: float,
-              steps: int) -> np.ndarray:
+              steps: int) -> Columns:
     """Level j = 1..steps held for step_period each: y_d = j step_y, z_d = j step_z (Fig. 2)."""
     level = np.minimum(np.floor(t / step_period) + 1, steps)
-    out = np.zeros((t.size, 6))
-    out[:, 0] = level * step_y
-    out[:, 1] = level * step_z
-    return out
+    zero = np.zeros(t.size)
+    return {"y_d": level * step_y, "z_d": level * step_z, "y_d_dot": zero, "z_d_dot": zero,
+            "y_d_ddot": zero, "z_d_ddot": zero}
 
 
 def helix(t: np.ndarray, depth: float, amplitude: float, period: float, phase_rad: float,
-          start: float, ramp: float) -> np.ndarray:
+          start: float, ramp: float) -> Columns:
     """A descent to `depth`, then y_d = A(tau) sin(w tau), z_d = depth + A(tau) sin(w tau + phase)
     with tau = t - start (Fig. 3). A(tau) = amplitude * min(tau / ramp, 1): the circle grows
     over `ramp` seconds, so the reference is continuous where the sinusoids begin."""
@@ -30,10 +32,10 @@ def helix(t: np.ndarray, depth: float, amplitude: float, period: float, phase_ra
     growing = tau < ramp
     a = amplitude * np.where(growing, tau / ramp, 1.0)
     a_dot = np.where((t > start) & growing, amplitude / ramp, 0.0)
-    out = np.zeros((t.size, 6))
-    for col, ph, base in ((0, 0.0, 0.0), (1, phase_rad, depth)):
+    out: Columns = {}
+    for axis, ph, base in (("y", 0.0, 0.0), ("z", phase_rad, depth)):
         s, c = np.sin(w * tau + ph), np.cos(w * tau + ph)  # a = a_dot = 0 before the start
-        out[:, col] = base + a * s
-        out[:, 2 + col] = a_dot * s + a * w * c
-        out[:, 4 + col] = 2 * a_dot * w * c - a * w**2 * s
+        out[f"{axis}_d"] = base + a * s
+        out[f"{axis}_d_dot"] = a_dot * s + a * w * c
+        out[f"{axis}_d_ddot"] = 2 * a_dot * w * c - a * w**2 * s
     return out

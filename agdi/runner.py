@@ -8,8 +8,9 @@ from typing import Any
 
 import numpy as np
 
-from agdi import figures, metrics, results, scenario, simulate
+from agdi import driver, figures, metrics, results, scenario
 from agdi.errors import SimulationStoppedError
+from derive.ports import Layout
 
 # Measured cost of a step (docs/performance.md), to show a progress bar only for runs that
 # take more than a couple of seconds.
@@ -17,20 +18,29 @@ US_PER_STEP = {"compiled": 3.0, "vm": 40.0}
 PROGRESS_MIN_S = 2.0
 
 
-def trajectory_arrays(run: simulate.Run, names: list[str]) -> dict[str, np.ndarray]:
+# Blocks of z that are the plant and its actuator; the rest is the controller's.
+PLANT_BLOCKS = ("plant", "actuator")
+
+
+def trajectory_arrays(run: driver.Run, z_layout: Layout, ref_layout: Layout
+                      ) -> dict[str, np.ndarray]:
     """The arrays of trajectory.npz: t, state, delta, reference and the controller states."""
-    i = {n: k for k, n in enumerate(names)}
     z = run.z
-    ref = np.column_stack([z[:, i["x"]], run.reference[:, 0], run.reference[:, 1]])
-    out = {
-        "t": run.t, "state": z[:, :12], "delta": z[:, [i["delta_theta"], i["delta_psi"]]],
-        "reference": ref,
-        "delta_cmd": z[:, [i["delta_theta_cmd"], i["delta_psi_cmd"]]],
-        "attitude_cmd": z[:, [i["theta_cmd"], i["psi_cmd"]]],
-        "attitude_ref": z[:, [i["theta_f"], i["psi_f"]]],
-        "controller_states": z[:, 14:], "controller_state_names": np.array(names[14:]),
+
+    def cols(*names: str) -> np.ndarray:
+        return z[:, z_layout.indices(*names)]
+
+    ctrl = [i for b in z_layout.block_names if b not in PLANT_BLOCKS
+            for i in z_layout.block_range(b)]
+    reference = np.column_stack([cols("x")[:, 0],
+                                 run.reference[:, ref_layout.indices("y_d", "z_d")]])
+    return {
+        "t": run.t, "state": cols("plant"), "delta": cols("actuator"),
+        "reference": reference, "delta_cmd": cols("command"),
+        "attitude_cmd": cols("theta_cmd", "psi_cmd"), "attitude_ref": cols("theta_f", "psi_f"),
+        "controller_states": z[:, ctrl],
+        "controller_state_names": np.array([z_layout.names[i] for i in ctrl]),
     }
-    return out
 
 
 def progress_bar(total: int, mode: str) -> Any:
@@ -42,10 +52,11 @@ def progress_bar(total: int, mode: str) -> Any:
     return tqdm(total=total, unit="step", unit_scale=True, mininterval=0.5, leave=False)
 
 
-def stop_message(run: simulate.Run, names: list[str]) -> str:
+def stop_message(run: driver.Run, z_layout: Layout) -> str:
     """The time, the state and the likely cause of an early stop."""
     last = run.z[-1]
-    shown = ", ".join(f"{n}={last[k]:.4g}" for k, n in enumerate(names[:14]))
+    shown = ", ".join(f"{z_layout.names[k]}={last[k]:.4g}"
+                      for k in z_layout.indices(*PLANT_BLOCKS))
     return f"{run.stopped}; state: {shown}"
 
 
@@ -55,25 +66,27 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
     sc = scenario.load(path, overrides)
     kernels, inputs, facts = scenario.build(sc)
     out = out or Path("results") / sc.name
-    names = kernels.manifest["z"]
-    bar = progress_bar(inputs.reference.shape[0] - 1, kernels.mode)
-    run = simulate.run(kernels, inputs, progress=bar.update if bar else None)
-    if bar is not None:
-        bar.close()
-    arrays = trajectory_arrays(run, names)
-    summary = summary_of(sc, run, arrays, facts, kernels.mode)
-    results.write_npz(out / "trajectory.npz", arrays)
-    if with_figures:
-        figures.write_figures(out, arrays, title=f"{sc.name} ({facts['vehicle']})",
-                              max_deflection_deg=math.degrees(facts["max_deflection_rad"]),
-                              transient_s=sc.data["time"]["transient"])
-    results.write_json(out / "summary.json", summary)
+    con = kernels.contract
+    with results.staged(out) as stage:
+        bar = progress_bar(inputs.reference.shape[0] - 1, kernels.mode)
+        run = driver.run(kernels, inputs, progress=bar.update if bar else None)
+        if bar is not None:
+            bar.close()
+        arrays = trajectory_arrays(run, con.layout("z"), con.layout("ref"))
+        summary = summary_of(sc, run, arrays, facts, kernels.mode)
+        results.write_npz(stage / "trajectory.npz", arrays)
+        if with_figures:
+            figures.write_figures(stage, arrays, title=f"{sc.name} ({facts['vehicle']})",
+                                  max_deflection_deg=math.degrees(facts["max_deflection_rad"]),
+                                  transient_s=sc.data["time"]["transient"])
+        results.write_json(stage / "summary.json", summary)
     if run.stopped:
-        raise SimulationStoppedError(stop_message(run, names) + f" (results so far in {out})")
+        raise SimulationStoppedError(stop_message(run, con.layout("z"))
+                                     + f" (results so far in {out})")
     return summary
 
 
-def summary_of(sc: scenario.Scenario, run: simulate.Run, arrays: dict[str, np.ndarray],
+def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndarray],
                facts: dict[str, Any], mode: str) -> dict[str, Any]:
     """summary.json: the scenario, the vehicle, timing and the metrics."""
     steps = len(run.t) - 1
@@ -89,9 +102,12 @@ def summary_of(sc: scenario.Scenario, run: simulate.Run, arrays: dict[str, np.nd
     }
     ref = sc.data["reference"]
     if ref["kind"] == "staircase":
+        # the levels that begin within the scenario's duration (a stopped run reports the
+        # ones it did not reach as never settled)
+        levels = min(ref["steps"], math.ceil(sc.data["time"]["duration"] / ref["step_period"]))
         doc["settling_time_s"] = metrics.settling_times(
             arrays["t"], arrays["state"], arrays["reference"][:, 1:], ref["step_period"],
-            ref["steps"])
+            levels)
     doc["settings"] = {k: sc.data[k] for k in ("time", "initial", "reference", "environment",
                                                "perturbation", "controller", "loop")}
     return doc

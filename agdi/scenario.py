@@ -1,13 +1,16 @@
 """Scenario files: what to run (vehicle, reference, water, perturbation, gains) and checks.
 
-The format is documented in scenarios/README.md. Defaults of the controller and loop come
-from agdi/data/controller.toml; a scenario overrides any of them. Every mistake is a
-UserError naming the field, the value and what is allowed.
+The format is documented in scenarios/README.md. Defaults of the controller, loop and water
+come from agdi/data/controller.toml; a scenario overrides any of them. The keys of
+[controller], [loop] and [environment] are those the kernels' contract takes (the sources
+of its layouts), so a key the kernels do not know is an error. Every mistake is a UserError
+naming the field, the value and what is allowed, raised before anything runs.
 """
 
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -15,10 +18,12 @@ from typing import Any
 
 import numpy as np
 
+from agdi import contract as ct
+from agdi import driver, packing, reference, vehicle
 from agdi import kernels as kn
-from agdi import reference, simulate, vehicle
 from agdi.config import apply_overrides, check_table, read_toml
 from agdi.errors import UserError
+from derive.ports import Layout
 
 REFERENCE_KINDS = {
     "staircase": {"kind": str, "step_y": float, "step_z": float, "step_period": float,
@@ -26,28 +31,42 @@ REFERENCE_KINDS = {
     "helix": {"kind": str, "depth": float, "amplitude": float, "period": float,
               "phase_deg": float, "start": float, "ramp": float},
 }
-LOOP_KEYS = ("control_rate_hz", "theta_max_deg", "psi_max_deg", "dtheta_max_deg",
-             "dpsi_max_deg", "filter_omega", "filter_zeta", "servo_time_constant_s")
-ENV_KEYS = ("current_N", "current_E", "current_D", "wave_amplitude", "wave_period",
-            "wave_direction_deg", "wave_phase_deg")
+INITIAL = {"speed": float, "depth": float, "east": float, "heading_deg": float,
+           "pitch_deg": float, "roll_deg": float, "nu_i": float, "nu_o": float}
+LIMITS = {"speed": float, "rate": float, "error": float, "memory_gib": float}
 # Table I entries that the perturbed case varies in the plant (the controller keeps them).
 VARIED = (("table1", "length"), ("table1", "diameter"), ("table1", "mass"), ("table1", "J_x"),
           ("table1", "J_y"), ("table1", "J_z"), ("table1", "thrust"))
+NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*")
+# Memory a run takes per step (the state log, the reference, the trajectory arrays, the
+# metrics and the .npz written from memory), measured with the helix: see
+# docs/performance.md. A run that would take more than limits.memory_gib is refused.
+BYTES_PER_STEP = 1700
 
 
-def _schema(gain_names: list[str]) -> dict[str, Any]:
+def _sources(layout_name: str, prefix: str, con: ct.Contract) -> dict[str, Any]:
+    """The scenario keys of one table that a layout takes, with their types."""
+    keys = {}
+    for entry in con.layout(layout_name).entries:
+        table, _, key = entry.source.partition(".")
+        if table == prefix:
+            keys[key] = str if entry.source_unit == "law" else float
+    return keys
+
+
+def _schema(con: ct.Contract) -> dict[str, Any]:
     return {
         "name": str, "description": str, "vehicle": str, "seed": int,
         "vehicle_sections": [{"length": float, "mass": float}],
         "time": {"duration": float, "dt": float, "transient": float},
-        "initial": {"speed": float, "depth": float, "east": float, "heading_deg": float,
-                    "pitch_deg": float, "nu_i": float, "nu_o": float},
+        "initial": INITIAL,
         "reference": {k: v for kind in REFERENCE_KINDS.values() for k, v in kind.items()},
-        "controller": dict.fromkeys(gain_names, float),
-        "loop": dict.fromkeys(LOOP_KEYS, float),
-        "environment": dict.fromkeys(ENV_KEYS, float),
+        "controller": {**_sources("gains", "controller", con),
+                       **_sources("loop", "controller", con)},
+        "loop": _sources("loop", "loop", con),
+        "environment": _sources("env", "environment", con),
         "perturbation": {"table1_variation": float},
-        "limits": {"speed": float, "rate": float, "error": float},
+        "limits": LIMITS,
     }
 
 
@@ -58,18 +77,23 @@ def _require(ok: bool, field: str, value: Any, allowed: str) -> None:
 
 @dataclass(frozen=True)
 class Scenario:
-    """A checked scenario with the defaults filled in."""
+    """A checked scenario with the defaults filled in, and its vehicle file's table."""
 
     path: Path
     data: dict[str, Any]
+    vehicle: dict[str, Any]
 
     @property
     def name(self) -> str:
         return self.data["name"]
 
+    @property
+    def steps(self) -> int:
+        return round(self.data["time"]["duration"] / self.data["time"]["dt"])
+
 
 def defaults() -> dict[str, Any]:
-    """The shipped controller and loop defaults (agdi/data/controller.toml)."""
+    """The shipped controller, loop and water defaults (agdi/data/controller.toml)."""
     return read_toml(Path(str(resources.files("agdi.data") / "controller.toml")), "defaults")
 
 
@@ -77,51 +101,104 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     """Read a scenario file, apply `--set` overrides, fill defaults and check every value."""
     path = Path(path)
     raw = apply_overrides(read_toml(path, "scenario"), overrides or [])
-    manifest_gains = kn.read_manifest(_vehicle_name(raw)).get("gains", [])
-    data = check_table(raw, _schema(manifest_gains))
-    base = defaults()
-    for table in ("controller", "loop"):
-        data[table] = {**base[table], **data.get(table, {})}
-    data.setdefault("environment", {})
-    data["environment"] = {**dict.fromkeys(ENV_KEYS, 0.0), "wave_period": 8.0,
-                           **data["environment"]}
-    data.setdefault("perturbation", {"table1_variation": 0.0})
-    data.setdefault("limits", {})
-    # divergence bounds: several times what a working run reaches (docs: scenarios/README.md)
-    data["limits"] = {"speed": 10.0, "rate": 3.0, "error": 500.0, **data["limits"]}
-    data.setdefault("seed", 0)
-    _check(data)
-    return Scenario(path, data)
-
-
-def _vehicle_name(raw: dict[str, Any]) -> str:
     name = raw.get("vehicle")
-    _require(isinstance(name, str), "vehicle", name, "a vehicle name such as 'mbari'")
-    return vehicle.read_vehicle_file(name)["name"]
+    _require(isinstance(name, str), "vehicle", name, "a vehicle name such as 'mbari' or a path")
+    veh = vehicle.read_vehicle_file(name)
+    if raw.get("vehicle_sections"):  # midbody sections added for this scenario
+        veh = {**veh, "midbody_sections": [*veh.get("midbody_sections", []),
+                                           *raw["vehicle_sections"]]}
+    con = kn.read_contract(veh["structure"])
+    data = check_table(raw, _schema(con))
+    base = defaults()
+    for table in ("controller", "loop", "environment"):
+        data[table] = {**base[table], **data.get(table, {})}
+    data.setdefault("perturbation", {"table1_variation": 0.0})
+    # divergence bounds: several times what a working run reaches (docs: scenarios/README.md)
+    data["limits"] = {"speed": 10.0, "rate": 3.0, "error": 500.0, "memory_gib": 4.0,
+                      **data.get("limits", {})}
+    data.setdefault("seed", 0)
+    _check(data, con)
+    return Scenario(path, data, veh)
 
 
-def _check(data: dict[str, Any]) -> None:
+def _check(data: dict[str, Any], con: ct.Contract) -> None:
     for key in ("name", "vehicle", "time", "initial", "reference"):
         if key not in data:
             raise UserError(f"scenario misses {key!r}")
+    _require(NAME.fullmatch(data["name"]) is not None, "name", data["name"],
+             "letters, digits, '.', '_' and '-', starting with a letter or digit (it names "
+             "the results folder)")
+    _require(data["seed"] >= 0, "seed", data["seed"], ">= 0")
+    _check_time(data)
+    _check_loop(data, con)
+    _check_reference(data)
+    _check_initial(data)
+    env = data["environment"]
+    _require(env["wave_amplitude"] >= 0, "environment.wave_amplitude", env["wave_amplitude"],
+             ">= 0 [m]")
+    _require(env["wave_period"] > 0, "environment.wave_period", env["wave_period"], "> 0 [s]")
+    var = data["perturbation"]["table1_variation"]
+    _require(0 <= var < 0.5, "perturbation.table1_variation", var, "in [0, 0.5)")
+    for key, value in data["limits"].items():
+        _require(value > 0, f"limits.{key}", value, "> 0")
+
+
+def _check_time(data: dict[str, Any]) -> None:
     tm = data["time"]
-    for key in ("nu_i", "nu_o"):
-        if key in data["initial"]:
-            _require(data["initial"][key] > 0, f"initial.{key}", data["initial"][key], "> 0")
     for key in ("duration", "dt", "transient"):
         _require(key in tm, f"time.{key}", None, "a number (it is required)")
     _require(tm["dt"] > 0, "time.dt", tm["dt"], "> 0 [s]")
     _require(tm["duration"] > 0, "time.duration", tm["duration"], "> 0 [s]")
     _require(0 <= tm["transient"] < tm["duration"], "time.transient", tm["transient"],
-             f">= 0 and < time.duration ({tm['duration']})")
-    rate = data["loop"]["control_rate_hz"]
-    _require(rate > 0, "loop.control_rate_hz", rate, "> 0")
+             f">= 0 and < time.duration ({tm['duration']:g})")
+    steps = tm["duration"] / tm["dt"]
+    _require(steps >= 1, "time.duration", tm["duration"], f">= time.dt ({tm['dt']:g} s)")
+    memory = steps * BYTES_PER_STEP / 2**30
+    limit = data["limits"]["memory_gib"]
+    most = limit * 2**30 / BYTES_PER_STEP * tm["dt"]
+    _require(memory <= limit, "time.duration", tm["duration"],
+             f"at most {most:.4g} s at time.dt = {tm['dt']:g} s: {steps:.3g} steps would take "
+             f"about {memory:.3g} GiB of memory, above limits.memory_gib = {limit:g}")
+
+
+def _check_loop(data: dict[str, Any], con: ct.Contract) -> None:
+    tm, lp, ctrl = data["time"], data["loop"], data["controller"]
+    rate = lp["control_rate_hz"]
+    _require(rate > 0, "loop.control_rate_hz", rate, "> 0 [Hz]")
     period = 1.0 / rate
+    _require(period <= tm["duration"], "loop.control_rate_hz", rate,
+             f">= {1 / tm['duration']:g} Hz (at least one sample in time.duration)")
     _require(tm["dt"] <= period * (1 + 1e-12), "time.dt", tm["dt"],
              f"<= the control period {period:g} s (loop.control_rate_hz = {rate:g})")
     ratio = period / tm["dt"]
     _require(abs(ratio - round(ratio)) < 1e-9, "time.dt", tm["dt"],
              f"a divisor of the control period {period:g} s")
+    for key, value in lp.items():
+        ok = value >= 0 if key == "filter_zeta" else value > 0
+        _require(ok, f"loop.{key}", value, ">= 0" if key == "filter_zeta" else "> 0")
+    # RK4 integrates the servo lag: stable and accurate for a time constant of at least dt
+    tau = lp["servo_time_constant_s"]
+    _require(tau >= tm["dt"], "loop.servo_time_constant_s", tau,
+             f">= time.dt ({tm['dt']:g} s)")
+    # the command filter moves exactly for an acceleration held over the control period;
+    # its time constant 1/omega must be at least that period to follow the command
+    omega = lp["filter_omega"]
+    _require(omega * period <= 1.0, "loop.filter_omega", omega,
+             f"> 0 and <= {rate:g} rad/s (1 / the control period)")
+    # the pitch command stays inside the run's stop rule, the heading command short of the
+    # singularity of (36) at +-90 deg
+    _require(lp["theta_max_deg"] < math.degrees(driver.PITCH_LIMIT_RAD), "loop.theta_max_deg",
+             lp["theta_max_deg"], f"> 0 and < {math.degrees(driver.PITCH_LIMIT_RAD):g} [deg]")
+    _require(lp["psi_max_deg"] < 90, "loop.psi_max_deg", lp["psi_max_deg"], "> 0 and < 90 [deg]")
+    laws = [law for law in con.laws if law != "open_loop"]
+    _require(ctrl["law"] in laws, "controller.law", ctrl["law"], " or ".join(laws))
+    for entry in con.layout("gains").entries:
+        if entry.unit == "flag":
+            value = ctrl[entry.name]
+            _require(value in (0.0, 1.0), f"controller.{entry.name}", value, "0 or 1")
+
+
+def _check_reference(data: dict[str, Any]) -> None:
     ref = data["reference"]
     kind = ref.get("kind")
     _require(kind in REFERENCE_KINDS, "reference.kind", kind, " or ".join(REFERENCE_KINDS))
@@ -133,33 +210,44 @@ def _check(data: dict[str, Any]) -> None:
     if missing:
         raise UserError(f"reference.{missing[0]} is missing; it is required for kind {kind!r}")
     if kind == "staircase":
-        _require(ref["steps"] >= 1, "reference.steps", ref["steps"], ">= 1")
         _require(ref["step_period"] > 0, "reference.step_period", ref["step_period"], "> 0")
+        _require(ref["steps"] >= 1, "reference.steps", ref["steps"], ">= 1")
     else:
         for key in ("period", "ramp"):
             _require(ref[key] > 0, f"reference.{key}", ref[key], "> 0 [s]")
-    env = data["environment"]
-    _require(env["wave_amplitude"] >= 0, "environment.wave_amplitude", env["wave_amplitude"],
-             ">= 0 [m]")
-    _require(env["wave_period"] > 0, "environment.wave_period", env["wave_period"], "> 0 [s]")
-    var = data["perturbation"]["table1_variation"]
-    _require(0 <= var < 0.5, "perturbation.table1_variation", var, "in [0, 0.5)")
-    for key, value in data["loop"].items():
-        ok = value >= 0 if key == "filter_zeta" else value > 0
-        _require(ok, f"loop.{key}", value, ">= 0" if key == "filter_zeta" else "> 0")
-    for key, value in data["limits"].items():
-        _require(value > 0, f"limits.{key}", value, "> 0")
+        for key in ("amplitude", "start"):
+            _require(ref[key] >= 0, f"reference.{key}", ref[key], ">= 0")
 
 
-def reference_table(sc: Scenario, t: np.ndarray) -> np.ndarray:
-    """The outer reference at the times t (N x 6)."""
+def _check_initial(data: dict[str, Any]) -> None:
+    init, limits = data["initial"], data["limits"]
+    speed = init.get("speed", 1.5)
+    _require(0 <= speed < limits["speed"], "initial.speed", speed,
+             f">= 0 and < limits.speed ({limits['speed']:g} m/s)")
+    _require(init.get("depth", 0.0) >= 0, "initial.depth", init.get("depth"),
+             ">= 0 [m] (z is down; the model has no free surface)")
+    pitch = init.get("pitch_deg", 0.0)
+    _require(abs(pitch) < math.degrees(driver.PITCH_LIMIT_RAD), "initial.pitch_deg", pitch,
+             "between -85 and 85 [deg]")
+    _require(abs(init.get("roll_deg", 0.0)) < 90, "initial.roll_deg", init.get("roll_deg"),
+             "between -90 and 90 [deg]")
+    for key in ("nu_i", "nu_o"):
+        if key in init:
+            _require(init[key] > 0, f"initial.{key}", init[key], "> 0")
+
+
+def reference_table(sc: Scenario, t: np.ndarray, layout: Layout) -> np.ndarray:
+    """The per-step input of the kernels at the times t (N x the "ref" layout)."""
     ref = dict(sc.data["reference"])
     kind = ref.pop("kind")
     if kind == "staircase":
-        return reference.staircase(t, ref["step_y"], ref["step_z"], ref["step_period"],
-                                   ref["steps"])
-    return reference.helix(t, ref["depth"], ref["amplitude"], ref["period"],
-                           math.radians(ref["phase_deg"]), ref["start"], ref["ramp"])
+        columns = reference.staircase(t, ref["step_y"], ref["step_z"], ref["step_period"],
+                                      ref["steps"])
+    else:
+        columns = reference.helix(t, ref["depth"], ref["amplitude"], ref["period"],
+                                  math.radians(ref["phase_deg"]), ref["start"], ref["ramp"])
+    zero = np.zeros(t.size)  # the schedule of the open-loop law: unused here
+    return np.column_stack([columns.get(n, zero) for n in layout.names])
 
 
 def perturbed_vehicle_table(raw: dict[str, Any], fraction: float,
@@ -178,25 +266,31 @@ def perturbed_vehicle_table(raw: dict[str, Any], fraction: float,
 
 def with_seed(sc: Scenario, seed: int) -> Scenario:
     """The same scenario drawn with another seed."""
-    return Scenario(sc.path, {**sc.data, "seed": seed})
+    return Scenario(sc.path, {**sc.data, "seed": seed}, sc.vehicle)
+
+
+def turned_current(env: dict[str, float], angle: float) -> dict[str, float]:
+    """The water with its horizontal current turned by `angle` [rad] about the vertical."""
+    north, east = env["current_N"], env["current_E"]
+    return {**env, "current_N": north * math.cos(angle) - east * math.sin(angle),
+            "current_E": north * math.sin(angle) + east * math.cos(angle)}
 
 
 def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bool = False
-          ) -> tuple[kn.Kernels, simulate.Inputs, dict[str, Any]]:
+          ) -> tuple[kn.Kernels, driver.Inputs, dict[str, Any]]:
     """Kernels, run inputs and run facts (vehicle, parameters) of a scenario.
 
-    draw_disturbances (batched runs): besides the Table I variations, the seed also draws
+    draw_disturbances (seeded variants): besides the Table I variations, the seed also draws
     the wave's phase, uniform over a period, and turns the current about the vertical by
     up to +-45 deg.
     """
-    d = sc.data
-    raw = vehicle.read_vehicle_file(d["vehicle"])
-    if d.get("vehicle_sections"):  # midbody sections added for this scenario
-        raw = {**raw, "midbody_sections": [*raw.get("midbody_sections", []),
-                                           *d["vehicle_sections"]]}
-    k = kernels or kn.load_kernels(raw["name"])
-    man = k.manifest
-    nominal = vehicle.vehicle_from_table(raw, man["plant_parameters"])
+    d, raw = sc.data, sc.vehicle
+    k = kernels or kn.load_kernels(raw["structure"])
+    con = k.contract
+    if con.structure != raw["structure"]:
+        raise UserError(f"vehicle {raw['name']!r} has structure {raw['structure']!r}; the "
+                        f"kernels given are for {con.structure!r}")
+    nominal = vehicle.vehicle_from_table(raw, con.plant_parameters)
     rng = np.random.default_rng(d["seed"])
     fraction = d["perturbation"]["table1_variation"]
     plant = nominal
@@ -205,62 +299,47 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
                         f"{raw['name']!r}, whose file has no [table1] to vary")
     if fraction > 0:
         plant = vehicle.vehicle_from_table(perturbed_vehicle_table(raw, fraction, rng),
-                                           man["plant_parameters"])
-    p_ctrl = kn.parameter_vector(k, nominal.params)
-    p_plant = kn.parameter_vector(k, plant.params)
-    tm, lp = d["time"], d["loop"]
-    dt = tm["dt"]
-    n = round(tm["duration"] / dt)
-    t = np.arange(n + 1) * dt
-    period = 1.0 / lp["control_rate_hz"]
-    loop_values = {
-        "T_c": period, "delta_max": nominal.max_deflection_rad,
-        "gimbal_rate": nominal.gimbal_rate_limit_rad_s,
-        "servo_tau": lp["servo_time_constant_s"],
-        "theta_max": math.radians(lp["theta_max_deg"]), "psi_max": math.radians(lp["psi_max_deg"]),
-        "dtheta_max": math.radians(lp["dtheta_max_deg"]),
-        "dpsi_max": math.radians(lp["dpsi_max_deg"]),
-        "filter_omega": lp["filter_omega"], "filter_zeta": lp["filter_zeta"],
-    }
+                                           con.plant_parameters)
     env = dict(d["environment"])
     if draw_disturbances:
         env["wave_phase_deg"] = rng.uniform(0.0, 360.0)
-        turn = rng.uniform(-np.pi / 4, np.pi / 4)
-        north, east = env["current_N"], env["current_E"]
-        env["current_N"] = north * math.cos(turn) - east * math.sin(turn)
-        env["current_E"] = north * math.sin(turn) + east * math.cos(turn)
-    env_values = {**env, "wave_direction": math.radians(env["wave_direction_deg"]),
-                  "wave_phase": math.radians(env["wave_phase_deg"])}
-    inputs = simulate.Inputs(
-        z0=initial_state(man["z"], d["initial"]),
-        reference=reference_table(sc, t),
-        gains=np.array([d["controller"][g] for g in man["gains"]], dtype=float),
-        loop=np.array([loop_values[n_] for n_ in man["loop"]], dtype=float),
-        env=np.array([env_values[n_] for n_ in man["env"]], dtype=float),
-        p_plant=p_plant, p_ctrl=p_ctrl, dt=dt, steps_per_sample=round(period / dt),
+        env = turned_current(env, rng.uniform(-np.pi / 4, np.pi / 4))
+    sources = {f"{table}.{key}": value for table, values in
+               (("controller", d["controller"]), ("loop", d["loop"]), ("environment", env))
+               for key, value in values.items()} | nominal.sources()
+    tm, lp = d["time"], d["loop"]
+    t = np.arange(sc.steps + 1) * tm["dt"]
+    inputs = driver.Inputs(
+        z0=initial_state(con.layout("z"), d["initial"]),
+        reference=reference_table(sc, t, con.layout("ref")),
+        gains=packing.pack(con.layout("gains"), sources),
+        loop=packing.pack(con.layout("loop"), sources, con.laws),
+        env=packing.pack(con.layout("env"), sources),
+        p_plant=kn.parameter_vector(k, plant.params),
+        p_ctrl=kn.parameter_vector(k, nominal.params), dt=tm["dt"],
+        steps_per_sample=round(1.0 / lp["control_rate_hz"] / tm["dt"]),
         limits=d["limits"],
     )
-    facts = {"vehicle": nominal.name, "plant_parameters": plant.params,
-             "max_deflection_rad": nominal.max_deflection_rad}
+    facts = {"vehicle": nominal.name, "structure": con.structure,
+             "plant_parameters": plant.params, "max_deflection_rad": nominal.max_deflection_rad,
+             "deflection_rate_limit_rad_s": nominal.deflection_rate_limit_rad_s}
     return k, inputs, facts
 
 
-def initial_state(names: list[str], init: dict[str, float]) -> np.ndarray:
-    """z at t = 0: the vehicle at cruise on the given heading and pitch, controller at rest.
+def initial_state(layout: Layout, init: dict[str, float]) -> np.ndarray:
+    """z at t = 0: the vehicle at cruise on the given heading, pitch and roll, the command
+    filter and the held attitude command at that attitude, the controller at rest.
 
-    The command filter starts at the current attitude. (55) and (59) allow any nu(0) > 0;
-    nu relaxes to gamma / ||e||^2 in about a second, and while it is large the scaled
-    inverse hardly acts (delta = A A*), so the default starts it small, 1e-6.
+    (55) and (59) allow any nu(0) > 0; nu relaxes to gamma / ||e||^2 in about a second,
+    and while it is large the scaled inverse hardly acts (delta = A A*), so the default
+    starts it small, 1e-6.
     """
-    z = np.zeros(len(names))
-    i = {n: k for k, n in enumerate(names)}
     theta = math.radians(init.get("pitch_deg", 0.0))
     psi = math.radians(init.get("heading_deg", 0.0))
-    z[i["u"]] = init.get("speed", 1.5)
-    z[i["z"]] = init.get("depth", 0.0)
-    z[i["y"]] = init.get("east", 0.0)
-    z[i["theta"]] = z[i["theta_f"]] = z[i["theta_cmd"]] = theta
-    z[i["psi"]] = z[i["psi_f"]] = z[i["psi_cmd"]] = psi
-    z[i["nu_i"]] = init.get("nu_i", 1e-6)
-    z[i["nu_o"]] = init.get("nu_o", 1e-6)
-    return z
+    return packing.by_name(layout, {
+        "u": init.get("speed", 1.5), "z": init.get("depth", 0.0), "y": init.get("east", 0.0),
+        "phi": math.radians(init.get("roll_deg", 0.0)),
+        "theta": theta, "theta_f": theta, "theta_cmd": theta,
+        "psi": psi, "psi_f": psi, "psi_cmd": psi,
+        "nu_i": init.get("nu_i", 1e-6), "nu_o": init.get("nu_o", 1e-6),
+    })

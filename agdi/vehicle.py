@@ -56,6 +56,9 @@ FINS_SCHEMA: dict[str, Any] = {
     "coefficients": {},
 }
 FINS_REQUIRED = tuple(k for k in FINS_SCHEMA if k not in ("description", "coefficients"))
+# The file format of each model structure: (schema, required tables).
+FORMATS: dict[str, tuple[dict[str, Any], tuple[str, ...]]] = {
+    RING_WING: (SCHEMA, REQUIRED), FINS: (FINS_SCHEMA, FINS_REQUIRED)}
 
 
 @dataclass(frozen=True)
@@ -66,8 +69,13 @@ class Vehicle:
     structure: str
     params: dict[str, float]
     max_deflection_rad: float
-    gimbal_rate_limit_rad_s: float
+    deflection_rate_limit_rad_s: float
     estimated: dict[str, float] = field(default_factory=dict)
+
+    def sources(self) -> dict[str, float]:
+        """The vehicle's values the kernels' loop settings take (their `vehicle.` sources)."""
+        return {"vehicle.max_deflection": self.max_deflection_rad,
+                "vehicle.deflection_rate_limit": self.deflection_rate_limit_rad_s}
 
 
 def builtin_vehicles() -> list[str]:
@@ -121,16 +129,21 @@ def plant_parameters(data: dict[str, Any]) -> tuple[dict[str, float], dict[str, 
 
 
 def read_vehicle_file(name_or_path: str) -> dict[str, Any]:
-    """The TOML table of a vehicle file (a shipped name or a path), with its name checked."""
+    """The TOML table of a vehicle file (a shipped name or a path), with its name and model
+    structure checked: the structure picks the file format and the kernels."""
     path = vehicle_path(name_or_path)
     raw = read_toml(path, "vehicle")
     if not isinstance(raw.get("name"), str):
         raise UserError(f"vehicle file {str(path)!r}: name is {raw.get('name')!r}; "
                         "allowed: a string")
+    if raw.get("structure") not in FORMATS:
+        raise UserError(f"vehicle file {str(path)!r}: structure is {raw.get('structure')!r}; "
+                        f"allowed: {', '.join(FORMATS)}")
     return raw
 
 
-def load_vehicle(name_or_path: str, plant_parameter_names: list[str]) -> Vehicle:
+def load_vehicle(name_or_path: str, plant_parameter_names: tuple[str, ...] | list[str]
+                 ) -> Vehicle:
     """Read, check and evaluate a vehicle file; [coefficients] overrides apply last."""
     return vehicle_from_table(read_vehicle_file(name_or_path), plant_parameter_names)
 
@@ -168,8 +181,8 @@ def _checked(raw: dict[str, Any], schema: dict[str, Any], required: tuple[str, .
     return data
 
 
-def _complete(data: dict[str, Any], params: dict[str, float], names: list[str]
-              ) -> dict[str, float]:
+def _complete(data: dict[str, Any], params: dict[str, float],
+              names: tuple[str, ...] | list[str]) -> dict[str, float]:
     """The parameters with the [coefficients] overrides, in manifest order, all present."""
     params = {**params, **data.get("coefficients", {})}
     if sorted(params) != sorted(names):
@@ -178,18 +191,52 @@ def _complete(data: dict[str, Any], params: dict[str, float], names: list[str]
     return {k: params[k] for k in names}
 
 
-def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: list[str]) -> Vehicle:
+# The physical checks of each format: (table, key, test, what is allowed).
+POSITIVE = (lambda v: v > 0, "> 0")
+DEFLECTION = (lambda v: 0 < v < 90, "> 0 and < 90 [deg]")
+PHYSICS: dict[str, tuple[tuple[str, str, Any], ...]] = {
+    RING_WING: (
+        ("environment", "rho", POSITIVE), ("environment", "g", POSITIVE),
+        *(("table1", k, POSITIVE) for k in ("length", "diameter", "mass", "J_x", "J_y", "J_z",
+                                           "thrust")),
+        ("table1", "max_deflection_deg", DEFLECTION),
+        ("propulsion", "gimbal_rate_limit_deg_s", POSITIVE),
+        *(("ring_wing", k, POSITIVE) for k in ("chord", "diameter", "lift_slope_per_rad")),
+    ),
+    FINS: (
+        ("environment", "rho", POSITIVE), ("environment", "g", POSITIVE),
+        *(("mass_properties", k, POSITIVE) for k in ("mass", "J_x", "J_y", "J_z",
+                                                     "buoyancy")),
+        ("propulsion", "X_prop", POSITIVE),
+        ("limits", "max_deflection_deg", DEFLECTION),
+        ("limits", "fin_rate_limit_deg_s", POSITIVE),
+    ),
+}
+
+
+def _check_physics(data: dict[str, Any]) -> None:
+    """Refuse a vehicle no physics allows (a negative mass, g = 0, a 90 deg deflection)."""
+    for table, key, (ok, allowed) in PHYSICS[data["structure"]]:
+        value = data[table][key]
+        if not ok(value):
+            raise UserError(f"vehicle {data['name']}: {table}.{key} is {value!r}; "
+                            f"allowed: {allowed}")
+
+
+def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: tuple[str, ...] | list[str]
+                       ) -> Vehicle:
     """Check a vehicle table and evaluate its parameters for the kernels."""
-    if raw.get("structure") == FINS:
-        data = _checked(raw, FINS_SCHEMA, FINS_REQUIRED, plant_parameter_names)
+    schema, required = FORMATS[raw["structure"]]
+    data = _checked(raw, schema, required, list(plant_parameter_names))
+    _check_physics(data)
+    if data["structure"] == FINS:
         limits = data["limits"]
         return Vehicle(
             name=data["name"], structure=FINS,
             params=_complete(data, fins_parameters(data), plant_parameter_names),
             max_deflection_rad=math.radians(limits["max_deflection_deg"]),
-            gimbal_rate_limit_rad_s=math.radians(limits["fin_rate_limit_deg_s"]),
+            deflection_rate_limit_rad_s=math.radians(limits["fin_rate_limit_deg_s"]),
         )
-    data = _checked(raw, SCHEMA, REQUIRED, plant_parameter_names)
     for i, sec in enumerate(data.get("midbody_sections", [])):
         if set(sec) != {"length", "mass"}:
             raise UserError(f"vehicle {data['name']}: midbody_sections[{i}] is {sec!r}; "
@@ -200,6 +247,7 @@ def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: list[str]) ->
         name=data["name"], structure=data["structure"],
         params=_complete(data, params, plant_parameter_names),
         max_deflection_rad=math.radians(data["table1"]["max_deflection_deg"]),
-        gimbal_rate_limit_rad_s=math.radians(data["propulsion"]["gimbal_rate_limit_deg_s"]),
+        deflection_rate_limit_rad_s=math.radians(
+            data["propulsion"]["gimbal_rate_limit_deg_s"]),
         estimated=est,
     )

@@ -16,11 +16,18 @@ from functools import cache
 from typing import Any
 
 from derive import eom, inner_loop, inverse, outer_loop, sliding
-from derive.layers import Backend, Layer
+from derive.layers import Backend, Layer, assemble
+from derive.ports import Block, Entry, Layout, block
+from derive.symbols import STATE_LAYOUT
 
-# Controller states integrated with the plant.
-INNER_STATES = ("q_d", "r_d", "nu_i", "C_hat_i", "xi_int_i")
-OUTER_STATES = ("nu_o", "C_hat_o", "xi_int_o")
+# Controller states, advanced at each sample: the reference rates x_rd of (26), the DSGI
+# factor nu of (55), the adaptive gain C_hat of (63) and the integral of xi in (64).
+INNER_LAYOUT = Layout("cs_i", (block("inner", ("q_d", "r_d", "nu_i", "C_hat_i", "xi_int_i"),
+                                     ("rad/s", "rad/s", "rad^2", "1", "rad^2 s")),))
+OUTER_LAYOUT = Layout("cs_o", (block("outer", ("nu_o", "C_hat_o", "xi_int_o"),
+                                     ("m^2", "1", "m^2 s")),))
+INNER_STATES = INNER_LAYOUT.names
+OUTER_STATES = OUTER_LAYOUT.names
 
 # Which global gain feeds each gain port, in port order.
 GAIN_PORTS: dict[str, tuple[str, ...]] = {
@@ -39,6 +46,14 @@ GAIN_PORTS: dict[str, tuple[str, ...]] = {
                       "boundary_o", "sliding_on_o"),
 }
 GAIN_NAMES: tuple[str, ...] = tuple(dict.fromkeys(g for port in GAIN_PORTS.values() for g in port))
+# Gains that select a variant: 0 or 1, blended as (1 - flag) a + flag b in the layers.
+FLAGS = ("printed_B_r", "null_on_i", "null_projected_i", "sliding_on_i", "printed_outer",
+         "null_on_o", "null_projected_o", "null_printed_o", "sliding_on_o")
+# Gains come from the scenario's [controller] table by name; their units are those of the
+# equation each one enters (agdi/data/controller.toml says which), "flag" for the switches.
+GAIN_LAYOUT = Layout("gains", (Block("gains", tuple(
+    Entry(g, "flag" if g in FLAGS else "", f"controller.{g}", "flag" if g in FLAGS else "")
+    for g in GAIN_NAMES)),))
 
 
 @cache
@@ -72,8 +87,9 @@ def inner_control(bk: Backend, L: dict[str, Layer], x: Any, delta: Any, ref: Any
     ref = [theta_d, psi_d] and their first and second derivatives (command filter);
     cs = INNER_STATES; delta = measured gimbal angles (for B_r-dot); L = layers(structure).
     """
-    x_r, x_rd = bk.take(x, [10, 11]), bk.take(cs, [0, 1])
-    nu, c_hat, xi_int = bk.take(cs, [2]), bk.take(cs, [3]), bk.take(cs, [4])
+    x_r = bk.take(x, STATE_LAYOUT.indices("q", "r"))
+    x_rd, nu, c_hat, xi_int = (bk.take(cs, INNER_LAYOUT.indices(*n)) for n in (
+        ("q_d", "r_d"), ("nu_i",), ("C_hat_i",), ("xi_int_i",)))
     model = bk.call(L["inner_model"], x=x, delta=delta, x_rd=x_rd, p=p,
                     gains=_gains(bk, gains, "inner_model"))
     common = dict(x=x, ref=ref, A_r=model["A_r"], B_r=model["B_r"], B_r_dot=model["B_r_dot"],
@@ -91,7 +107,9 @@ def inner_control(bk: Backend, L: dict[str, Layer], x: Any, delta: Any, ref: Any
     slide = bk.call(L["inner_sliding"], xi=con["xi"], xi_dot=con["xi_dot"], xi_int=xi_int,
                     dsgi=inv["dsgi"], B=con["B"], w=null["w_used"], C_hat=c_hat,
                     gains=_gains(bk, gains, "inner_sliding"))
-    cs_dot = bk.vertcat(ref_model["x_rd_dot"], inv["nu_dot"], slide["C_hat_dot"], con["xi"])
+    cs_dot = assemble(bk, INNER_LAYOUT, {("q_d", "r_d"): ref_model["x_rd_dot"],
+                                         "nu_i": inv["nu_dot"], "C_hat_i": slide["C_hat_dot"],
+                                         "xi_int_i": con["xi"]})
     return {"u": slide["u"], "cs_dot": cs_dot, "s": slide["s"], "xi": con["xi"],
             "A": con["A"], "B": con["B"], "delta_scale": inv["delta"]}
 
@@ -102,10 +120,11 @@ def outer_control(bk: Backend, L: dict[str, Layer], x: Any, delta: Any, ref: Any
 
     ref = [y_d, z_d] and their first and second derivatives; cs = OUTER_STATES.
     """
-    nu, c_hat, xi_int = bk.take(cs, [0]), bk.take(cs, [1]), bk.take(cs, [2])
+    nu, c_hat, xi_int = (bk.take(cs, OUTER_LAYOUT.indices(n)) for n in OUTER_STATES)
     still_water = bk.vertcat(*[0.0] * 6)  # the controller's model knows no current
     x_dot = bk.call(L["plant"], x=x, delta=delta, p=p, flow=still_water)["x_dot"]
-    kin = bk.call(L["outer_kinematics"], x=x, nu_dot=bk.take(x_dot, list(range(6, 12))))
+    kin = bk.call(L["outer_kinematics"], x=x, nu_dot=bk.take(
+        x_dot, STATE_LAYOUT.indices("u", "v", "w", "p", "q", "r")))
     con = bk.call(L["outer_constraint"], x=x, ref=ref, M=kin["M"], N=kin["N"],
                   gains=_gains(bk, gains, "outer_constraint"))
     inv = bk.call(L["outer_inverse"], A=con["A"], A_dot=bk.vertcat(0.0, 0.0), nu=nu,
@@ -116,6 +135,7 @@ def outer_control(bk: Backend, L: dict[str, Layer], x: Any, delta: Any, ref: Any
     slide = bk.call(L["outer_sliding"], xi=con["xi"], xi_dot=con["xi_dot"], xi_int=xi_int,
                     dsgi=inv["dsgi"], B=con["B"], w=null["w_used"], C_hat=c_hat,
                     gains=_gains(bk, gains, "outer_sliding"))
-    cs_dot = bk.vertcat(inv["nu_dot"], slide["C_hat_dot"], con["xi"])
+    cs_dot = assemble(bk, OUTER_LAYOUT, {"nu_o": inv["nu_dot"], "C_hat_o": slide["C_hat_dot"],
+                                         "xi_int_o": con["xi"]})
     return {"u": slide["u"], "cs_dot": cs_dot, "s": slide["s"], "xi": con["xi"],
             "A": con["A"], "B": con["B"], "delta_scale": inv["delta"]}

@@ -13,16 +13,31 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.layers import Layer, column
+from derive.ports import Block, Entry, Layout
 from derive.symbols import PARAM, STATE, x, y, z
 
-ENV_NAMES = ("current_N", "current_E", "current_D", "wave_amplitude", "wave_period",
-             "wave_direction", "wave_phase")
+
+def _env(name: str, unit: str, key: str = "", key_unit: str = "") -> Entry:
+    """An entry of the water port, read from the scenario's [environment] table."""
+    return Entry(name, unit, f"environment.{key or name}", key_unit or unit)
+
+
+# The water, one value per run; scenario keys in the scenario's units (degrees).
+ENV_LAYOUT = Layout("env", (Block("water", (
+    _env("current_N", "m/s"), _env("current_E", "m/s"), _env("current_D", "m/s"),
+    _env("wave_amplitude", "m"), _env("wave_period", "s"),
+    _env("wave_direction", "rad", "wave_direction_deg", "deg"),
+    _env("wave_phase", "rad", "wave_phase_deg", "deg"),
+)),))
+ENV_NAMES = ENV_LAYOUT.names
 ENV = column(*ENV_NAMES)
+E = dict(zip(ENV_NAMES, ENV, strict=True))
 
 
 def wave_potential(t: sp.Symbol, depth: sp.Expr) -> sp.Expr:
     """phi_w of a linear deep-water wave at NED position (x, y, depth)."""
-    _, _, _, a, period, beta, phase = ENV
+    a, period, beta, phase = (E[n] for n in ("wave_amplitude", "wave_period",
+                                             "wave_direction", "wave_phase"))
     omega = 2 * sp.pi / period
     k = omega**2 / PARAM["g"]
     return (a * omega / k * sp.exp(-k * depth)
@@ -34,7 +49,7 @@ def flow_layer() -> Layer:
     t, depth = sp.symbols("t depth", real=True)
     potential = wave_potential(t, depth)
     orbital = sp.Matrix([potential.diff(x), potential.diff(y), potential.diff(depth)])
-    velocity = ENV[:3, 0] + orbital
+    velocity = sp.Matrix([E["current_N"], E["current_E"], E["current_D"]]) + orbital
     acceleration = orbital.diff(t)
     at_vehicle = {depth: sp.Max(z, 0)}
     return Layer(

@@ -8,9 +8,7 @@ compiler is found. Output is deterministic: same derivation, same bytes.
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
-import io
 import json
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -18,33 +16,61 @@ from pathlib import Path
 
 import casadi as ca
 
-from derive import closed_loop, controller, environment
+from derive import closed_loop, controller, environment, inner_loop, outer_loop
 from derive.layers import CasadiBackend
-from derive.symbols import PLANT_PARAMETERS, STATE, STRUCTURES, parameter_names
+from derive.ports import Layout, block
+from derive.symbols import FLOW, PARAMETER_LAYOUT, STATE_LAYOUT, STRUCTURES
 
 DERIVE_DIR = Path(__file__).resolve().parent
-N_STATE, N_DELTA, N_REF = len(STATE), 2, 6
 # Steps per call of the chunk kernel: the runtime calls it once per CHUNK_STEPS steps, so
 # the Python-side cost of a call (about a microsecond) is spread over that many steps.
 CHUNK_STEPS = 256
-# Runs advanced together by the batch kernel, one OpenMP thread each: the machine's 2 cores.
-BATCH_RUNS = 2
-# Inputs the runs of a batch share (the same scenario and controller); the others
-# (z, the water, the perturbed plant) are per run.
-BATCH_SHARED = ("t", "sample", "dt", "ref", "gains", "loop", "p_ctrl")
+
+# Every vector port of every kernel, by layout name (written to the manifest).
+LAYOUTS: dict[str, Layout] = {lay.name: lay for lay in (
+    closed_loop.Z_LAYOUT, STATE_LAYOUT, closed_loop.Z_LAYOUT.sub("actuator"),
+    closed_loop.LOOP_LAYOUT, environment.ENV_LAYOUT, closed_loop.REF_LAYOUT,
+    Layout("ref_o", (block("outer", (str(s) for s in outer_loop.REF_O),
+                           ("m", "m", "m/s", "m/s", "m/s^2", "m/s^2")),)),
+    Layout("ref_i", (block("inner", (str(s) for s in inner_loop.REF_I),
+                           ("rad", "rad", "rad/s", "rad/s", "rad/s^2", "rad/s^2")),)),
+    Layout("flow", (block("flow", (str(s) for s in FLOW), ("m/s",) * 3 + ("m/s^2",) * 3),)),
+    controller.INNER_LAYOUT, controller.OUTER_LAYOUT, controller.GAIN_LAYOUT, PARAMETER_LAYOUT,
+    PARAMETER_LAYOUT.sub("plant"),
+)}
+# The layout of each kernel port (ports not listed are scalars: t, dt, sample flags).
+PORT_LAYOUTS: dict[str, dict[str, str]] = {
+    "mass_inverse": {"p_plant": "p[plant]"},
+    "plant": {"x": "x", "delta": "z[actuator]", "p": "p", "flow": "flow", "x_dot": "x"},
+    "inner": {"x": "x", "delta": "z[actuator]", "ref": "ref_i", "cs": "cs_i", "gains": "gains",
+              "p": "p", "cs_dot": "cs_i"},
+    "outer": {"x": "x", "delta": "z[actuator]", "ref": "ref_o", "cs": "cs_o", "gains": "gains",
+              "p": "p", "cs_dot": "cs_o"},
+    "sample": {"z": "z", "ref": "ref", "gains": "gains", "loop": "loop", "p": "p",
+               "z_sampled": "z"},
+    "advance": {"z": "z", "loop": "loop", "env": "env", "p": "p", "z_next": "z"},
+    "step": {"z": "z", "ref": "ref", "gains": "gains", "loop": "loop", "env": "env",
+             "p_plant": "p", "p_ctrl": "p", "z_next": "z"},
+    "chunk": {"z": "z", "ref": "ref", "gains": "gains", "loop": "loop", "env": "env",
+              "p_plant": "p", "p_ctrl": "p", "z_steps": "z"},
+}
 
 
 @dataclass(frozen=True)
 class KernelSet:
-    """The kernels of one vehicle structure, ready to write."""
+    """The kernels of one model structure, ready to write."""
 
-    vehicle: str
     structure: str
     functions: tuple[ca.Function, ...]
 
     @property
     def prefix(self) -> str:
-        return f"agdi_{self.vehicle}_"
+        return prefix(self.structure)
+
+
+def prefix(structure: str) -> str:
+    """The C name prefix of a structure's kernels (unique: a bare `step` collides with libc)."""
+    return f"agdi_{structure}_"
 
 
 def derivation_hash() -> str:
@@ -61,73 +87,74 @@ def _function(name: str, inputs: dict[str, ca.SX], outputs: dict[str, ca.SX]) ->
     return ca.Function(name, list(inputs.values()), outs, list(inputs), list(outputs))
 
 
-def build_kernels(vehicle: str, structure: str) -> KernelSet:
-    """Compose the layers into the runtime kernels of a thrust-vectored ring-wing vehicle."""
+def build_kernels(structure: str) -> KernelSet:
+    """Compose the layers into the runtime kernels of one model structure."""
     if structure not in STRUCTURES:
-        raise ValueError(f"vehicle structure {structure!r}; allowed: {', '.join(STRUCTURES)}")
+        raise ValueError(f"model structure {structure!r}; allowed: {', '.join(STRUCTURES)}")
     bk = CasadiBackend()
     L = controller.layers(structure)
-    pre = f"agdi_{vehicle}_"
-    n_p, n_plant = len(parameter_names()), len(PLANT_PARAMETERS)
-    n_g = len(controller.GAIN_NAMES)
-    x, delta, p = ca.SX.sym("x", N_STATE), ca.SX.sym("delta", N_DELTA), ca.SX.sym("p", n_p)
-    gains = ca.SX.sym("gains", n_g)
-    flow = ca.SX.sym("flow", 6)
-    p_plant = ca.SX.sym("p_plant", n_plant)
-
+    pre = prefix(structure)
+    sym = {name: ca.SX.sym(name, len(LAYOUTS[name])) for name in
+           ("x", "z[actuator]", "p", "gains", "flow", "p[plant]", "ref_i", "ref_o", "cs_i",
+            "cs_o")}
+    x, delta, p, gains, p_plant = (sym[n] for n in ("x", "z[actuator]", "p", "gains",
+                                                     "p[plant]"))
     mass = ca.reshape(bk.call(L["mass_matrix"], p=p_plant)["M"], 6, 6).T  # row-major
     functions: list[ca.Function] = [
         _function(pre + "mass_inverse", {"p_plant": p_plant},
                   {"Minv": ca.reshape(ca.inv(mass).T, 36, 1)}),
-        _function(pre + "plant", {"x": x, "delta": delta, "p": p, "flow": flow},
-                  {"x_dot": bk.call(L["plant"], x=x, delta=delta, p=p, flow=flow)["x_dot"]}),
+        _function(pre + "plant", {"x": x, "delta": delta, "p": p, "flow": sym["flow"]},
+                  {"x_dot": bk.call(L["plant"], x=x, delta=delta, p=p,
+                                    flow=sym["flow"])["x_dot"]}),
     ]
-    loops: list[tuple[str, Callable[..., dict[str, ca.SX]], int]] = [
-        ("inner", controller.inner_control, len(controller.INNER_STATES)),
-        ("outer", controller.outer_control, len(controller.OUTER_STATES)),
-    ]
-    for name, law, n_cs in loops:
-        ref, cs = ca.SX.sym("ref", N_REF), ca.SX.sym("cs", n_cs)
+    loops: list[tuple[str, Callable[..., dict[str, ca.SX]]]] = [
+        ("inner", controller.inner_control), ("outer", controller.outer_control)]
+    for name, law in loops:
+        ref, cs = sym[PORT_LAYOUTS[name]["ref"]], sym[PORT_LAYOUTS[name]["cs"]]
         out = law(bk, L, x, delta, ref, cs, gains, p)
         functions.append(_function(
             pre + name, {"x": x, "delta": delta, "ref": ref, "cs": cs, "gains": gains, "p": p},
             {k: out[k] for k in ("u", "cs_dot", "s", "xi", "A", "B", "delta_scale")}))
-    functions.extend(step_kernels(bk, structure, pre, n_p, n_g))
-    return KernelSet(vehicle, structure, tuple(functions))
+    functions.extend(step_kernels(bk, structure, pre))
+    return KernelSet(structure, tuple(functions))
 
 
-def step_kernels(bk: CasadiBackend, structure: str, pre: str, n_p: int, n_g: int
-                 ) -> list[ca.Function]:
-    """The controller sample, the RK4 advance, and the closed-loop step that joins them.
+def step_kernels(bk: CasadiBackend, structure: str, pre: str) -> list[ca.Function]:
+    """The controller samples, the RK4 advance, and the closed-loop step that joins them.
 
-    step: at a sample (sample = 1) the controller, then RK4 over dt. The controller branch
-    is a conditional of the MX graph, so between samples the generated C skips it.
+    step: at a sample (sample = 1) the law selected by the loop entry `law`, then RK4 over
+    dt. The laws are the branches of one switch of the MX graph (index 0 holds z), so the
+    generated C runs only the selected law, and nothing between samples.
     """
-    n_z, n_loop, n_env = len(closed_loop.Z_NAMES), len(closed_loop.LOOP_NAMES), len(
-        environment.ENV_NAMES)
-    sx = {"z": ca.SX.sym("z", n_z), "ref": ca.SX.sym("ref", N_REF),
-          "gains": ca.SX.sym("gains", n_g), "loop": ca.SX.sym("loop", n_loop),
-          "env": ca.SX.sym("env", n_env), "p": ca.SX.sym("p", n_p),
-          "t": ca.SX.sym("t"), "dt": ca.SX.sym("dt")}
-    sample = _function(pre + "sample", {k: sx[k] for k in ("z", "ref", "gains", "loop", "p")},
-                       {"z_sampled": closed_loop.sample(bk, structure, sx["z"], sx["ref"],
-                                                        sx["gains"], sx["loop"], sx["p"])})
+    sx = {n: ca.SX.sym(n, len(LAYOUTS[n])) for n in ("z", "ref", "gains", "loop", "env", "p")}
+    sx |= {"t": ca.SX.sym("t"), "dt": ca.SX.sym("dt")}
+    sample_in = {k: sx[k] for k in ("z", "ref", "gains", "loop", "p")}
+    samples = [_function(pre + f"sample_{law}", sample_in,
+                         {"z_sampled": closed_loop.sample(bk, structure, law, sx["z"], sx["ref"],
+                                                          sx["gains"], sx["loop"], sx["p"])})
+               for law in closed_loop.LAWS]
+    hold = ca.Function(pre + "hold", list(sample_in.values()), [sx["z"]], list(sample_in),
+                       ["z_sampled"])
+    switch = ca.Function.conditional(pre + "sample", [hold, *samples], hold)
     advance = _function(pre + "advance",
                         {k: sx[k] for k in ("z", "t", "dt", "loop", "env", "p")},
                         {"z_next": closed_loop.advance(bk, structure, sx["z"], sx["t"],
                                                        sx["dt"], sx["loop"], sx["env"],
                                                        sx["p"])})
     mx = {k: ca.MX.sym(k, v.shape[0]) for k, v in sx.items()}
-    flag, p_ctrl = ca.MX.sym("sample"), ca.MX.sym("p_ctrl", n_p)
-    sampled = sample(mx["z"], mx["ref"], mx["gains"], mx["loop"], p_ctrl)
-    z_held = ca.if_else(flag, sampled, mx["z"], True)
+    flag, p_ctrl = ca.MX.sym("sample"), ca.MX.sym("p_ctrl", len(LAYOUTS["p"]))
+    law = mx["loop"][closed_loop.LOOP_LAYOUT.index("law")]
+    z_held = switch(flag * (law + 1), mx["z"], mx["ref"], mx["gains"], mx["loop"], p_ctrl)
     z_next = advance(z_held, mx["t"], mx["dt"], mx["loop"], mx["env"], mx["p"])
     inputs = {"z": mx["z"], "t": mx["t"], "sample": flag, "dt": mx["dt"], "ref": mx["ref"],
               "gains": mx["gains"], "loop": mx["loop"], "env": mx["env"], "p_plant": mx["p"],
               "p_ctrl": p_ctrl}
     step = ca.Function(pre + "step", list(inputs.values()), [z_next], list(inputs), ["z_next"])
-    chunk = chunk_kernel(pre, step)
-    return [sample, advance, step, chunk, batch_kernel(pre, chunk)]
+    return [*samples, advance, step, chunk_kernel(pre, step)]
+
+
+# Inputs of the chunk kernel with one column per step; the others are held over the chunk.
+PER_STEP = ("t", "sample", "ref")
 
 
 def chunk_kernel(pre: str, step: ca.Function) -> ca.Function:
@@ -141,40 +168,23 @@ def chunk_kernel(pre: str, step: ca.Function) -> ca.Function:
     cost 1.8 times as much).
     """
     names = [step.name_in(i) for i in range(step.n_in())]
-    per_step = {"t", "sample", "ref"}
-    sym = {n: ca.MX.sym(n, step.size_in(i)[0], CHUNK_STEPS if n in per_step else 1)
+    sym = {n: ca.MX.sym(n, step.size_in(i)[0], CHUNK_STEPS if n in PER_STEP else 1)
            for i, n in enumerate(names)}
     z = sym["z"]
     states = []
     for k in range(CHUNK_STEPS):
-        z = step(*[z if n == "z" else sym[n][:, k] if n in per_step else sym[n]
+        z = step(*[z if n == "z" else sym[n][:, k] if n in PER_STEP else sym[n]
                    for n in names])
         states.append(z)
     return ca.Function(pre + "chunk", [sym[n] for n in names], [ca.horzcat(*states)], names,
                        ["z_steps"])
 
 
-def batch_kernel(pre: str, chunk: ca.Function) -> ca.Function:
-    """BATCH_RUNS runs of one chunk side by side, in parallel with OpenMP.
-
-    Per-run inputs (z, env, p_plant) and the output have one block of columns per run;
-    the BATCH_SHARED inputs are given once. Compiled without OpenMP it runs serially.
-    """
-    names = [chunk.name_in(i) for i in range(chunk.n_in())]
-    shared = [i for i, n in enumerate(names) if n in BATCH_SHARED]
-    # The pip build of CasADi warns that its own VM would evaluate this map serially; the
-    # generated C carries the OpenMP pragma all the same, so the warning is held back.
-    with contextlib.redirect_stderr(io.StringIO()):
-        mapped = chunk.map(pre + "batch_map", "openmp", BATCH_RUNS, shared, [])
-    sym = [ca.MX.sym(n, *mapped.size_in(i)) for i, n in enumerate(names)]
-    return ca.Function(pre + "batch", sym, [mapped(*sym)], names, ["z_steps"])
-
-
 def banner(kernels: KernelSet, source_hash: str, comment: str) -> str:
     """The generated-file banner: what, from what, by which command; op counts."""
     lines = [
         "GENERATED FILE - DO NOT EDIT.",
-        f"Kernels of vehicle '{kernels.vehicle}' (structure {kernels.structure}),",
+        f"Kernels of model structure '{kernels.structure}',",
         "derived in derive/*.py (SymPy) and exported through CasADi SX with common",
         "subexpression elimination. Regenerate with `agdi generate` (or `make generate`);",
         "check with `agdi generate --check`.",
@@ -188,42 +198,52 @@ def c_source(kernels: KernelSet, source_hash: str) -> str:
     cg = ca.CodeGenerator(kernels.prefix + "kernels.c", {"with_header": False})
     for f in kernels.functions:
         cg.add(f)
-    body = cg.dump()
-    return "/*\n" + banner(kernels, source_hash, " *") + " */\n" + body
+    return "/*\n" + banner(kernels, source_hash, " *") + " */\n" + cg.dump()
 
 
-def serialized(kernels: KernelSet) -> str:
+def serialized(kernels: KernelSet, source_hash: str) -> str:
     """The kernels serialised for the CasADi virtual machine, one per line after the banner."""
-    return banner(kernels, derivation_hash(), "#") + "".join(
+    return banner(kernels, source_hash, "#") + "".join(
         f"{f.name()} {f.serialize()}\n" for f in kernels.functions)
 
 
-def manifest(kernels: KernelSet, source_hash: str) -> str:
-    """JSON manifest: kernels with port names and shapes, parameter, gain and state order."""
+def _port(f: ca.Function, kernel: str, name: str, shape: tuple[int, int]) -> dict[str, object]:
+    doc: dict[str, object] = {"shape": list(shape)}
+    layout = PORT_LAYOUTS.get(kernel, {}).get(name)
+    if layout is not None:
+        doc["layout"] = layout
+    if kernel == "chunk" and name in PER_STEP:
+        doc["per_step"] = True
+    return doc
+
+
+def manifest(kernels: KernelSet, source_hash: str, files: dict[str, str]) -> str:
+    """JSON manifest: the typed contract of the kernels (agdi/contract.py reads it).
+
+    The model structure, the layout of every vector port (blocks of named entries with
+    units and, for user inputs, their source), the laws by code, each kernel's ports with
+    shapes and layouts, and the sha256 of each generated file.
+    """
+    def short(f: ca.Function) -> str:
+        return f.name()[len(kernels.prefix):]
+
     doc = {
         "generated": "by `agdi generate` from derive/*.py; do not edit",
-        "vehicle": kernels.vehicle,
         "structure": kernels.structure,
+        "prefix": kernels.prefix,
         "derivation_sha256": source_hash,
         "casadi_version": ca.__version__,
-        "c_file": kernels.prefix + "kernels.c",
-        "vm_file": kernels.prefix + "kernels.casadi",
-        "state": [str(s) for s in STATE],
-        "parameters": parameter_names(),
-        "plant_parameters": [n for n, _ in PLANT_PARAMETERS],
-        "gains": list(controller.GAIN_NAMES),
-        "inner_states": list(controller.INNER_STATES),
-        "outer_states": list(controller.OUTER_STATES),
-        "z": list(closed_loop.Z_NAMES),
-        "loop": list(closed_loop.LOOP_NAMES),
-        "env": list(environment.ENV_NAMES),
+        "files": {kind: {"name": name, "sha256": hashlib.sha256(text.encode()).hexdigest()}
+                  for kind, (name, text) in files.items()},
+        "laws": list(closed_loop.LAWS),
         "chunk_steps": CHUNK_STEPS,
-        "batch_runs": BATCH_RUNS,
-        "batch_shared": list(BATCH_SHARED),
+        "layouts": {name: lay.to_json() for name, lay in LAYOUTS.items()},
         "functions": {
-            f.name(): {
-                "inputs": {f.name_in(i): list(f.size_in(i)) for i in range(f.n_in())},
-                "outputs": {f.name_out(i): list(f.size_out(i)) for i in range(f.n_out())},
+            short(f): {
+                "inputs": {f.name_in(i): _port(f, short(f), f.name_in(i), f.size_in(i))
+                           for i in range(f.n_in())},
+                "outputs": {f.name_out(i): _port(f, short(f), f.name_out(i), f.size_out(i))
+                            for i in range(f.n_out())},
                 "instructions": f.n_instructions(),
             }
             for f in kernels.functions
@@ -232,12 +252,10 @@ def manifest(kernels: KernelSet, source_hash: str) -> str:
     return json.dumps(doc, indent=2, sort_keys=False) + "\n"
 
 
-def render(vehicle: str, structure: str) -> dict[str, str]:
-    """File name -> content of the generated tree of one vehicle."""
-    kernels = build_kernels(vehicle, structure)
+def render(structure: str) -> dict[str, str]:
+    """File name -> content of the generated tree of one model structure."""
+    kernels = build_kernels(structure)
     source_hash = derivation_hash()
-    return {
-        kernels.prefix + "kernels.c": c_source(kernels, source_hash),
-        kernels.prefix + "kernels.casadi": serialized(kernels),
-        "manifest.json": manifest(kernels, source_hash),
-    }
+    files = {"c": (kernels.prefix + "kernels.c", c_source(kernels, source_hash)),
+             "vm": (kernels.prefix + "kernels.casadi", serialized(kernels, source_hash))}
+    return {**dict(files.values()), "manifest.json": manifest(kernels, source_hash, files)}

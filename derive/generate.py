@@ -9,9 +9,7 @@ import tempfile
 from pathlib import Path
 
 from derive import export
-
-# Vehicles whose kernels are generated, with their model structure.
-VEHICLES: dict[str, str] = {"mbari": "thrust_vector_ring_wing", "remus": "fixed_thrust_fins"}
+from derive.symbols import STRUCTURES
 
 
 def generated_root() -> Path:
@@ -28,36 +26,36 @@ def _write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def stale_diff(root: Path, vehicles: list[str]) -> str:
+def stale_diff(root: Path, structures: list[str]) -> str:
     """Unified diff between generated/ and a fresh derivation; empty when up to date."""
     out = []
-    for vehicle in vehicles:
-        for name, text in export.render(vehicle, VEHICLES[vehicle]).items():
-            path = root / vehicle / name
+    for structure in structures:
+        for name, text in export.render(structure).items():
+            path = root / structure / name
             old = path.read_text() if path.exists() else ""
             if old != text:
-                rel = f"generated/{vehicle}/{name}"
+                rel = f"generated/{structure}/{name}"
                 diff = difflib.unified_diff(old.splitlines(True), text.splitlines(True),
                                             f"{rel} (committed)", f"{rel} (derived)", n=1)
                 out.append("".join(list(diff)[:200]))
     return "".join(out)
 
 
-def main(check: bool = False, vehicle: str | None = None, root: Path | None = None) -> int:
+def main(check: bool = False, structure: str | None = None, root: Path | None = None) -> int:
     """Regenerate (exit 0) or, with check, exit 0 when current and 1 with the diff when stale."""
     root = root or generated_root()
-    vehicles = [vehicle] if vehicle else sorted(VEHICLES)
+    structures = [structure] if structure else sorted(STRUCTURES)
     if check:
-        diff = stale_diff(root, vehicles)
+        diff = stale_diff(root, structures)
         if diff:
             sys.stdout.write(diff)
             print("generated/ is stale against derive/: run `agdi generate` (or `make generate`)"
                   " and commit the result", file=sys.stderr)
             return 1
-        print(f"generated/ is up to date ({', '.join(vehicles)})")
+        print(f"generated/ is up to date ({', '.join(structures)})")
         return 0
-    for v in vehicles:
-        for name, text in export.render(v, VEHICLES[v]).items():
-            _write_atomic(root / v / name, text)
-        print(f"wrote generated/{v}/")
+    for s in structures:
+        for name, text in export.render(s).items():
+            _write_atomic(root / s / name, text)
+        print(f"wrote generated/{s}/")
     return 0

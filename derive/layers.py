@@ -20,6 +20,8 @@ import casadi as ca
 import numpy as np
 import sympy as sp
 
+from derive.ports import Layout
+
 
 def column(*names: str, prefix: str = "") -> sp.Matrix:
     """A column of real symbols named prefix + name."""
@@ -178,3 +180,22 @@ class NumpyBackend:
 
 
 Backend = CasadiBackend | NumpyBackend
+
+
+def assemble(bk: Backend, layout: Layout, parts: Mapping[str | tuple[str, ...], Any]) -> Any:
+    """A port's vector from named parts, stacked in the layout's order.
+
+    Each key is a block name, an entry name or a tuple of entry names; together the keys
+    must cover every entry of the layout exactly once, in consecutive runs.
+    """
+    runs = []
+    for key, value in parts.items():
+        idx = layout.indices(*(key if isinstance(key, tuple) else (key,)))
+        if idx != list(range(idx[0], idx[0] + len(idx))):
+            raise ValueError(f"{layout.name}: part {key} is not a consecutive run")
+        runs.append((idx[0], len(idx), value))
+    runs.sort(key=lambda item: item[0])
+    covered = [i for start, n, _ in runs for i in range(start, start + n)]
+    if covered != list(range(len(layout))):
+        raise ValueError(f"{layout.name}: parts {list(parts)} do not cover its entries once")
+    return bk.vertcat(*[value for _, _, value in runs])

@@ -66,12 +66,13 @@ def constraint_layer() -> Layer:
     of a stable constraint (docs/derivation.md).
     """
     u_o = column("u_dtheta", "u_dpsi")
-    x_o = sp.Matrix([y, z])
-    e = x_o - X_OD
+    # Derived in the errors e_o = x_o - x_od as symbols of their own, which become
+    # y - y_d, z - z_d only at the end: expanded in y and y_d, (y - y_d)^2 would lose digits
+    # in proportion to |y|^2 (1e-6 relative at 10 km along a track) before it cancels.
+    e = column("e_y", "e_z")
     xi = (e.T * D(a_3, a_4) * e)[0]
     along_model = M_SYM * u_o + N_SYM
-    ref_rates = {X_OD[0]: X_OD_DOT[0], X_OD[1]: X_OD_DOT[1]}
-    first = d_dt(xi, {y: along_model[0], z: along_model[1], **ref_rates})
+    first = d_dt(xi, {e[0]: along_model[0] - X_OD_DOT[0], e[1]: along_model[1] - X_OD_DOT[1]})
     residual_1 = sp.expand(first + c_3 * xi)
     # second order, the paper's reading: e_o' measured (= N - x_od'), e_o'' = M u_o + N - x_od''
     e_dot = N_SYM - X_OD_DOT
@@ -85,13 +86,17 @@ def constraint_layer() -> Layer:
         B = -res.subs({u_o[0]: 0, u_o[1]: 0})
         forms.append((A, B))
     (A1, B1), (A2, B2) = forms
+    errors = {e[0]: y - X_OD[0], e[1]: z - X_OD[1]}
+    outputs = {
+        "e": e, "e_dot": e_dot, "xi": sp.Matrix([xi]), "xi_dot": sp.Matrix([xi_dot]),
+        "A": (1 - printed_outer) * A1 + printed_outer * A2,
+        "B": sp.Matrix([(1 - printed_outer) * B1 + printed_outer * B2]),
+        "A_first": A1, "B_first": sp.Matrix([B1]), "A_printed": A2, "B_printed": sp.Matrix([B2]),
+    }
     return Layer(
         "outer_constraint",
         {"x": STATE_COL, "ref": REF_O, "M": vec(M_SYM), "N": N_SYM, "gains": GAINS_O},
-        {"e": e, "e_dot": e_dot, "xi": sp.Matrix([xi]), "xi_dot": sp.Matrix([xi_dot]),
-         "A": (1 - printed_outer) * A1 + printed_outer * A2,
-         "B": sp.Matrix([(1 - printed_outer) * B1 + printed_outer * B2]),
-         "A_first": A1, "B_first": sp.Matrix([B1]), "A_printed": A2, "B_printed": sp.Matrix([B2])},
+        {k: v.xreplace(errors) for k, v in outputs.items()},
     )
 
 

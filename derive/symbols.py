@@ -7,13 +7,20 @@ is the order of the parameter vector of every generated kernel (written to the m
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
+
+from derive.ports import Block, Layout, block
 
 # State in the order of trajectory.npz: position (NED), Euler angles, body velocities, rates.
 x, y, z, phi, theta, psi = sp.symbols("x y z phi theta psi", real=True)
 u, v, w, p, q, r = sp.symbols("u v w p q r", real=True)
 STATE = (x, y, z, phi, theta, psi, u, v, w, p, q, r)
 NU = sp.Matrix(STATE[6:])
+STATE_BLOCK: Block = block("plant", (str(s) for s in STATE),
+                           ("m",) * 3 + ("rad",) * 3 + ("m/s",) * 3 + ("rad/s",) * 3)
+STATE_LAYOUT = Layout("x", (STATE_BLOCK,))
 
 # Body accelerations, the unknowns of the Newton-Euler equations (2)-(7).
 u_dot, v_dot, w_dot, p_dot, q_dot, r_dot = sp.symbols(
@@ -96,7 +103,23 @@ def parameter_vector() -> sp.Matrix:
 
 def parameter_names() -> list[str]:
     """Names of the entries of `parameter_vector()`, in order."""
-    return [n for n, _ in PLANT_PARAMETERS] + [str(s) for s in MINV]
+    return list(PARAMETER_LAYOUT.names)
+
+
+def _unit(meaning: str) -> str:
+    """The unit in brackets of a parameter's meaning ("mass [kg] (Table I)" -> "kg")."""
+    found = re.search(r"\[([^\]]+)\]", meaning)
+    if found is None:
+        raise ValueError(f"no [unit] in {meaning!r}")
+    return found.group(1)
+
+
+# The kernels' p: the plant parameters (from the vehicle file), then M^-1 (row-major; its
+# rows are accelerations per force or moment, so its entries have mixed units).
+PARAMETER_LAYOUT = Layout("p", (
+    block("plant", (n for n, _ in PLANT_PARAMETERS), (_unit(m) for _, m in PLANT_PARAMETERS)),
+    block("mass_inverse", (str(s) for s in MINV), "1/kg, 1/(kg m), 1/(kg m^2)"),
+))
 
 
 def d_dt(expr: sp.Expr | sp.Matrix, rates: dict[sp.Symbol, sp.Expr]) -> sp.Expr | sp.Matrix:

@@ -1,4 +1,4 @@
-"""Batched runs: `agdi run --runs N`, the batch kernel against single runs, Ctrl-C."""
+"""Seeded variants: `agdi run --runs N`, the same stop as single runs, Ctrl-C, exit status."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from agdi import batch, scenario, simulate
+from agdi import batch, driver, scenario
 from agdi.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -15,17 +15,41 @@ HELIX = ROOT / "scenarios" / "helix.toml"
 SHORT = ["--set", "time.duration=60", "--set", "time.transient=10"]
 
 
-def test_batch_kernel_equals_single_runs():
-    """Two runs stepped side by side by the batch kernel give exactly their single runs."""
+def test_variant_equals_its_single_run(tmp_path):
+    """Run i of --runs is the single run of seed S + i with the same draws: same states."""
+    out = tmp_path / "b"
+    assert main(["run", str(HELIX), "--runs", "2", "--seed", "3", "--out", str(out), "--no-figures",
+                 *SHORT]) == 0
     sc = scenario.load(HELIX, ["time.duration=60", "time.transient=10"])
     k, _, _ = scenario.build(sc)
-    group = [scenario.build(scenario.with_seed(sc, s), k, draw_disturbances=True)[1]
-             for s in (3, 4)]
-    together = batch._advance_group(k, group, None)
-    for run, inputs in zip(together, group, strict=True):
-        alone = simulate.run(k, inputs)
-        assert np.array_equal(run.z, alone.z)
-    assert not np.array_equal(together[0].z, together[1].z)  # the seeds differ
+    finals = []
+    for i, seed in enumerate((3, 4)):
+        _, inputs, _ = scenario.build(scenario.with_seed(sc, seed), k, draw_disturbances=True)
+        alone = driver.run(k, inputs)
+        summary = json.loads((out / f"run_{i:03d}" / "summary.json").read_text())
+        assert summary["seed"] == seed
+        assert summary["rms_error_m"]["3d"] == float(np.sqrt(np.mean(
+            np.hypot(*(alone.z[alone.t >= 10][:, k.contract.layout("z").indices("y", "z")]
+                       - alone.reference[alone.t >= 10][:, :2]).T) ** 2)))
+        finals.append(alone.z[-1])
+    assert not np.array_equal(finals[0], finals[1])  # the seeds differ
+
+
+def test_variants_stop_where_a_single_run_stops(tmp_path):
+    """A diverging variant stops at the same step, for the same cause, as the same run alone;
+    when every run stops, --runs exits 1."""
+    bad = ["--set", "controller.c_3=-2", "--set", "limits.error=100"]
+    out = tmp_path / "b"
+    assert main(["run", str(HELIX), "--runs", "1", "--seed", "5", "--out", str(out),
+                 "--no-figures", *bad]) == 1
+    sc = scenario.load(HELIX, ["controller.c_3=-2", "limits.error=100"])
+    k, inputs, _ = scenario.build(scenario.with_seed(sc, 5), draw_disturbances=True)
+    alone = driver.run(k, inputs)
+    summary = json.loads((out / "run_000" / "summary.json").read_text())
+    assert alone.stopped and summary["stopped"] == alone.stopped
+    assert summary["sim_time_s"] == float(alone.t[-1])
+    doc = json.loads((out / "aggregate.json").read_text())
+    assert doc["stopped_runs"] == [5] and doc["metrics"] == {}
 
 
 def test_runs_write_summaries_aggregate_and_spread(tmp_path, capsys):
@@ -33,10 +57,11 @@ def test_runs_write_summaries_aggregate_and_spread(tmp_path, capsys):
     out = tmp_path / "b"
     assert main(["run", str(HELIX), "--runs", "3", "--seed", "10", "--out", str(out),
                  *SHORT]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["aggregate.json", "run_000", "run_001",
-                                                     "run_002", "spread.png"]
+    assert sorted(p.name for p in out.iterdir()) == [".agdi-results", "aggregate.json",
+                                                     "run_000", "run_001", "run_002",
+                                                     "spread.png"]
     doc = json.loads((out / "aggregate.json").read_text())
-    assert doc["runs"] == 3 and doc["first_seed"] == 10 and doc["speedup_over_serial"] > 0
+    assert doc["runs"] == 3 and doc["first_seed"] == 10
     rms = doc["metrics"]["rms_error_m.3d"]
     seeds = [json.loads((out / f"run_{i:03d}" / "summary.json").read_text())["seed"]
              for i in range(3)]
@@ -48,23 +73,23 @@ def test_runs_write_summaries_aggregate_and_spread(tmp_path, capsys):
 
 
 def test_ctrl_c_keeps_finished_runs(tmp_path, monkeypatch, capsys):
-    """Interrupted in the second group, the first group's runs and their aggregate stay."""
-    real = batch._advance_group
+    """Interrupted in the third run, the first two runs and their aggregate stay."""
+    real = driver.run
     calls = {"n": 0}
 
-    def interrupt_second(*args, **kwargs):
+    def interrupt_third(*args, **kwargs):
         calls["n"] += 1
-        if calls["n"] == 2:
+        if calls["n"] == 3:
             raise KeyboardInterrupt
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(batch, "_advance_group", interrupt_second)
+    monkeypatch.setattr(batch.driver, "run", interrupt_third)
     out = tmp_path / "b"
     assert main(["run", str(HELIX), "--runs", "4", "--out", str(out), *SHORT]) == 130
     assert "interrupted" in capsys.readouterr().err
     doc = json.loads((out / "aggregate.json").read_text())
     assert doc["interrupted"] and doc["runs"] == 2 and doc["runs_asked"] == 4
-    assert (out / "run_000" / "summary.json").exists() and not (out / "run_002").exists()
+    assert (out / "run_001" / "summary.json").exists() and not (out / "run_002").exists()
 
 
 def test_bad_runs_count(capsys):

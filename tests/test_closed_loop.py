@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from agdi import scenario, simulate
+from agdi import driver, scenario
 from agdi.cli import main
 from derive import closed_loop
 from derive.layers import NumpyBackend
@@ -16,34 +16,47 @@ ROOT = Path(__file__).resolve().parent.parent
 STAIRCASE = ROOT / "scenarios" / "staircase.toml"
 
 
-def run(overrides: list[str]) -> tuple[simulate.Run, scenario.Scenario, dict]:
+def run(overrides: list[str]) -> tuple[driver.Run, scenario.Scenario, dict]:
     sc = scenario.load(STAIRCASE, overrides)
     kernels, inputs, _ = scenario.build(sc)
-    names = {n: i for i, n in enumerate(kernels.manifest["z"])}
-    return simulate.run(kernels, inputs), sc, names
+    names = {n: i for i, n in enumerate(kernels.contract.layout("z").names)}
+    return driver.run(kernels, inputs), sc, names
 
 
 def test_step_kernel_matches_sympy_numerics():
-    """The compiled step (sample + RK4) equals the same layers lambdified by SymPy."""
+    """The compiled step (the sample of each law, then RK4) equals the same layers
+    lambdified by SymPy."""
     sc = scenario.load(ROOT / "scenarios" / "helix.toml", ["time.duration=10",
                                                             "time.transient=1"])
     kernels, inp, _ = scenario.build(sc)
-    structure = kernels.manifest["structure"]
+    con = kernels.contract
+    z_layout, ref_layout = con.layout("z"), con.layout("ref")
     bk = NumpyBackend()
     rng = np.random.default_rng(5)
     f = kernels.functions["step"]
-    for sample in (0.0, 1.0):
-        z = inp.z0.copy()
-        z[:12] += rng.uniform(-0.1, 0.1, 12)
-        z[12:16] = rng.uniform(-0.1, 0.1, 4)
-        t = 3.0
-        want = closed_loop.sample(bk, structure, z, inp.reference[60], inp.gains, inp.loop,
-                                  inp.p_ctrl) if sample else z
-        want = closed_loop.advance(bk, structure, want, t, inp.dt, inp.loop, inp.env, inp.p_plant)
-        got = np.asarray(f(z, t, sample, inp.dt, inp.reference[60], inp.gains, inp.loop,
-                           inp.env, inp.p_plant, inp.p_ctrl)).ravel()
-        scale = np.maximum(np.abs(want), 1.0)
-        assert np.max(np.abs(got - want) / scale) < 1e-12
+    for code, law in enumerate(con.laws):
+        loop = inp.loop.copy()
+        loop[con.layout("loop").index("law")] = code
+        ref = inp.reference[60].copy()
+        ref[ref_layout.indices("schedule")] = rng.uniform(-0.3, 0.3, 2)
+        for sample in (0.0, 1.0):
+            z = inp.z0.copy()
+            z[z_layout.indices("plant")] += rng.uniform(-0.1, 0.1, 12)
+            z[z_layout.indices("actuator", "command")] = rng.uniform(-0.1, 0.1, 4)
+            t = 3.0
+            want = closed_loop.sample(bk, kernels.structure, law, z, ref, inp.gains, loop,
+                                      inp.p_ctrl) if sample else z
+            want = closed_loop.advance(bk, kernels.structure, want, t, inp.dt, loop, inp.env,
+                                       inp.p_plant)
+            got = np.asarray(f(z, t, sample, inp.dt, ref, inp.gains, loop, inp.env,
+                               inp.p_plant, inp.p_ctrl)).ravel()
+            scale = np.maximum(np.abs(want), 1.0)
+            assert np.max(np.abs(got - want) / scale) < 1e-12, (law, sample)
+            if law == "open_loop" and sample:  # the command is the schedule, saturated
+                limit = np.radians(15.0)
+                np.testing.assert_allclose(got[z_layout.indices("command")],
+                                           np.clip(ref[ref_layout.indices("schedule")],
+                                                   -limit, limit), rtol=1e-15)
 
 
 def test_short_staircase_errors_shrink_within_limits():
@@ -119,7 +132,7 @@ def test_chunk_kernel_equals_step_by_step():
     sc = scenario.load(ROOT / "scenarios" / "helix.toml", ["time.duration=30",
                                                             "time.transient=1"])
     kernels, inp, _ = scenario.build(sc)
-    r = simulate.run(kernels, inp)
+    r = driver.run(kernels, inp)
     step = kernels.functions["step"]
     z = inp.z0.copy()
     for k in range(len(r.t) - 1):

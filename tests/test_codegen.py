@@ -13,18 +13,19 @@ from agdi import kernels as kn
 from agdi import vehicle
 from derive import controller, generate
 from derive.layers import NumpyBackend
+from derive.symbols import RING_WING
 
 RNG_SEED = 42
 
 
 @pytest.fixture(scope="module")
 def compiled() -> kn.Kernels:
-    return kn.load_kernels("mbari")
+    return kn.load_kernels(RING_WING)
 
 
 @pytest.fixture(scope="module")
 def p(compiled: kn.Kernels) -> np.ndarray:
-    veh = vehicle.load_vehicle("mbari", compiled.manifest["plant_parameters"])
+    veh = vehicle.load_vehicle("mbari", compiled.contract.plant_parameters)
     return kn.parameter_vector(compiled, veh.params)
 
 
@@ -57,7 +58,7 @@ def test_compiled_matches_sympy_numerics(compiled, p):
     can be a near-cancellation of much larger terms, as B_o = -(2 e^T D (N - x_od') + c_3 xi))."""
     bk = NumpyBackend()
     rng = np.random.default_rng(RNG_SEED)
-    L = controller.layers(compiled.manifest["structure"])
+    L = controller.layers(compiled.structure)
     f = compiled.functions
     got: dict[str, list] = {}
     want: dict[str, list] = {}
@@ -90,15 +91,15 @@ def test_compiled_matches_sympy_numerics(compiled, p):
 
 def test_mass_inverse_inverts_the_mass_matrix(compiled, p):
     """agdi_<v>_mass_inverse(p) times the derived mass matrix is the identity."""
-    n_plant = len(compiled.manifest["plant_parameters"])
-    layer = controller.layers(compiled.manifest["structure"])["mass_matrix"]
+    n_plant = len(compiled.contract.plant_parameters)
+    layer = controller.layers(compiled.structure)["mass_matrix"]
     M = NumpyBackend().call(layer, p=p[:n_plant])["M"]
     assert_close(M.reshape(6, 6) @ p[n_plant:].reshape(6, 6), np.eye(6), rtol=1e-12)
 
 
 def test_vm_fallback_gives_the_same_numbers(compiled, p):
     """The serialised functions on the CasADi VM agree with the compiled C."""
-    vm = kn.load_kernels("mbari", mode="vm")
+    vm = kn.load_kernels(RING_WING, mode="vm")
     assert vm.mode == "vm" and compiled.mode == "compiled"
     a = random_inputs(np.random.default_rng(1))
     args = dict(x=a["x"], delta=a["delta"], ref=a["ref"], cs=a["cs_i"], gains=a["gains"], p=p)
@@ -109,25 +110,31 @@ def test_vm_fallback_gives_the_same_numbers(compiled, p):
 def test_no_compiler_falls_back_to_the_vm(monkeypatch, capsys):
     """Without a C compiler the loader says so in one line and runs the VM."""
     monkeypatch.setattr(kn, "find_compiler", lambda: None)
-    k = kn.load_kernels("mbari")
+    k = kn.load_kernels(RING_WING)
     err = capsys.readouterr().err.strip().splitlines()
     assert k.mode == "vm" and len(err) == 1 and "no C compiler" in err[0]
 
 
 def test_manifest_describes_the_kernels(compiled):
-    """The manifest's ports and shapes are those of the loaded functions; names are prefixed."""
-    for name, spec in compiled.manifest["functions"].items():
-        assert name.startswith("agdi_mbari_")
-        f = compiled.functions[name[len("agdi_mbari_"):]]
-        assert [f.name_in(i) for i in range(f.n_in())] == list(spec["inputs"])
-        assert [list(f.size_in(i)) for i in range(f.n_in())] == list(spec["inputs"].values())
-        assert [f.name_out(i) for i in range(f.n_out())] == list(spec["outputs"])
-    assert compiled.manifest["gains"] == list(controller.GAIN_NAMES)
+    """The contract's ports and shapes are those of the loaded functions; every vector port
+    has a layout of its size; the C names carry the structure's prefix."""
+    con = compiled.contract
+    assert con.prefix == f"agdi_{RING_WING}_" and con.structure == RING_WING
+    for name, sig in con.kernels.items():
+        f = compiled.functions[name]
+        assert f.name() == con.prefix + name
+        assert [f.name_in(i) for i in range(f.n_in())] == [p.name for p in sig.inputs]
+        assert [tuple(f.size_in(i)) for i in range(f.n_in())] == [p.shape for p in sig.inputs]
+        assert [f.name_out(i) for i in range(f.n_out())] == [p.name for p in sig.outputs]
+        for port in (*sig.inputs, *sig.outputs):
+            if port.layout is not None:
+                assert len(con.layout(port.layout)) == port.shape[0], (name, port.name)
+    assert con.gains == controller.GAIN_NAMES
 
 
 def test_generated_files_carry_the_banner():
     """Every generated file starts by saying it is generated, from what and by which command."""
-    for path in (generate.generated_root() / "mbari").iterdir():
+    for path in (generate.generated_root() / RING_WING).iterdir():
         head = path.read_text()[:600]
         assert "GENERATED" in head.upper() and "agdi generate" in head, path.name
 
@@ -137,7 +144,7 @@ def test_generate_check_passes_and_fails_on_a_hand_edit(tmp_path, capsys):
     assert generate.main(check=True) == 0
     root = tmp_path / "generated"
     shutil.copytree(generate.generated_root(), root)
-    c_file = root / "mbari" / "agdi_mbari_kernels.c"
+    c_file = root / RING_WING / f"agdi_{RING_WING}_kernels.c"
     c_file.write_text(c_file.read_text().replace("casadi_real a0", "casadi_real a0_edit", 1))
     capsys.readouterr()
     assert generate.main(check=True, root=root) == 1
@@ -148,10 +155,9 @@ def test_generate_check_passes_and_fails_on_a_hand_edit(tmp_path, capsys):
 def test_runtime_never_imports_sympy():
     """Loading the kernels and running the plant does not import SymPy."""
     code = ("import sys; from agdi import kernels, vehicle, openloop; "
-            "k = kernels.load_kernels('mbari'); "
-            "v = vehicle.load_vehicle('mbari', k.manifest['plant_parameters']); "
-            "p = kernels.parameter_vector(k, v.params); "
-            "openloop.simulate(k, p, [0]*6 + [1.5] + [0]*5, [0, 0], 0.1, 1.0); "
+            f"k = kernels.load_kernels({RING_WING!r}); "
+            "v = vehicle.load_vehicle('mbari', k.contract.plant_parameters); "
+            "openloop.simulate(k, v, [0]*6 + [1.5] + [0]*5, [0, 0], 0.1, 1.0); "
             "print('sympy' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"

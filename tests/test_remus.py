@@ -13,8 +13,8 @@ from agdi import vehicle
 from derive.hydrodynamics import control_derivative, external_forces
 from derive.symbols import DELTA, FINS, PARAM, STATE, p, q, r, u, v, w
 
-K = kn.load_kernels("remus")
-REMUS = vehicle.load_vehicle("remus", K.manifest["plant_parameters"])
+K = kn.load_kernels(FINS)
+REMUS = vehicle.load_vehicle("remus", K.contract.plant_parameters)
 VALUES = {PARAM[name]: value for name, value in REMUS.params.items()}
 AXES = dict(zip("XYZKMN", range(6), strict=True))
 

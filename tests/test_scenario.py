@@ -85,8 +85,9 @@ def test_run_writes_results_and_overrides_apply(tmp_path):
     assert data["state"].shape == (101, 12) and data["delta"].shape == (101, 2)
     assert data["reference"].shape == (101, 3) and data["t"].shape == (101,)
     assert (out / "overview.png").exists() and (out / "errors.png").exists()
-    assert sorted(p.name for p in out.iterdir()) == ["errors.png", "overview.png",
-                                                    "summary.json", "trajectory.npz"]
+    assert sorted(p.name for p in out.iterdir()) == [".agdi-results", "errors.png",
+                                                    "overview.png", "summary.json",
+                                                    "trajectory.npz"]
 
 
 def test_same_inputs_same_bytes(tmp_path):
@@ -127,22 +128,28 @@ def test_helix_reference_is_continuous_and_consistent():
     derivatives of its positions (central differences)."""
     t = np.arange(0, 800, 0.01)
     ref = reference.helix(t, 30.0, 10.0, 200.0, np.pi / 2, 150.0, 200.0)
-    assert np.max(np.abs(np.diff(ref[:, :2], axis=0))) < 0.01
-    fd = np.gradient(ref[:, :2], t, axis=0)
     inside = (np.abs(t - 150.0) > 0.05) & (np.abs(t - 350.0) > 0.05)
-    np.testing.assert_allclose(fd[inside][1:-1], ref[inside][1:-1, 2:4], atol=2e-5)
-    fdd = np.gradient(ref[:, 2:4], t, axis=0)
-    np.testing.assert_allclose(fdd[inside][1:-1], ref[inside][1:-1, 4:6], atol=2e-5)
-    assert ref[t < 150, 1].max() == 30.0 and ref[t < 150, 0].max() == 0.0
+    for axis in ("y", "z"):
+        pos, rate, acc = (ref[f"{axis}_d{k}"] for k in ("", "_dot", "_ddot"))
+        assert np.max(np.abs(np.diff(pos))) < 0.01
+        np.testing.assert_allclose(np.gradient(pos, t)[inside][1:-1], rate[inside][1:-1],
+                                   atol=2e-5)
+        np.testing.assert_allclose(np.gradient(rate, t)[inside][1:-1], acc[inside][1:-1],
+                                   atol=2e-5)
+    assert ref["z_d"][t < 150].max() == 30.0 and ref["y_d"][t < 150].max() == 0.0
+    # y = A sin(w tau), z = depth + A sin(w tau + 90 deg): a circle about the track
+    late = t > 400
+    radius = np.hypot(ref["y_d"][late], ref["z_d"][late] - 30.0)
+    np.testing.assert_allclose(radius, 10.0, rtol=1e-12)
 
 
 def test_staircase_reference():
     """Staircase levels of step_y, step_z, held step_period each, up to `steps`."""
     t = np.array([0.0, 299.9, 300.0, 650.0, 2000.0])
     ref = reference.staircase(t, 25.0, 50.0, 300.0, 3)
-    assert list(ref[:, 0]) == [25.0, 25.0, 50.0, 75.0, 75.0]
-    assert list(ref[:, 1]) == [50.0, 50.0, 100.0, 150.0, 150.0]
-    assert not ref[:, 2:].any()
+    assert list(ref["y_d"]) == [25.0, 25.0, 50.0, 75.0, 75.0]
+    assert list(ref["z_d"]) == [50.0, 50.0, 100.0, 150.0, 150.0]
+    assert not any(ref[k].any() for k in ("y_d_dot", "z_d_dot", "y_d_ddot", "z_d_ddot"))
 
 
 def test_unwritable_output_folder(tmp_path, capsys):

@@ -12,11 +12,11 @@ import pytest
 from agdi import hull, scenario
 from agdi.config import check_table, read_toml
 from agdi.errors import UserError
-from agdi.kernels import read_manifest
+from agdi.kernels import read_contract
 from agdi.sections import Section, insert_sections
 from agdi.vehicle import SCHEMA, vehicle_from_table, vehicle_path
 
-NAMES = read_manifest("mbari")["plant_parameters"]
+NAMES = read_contract("thrust_vector_ring_wing").plant_parameters
 
 
 def mbari_table() -> dict:

@@ -12,18 +12,19 @@ import pytest
 from agdi import kernels as kn
 from agdi import openloop, vehicle
 from agdi.errors import UserError
+from derive.symbols import RING_WING
 
 MBARI = Path(vehicle.vehicle_path("mbari"))
 
 
 @pytest.fixture(scope="module")
 def k() -> kn.Kernels:
-    return kn.load_kernels("mbari")
+    return kn.load_kernels(RING_WING)
 
 
 @pytest.fixture(scope="module")
 def mbari(k) -> vehicle.Vehicle:
-    return vehicle.load_vehicle("mbari", k.manifest["plant_parameters"])
+    return vehicle.load_vehicle("mbari", k.contract.plant_parameters)
 
 
 def test_table1_is_in_the_parameters(mbari):
@@ -45,8 +46,7 @@ def test_ring_wing_makes_the_hull_statically_stable(mbari):
 
 def test_cruise_speed(k, mbari):
     """Gimbal centred, from rest: the vehicle settles to 1.5 +- 0.05 m/s."""
-    p = kn.parameter_vector(k, mbari.params)
-    _, xs = openloop.simulate(k, p, np.zeros(12), np.zeros(2), 0.05, 300.0)
+    _, xs = openloop.simulate(k, mbari, np.zeros(12), np.zeros(2), 0.05, 300.0)
     assert xs[-1, 6] == pytest.approx(1.5, abs=0.05)
     assert abs(xs[-1, 6] - xs[-200, 6]) < 1e-4  # steady
     assert np.max(np.abs(xs[:, [7, 11]])) < 1e-9  # no sideways motion at all
@@ -57,10 +57,9 @@ def test_cruise_speed(k, mbari):
 def test_disturbed_vehicle_returns_to_straight_flight(k, mbari):
     """Kicked in sway, heave and all rates at cruise, the vehicle comes back to straight,
     level flight on a new heading; roll, lightly damped, decays."""
-    p = kn.parameter_vector(k, mbari.params)
     x0 = np.zeros(12)
     x0[6:] = [1.5, 0.2, 0.2, 0.2, 0.05, 0.05]
-    t, xs = openloop.simulate(k, p, x0, np.zeros(2), 0.05, 200.0)
+    t, xs = openloop.simulate(k, mbari, x0, np.zeros(2), 0.05, 200.0)
     late = t > 150
     assert np.max(np.abs(xs[late][:, [7, 8, 10, 11]])) < 1e-3
     assert np.ptp(xs[late, 5]) < 1e-3 and np.ptp(xs[late, 4]) < 1e-3  # heading, pitch steady
@@ -69,11 +68,10 @@ def test_disturbed_vehicle_returns_to_straight_flight(k, mbari):
 
 def test_gimbal_signs(k, mbari):
     """A positive delta_theta pitches the nose up; a positive delta_psi turns to port."""
-    p = kn.parameter_vector(k, mbari.params)
     x0 = np.zeros(12)
     x0[6] = 1.5
-    _, up = openloop.simulate(k, p, x0, np.array([0.05, 0.0]), 0.05, 5.0)
-    _, port = openloop.simulate(k, p, x0, np.array([0.0, 0.05]), 0.05, 5.0)
+    _, up = openloop.simulate(k, mbari, x0, np.array([0.05, 0.0]), 0.05, 5.0)
+    _, port = openloop.simulate(k, mbari, x0, np.array([0.0, 0.05]), 0.05, 5.0)
     assert up[-1, 4] > 0.01 and port[-1, 5] < -0.01
 
 
@@ -82,7 +80,7 @@ def test_coefficient_override_by_value(tmp_path, k):
     text = MBARI.read_text().replace("# Z_wdot = -1100.0", "Z_wdot = -1100.0")
     path = tmp_path / "v.toml"
     path.write_text(text)
-    v = vehicle.load_vehicle(str(path), k.manifest["plant_parameters"])
+    v = vehicle.load_vehicle(str(path), k.contract.plant_parameters)
     assert v.params["Z_wdot"] == -1100.0
 
 
@@ -98,7 +96,7 @@ def test_bad_vehicle_file(tmp_path, k, edit, message):
     path = tmp_path / "bad.toml"
     path.write_text(MBARI.read_text().replace(*edit))
     with pytest.raises(UserError, match=message.replace("(", r"\(").replace(")", r"\)")):
-        vehicle.load_vehicle(str(path), k.manifest["plant_parameters"])
+        vehicle.load_vehicle(str(path), k.contract.plant_parameters)
 
 
 def test_cli_user_errors_exit_2():

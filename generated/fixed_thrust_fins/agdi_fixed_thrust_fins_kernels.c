@@ -1,19 +1,19 @@
 /*
  * GENERATED FILE - DO NOT EDIT.
- * Kernels of vehicle 'remus' (structure fixed_thrust_fins),
+ * Kernels of model structure 'fixed_thrust_fins',
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: cd50a8f3c2b2e8498bca5eed91256433ecc262add73a1ec9737483b6065130a8
- * agdi_remus_mass_inverse: 576 instructions
- * agdi_remus_plant: 601 instructions
- * agdi_remus_inner: 4177 instructions
- * agdi_remus_outer: 1530 instructions
- * agdi_remus_sample: 2609 instructions
- * agdi_remus_advance: 2433 instructions
- * agdi_remus_step: 13 instructions
- * agdi_remus_chunk: 1290 instructions
- * agdi_remus_batch: 12 instructions
+ * derivation sources sha256: e43cfaa38c9e39d9625772d276cf1c6a45d78a962b3b30fd0b7b2661dc5312e7
+ * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
+ * agdi_fixed_thrust_fins_plant: 601 instructions
+ * agdi_fixed_thrust_fins_inner: 4177 instructions
+ * agdi_fixed_thrust_fins_outer: 1333 instructions
+ * agdi_fixed_thrust_fins_sample_agdi: 2538 instructions
+ * agdi_fixed_thrust_fins_sample_open_loop: 82 instructions
+ * agdi_fixed_thrust_fins_advance: 2433 instructions
+ * agdi_fixed_thrust_fins_step: 17 instructions
+ * agdi_fixed_thrust_fins_chunk: 1290 instructions
  */
 /* How to prefix internal symbols */
 #ifdef CASADI_CODEGEN_PREFIX
@@ -21,7 +21,7 @@
   #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
   #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
 #else
-  #define CASADI_PREFIX(ID) agdi_remus_kernels_ ## ID
+  #define CASADI_PREFIX(ID) agdi_fixed_thrust_fins_kernels_ ## ID
 #endif
 
 #include <math.h>
@@ -39,9 +39,6 @@
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f10 CASADI_PREFIX(f10)
-#define casadi_f11 CASADI_PREFIX(f11)
-#define casadi_f12 CASADI_PREFIX(f12)
-#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -61,9 +58,6 @@
 #define casadi_s13 CASADI_PREFIX(s13)
 #define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s15 CASADI_PREFIX(s15)
-#define casadi_s16 CASADI_PREFIX(s16)
-#define casadi_s17 CASADI_PREFIX(s17)
-#define casadi_s18 CASADI_PREFIX(s18)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -122,6 +116,8 @@ casadi_real casadi_fmin(casadi_real x, casadi_real y) {
 
 casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
 
+#define casadi_to_int(x) ((casadi_int) x)
+
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
@@ -133,16 +129,14 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   }
 }
 
-#define casadi_to_int(x) ((casadi_int) x)
-
 /* Configuration this file was compiled with */
-CASADI_SYMBOL_EXPORT void agdi_remus_kernels_casadi_version(int* major, int* minor, int* patch) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_kernels_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
   *minor = 8;
   *patch = 2;
 }
-CASADI_SYMBOL_EXPORT int agdi_remus_kernels_casadi_int_size(void) { return (int) sizeof(casadi_int); }
-CASADI_SYMBOL_EXPORT int agdi_remus_kernels_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_kernels_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_kernels_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
 static const casadi_int casadi_s0[3] = {41, 1, 1};
 static const casadi_int casadi_s1[3] = {36, 1, 1};
@@ -154,20 +148,17 @@ static const casadi_int casadi_s6[3] = {5, 1, 1};
 static const casadi_int casadi_s7[3] = {1, 1, 1};
 static const casadi_int casadi_s8[3] = {3, 1, 1};
 static const casadi_int casadi_s9[3] = {38, 1, 1};
-static const casadi_int casadi_s10[3] = {10, 1, 1};
-static const casadi_int casadi_s11[3] = {7, 1, 1};
-static const casadi_int casadi_s12[3] = {1, 256, 1};
-static const casadi_int casadi_s13[3] = {6, 256, 1};
-static const casadi_int casadi_s14[3] = {38, 256, 1};
-static const casadi_int casadi_s15[3] = {38, 2, 1};
-static const casadi_int casadi_s16[3] = {7, 2, 1};
-static const casadi_int casadi_s17[3] = {77, 2, 1};
-static const casadi_int casadi_s18[3] = {38, 512, 1};
+static const casadi_int casadi_s10[3] = {8, 1, 1};
+static const casadi_int casadi_s11[3] = {11, 1, 1};
+static const casadi_int casadi_s12[3] = {7, 1, 1};
+static const casadi_int casadi_s13[3] = {1, 256, 1};
+static const casadi_int casadi_s14[3] = {8, 256, 1};
+static const casadi_int casadi_s15[3] = {38, 256, 1};
 
-static const casadi_real casadi_zeros[1536] = 
+static const casadi_real casadi_zeros[2048] = 
   {0.};
 
-/* agdi_remus_mass_inverse:(p_plant[41])->(Minv[36]) */
+/* agdi_fixed_thrust_fins_mass_inverse:(p_plant[41])->(Minv[36]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -753,62 +744,62 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_mass_inverse(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_mass_inverse(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_mass_inverse_checkout(void) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_mass_inverse_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_mass_inverse_release(int mem) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_mass_inverse_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_mass_inverse_incref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_mass_inverse_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_mass_inverse_decref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_mass_inverse_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_mass_inverse_n_in(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_mass_inverse_n_in(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_mass_inverse_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_mass_inverse_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_mass_inverse_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_mass_inverse_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_mass_inverse_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_mass_inverse_name_in(casadi_int i) {
   switch (i) {
     case 0: return "p_plant";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_mass_inverse_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_mass_inverse_name_out(casadi_int i) {
   switch (i) {
     case 0: return "Minv";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_mass_inverse_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_mass_inverse_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_mass_inverse_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_mass_inverse_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s1;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_mass_inverse_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_mass_inverse_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 1;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -816,7 +807,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_mass_inverse_work(casadi_int *sz_arg, casadi
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_mass_inverse_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_mass_inverse_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -824,7 +815,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_mass_inverse_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* agdi_remus_plant:(x[12],delta[2],p[77],flow[6])->(x_dot[12]) */
+/* agdi_fixed_thrust_fins_plant:(x[12],delta[2],p[77],flow[6])->(x_dot[12]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1436,34 +1427,34 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_plant(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_plant(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f1(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_plant_checkout(void) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_plant_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_plant_release(int mem) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_plant_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_plant_incref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_plant_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_plant_decref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_plant_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_plant_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_plant_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_plant_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_plant_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_plant_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_plant_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_plant_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_plant_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "delta";
@@ -1473,14 +1464,14 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_plant_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_plant_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_plant_name_out(casadi_int i) {
   switch (i) {
     case 0: return "x_dot";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_plant_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_plant_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s3;
@@ -1490,14 +1481,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_plant_sparsity_in(casadi_int i
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_plant_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_plant_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_plant_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_plant_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1505,7 +1496,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_plant_work(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_plant_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_plant_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -1513,7 +1504,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_plant_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* agdi_remus_inner:(x[12],delta[2],ref[6],cs[5],gains[41],p[77])->(u[2],cs_dot[5],s,xi,A[2],B,delta_scale) */
+/* agdi_fixed_thrust_fins_inner:(x[12],delta[2],ref[6],cs[5],gains[41],p[77])->(u[2],cs_dot[5],s,xi,A[2],B,delta_scale) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -5719,34 +5710,34 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_inner(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_inner(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f2(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_inner_checkout(void) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_inner_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_inner_release(int mem) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_inner_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_inner_incref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_inner_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_inner_decref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_inner_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_inner_n_in(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_inner_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_inner_n_out(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_inner_n_out(void) { return 7;}
 
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_inner_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_inner_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_inner_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_inner_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "delta";
@@ -5758,7 +5749,7 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_inner_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_inner_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_inner_name_out(casadi_int i) {
   switch (i) {
     case 0: return "u";
     case 1: return "cs_dot";
@@ -5771,7 +5762,7 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_inner_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_inner_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_inner_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s3;
@@ -5783,7 +5774,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_inner_sparsity_in(casadi_int i
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_inner_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_inner_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s6;
@@ -5796,7 +5787,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_inner_sparsity_out(casadi_int 
   }
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_inner_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_inner_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 0;
@@ -5804,7 +5795,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_inner_work(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_inner_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_inner_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -5812,7 +5803,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_inner_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* agdi_remus_outer:(x[12],delta[2],ref[6],cs[3],gains[41],p[77])->(u[2],cs_dot[3],s,xi,A[2],B,delta_scale) */
+/* agdi_fixed_thrust_fins_outer:(x[12],delta[2],ref[6],cs[3],gains[41],p[77])->(u[2],cs_dot[3],s,xi,A[2],B,delta_scale) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -5828,8 +5819,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a132, a133, a134, a135, a136, a137, a138, a139, a140, a141, a142, a143;
   casadi_real a144, a145, a146, a147, a148, a149, a150, a151, a152, a153, a154, a155;
   casadi_real a156, a157, a158, a159, a160, a161, a162, a163, a164, a165, a166, a167;
-  casadi_real a168, a169, a170, a171, a172, a173, a174, a175, a176, a177, a178, a179;
-  casadi_real a180, a181;
+  casadi_real a168, a169, a170;
   a000=arg[4]? arg[4][32] : 0;
   a001=1.;
   a002=arg[4]? arg[4][33] : 0;
@@ -5892,1011 +5882,932 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a032-a033);
   a035=-2.;
   a036=(a035*a015);
-  a037=(a036*a004);
-  a038=arg[4]? arg[4][29] : 0;
-  a037=(a037*a038);
-  a039=arg[2]? arg[2][5] : 0;
-  a037=(a037*a039);
-  a032=(a032+a037);
-  a040=(2.*a015);
-  a041=(a040*a004);
-  a041=(a041*a038);
-  a042=(a007*a010);
-  a042=(a042*a022);
-  a043=(a017*a022);
-  a043=(a043*a011);
-  a042=(a042-a043);
-  a043=arg[0]? arg[0][9] : 0;
-  a044=arg[0]? arg[0][10] : 0;
-  a045=(a044*a011);
+  a036=(a036*a004);
+  a037=arg[4]? arg[4][29] : 0;
+  a036=(a036*a037);
+  a038=arg[2]? arg[2][5] : 0;
+  a036=(a036*a038);
+  a032=(a032+a036);
+  a039=(2.*a015);
+  a040=(a039*a004);
+  a040=(a040*a037);
+  a041=(a007*a010);
+  a041=(a041*a022);
+  a042=(a017*a022);
+  a042=(a042*a011);
+  a041=(a041-a042);
+  a042=arg[0]? arg[0][9] : 0;
+  a043=arg[0]? arg[0][10] : 0;
+  a044=(a043*a011);
   a013=tan(a013);
-  a045=(a045*a013);
-  a045=(a043+a045);
-  a046=arg[0]? arg[0][11] : 0;
-  a047=(a046*a010);
-  a047=(a047*a013);
-  a045=(a045+a047);
-  a042=(a042*a045);
-  a047=(a044*a010);
-  a013=(a046*a011);
-  a047=(a047-a013);
-  a013=(a047*a025);
-  a042=(a042-a013);
+  a044=(a044*a013);
+  a044=(a042+a044);
+  a045=arg[0]? arg[0][11] : 0;
+  a046=(a045*a010);
+  a046=(a046*a013);
+  a044=(a044+a046);
+  a041=(a041*a044);
+  a046=(a043*a010);
+  a013=(a045*a011);
+  a046=(a046-a013);
+  a013=(a046*a025);
+  a041=(a041-a013);
   a013=arg[5]? arg[5][41] : 0;
-  a048=arg[5]? arg[5][38] : 0;
-  a049=arg[5]? arg[5][12] : 0;
-  a050=(a049*a014);
-  a050=(a048+a050);
-  a051=arg[5]? arg[5][20] : 0;
-  a052=(a051*a046);
-  a053=arg[5]? arg[5][14] : 0;
-  a053=(a053*a007);
-  a052=(a052+a053);
-  a053=(a046*a052);
-  a050=(a050-a053);
-  a054=arg[5]? arg[5][19] : 0;
-  a055=(a054*a044);
-  a056=arg[5]? arg[5][15] : 0;
-  a056=(a056*a017);
-  a055=(a055+a056);
-  a056=(a044*a055);
-  a050=(a050+a056);
-  a057=arg[5]? arg[5][21] : 0;
-  a057=(a057*a020);
-  a058=casadi_fabs(a020);
-  a057=(a057*a058);
-  a050=(a050+a057);
-  a058=arg[5]? arg[5][2] : 0;
-  a059=(a058*a046);
-  a060=(a059*a007);
-  a050=(a050+a060);
-  a061=arg[5]? arg[5][6] : 0;
-  a062=(a058*a061);
-  a063=casadi_sq(a044);
-  a064=(a062*a063);
-  a050=(a050+a064);
-  a065=casadi_sq(a046);
-  a066=(a062*a065);
-  a050=(a050+a066);
-  a066=arg[5]? arg[5][1] : 0;
-  a066=(a066*a058);
-  a067=(a066*a014);
-  a050=(a050-a067);
-  a067=(a058*a044);
-  a068=(a067*a017);
-  a050=(a050-a068);
-  a069=(a058*a043);
-  a070=(a069*a044);
-  a071=arg[5]? arg[5][7] : 0;
-  a072=(a070*a071);
-  a050=(a050-a072);
-  a073=(a069*a046);
-  a074=arg[5]? arg[5][8] : 0;
-  a075=(a073*a074);
-  a050=(a050-a075);
-  a075=(a013*a050);
-  a076=arg[5]? arg[5][42] : 0;
-  a077=arg[5]? arg[5][13] : 0;
-  a078=(a077*a046);
+  a047=arg[5]? arg[5][38] : 0;
+  a048=arg[5]? arg[5][12] : 0;
+  a049=(a048*a014);
+  a049=(a047+a049);
+  a050=arg[5]? arg[5][20] : 0;
+  a051=(a050*a045);
+  a052=arg[5]? arg[5][14] : 0;
+  a052=(a052*a007);
+  a051=(a051+a052);
+  a052=(a045*a051);
+  a049=(a049-a052);
+  a053=arg[5]? arg[5][19] : 0;
+  a054=(a053*a043);
+  a055=arg[5]? arg[5][15] : 0;
+  a055=(a055*a017);
+  a054=(a054+a055);
+  a055=(a043*a054);
+  a049=(a049+a055);
+  a056=arg[5]? arg[5][21] : 0;
+  a056=(a056*a020);
+  a057=casadi_fabs(a020);
+  a056=(a056*a057);
+  a049=(a049+a056);
+  a057=arg[5]? arg[5][2] : 0;
+  a058=(a057*a045);
+  a059=(a058*a007);
+  a049=(a049+a059);
+  a060=arg[5]? arg[5][6] : 0;
+  a061=(a057*a060);
+  a062=casadi_sq(a043);
+  a063=(a061*a062);
+  a049=(a049+a063);
+  a064=casadi_sq(a045);
+  a065=(a061*a064);
+  a049=(a049+a065);
+  a065=arg[5]? arg[5][1] : 0;
+  a065=(a065*a057);
+  a066=(a065*a014);
+  a049=(a049-a066);
+  a066=(a057*a043);
+  a067=(a066*a017);
+  a049=(a049-a067);
+  a068=(a057*a042);
+  a069=(a068*a043);
+  a070=arg[5]? arg[5][7] : 0;
+  a071=(a069*a070);
+  a049=(a049-a071);
+  a072=(a068*a045);
+  a073=arg[5]? arg[5][8] : 0;
+  a074=(a072*a073);
+  a049=(a049-a074);
+  a074=(a013*a049);
+  a075=arg[5]? arg[5][42] : 0;
+  a076=arg[5]? arg[5][13] : 0;
+  a077=(a076*a045);
+  a077=(a077*a020);
+  a078=(a042*a054);
+  a077=(a077-a078);
+  a078=arg[5]? arg[5][24] : 0;
+  a078=(a078*a045);
+  a079=casadi_fabs(a045);
+  a078=(a078*a079);
+  a077=(a077+a078);
+  a078=arg[5]? arg[5][31] : 0;
   a078=(a078*a020);
-  a079=(a043*a055);
-  a078=(a078-a079);
-  a079=arg[5]? arg[5][24] : 0;
-  a079=(a079*a046);
-  a080=casadi_fabs(a046);
-  a079=(a079*a080);
-  a078=(a078+a079);
-  a079=arg[5]? arg[5][31] : 0;
-  a079=(a079*a020);
-  a079=(a079*a007);
-  a078=(a078+a079);
-  a079=arg[5]? arg[5][22] : 0;
-  a079=(a079*a007);
-  a081=casadi_fabs(a007);
-  a079=(a079*a081);
-  a078=(a078+a079);
-  a079=(a069*a017);
-  a082=(a078+a079);
-  a083=(a058*a071);
-  a084=casadi_sq(a043);
-  a085=(a083*a084);
-  a082=(a082+a085);
-  a086=(a083*a065);
-  a082=(a082+a086);
-  a086=(a049*a022);
+  a078=(a078*a007);
+  a077=(a077+a078);
+  a078=arg[5]? arg[5][22] : 0;
+  a078=(a078*a007);
+  a080=casadi_fabs(a007);
+  a078=(a078*a080);
+  a077=(a077+a078);
+  a078=(a068*a017);
+  a081=(a077+a078);
+  a082=(a057*a070);
+  a083=casadi_sq(a042);
+  a084=(a082*a083);
+  a081=(a081+a084);
+  a085=(a082*a064);
+  a081=(a081+a085);
+  a085=(a048*a022);
+  a085=(a085*a011);
+  a081=(a081-a085);
+  a085=(a058*a020);
+  a081=(a081-a085);
+  a086=(a065*a022);
   a086=(a086*a011);
-  a082=(a082-a086);
-  a086=(a059*a020);
-  a082=(a082-a086);
-  a087=(a066*a022);
-  a087=(a087*a011);
-  a082=(a082+a087);
-  a087=(a070*a061);
-  a082=(a082-a087);
-  a087=(a067*a046);
-  a088=(a087*a074);
-  a082=(a082-a088);
-  a088=-5.0000000000000000e-01;
-  a089=arg[5]? arg[5][37] : 0;
-  a088=(a088*a089);
-  a090=arg[5]? arg[5][36] : 0;
-  a088=(a088*a090);
-  a091=arg[5]? arg[5][0] : 0;
-  a088=(a088*a091);
-  a092=arg[5]? arg[5][35] : 0;
-  a093=(a046*a092);
-  a093=(a007+a093);
-  a093=(a020*a093);
-  a094=arg[1]? arg[1][1] : 0;
-  a095=casadi_sq(a020);
-  a094=(a094*a095);
-  a093=(a093-a094);
-  a094=(a088*a093);
-  a082=(a082+a094);
-  a096=(a076*a082);
-  a075=(a075+a096);
-  a096=arg[5]? arg[5][43] : 0;
-  a097=(a043*a052);
-  a098=arg[5]? arg[5][25] : 0;
-  a098=(a098*a044);
-  a099=casadi_fabs(a044);
-  a098=(a098*a099);
-  a097=(a097+a098);
-  a098=arg[5]? arg[5][32] : 0;
-  a098=(a098*a020);
-  a098=(a098*a017);
-  a097=(a097+a098);
-  a098=arg[5]? arg[5][23] : 0;
-  a098=(a098*a017);
-  a100=casadi_fabs(a017);
-  a098=(a098*a100);
-  a097=(a097+a098);
-  a098=(a067*a020);
-  a101=(a097+a098);
-  a058=(a058*a074);
-  a084=(a058*a084);
-  a101=(a101+a084);
-  a102=(a058*a063);
-  a101=(a101+a102);
-  a102=(a049*a010);
-  a102=(a102*a022);
-  a101=(a101-a102);
-  a102=(a077*a044);
-  a102=(a102*a020);
-  a101=(a101-a102);
-  a103=(a069*a007);
-  a101=(a101-a103);
-  a104=(a066*a010);
-  a104=(a104*a022);
-  a101=(a101+a104);
-  a073=(a073*a061);
-  a101=(a101-a073);
-  a087=(a087*a071);
-  a101=(a101-a087);
-  a087=(a044*a092);
-  a087=(a017-a087);
-  a087=(a020*a087);
-  a073=arg[1]? arg[1][0] : 0;
-  a073=(a073*a095);
-  a087=(a087-a073);
-  a073=(a088*a087);
-  a101=(a101+a073);
-  a073=(a096*a101);
-  a075=(a075+a073);
-  a073=arg[5]? arg[5][44] : 0;
-  a095=arg[5]? arg[5][40] : 0;
-  a104=arg[5]? arg[5][17] : 0;
-  a104=(a104*a044);
-  a054=(a054*a017);
-  a104=(a104+a054);
-  a054=(a046*a104);
-  a095=(a095-a054);
-  a054=(a052*a017);
-  a095=(a095-a054);
-  a054=arg[5]? arg[5][18] : 0;
-  a054=(a054*a046);
-  a051=(a051*a007);
-  a054=(a054+a051);
-  a051=(a044*a054);
-  a095=(a095+a051);
-  a051=(a055*a007);
-  a095=(a095+a051);
-  a051=arg[5]? arg[5][4] : 0;
-  a105=(a051*a044);
-  a105=(a105*a046);
-  a095=(a095+a105);
-  a105=arg[5]? arg[5][30] : 0;
-  a105=(a105*a043);
-  a106=casadi_fabs(a043);
-  a105=(a105*a106);
-  a095=(a095+a105);
-  a105=arg[5]? arg[5][5] : 0;
-  a106=(a105*a044);
-  a106=(a106*a046);
-  a095=(a095-a106);
-  a106=arg[5]? arg[5][11] : 0;
-  a106=(a049*a106);
-  a107=(a106*a022);
-  a107=(a107*a011);
-  a107=(a095+a107);
-  a108=(a098*a071);
-  a107=(a107+a108);
-  a108=(a086*a074);
-  a107=(a107+a108);
-  a108=arg[5]? arg[5][10] : 0;
-  a108=(a049*a108);
+  a081=(a081+a086);
+  a086=(a069*a060);
+  a081=(a081-a086);
+  a086=(a066*a045);
+  a087=(a086*a073);
+  a081=(a081-a087);
+  a087=-5.0000000000000000e-01;
+  a088=arg[5]? arg[5][37] : 0;
+  a087=(a087*a088);
+  a089=arg[5]? arg[5][36] : 0;
+  a087=(a087*a089);
+  a090=arg[5]? arg[5][0] : 0;
+  a087=(a087*a090);
+  a091=arg[5]? arg[5][35] : 0;
+  a092=(a045*a091);
+  a092=(a007+a092);
+  a092=(a020*a092);
+  a093=arg[1]? arg[1][1] : 0;
+  a094=casadi_sq(a020);
+  a093=(a093*a094);
+  a092=(a092-a093);
+  a093=(a087*a092);
+  a081=(a081+a093);
+  a095=(a075*a081);
+  a074=(a074+a095);
+  a095=arg[5]? arg[5][43] : 0;
+  a096=(a042*a051);
+  a097=arg[5]? arg[5][25] : 0;
+  a097=(a097*a043);
+  a098=casadi_fabs(a043);
+  a097=(a097*a098);
+  a096=(a096+a097);
+  a097=arg[5]? arg[5][32] : 0;
+  a097=(a097*a020);
+  a097=(a097*a017);
+  a096=(a096+a097);
+  a097=arg[5]? arg[5][23] : 0;
+  a097=(a097*a017);
+  a099=casadi_fabs(a017);
+  a097=(a097*a099);
+  a096=(a096+a097);
+  a097=(a066*a020);
+  a100=(a096+a097);
+  a057=(a057*a073);
+  a083=(a057*a083);
+  a100=(a100+a083);
+  a101=(a057*a062);
+  a100=(a100+a101);
+  a101=(a048*a010);
+  a101=(a101*a022);
+  a100=(a100-a101);
+  a101=(a076*a043);
+  a101=(a101*a020);
+  a100=(a100-a101);
+  a102=(a068*a007);
+  a100=(a100-a102);
+  a103=(a065*a010);
+  a103=(a103*a022);
+  a100=(a100+a103);
+  a072=(a072*a060);
+  a100=(a100-a072);
+  a086=(a086*a070);
+  a100=(a100-a086);
+  a086=(a043*a091);
+  a086=(a017-a086);
+  a086=(a020*a086);
+  a072=arg[1]? arg[1][0] : 0;
+  a072=(a072*a094);
+  a086=(a086-a072);
+  a072=(a087*a086);
+  a100=(a100+a072);
+  a072=(a095*a100);
+  a074=(a074+a072);
+  a072=arg[5]? arg[5][44] : 0;
+  a094=arg[5]? arg[5][40] : 0;
+  a103=arg[5]? arg[5][17] : 0;
+  a103=(a103*a043);
+  a053=(a053*a017);
+  a103=(a103+a053);
+  a053=(a045*a103);
+  a094=(a094-a053);
+  a053=(a051*a017);
+  a094=(a094-a053);
+  a053=arg[5]? arg[5][18] : 0;
+  a053=(a053*a045);
+  a050=(a050*a007);
+  a053=(a053+a050);
+  a050=(a043*a053);
+  a094=(a094+a050);
+  a050=(a054*a007);
+  a094=(a094+a050);
+  a050=arg[5]? arg[5][4] : 0;
+  a104=(a050*a043);
+  a104=(a104*a045);
+  a094=(a094+a104);
+  a104=arg[5]? arg[5][30] : 0;
+  a104=(a104*a042);
+  a105=casadi_fabs(a042);
+  a104=(a104*a105);
+  a094=(a094+a104);
+  a104=arg[5]? arg[5][5] : 0;
+  a105=(a104*a043);
+  a105=(a105*a045);
+  a094=(a094-a105);
+  a105=arg[5]? arg[5][11] : 0;
+  a105=(a048*a105);
+  a106=(a105*a022);
+  a106=(a106*a011);
+  a106=(a094+a106);
+  a107=(a097*a070);
+  a106=(a106+a107);
+  a107=(a085*a073);
+  a106=(a106+a107);
+  a107=arg[5]? arg[5][10] : 0;
+  a107=(a048*a107);
+  a108=(a107*a010);
+  a108=(a108*a022);
+  a106=(a106-a108);
+  a108=(a102*a070);
+  a106=(a106-a108);
+  a108=(a078*a073);
+  a106=(a106-a108);
+  a108=(a065*a070);
   a109=(a108*a010);
   a109=(a109*a022);
-  a107=(a107-a109);
-  a109=(a103*a071);
-  a107=(a107-a109);
-  a109=(a079*a074);
-  a107=(a107-a109);
-  a109=(a066*a071);
-  a110=(a109*a010);
-  a110=(a110*a022);
-  a107=(a107+a110);
-  a110=(a066*a074);
-  a111=(a110*a022);
-  a111=(a111*a011);
-  a107=(a107-a111);
-  a111=(a073*a107);
-  a075=(a075+a111);
-  a111=arg[5]? arg[5][45] : 0;
-  a112=(a106*a014);
-  a054=(a043*a054);
-  a055=(a055*a020);
-  a054=(a054+a055);
-  a112=(a112-a054);
-  a105=(a105*a043);
-  a105=(a105*a046);
-  a112=(a112+a105);
-  a055=arg[5]? arg[5][16] : 0;
-  a055=(a055*a043);
-  a113=(a055*a046);
-  a112=(a112+a113);
-  a114=arg[5]? arg[5][28] : 0;
-  a114=(a114*a044);
+  a106=(a106+a109);
+  a109=(a065*a073);
+  a110=(a109*a022);
+  a110=(a110*a011);
+  a106=(a106-a110);
+  a110=(a072*a106);
+  a074=(a074+a110);
+  a110=arg[5]? arg[5][45] : 0;
+  a111=(a105*a014);
+  a053=(a042*a053);
+  a054=(a054*a020);
+  a053=(a053+a054);
+  a111=(a111-a053);
+  a104=(a104*a042);
+  a104=(a104*a045);
+  a111=(a111+a104);
+  a054=arg[5]? arg[5][16] : 0;
+  a054=(a054*a042);
+  a112=(a054*a045);
+  a111=(a111+a112);
+  a113=arg[5]? arg[5][28] : 0;
+  a113=(a113*a043);
+  a113=(a113*a098);
+  a111=(a111+a113);
+  a098=arg[5]? arg[5][33] : 0;
+  a098=(a098*a020);
+  a098=(a098*a017);
+  a111=(a111+a098);
+  a114=arg[5]? arg[5][26] : 0;
+  a114=(a114*a017);
   a114=(a114*a099);
-  a112=(a112+a114);
-  a099=arg[5]? arg[5][33] : 0;
-  a099=(a099*a020);
-  a099=(a099*a017);
-  a112=(a112+a099);
-  a115=arg[5]? arg[5][26] : 0;
-  a115=(a115*a017);
-  a115=(a115*a100);
-  a112=(a112+a115);
-  a077=(a077*a020);
-  a100=(a077*a017);
-  a112=(a112+a100);
-  a116=arg[5]? arg[5][3] : 0;
-  a116=(a116*a043);
-  a117=(a116*a046);
-  a112=(a112-a117);
-  a118=arg[5]? arg[5][9] : 0;
-  a118=(a049*a118);
-  a119=(a118*a010);
-  a119=(a119*a022);
-  a112=(a112+a119);
-  a103=(a103*a061);
-  a112=(a112+a103);
-  a103=(a060*a074);
-  a112=(a112+a103);
-  a110=(a110*a014);
-  a112=(a112-a110);
-  a098=(a098*a061);
-  a112=(a112-a098);
-  a098=(a068*a074);
-  a112=(a112-a098);
-  a098=5.0000000000000000e-01;
-  a098=(a098*a089);
-  a098=(a098*a090);
-  a098=(a098*a091);
-  a098=(a098*a092);
-  a098=(a098*a087);
-  a112=(a112+a098);
-  a091=(a066*a061);
-  a090=(a091*a010);
-  a090=(a090*a022);
-  a112=(a112-a090);
-  a090=(a111*a112);
-  a075=(a075+a090);
-  a090=arg[5]? arg[5][46] : 0;
-  a104=(a043*a104);
-  a052=(a052*a020);
-  a104=(a104+a052);
-  a052=(a116*a044);
-  a052=(a104+a052);
-  a089=arg[5]? arg[5][29] : 0;
-  a089=(a089*a046);
-  a089=(a089*a080);
-  a052=(a052+a089);
-  a080=arg[5]? arg[5][34] : 0;
-  a080=(a080*a020);
-  a080=(a080*a007);
-  a052=(a052+a080);
-  a110=arg[5]? arg[5][27] : 0;
-  a110=(a110*a007);
-  a110=(a110*a081);
-  a052=(a052+a110);
-  a081=(a108*a014);
-  a052=(a052-a081);
-  a051=(a051*a043);
-  a051=(a051*a044);
-  a052=(a052-a051);
-  a043=(a055*a044);
-  a052=(a052-a043);
-  a043=(a077*a007);
-  a052=(a052-a043);
-  a109=(a109*a014);
-  a052=(a052+a109);
-  a079=(a079*a061);
-  a052=(a052+a079);
-  a079=(a068*a071);
-  a052=(a052+a079);
-  a079=(a118*a022);
-  a079=(a079*a011);
-  a052=(a052-a079);
-  a086=(a086*a061);
-  a052=(a052-a086);
-  a086=(a060*a071);
-  a052=(a052-a086);
-  a091=(a091*a022);
-  a091=(a091*a011);
-  a052=(a052+a091);
-  a091=(a088*a092);
-  a091=(a091*a093);
-  a052=(a052+a091);
-  a091=(a090*a052);
-  a075=(a075+a091);
-  a091=(a075*a014);
-  a091=(a042-a091);
-  a086=arg[5]? arg[5][47] : 0;
-  a079=(a086*a050);
-  a109=arg[5]? arg[5][48] : 0;
-  a043=(a109*a082);
-  a079=(a079+a043);
-  a043=arg[5]? arg[5][49] : 0;
-  a081=(a043*a101);
-  a079=(a079+a081);
-  a081=arg[5]? arg[5][50] : 0;
-  a103=(a081*a107);
-  a079=(a079+a103);
-  a103=arg[5]? arg[5][51] : 0;
-  a119=(a103*a112);
-  a079=(a079+a119);
-  a119=arg[5]? arg[5][52] : 0;
-  a120=(a119*a052);
-  a079=(a079+a120);
-  a120=(a079*a022);
-  a120=(a120*a011);
-  a091=(a091+a120);
-  a120=arg[5]? arg[5][53] : 0;
-  a050=(a120*a050);
-  a121=arg[5]? arg[5][54] : 0;
-  a082=(a121*a082);
-  a050=(a050+a082);
-  a082=arg[5]? arg[5][55] : 0;
-  a101=(a082*a101);
-  a050=(a050+a101);
-  a101=arg[5]? arg[5][56] : 0;
-  a107=(a101*a107);
-  a050=(a050+a107);
-  a107=arg[5]? arg[5][57] : 0;
-  a112=(a107*a112);
-  a050=(a050+a112);
-  a112=arg[5]? arg[5][58] : 0;
-  a052=(a112*a052);
-  a050=(a050+a052);
-  a052=(a050*a010);
-  a052=(a052*a022);
-  a091=(a091+a052);
-  a052=(a041*a091);
-  a032=(a032+a052);
-  a052=arg[4]? arg[4][24] : 0;
-  a122=(a028*a008);
-  a123=(a020*a008);
-  a123=(a123*a014);
-  a122=(a122-a123);
-  a030=(a030*a008);
-  a122=(a122+a030);
-  a030=(a035*a122);
-  a124=arg[4]? arg[4][20] : 0;
-  a125=(a030*a124);
-  a126=arg[2]? arg[2][0] : 0;
-  a125=(a125*a126);
-  a127=(a035*a025);
-  a128=arg[4]? arg[4][21] : 0;
-  a129=(a127*a128);
-  a130=arg[2]? arg[2][1] : 0;
-  a129=(a129*a130);
-  a125=(a125-a129);
-  a131=(2.*a122);
-  a132=(a131*a124);
-  a133=arg[0]? arg[0][1] : 0;
-  a132=(a132*a133);
-  a125=(a125+a132);
-  a132=(-a025);
-  a132=(2.*a132);
-  a134=(a132*a128);
-  a135=arg[0]? arg[0][2] : 0;
-  a134=(a134*a135);
-  a125=(a125+a134);
-  a136=(a052*a125);
-  a137=(a001-a052);
-  a125=(a137*a125);
-  a136=(a136+a125);
-  a125=arg[4]? arg[4][27] : 0;
-  a138=casadi_sq(a136);
-  a139=(a125+a138);
-  a140=(a036*a124);
-  a140=(a140*a126);
-  a141=(a040*a124);
-  a141=(a141*a133);
-  a140=(a140+a141);
-  a141=(a052*a140);
-  a140=(a137*a140);
-  a141=(a141+a140);
-  a140=casadi_sq(a141);
-  a139=(a139+a140);
-  a142=(a136/a139);
-  a143=(a035*a124);
-  a144=(a018*a014);
-  a144=(a019+a144);
-  a145=(a007*a144);
-  a146=(a016*a014);
-  a146=(a146-a012);
-  a147=(a017*a146);
-  a145=(a145+a147);
-  a147=(a021*a008);
-  a145=(a145+a147);
-  a147=casadi_sq(a145);
-  a147=(a143*a147);
-  a148=arg[2]? arg[2][2] : 0;
-  a149=casadi_sq(a148);
-  a150=(a143*a149);
-  a147=(a147+a150);
-  a150=(a035*a128);
-  a151=casadi_sq(a031);
-  a151=(a150*a151);
-  a147=(a147+a151);
-  a151=casadi_sq(a034);
-  a152=(a150*a151);
-  a147=(a147+a152);
-  a152=arg[4]? arg[4][23] : 0;
-  a153=(a124*a152);
-  a154=casadi_sq(a133);
-  a155=(a153*a154);
-  a147=(a147-a155);
-  a156=casadi_sq(a126);
-  a157=(a153*a156);
-  a147=(a147-a157);
-  a157=(a128*a152);
-  a158=casadi_sq(a135);
-  a159=(a157*a158);
-  a147=(a147-a159);
-  a160=casadi_sq(a130);
-  a161=(a157*a160);
-  a147=(a147-a161);
-  a161=(a035*a145);
-  a161=(a161*a124);
-  a162=(a161*a133);
-  a147=(a147+a162);
-  a163=(a035*a031);
-  a163=(a163*a128);
-  a164=(a163*a135);
-  a147=(a147+a164);
-  a165=(a143*a126);
-  a166=arg[2]? arg[2][4] : 0;
-  a167=(a165*a166);
-  a147=(a147+a167);
-  a167=(a150*a130);
-  a168=(a167*a039);
-  a147=(a147+a168);
-  a168=(2.*a145);
-  a168=(a168*a124);
-  a169=(a168*a126);
-  a147=(a147+a169);
-  a170=(2.*a031);
-  a170=(a170*a128);
-  a171=(a170*a130);
-  a147=(a147+a171);
-  a172=(2.*a124);
-  a173=(a172*a133);
-  a174=(a173*a166);
-  a147=(a147+a174);
-  a175=(2.*a128);
-  a176=(a175*a135);
-  a177=(a176*a039);
-  a147=(a147+a177);
-  a178=4.;
-  a179=(a178*a145);
-  a179=(a179*a124);
-  a179=(a179*a148);
-  a147=(a147+a179);
-  a179=(a178*a031);
-  a179=(a179*a128);
-  a179=(a179*a034);
-  a147=(a147+a179);
-  a179=arg[4]? arg[4][22] : 0;
-  a161=(a161*a179);
-  a161=(a161*a133);
-  a147=(a147+a161);
-  a163=(a163*a179);
-  a163=(a163*a135);
-  a147=(a147+a163);
-  a163=(a143*a179);
-  a163=(a163*a126);
-  a163=(a163*a148);
-  a147=(a147+a163);
-  a163=(a150*a179);
-  a163=(a163*a130);
-  a163=(a163*a034);
-  a147=(a147+a163);
-  a168=(a168*a179);
-  a168=(a168*a126);
-  a147=(a147+a168);
-  a170=(a170*a179);
-  a170=(a170*a130);
-  a147=(a147+a170);
-  a170=(a172*a179);
-  a170=(a170*a133);
-  a168=(a170*a148);
-  a147=(a147+a168);
-  a168=(a172*a152);
-  a168=(a168*a133);
-  a168=(a168*a126);
-  a147=(a147+a168);
-  a168=(a175*a179);
-  a168=(a168*a135);
-  a163=(a168*a034);
-  a147=(a147+a163);
-  a163=(a175*a152);
-  a163=(a163*a135);
-  a163=(a163*a130);
-  a147=(a147+a163);
-  a147=(a052*a147);
-  a163=(a124*a179);
-  a154=(a163*a154);
-  a161=(a163*a156);
-  a161=(a154+a161);
-  a180=(a128*a179);
-  a158=(a180*a158);
-  a161=(a161+a158);
-  a181=(a180*a160);
-  a161=(a161+a181);
-  a162=(a162-a161);
-  a162=(a162+a164);
-  a165=(a165*a148);
-  a162=(a162+a165);
-  a167=(a167*a034);
-  a162=(a162+a167);
-  a162=(a162+a169);
-  a162=(a162+a171);
-  a171=(a173*a148);
-  a162=(a162+a171);
-  a171=(a176*a034);
-  a162=(a162+a171);
-  a170=(a170*a126);
-  a162=(a162+a170);
-  a168=(a168*a130);
-  a162=(a162+a168);
-  a162=(a137*a162);
-  a147=(a147+a162);
-  a162=(a142*a147);
-  a162=(a162*a015);
-  a162=(a162*a025);
-  a162=(a162*a004);
-  a162=(a162*a006);
-  a032=(a032-a162);
-  a032=(a005*a032);
-  a162=(a015/a026);
-  a168=(a034-a031);
-  a170=(a142*a025);
-  a170=(a147*a170);
-  a168=(a168+a170);
-  a168=(a006*a168);
-  a170=(2.*a038);
-  a171=(a039-a091);
-  a171=(a170*a171);
-  a168=(a168+a171);
-  a171=(a162*a168);
-  a171=(a027*a171);
-  a032=(a032-a171);
-  a171=(a003*a032);
-  a169=(a138/a139);
-  a169=(a001-a169);
-  a169=(a169*a002);
-  a169=(a169*a032);
-  a171=(a171+a169);
-  a169=(a136*a141);
-  a169=(a169/a139);
-  a169=(a169*a002);
-  a167=(a122/a026);
-  a167=(a167*a168);
-  a168=(a148-a145);
-  a142=(a142*a122);
-  a165=(a141/a139);
-  a164=(a165*a015);
-  a142=(a142+a164);
-  a142=(a147*a142);
-  a168=(a168-a142);
-  a168=(a004*a168);
-  a142=arg[4]? arg[4][28] : 0;
-  a164=(2.*a142);
-  a079=(a079*a144);
-  a050=(a050*a146);
-  a079=(a079+a050);
-  a050=(a047*a122);
-  a079=(a079+a050);
-  a146=(a007*a146);
-  a144=(a017*a144);
-  a146=(a146-a144);
-  a146=(a146*a045);
-  a079=(a079+a146);
-  a146=(a044/a022);
-  a146=(a146*a011);
-  a144=(a046/a022);
-  a144=(a144*a010);
-  a146=(a146+a144);
-  a146=(a146*a015);
-  a079=(a079+a146);
-  a075=(a075*a022);
-  a075=(a075*a008);
-  a079=(a079+a075);
-  a075=(a166-a079);
-  a075=(a164*a075);
-  a168=(a168+a075);
-  a168=(a168/a015);
-  a167=(a167+a168);
-  a167=(a027*a167);
-  a168=(a122*a004);
-  a168=(a168*a006);
-  a168=(a168*a034);
-  a075=(a025*a145);
-  a075=(a075*a004);
-  a075=(a075*a006);
-  a168=(a168-a075);
-  a122=(a122*a031);
-  a122=(a122*a004);
-  a122=(a122*a006);
-  a168=(a168-a122);
-  a122=(a025*a004);
-  a122=(a122*a006);
-  a122=(a122*a148);
-  a168=(a168+a122);
-  a030=(a030*a004);
-  a030=(a030*a038);
-  a030=(a030*a091);
-  a168=(a168+a030);
-  a030=(a127*a006);
-  a030=(a030*a142);
-  a030=(a030*a166);
-  a168=(a168-a030);
-  a131=(a131*a004);
-  a131=(a131*a038);
-  a131=(a131*a039);
-  a168=(a168+a131);
-  a131=(a132*a006);
-  a131=(a131*a142);
-  a131=(a131*a079);
-  a168=(a168+a131);
-  a165=(a165*a147);
-  a165=(a165*a015);
-  a165=(a165*a025);
-  a165=(a165*a004);
-  a165=(a165*a006);
-  a168=(a168-a165);
-  a168=(a005*a168);
-  a167=(a167+a168);
-  a168=(a169*a167);
-  a171=(a171-a168);
-  a171=(a000*a171);
-  a168=arg[3]? arg[3][0] : 0;
-  a138=(a168+a138);
-  a138=(a138+a140);
-  a136=(a136/a138);
-  a165=(a136*a147);
-  a171=(a171+a165);
-  a165=arg[4]? arg[4][40] : 0;
-  a136=(a136*a165);
-  a131=arg[4]? arg[4][35] : 0;
-  a079=arg[3]? arg[3][1] : 0;
-  a030=casadi_sq(a171);
-  a091=(a003*a167);
-  a169=(a169*a032);
-  a091=(a091-a169);
-  a140=(a140/a139);
-  a140=(a001-a140);
-  a140=(a140*a002);
-  a140=(a140*a167);
-  a091=(a091+a140);
-  a091=(a000*a091);
-  a141=(a141/a138);
-  a147=(a141*a147);
-  a091=(a091+a147);
-  a147=casadi_sq(a091);
-  a030=(a030+a147);
-  a030=sqrt(a030);
-  a030=(a079*a030);
-  a131=(a131+a030);
-  a136=(a136*a131);
-  a030=0.;
-  a147=arg[4]? arg[4][39] : 0;
-  a030=(a030<a147);
-  a145=(a145-a148);
-  a145=(a124*a145);
-  a138=(a035*a126);
-  a140=(2.*a133);
-  a138=(a138+a140);
-  a145=(a145*a138);
-  a031=(a031-a034);
-  a031=(a128*a031);
-  a140=(a035*a130);
-  a167=(2.*a135);
-  a140=(a140+a167);
-  a031=(a031*a140);
-  a145=(a145+a031);
-  a031=(a133-a126);
-  a167=casadi_sq(a031);
-  a167=(a124*a167);
-  a139=(a135-a130);
-  a169=casadi_sq(a139);
-  a169=(a128*a169);
-  a167=(a167+a169);
-  a169=(a179*a167);
-  a145=(a145+a169);
-  a032=arg[3]? arg[3][2] : 0;
-  a075=(a152*a032);
-  a145=(a145+a075);
-  a145=(a052*a145);
-  a032=(a179*a032);
-  a144=(a167+a032);
-  a050=(a137*a144);
-  a145=(a145+a050);
-  a050=casadi_fabs(a145);
-  a147=(a147+a050);
-  a147=(a145/a147);
-  a147=(a030?a147:0);
-  a030=(!a030);
-  a145=casadi_sign(a145);
-  a030=(a030?a145:0);
-  a147=(a147+a030);
-  a136=(a136*a147);
-  a171=(a171-a136);
-  if (res[0]!=0) res[0][0]=a171;
-  a141=(a141*a165);
-  a141=(a141*a131);
-  a141=(a141*a147);
-  a091=(a091-a141);
-  if (res[0]!=0) res[0][1]=a091;
-  a091=arg[4]? arg[4][25] : 0;
-  a141=arg[4]? arg[4][26] : 0;
-  a031=casadi_sq(a031);
-  a141=(a141+a031);
-  a139=casadi_sq(a139);
-  a141=(a141+a139);
-  a091=(a091/a141);
-  a091=(a091-a168);
-  if (res[1]!=0) res[1][0]=a091;
-  a091=arg[4]? arg[4][38] : 0;
-  a141=arg[4]? arg[4][37] : 0;
-  a091=(a091*a141);
-  a024=(a024*a022);
-  a141=(a029+a024);
-  a147=(a015*a141);
-  a147=(a147*a004);
-  a147=(a147*a006);
-  a147=(a147-a033);
-  a147=(a147+a037);
-  a037=(a049*a014);
-  a048=(a048+a037);
-  a048=(a048-a053);
-  a048=(a048+a056);
-  a048=(a048+a057);
-  a048=(a048+a060);
-  a048=(a048+a064);
-  a062=(a062*a065);
-  a048=(a048+a062);
-  a062=(a066*a014);
-  a048=(a048-a062);
-  a048=(a048-a068);
-  a048=(a048-a072);
-  a072=(a069*a046);
-  a062=(a072*a074);
-  a048=(a048-a062);
-  a013=(a013*a048);
-  a062=(a069*a017);
-  a078=(a078+a062);
-  a078=(a078+a085);
-  a083=(a083*a065);
-  a078=(a078+a083);
-  a083=(a049*a022);
-  a083=(a083*a011);
-  a078=(a078-a083);
-  a059=(a059*a020);
-  a078=(a078-a059);
-  a083=(a066*a022);
-  a083=(a083*a011);
-  a078=(a078+a083);
-  a070=(a070*a061);
-  a078=(a078-a070);
-  a046=(a067*a046);
-  a070=(a046*a074);
-  a078=(a078-a070);
-  a078=(a078+a094);
-  a076=(a076*a078);
-  a013=(a013+a076);
-  a067=(a067*a020);
-  a097=(a097+a067);
-  a097=(a097+a084);
-  a058=(a058*a063);
-  a097=(a097+a058);
-  a049=(a049*a010);
-  a049=(a049*a022);
-  a097=(a097-a049);
-  a097=(a097-a102);
-  a069=(a069*a007);
-  a097=(a097-a069);
-  a102=(a066*a010);
-  a102=(a102*a022);
-  a097=(a097+a102);
-  a072=(a072*a061);
-  a097=(a097-a072);
-  a046=(a046*a071);
-  a097=(a097-a046);
-  a087=(a088*a087);
-  a097=(a097+a087);
-  a096=(a096*a097);
-  a013=(a013+a096);
-  a096=(a106*a022);
-  a096=(a096*a011);
-  a095=(a095+a096);
-  a096=(a067*a071);
-  a095=(a095+a096);
-  a096=(a059*a074);
-  a095=(a095+a096);
-  a096=(a108*a010);
-  a096=(a096*a022);
-  a095=(a095-a096);
-  a096=(a069*a071);
-  a095=(a095-a096);
-  a096=(a062*a074);
-  a095=(a095-a096);
-  a096=(a066*a071);
-  a087=(a096*a010);
-  a087=(a087*a022);
-  a095=(a095+a087);
-  a087=(a066*a074);
-  a046=(a087*a022);
-  a046=(a046*a011);
-  a095=(a095-a046);
-  a073=(a073*a095);
-  a013=(a013+a073);
-  a106=(a106*a014);
-  a106=(a106-a054);
-  a106=(a106+a105);
-  a106=(a106+a113);
-  a106=(a106+a114);
-  a106=(a106+a099);
-  a106=(a106+a115);
-  a106=(a106+a100);
-  a106=(a106-a117);
-  a117=(a118*a010);
-  a117=(a117*a022);
-  a106=(a106+a117);
-  a069=(a069*a061);
-  a106=(a106+a069);
-  a069=(a060*a074);
-  a106=(a106+a069);
-  a087=(a087*a014);
-  a106=(a106-a087);
-  a067=(a067*a061);
-  a106=(a106-a067);
-  a074=(a068*a074);
-  a106=(a106-a074);
-  a106=(a106+a098);
-  a066=(a066*a061);
-  a098=(a066*a010);
-  a098=(a098*a022);
-  a106=(a106-a098);
-  a111=(a111*a106);
-  a013=(a013+a111);
-  a116=(a116*a044);
-  a104=(a104+a116);
-  a104=(a104+a089);
-  a104=(a104+a080);
-  a104=(a104+a110);
-  a108=(a108*a014);
-  a104=(a104-a108);
-  a104=(a104-a051);
-  a055=(a055*a044);
-  a104=(a104-a055);
-  a077=(a077*a007);
-  a104=(a104-a077);
-  a096=(a096*a014);
-  a104=(a104+a096);
-  a062=(a062*a061);
-  a104=(a104+a062);
-  a068=(a068*a071);
-  a104=(a104+a068);
+  a111=(a111+a114);
+  a076=(a076*a020);
+  a099=(a076*a017);
+  a111=(a111+a099);
+  a115=arg[5]? arg[5][3] : 0;
+  a115=(a115*a042);
+  a116=(a115*a045);
+  a111=(a111-a116);
+  a117=arg[5]? arg[5][9] : 0;
+  a117=(a048*a117);
+  a118=(a117*a010);
   a118=(a118*a022);
-  a118=(a118*a011);
-  a104=(a104-a118);
-  a059=(a059*a061);
-  a104=(a104-a059);
-  a060=(a060*a071);
-  a104=(a104-a060);
-  a066=(a066*a022);
-  a066=(a066*a011);
-  a104=(a104+a066);
-  a088=(a088*a092);
-  a088=(a088*a093);
-  a104=(a104+a088);
-  a090=(a090*a104);
-  a013=(a013+a090);
-  a090=(a013*a014);
-  a042=(a042-a090);
-  a086=(a086*a048);
-  a109=(a109*a078);
-  a086=(a086+a109);
-  a043=(a043*a097);
-  a086=(a086+a043);
-  a081=(a081*a095);
-  a086=(a086+a081);
-  a103=(a103*a106);
-  a086=(a086+a103);
-  a119=(a119*a104);
-  a086=(a086+a119);
-  a119=(a086*a022);
+  a111=(a111+a118);
+  a102=(a102*a060);
+  a111=(a111+a102);
+  a102=(a059*a073);
+  a111=(a111+a102);
+  a109=(a109*a014);
+  a111=(a111-a109);
+  a097=(a097*a060);
+  a111=(a111-a097);
+  a097=(a067*a073);
+  a111=(a111-a097);
+  a097=5.0000000000000000e-01;
+  a097=(a097*a088);
+  a097=(a097*a089);
+  a097=(a097*a090);
+  a097=(a097*a091);
+  a097=(a097*a086);
+  a111=(a111+a097);
+  a090=(a065*a060);
+  a089=(a090*a010);
+  a089=(a089*a022);
+  a111=(a111-a089);
+  a089=(a110*a111);
+  a074=(a074+a089);
+  a089=arg[5]? arg[5][46] : 0;
+  a103=(a042*a103);
+  a051=(a051*a020);
+  a103=(a103+a051);
+  a051=(a115*a043);
+  a051=(a103+a051);
+  a088=arg[5]? arg[5][29] : 0;
+  a088=(a088*a045);
+  a088=(a088*a079);
+  a051=(a051+a088);
+  a079=arg[5]? arg[5][34] : 0;
+  a079=(a079*a020);
+  a079=(a079*a007);
+  a051=(a051+a079);
+  a109=arg[5]? arg[5][27] : 0;
+  a109=(a109*a007);
+  a109=(a109*a080);
+  a051=(a051+a109);
+  a080=(a107*a014);
+  a051=(a051-a080);
+  a050=(a050*a042);
+  a050=(a050*a043);
+  a051=(a051-a050);
+  a042=(a054*a043);
+  a051=(a051-a042);
+  a042=(a076*a007);
+  a051=(a051-a042);
+  a108=(a108*a014);
+  a051=(a051+a108);
+  a078=(a078*a060);
+  a051=(a051+a078);
+  a078=(a067*a070);
+  a051=(a051+a078);
+  a078=(a117*a022);
+  a078=(a078*a011);
+  a051=(a051-a078);
+  a085=(a085*a060);
+  a051=(a051-a085);
+  a085=(a059*a070);
+  a051=(a051-a085);
+  a090=(a090*a022);
+  a090=(a090*a011);
+  a051=(a051+a090);
+  a090=(a087*a091);
+  a090=(a090*a092);
+  a051=(a051+a090);
+  a090=(a089*a051);
+  a074=(a074+a090);
+  a090=(a074*a014);
+  a090=(a041-a090);
+  a085=arg[5]? arg[5][47] : 0;
+  a078=(a085*a049);
+  a108=arg[5]? arg[5][48] : 0;
+  a042=(a108*a081);
+  a078=(a078+a042);
+  a042=arg[5]? arg[5][49] : 0;
+  a080=(a042*a100);
+  a078=(a078+a080);
+  a080=arg[5]? arg[5][50] : 0;
+  a102=(a080*a106);
+  a078=(a078+a102);
+  a102=arg[5]? arg[5][51] : 0;
+  a118=(a102*a111);
+  a078=(a078+a118);
+  a118=arg[5]? arg[5][52] : 0;
+  a119=(a118*a051);
+  a078=(a078+a119);
+  a119=(a078*a022);
   a119=(a119*a011);
-  a042=(a042+a119);
-  a120=(a120*a048);
-  a121=(a121*a078);
-  a120=(a120+a121);
-  a082=(a082*a097);
-  a120=(a120+a082);
-  a101=(a101*a095);
-  a120=(a120+a101);
-  a107=(a107*a106);
-  a120=(a120+a107);
-  a112=(a112*a104);
-  a120=(a120+a112);
-  a112=(a120*a010);
-  a112=(a112*a022);
-  a042=(a042+a112);
-  a041=(a041*a042);
-  a147=(a147+a041);
+  a090=(a090+a119);
+  a119=arg[5]? arg[5][53] : 0;
+  a049=(a119*a049);
+  a120=arg[5]? arg[5][54] : 0;
+  a081=(a120*a081);
+  a049=(a049+a081);
+  a081=arg[5]? arg[5][55] : 0;
+  a100=(a081*a100);
+  a049=(a049+a100);
+  a100=arg[5]? arg[5][56] : 0;
+  a106=(a100*a106);
+  a049=(a049+a106);
+  a106=arg[5]? arg[5][57] : 0;
+  a111=(a106*a111);
+  a049=(a049+a111);
+  a111=arg[5]? arg[5][58] : 0;
+  a051=(a111*a051);
+  a049=(a049+a051);
+  a051=(a049*a010);
+  a051=(a051*a022);
+  a090=(a090+a051);
+  a051=(a040*a090);
+  a032=(a032+a051);
+  a051=arg[4]? arg[4][24] : 0;
+  a121=(a028*a008);
+  a122=(a020*a008);
+  a122=(a122*a014);
+  a121=(a121-a122);
+  a030=(a030*a008);
+  a121=(a121+a030);
+  a030=(2.*a121);
+  a123=arg[4]? arg[4][20] : 0;
+  a124=(a030*a123);
+  a125=arg[0]? arg[0][1] : 0;
+  a126=arg[2]? arg[2][0] : 0;
+  a125=(a125-a126);
+  a124=(a124*a125);
+  a126=(-a025);
+  a126=(2.*a126);
+  a127=arg[4]? arg[4][21] : 0;
+  a128=(a126*a127);
+  a129=arg[0]? arg[0][2] : 0;
+  a130=arg[2]? arg[2][1] : 0;
+  a129=(a129-a130);
+  a128=(a128*a129);
+  a124=(a124+a128);
+  a130=(a051*a124);
+  a131=(a001-a051);
+  a124=(a131*a124);
+  a130=(a130+a124);
+  a124=arg[4]? arg[4][27] : 0;
+  a132=casadi_sq(a130);
+  a133=(a124+a132);
+  a134=(a039*a123);
+  a134=(a134*a125);
+  a135=(a051*a134);
+  a134=(a131*a134);
+  a135=(a135+a134);
+  a134=casadi_sq(a135);
+  a133=(a133+a134);
+  a136=(a130/a133);
+  a137=(a035*a123);
+  a138=(a018*a014);
+  a138=(a019+a138);
+  a139=(a007*a138);
+  a140=(a016*a014);
+  a140=(a140-a012);
+  a141=(a017*a140);
+  a139=(a139+a141);
+  a141=(a021*a008);
+  a139=(a139+a141);
+  a141=casadi_sq(a139);
+  a141=(a137*a141);
+  a142=arg[2]? arg[2][2] : 0;
+  a143=casadi_sq(a142);
+  a144=(a137*a143);
+  a141=(a141+a144);
+  a144=(a035*a127);
+  a145=casadi_sq(a031);
+  a145=(a144*a145);
+  a141=(a141+a145);
+  a145=casadi_sq(a034);
+  a146=(a144*a145);
+  a141=(a141+a146);
+  a146=arg[4]? arg[4][23] : 0;
+  a147=(a123*a146);
+  a148=casadi_sq(a125);
+  a149=(a147*a148);
+  a141=(a141-a149);
+  a150=(a127*a146);
+  a151=casadi_sq(a129);
+  a152=(a150*a151);
+  a141=(a141-a152);
+  a153=(a035*a139);
+  a153=(a153*a123);
+  a154=(a153*a125);
+  a141=(a141+a154);
+  a155=(a035*a031);
+  a155=(a155*a127);
+  a156=(a155*a129);
+  a141=(a141+a156);
+  a157=(2.*a123);
+  a158=arg[2]? arg[2][4] : 0;
+  a159=(a157*a158);
+  a159=(a159*a125);
+  a141=(a141+a159);
+  a160=(2.*a127);
+  a161=(a160*a038);
+  a161=(a161*a129);
+  a141=(a141+a161);
+  a162=4.;
+  a163=(a162*a139);
+  a163=(a163*a123);
+  a163=(a163*a142);
+  a141=(a141+a163);
+  a163=(a162*a031);
+  a163=(a163*a127);
+  a163=(a163*a034);
+  a141=(a141+a163);
+  a163=arg[4]? arg[4][22] : 0;
+  a153=(a153*a163);
+  a153=(a153*a125);
+  a141=(a141+a153);
+  a155=(a155*a163);
+  a155=(a155*a129);
+  a141=(a141+a155);
+  a155=(a157*a163);
+  a155=(a155*a142);
+  a155=(a155*a125);
+  a141=(a141+a155);
+  a155=(a160*a163);
+  a155=(a155*a034);
+  a155=(a155*a129);
+  a141=(a141+a155);
+  a141=(a051*a141);
+  a155=(a123*a163);
+  a153=(a155*a148);
+  a164=(a127*a163);
+  a165=(a164*a151);
+  a153=(a153+a165);
+  a154=(a154-a153);
+  a154=(a154+a156);
+  a156=(a157*a142);
+  a156=(a156*a125);
+  a154=(a154+a156);
+  a156=(a160*a034);
+  a156=(a156*a129);
+  a154=(a154+a156);
+  a154=(a131*a154);
+  a141=(a141+a154);
+  a154=(a136*a141);
+  a154=(a154*a015);
+  a154=(a154*a025);
+  a154=(a154*a004);
+  a154=(a154*a006);
+  a032=(a032-a154);
+  a032=(a005*a032);
+  a154=(a015/a026);
+  a156=(a034-a031);
+  a165=(a136*a025);
+  a165=(a141*a165);
+  a156=(a156+a165);
+  a156=(a006*a156);
+  a165=(2.*a037);
+  a166=(a038-a090);
+  a166=(a165*a166);
+  a156=(a156+a166);
+  a166=(a154*a156);
+  a166=(a027*a166);
+  a032=(a032-a166);
+  a166=(a003*a032);
+  a167=(a132/a133);
+  a167=(a001-a167);
+  a167=(a167*a002);
+  a167=(a167*a032);
+  a166=(a166+a167);
+  a167=(a130*a135);
+  a167=(a167/a133);
+  a167=(a167*a002);
+  a168=(a121/a026);
+  a168=(a168*a156);
+  a156=(a142-a139);
+  a136=(a136*a121);
+  a169=(a135/a133);
+  a170=(a169*a015);
+  a136=(a136+a170);
+  a136=(a141*a136);
+  a156=(a156-a136);
+  a156=(a004*a156);
+  a136=arg[4]? arg[4][28] : 0;
+  a170=(2.*a136);
+  a078=(a078*a138);
+  a049=(a049*a140);
+  a078=(a078+a049);
+  a049=(a046*a121);
+  a078=(a078+a049);
+  a140=(a007*a140);
+  a138=(a017*a138);
+  a140=(a140-a138);
+  a140=(a140*a044);
+  a078=(a078+a140);
+  a140=(a043/a022);
+  a140=(a140*a011);
+  a138=(a045/a022);
+  a138=(a138*a010);
+  a140=(a140+a138);
+  a140=(a140*a015);
+  a078=(a078+a140);
+  a074=(a074*a022);
+  a074=(a074*a008);
+  a078=(a078+a074);
+  a074=(a158-a078);
+  a074=(a170*a074);
+  a156=(a156+a074);
+  a156=(a156/a015);
+  a168=(a168+a156);
+  a168=(a027*a168);
+  a156=(a121*a004);
+  a156=(a156*a006);
+  a156=(a156*a034);
+  a074=(a025*a139);
+  a074=(a074*a004);
+  a074=(a074*a006);
+  a156=(a156-a074);
+  a074=(a121*a031);
+  a074=(a074*a004);
+  a074=(a074*a006);
+  a156=(a156-a074);
+  a074=(a025*a004);
+  a074=(a074*a006);
+  a074=(a074*a142);
+  a156=(a156+a074);
+  a121=(a035*a121);
+  a121=(a121*a004);
+  a121=(a121*a037);
+  a121=(a121*a090);
+  a156=(a156+a121);
+  a121=(a035*a025);
+  a121=(a121*a006);
+  a121=(a121*a136);
+  a121=(a121*a158);
+  a156=(a156-a121);
+  a030=(a030*a004);
+  a030=(a030*a037);
+  a030=(a030*a038);
+  a156=(a156+a030);
+  a030=(a126*a006);
+  a030=(a030*a136);
+  a030=(a030*a078);
+  a156=(a156+a030);
+  a169=(a169*a141);
+  a169=(a169*a015);
+  a169=(a169*a025);
+  a169=(a169*a004);
+  a169=(a169*a006);
+  a156=(a156-a169);
+  a156=(a005*a156);
+  a168=(a168+a156);
+  a156=(a167*a168);
+  a166=(a166-a156);
+  a166=(a000*a166);
+  a156=arg[3]? arg[3][0] : 0;
+  a132=(a156+a132);
+  a132=(a132+a134);
+  a130=(a130/a132);
+  a169=(a130*a141);
+  a166=(a166+a169);
+  a169=arg[4]? arg[4][40] : 0;
+  a130=(a130*a169);
+  a030=arg[4]? arg[4][35] : 0;
+  a078=arg[3]? arg[3][1] : 0;
+  a090=casadi_sq(a166);
+  a138=(a003*a168);
+  a167=(a167*a032);
+  a138=(a138-a167);
+  a134=(a134/a133);
+  a134=(a001-a134);
+  a134=(a134*a002);
+  a134=(a134*a168);
+  a138=(a138+a134);
+  a138=(a000*a138);
+  a135=(a135/a132);
+  a141=(a135*a141);
+  a138=(a138+a141);
+  a141=casadi_sq(a138);
+  a090=(a090+a141);
+  a090=sqrt(a090);
+  a090=(a078*a090);
+  a030=(a030+a090);
+  a130=(a130*a030);
+  a090=0.;
+  a141=arg[4]? arg[4][39] : 0;
+  a090=(a090<a141);
+  a139=(a139-a142);
+  a139=(a157*a139);
+  a139=(a139*a125);
+  a031=(a031-a034);
+  a031=(a160*a031);
+  a031=(a031*a129);
+  a139=(a139+a031);
+  a148=(a123*a148);
+  a151=(a127*a151);
+  a148=(a148+a151);
+  a151=(a163*a148);
+  a139=(a139+a151);
+  a031=arg[3]? arg[3][2] : 0;
+  a146=(a146*a031);
+  a139=(a139+a146);
+  a139=(a051*a139);
+  a031=(a163*a031);
+  a132=(a148+a031);
+  a134=(a131*a132);
+  a139=(a139+a134);
+  a134=casadi_fabs(a139);
+  a141=(a141+a134);
+  a141=(a139/a141);
+  a141=(a090?a141:0);
+  a090=(!a090);
+  a139=casadi_sign(a139);
+  a090=(a090?a139:0);
+  a141=(a141+a090);
+  a130=(a130*a141);
+  a166=(a166-a130);
+  if (res[0]!=0) res[0][0]=a166;
+  a135=(a135*a169);
+  a135=(a135*a030);
+  a135=(a135*a141);
+  a138=(a138-a135);
+  if (res[0]!=0) res[0][1]=a138;
+  a138=arg[4]? arg[4][25] : 0;
+  a135=arg[4]? arg[4][26] : 0;
+  a141=casadi_sq(a125);
+  a135=(a135+a141);
+  a030=casadi_sq(a129);
+  a135=(a135+a030);
+  a138=(a138/a135);
+  a138=(a138-a156);
+  if (res[1]!=0) res[1][0]=a138;
+  a138=arg[4]? arg[4][38] : 0;
+  a135=arg[4]? arg[4][37] : 0;
+  a138=(a138*a135);
+  a024=(a024*a022);
+  a135=(a029+a024);
+  a166=(a015*a135);
+  a166=(a166*a004);
+  a166=(a166*a006);
+  a166=(a166-a033);
+  a166=(a166+a036);
+  a036=(a048*a014);
+  a047=(a047+a036);
+  a047=(a047-a052);
+  a047=(a047+a055);
+  a047=(a047+a056);
+  a047=(a047+a059);
+  a047=(a047+a063);
+  a061=(a061*a064);
+  a047=(a047+a061);
+  a061=(a065*a014);
+  a047=(a047-a061);
+  a047=(a047-a067);
+  a047=(a047-a071);
+  a071=(a068*a045);
+  a061=(a071*a073);
+  a047=(a047-a061);
+  a013=(a013*a047);
+  a061=(a068*a017);
+  a077=(a077+a061);
+  a077=(a077+a084);
+  a082=(a082*a064);
+  a077=(a077+a082);
+  a082=(a048*a022);
+  a082=(a082*a011);
+  a077=(a077-a082);
+  a058=(a058*a020);
+  a077=(a077-a058);
+  a082=(a065*a022);
+  a082=(a082*a011);
+  a077=(a077+a082);
+  a069=(a069*a060);
+  a077=(a077-a069);
+  a045=(a066*a045);
+  a069=(a045*a073);
+  a077=(a077-a069);
+  a077=(a077+a093);
+  a075=(a075*a077);
+  a013=(a013+a075);
+  a066=(a066*a020);
+  a096=(a096+a066);
+  a096=(a096+a083);
+  a057=(a057*a062);
+  a096=(a096+a057);
+  a048=(a048*a010);
+  a048=(a048*a022);
+  a096=(a096-a048);
+  a096=(a096-a101);
+  a068=(a068*a007);
+  a096=(a096-a068);
+  a101=(a065*a010);
+  a101=(a101*a022);
+  a096=(a096+a101);
+  a071=(a071*a060);
+  a096=(a096-a071);
+  a045=(a045*a070);
+  a096=(a096-a045);
+  a086=(a087*a086);
+  a096=(a096+a086);
+  a095=(a095*a096);
+  a013=(a013+a095);
+  a095=(a105*a022);
+  a095=(a095*a011);
+  a094=(a094+a095);
+  a095=(a066*a070);
+  a094=(a094+a095);
+  a095=(a058*a073);
+  a094=(a094+a095);
+  a095=(a107*a010);
+  a095=(a095*a022);
+  a094=(a094-a095);
+  a095=(a068*a070);
+  a094=(a094-a095);
+  a095=(a061*a073);
+  a094=(a094-a095);
+  a095=(a065*a070);
+  a086=(a095*a010);
+  a086=(a086*a022);
+  a094=(a094+a086);
+  a086=(a065*a073);
+  a045=(a086*a022);
+  a045=(a045*a011);
+  a094=(a094-a045);
+  a072=(a072*a094);
+  a013=(a013+a072);
+  a105=(a105*a014);
+  a105=(a105-a053);
+  a105=(a105+a104);
+  a105=(a105+a112);
+  a105=(a105+a113);
+  a105=(a105+a098);
+  a105=(a105+a114);
+  a105=(a105+a099);
+  a105=(a105-a116);
+  a116=(a117*a010);
+  a116=(a116*a022);
+  a105=(a105+a116);
+  a068=(a068*a060);
+  a105=(a105+a068);
+  a068=(a059*a073);
+  a105=(a105+a068);
+  a086=(a086*a014);
+  a105=(a105-a086);
+  a066=(a066*a060);
+  a105=(a105-a066);
+  a073=(a067*a073);
+  a105=(a105-a073);
+  a105=(a105+a097);
+  a065=(a065*a060);
+  a097=(a065*a010);
+  a097=(a097*a022);
+  a105=(a105-a097);
+  a110=(a110*a105);
+  a013=(a013+a110);
+  a115=(a115*a043);
+  a103=(a103+a115);
+  a103=(a103+a088);
+  a103=(a103+a079);
+  a103=(a103+a109);
+  a107=(a107*a014);
+  a103=(a103-a107);
+  a103=(a103-a050);
+  a054=(a054*a043);
+  a103=(a103-a054);
+  a076=(a076*a007);
+  a103=(a103-a076);
+  a095=(a095*a014);
+  a103=(a103+a095);
+  a061=(a061*a060);
+  a103=(a103+a061);
+  a067=(a067*a070);
+  a103=(a103+a067);
+  a117=(a117*a022);
+  a117=(a117*a011);
+  a103=(a103-a117);
+  a058=(a058*a060);
+  a103=(a103-a058);
+  a059=(a059*a070);
+  a103=(a103-a059);
+  a065=(a065*a022);
+  a065=(a065*a011);
+  a103=(a103+a065);
+  a087=(a087*a091);
+  a087=(a087*a092);
+  a103=(a103+a087);
+  a089=(a089*a103);
+  a013=(a013+a089);
+  a089=(a013*a014);
+  a041=(a041-a089);
+  a085=(a085*a047);
+  a108=(a108*a077);
+  a085=(a085+a108);
+  a042=(a042*a096);
+  a085=(a085+a042);
+  a080=(a080*a094);
+  a085=(a085+a080);
+  a102=(a102*a105);
+  a085=(a085+a102);
+  a118=(a118*a103);
+  a085=(a085+a118);
+  a118=(a085*a022);
+  a118=(a118*a011);
+  a041=(a041+a118);
+  a119=(a119*a047);
+  a120=(a120*a077);
+  a119=(a119+a120);
+  a081=(a081*a096);
+  a119=(a119+a081);
+  a100=(a100*a094);
+  a119=(a119+a100);
+  a106=(a106*a105);
+  a119=(a119+a106);
+  a111=(a111*a103);
+  a119=(a119+a111);
+  a111=(a119*a010);
+  a111=(a111*a022);
+  a041=(a041+a111);
+  a040=(a040*a041);
+  a166=(a166+a040);
   a028=(a028*a008);
-  a028=(a028-a123);
+  a028=(a028-a122);
   a024=(a024*a008);
   a028=(a028+a024);
-  a024=(a035*a028);
-  a041=(a024*a124);
-  a041=(a041*a126);
-  a041=(a041-a129);
-  a129=(2.*a028);
-  a112=(a129*a124);
-  a112=(a112*a133);
-  a041=(a041+a112);
-  a041=(a041+a134);
-  a134=(a052*a041);
-  a041=(a137*a041);
-  a134=(a134+a041);
-  a041=casadi_sq(a134);
-  a125=(a125+a041);
-  a036=(a036*a124);
-  a036=(a036*a126);
-  a040=(a040*a124);
-  a040=(a040*a133);
-  a036=(a036+a040);
-  a040=(a052*a036);
-  a036=(a137*a036);
-  a040=(a040+a036);
-  a036=casadi_sq(a040);
-  a125=(a125+a036);
-  a112=(a134/a125);
+  a024=(2.*a028);
+  a040=(a024*a123);
+  a040=(a040*a125);
+  a040=(a040+a128);
+  a128=(a051*a040);
+  a040=(a131*a040);
+  a128=(a128+a040);
+  a040=casadi_sq(a128);
+  a124=(a124+a040);
+  a039=(a039*a123);
+  a039=(a039*a125);
+  a111=(a051*a039);
+  a039=(a131*a039);
+  a111=(a111+a039);
+  a039=casadi_sq(a111);
+  a124=(a124+a039);
+  a103=(a128/a124);
   a018=(a018*a014);
   a019=(a019+a018);
   a018=(a007*a019);
@@ -6907,490 +6818,372 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a021=(a021*a008);
   a018=(a018+a021);
   a021=casadi_sq(a018);
-  a021=(a143*a021);
-  a012=(a143*a149);
+  a021=(a137*a021);
+  a012=(a137*a143);
   a021=(a021+a012);
-  a012=casadi_sq(a141);
-  a012=(a150*a012);
+  a012=casadi_sq(a135);
+  a012=(a144*a012);
   a021=(a021+a012);
-  a012=(a150*a151);
+  a012=(a144*a145);
   a021=(a021+a012);
-  a021=(a021-a155);
-  a012=(a153*a156);
-  a021=(a021-a012);
-  a021=(a021-a159);
-  a012=(a157*a160);
-  a021=(a021-a012);
-  a012=(a035*a018);
-  a012=(a012*a124);
-  a104=(a012*a133);
-  a021=(a021+a104);
-  a107=(a035*a141);
-  a107=(a107*a128);
-  a106=(a107*a135);
+  a147=(a147*a141);
+  a021=(a021-a147);
+  a150=(a150*a030);
+  a021=(a021-a150);
+  a150=(a035*a018);
+  a150=(a150*a123);
+  a147=(a150*a125);
+  a021=(a021+a147);
+  a012=(a035*a135);
+  a012=(a012*a127);
+  a106=(a012*a129);
   a021=(a021+a106);
-  a101=(a143*a126);
-  a095=(a101*a166);
-  a021=(a021+a095);
-  a095=(a150*a130);
-  a082=(a095*a039);
-  a021=(a021+a082);
-  a082=(2.*a018);
-  a082=(a082*a124);
-  a097=(a082*a126);
-  a021=(a021+a097);
-  a121=(2.*a141);
-  a121=(a121*a128);
-  a078=(a121*a130);
-  a021=(a021+a078);
-  a021=(a021+a174);
-  a021=(a021+a177);
-  a048=(a178*a018);
-  a048=(a048*a124);
-  a048=(a048*a148);
-  a021=(a021+a048);
-  a048=(a178*a141);
-  a048=(a048*a128);
-  a048=(a048*a034);
-  a021=(a021+a048);
-  a012=(a012*a179);
-  a012=(a012*a133);
+  a021=(a021+a159);
+  a021=(a021+a161);
+  a105=(a162*a018);
+  a105=(a105*a123);
+  a105=(a105*a142);
+  a021=(a021+a105);
+  a105=(a162*a135);
+  a105=(a105*a127);
+  a105=(a105*a034);
+  a021=(a021+a105);
+  a150=(a150*a163);
+  a150=(a150*a125);
+  a021=(a021+a150);
+  a012=(a012*a163);
+  a012=(a012*a129);
   a021=(a021+a012);
-  a107=(a107*a179);
-  a107=(a107*a135);
-  a021=(a021+a107);
-  a107=(a143*a179);
-  a107=(a107*a126);
-  a107=(a107*a148);
-  a021=(a021+a107);
-  a107=(a150*a179);
-  a107=(a107*a130);
-  a107=(a107*a034);
-  a021=(a021+a107);
-  a082=(a082*a179);
-  a082=(a082*a126);
-  a021=(a021+a082);
-  a121=(a121*a179);
-  a121=(a121*a130);
-  a021=(a021+a121);
-  a121=(a172*a179);
-  a121=(a121*a133);
-  a082=(a121*a148);
-  a021=(a021+a082);
-  a082=(a172*a152);
-  a082=(a082*a133);
-  a082=(a082*a126);
-  a021=(a021+a082);
-  a082=(a175*a179);
-  a082=(a082*a135);
-  a107=(a082*a034);
-  a021=(a021+a107);
-  a107=(a175*a152);
-  a107=(a107*a135);
-  a107=(a107*a130);
-  a021=(a021+a107);
-  a021=(a052*a021);
-  a107=(a163*a156);
-  a107=(a154+a107);
-  a107=(a107+a158);
-  a012=(a180*a160);
-  a107=(a107+a012);
-  a104=(a104-a107);
-  a104=(a104+a106);
-  a101=(a101*a148);
-  a104=(a104+a101);
-  a095=(a095*a034);
-  a104=(a104+a095);
-  a104=(a104+a097);
-  a104=(a104+a078);
-  a078=(a173*a148);
-  a104=(a104+a078);
-  a078=(a176*a034);
-  a104=(a104+a078);
-  a121=(a121*a126);
-  a104=(a104+a121);
-  a082=(a082*a130);
-  a104=(a104+a082);
-  a104=(a137*a104);
-  a021=(a021+a104);
-  a104=(a112*a021);
-  a104=(a104*a015);
-  a104=(a104*a025);
-  a104=(a104*a004);
-  a104=(a104*a006);
-  a147=(a147-a104);
-  a147=(a005*a147);
-  a104=(a034-a141);
-  a082=(a112*a025);
-  a082=(a021*a082);
-  a104=(a104+a082);
-  a104=(a006*a104);
-  a082=(a039-a042);
-  a170=(a170*a082);
-  a104=(a104+a170);
-  a162=(a162*a104);
-  a162=(a027*a162);
-  a147=(a147-a162);
-  a162=(a003*a147);
-  a170=(a041/a125);
-  a170=(a001-a170);
-  a170=(a170*a002);
-  a170=(a170*a147);
-  a162=(a162+a170);
-  a170=(a134*a040);
-  a170=(a170/a125);
-  a170=(a170*a002);
+  a012=(a157*a163);
+  a012=(a012*a142);
+  a012=(a012*a125);
+  a021=(a021+a012);
+  a012=(a160*a163);
+  a012=(a012*a034);
+  a012=(a012*a129);
+  a021=(a021+a012);
+  a021=(a051*a021);
+  a155=(a155*a141);
+  a164=(a164*a030);
+  a155=(a155+a164);
+  a147=(a147-a155);
+  a147=(a147+a106);
+  a106=(a157*a142);
+  a106=(a106*a125);
+  a147=(a147+a106);
+  a106=(a160*a034);
+  a106=(a106*a129);
+  a147=(a147+a106);
+  a147=(a131*a147);
+  a021=(a021+a147);
+  a147=(a103*a021);
+  a147=(a147*a015);
+  a147=(a147*a025);
+  a147=(a147*a004);
+  a147=(a147*a006);
+  a166=(a166-a147);
+  a166=(a005*a166);
+  a147=(a034-a135);
+  a106=(a103*a025);
+  a106=(a021*a106);
+  a147=(a147+a106);
+  a147=(a006*a147);
+  a106=(a038-a041);
+  a165=(a165*a106);
+  a147=(a147+a165);
+  a154=(a154*a147);
+  a154=(a027*a154);
+  a166=(a166-a154);
+  a154=(a003*a166);
+  a165=(a040/a124);
+  a165=(a001-a165);
+  a165=(a165*a002);
+  a165=(a165*a166);
+  a154=(a154+a165);
+  a165=(a128*a111);
+  a165=(a165/a124);
+  a165=(a165*a002);
   a026=(a028/a026);
-  a026=(a026*a104);
-  a104=(a148-a018);
-  a112=(a112*a028);
-  a082=(a040/a125);
-  a121=(a082*a015);
-  a112=(a112+a121);
-  a112=(a021*a112);
-  a104=(a104-a112);
-  a104=(a004*a104);
-  a086=(a086*a019);
-  a120=(a120*a016);
-  a086=(a086+a120);
-  a047=(a047*a028);
-  a086=(a086+a047);
+  a026=(a026*a147);
+  a147=(a142-a018);
+  a103=(a103*a028);
+  a106=(a111/a124);
+  a155=(a106*a015);
+  a103=(a103+a155);
+  a103=(a021*a103);
+  a147=(a147-a103);
+  a147=(a004*a147);
+  a085=(a085*a019);
+  a119=(a119*a016);
+  a085=(a085+a119);
+  a046=(a046*a028);
+  a085=(a085+a046);
   a016=(a007*a016);
   a019=(a017*a019);
   a016=(a016-a019);
-  a016=(a016*a045);
-  a086=(a086+a016);
-  a086=(a086+a146);
+  a016=(a016*a044);
+  a085=(a085+a016);
+  a085=(a085+a140);
   a013=(a013*a022);
   a013=(a013*a008);
-  a086=(a086+a013);
-  a013=(a166-a086);
-  a164=(a164*a013);
-  a104=(a104+a164);
-  a104=(a104/a015);
-  a026=(a026+a104);
+  a085=(a085+a013);
+  a158=(a158-a085);
+  a170=(a170*a158);
+  a147=(a147+a170);
+  a147=(a147/a015);
+  a026=(a026+a147);
   a027=(a027*a026);
   a026=(a028*a004);
   a026=(a026*a006);
   a026=(a026*a034);
-  a104=(a025*a018);
-  a104=(a104*a004);
-  a104=(a104*a006);
-  a026=(a026-a104);
-  a028=(a028*a141);
+  a147=(a025*a018);
+  a147=(a147*a004);
+  a147=(a147*a006);
+  a026=(a026-a147);
+  a147=(a028*a135);
+  a147=(a147*a004);
+  a147=(a147*a006);
+  a026=(a026-a147);
+  a026=(a026+a074);
+  a028=(a035*a028);
   a028=(a028*a004);
-  a028=(a028*a006);
-  a026=(a026-a028);
-  a026=(a026+a122);
+  a028=(a028*a037);
+  a028=(a028*a041);
+  a026=(a026+a028);
+  a026=(a026-a121);
   a024=(a024*a004);
+  a024=(a024*a037);
   a024=(a024*a038);
-  a024=(a024*a042);
   a026=(a026+a024);
-  a127=(a127*a006);
-  a127=(a127*a142);
-  a127=(a127*a166);
-  a026=(a026-a127);
-  a129=(a129*a004);
-  a129=(a129*a038);
-  a129=(a129*a039);
-  a026=(a026+a129);
-  a132=(a132*a006);
-  a132=(a132*a142);
-  a132=(a132*a086);
-  a026=(a026+a132);
-  a082=(a082*a021);
-  a082=(a082*a015);
-  a082=(a082*a025);
-  a082=(a082*a004);
-  a082=(a082*a006);
-  a026=(a026-a082);
+  a126=(a126*a006);
+  a126=(a126*a136);
+  a126=(a126*a085);
+  a026=(a026+a126);
+  a106=(a106*a021);
+  a106=(a106*a015);
+  a106=(a106*a025);
+  a106=(a106*a004);
+  a106=(a106*a006);
+  a026=(a026-a106);
   a005=(a005*a026);
   a027=(a027+a005);
-  a005=(a170*a027);
-  a162=(a162-a005);
-  a162=(a000*a162);
-  a041=(a168+a041);
-  a041=(a041+a036);
-  a134=(a134/a041);
-  a134=(a134*a021);
-  a162=(a162+a134);
-  a162=casadi_sq(a162);
+  a005=(a165*a027);
+  a154=(a154-a005);
+  a154=(a000*a154);
+  a040=(a156+a040);
+  a040=(a040+a039);
+  a128=(a128/a040);
+  a128=(a128*a021);
+  a154=(a154+a128);
+  a154=casadi_sq(a154);
   a003=(a003*a027);
-  a170=(a170*a147);
-  a003=(a003-a170);
-  a036=(a036/a125);
-  a036=(a001-a036);
-  a036=(a036*a002);
-  a036=(a036*a027);
-  a003=(a003+a036);
+  a165=(a165*a166);
+  a003=(a003-a165);
+  a039=(a039/a124);
+  a039=(a001-a039);
+  a039=(a039*a002);
+  a039=(a039*a027);
+  a003=(a003+a039);
   a000=(a000*a003);
-  a040=(a040/a041);
-  a040=(a040*a021);
-  a000=(a000+a040);
+  a111=(a111/a040);
+  a111=(a111*a021);
+  a000=(a000+a111);
   a000=casadi_sq(a000);
-  a162=(a162+a000);
-  a162=sqrt(a162);
-  a091=(a091*a162);
-  a018=(a018-a148);
-  a018=(a124*a018);
-  a018=(a018*a138);
-  a141=(a141-a034);
-  a141=(a128*a141);
-  a141=(a141*a140);
-  a018=(a018+a141);
-  a031=(a124*a031);
-  a139=(a128*a139);
-  a031=(a031+a139);
-  a139=(a179*a031);
-  a018=(a018+a139);
-  a018=(a018+a075);
-  a018=(a052*a018);
-  a032=(a031+a032);
-  a032=(a137*a032);
-  a018=(a018+a032);
+  a154=(a154+a000);
+  a154=sqrt(a154);
+  a138=(a138*a154);
+  a018=(a018-a142);
+  a018=(a157*a018);
+  a018=(a018*a125);
+  a135=(a135-a034);
+  a135=(a160*a135);
+  a135=(a135*a129);
+  a018=(a018+a135);
+  a141=(a123*a141);
+  a030=(a127*a030);
+  a141=(a141+a030);
+  a030=(a163*a141);
+  a018=(a018+a030);
+  a018=(a018+a146);
+  a018=(a051*a018);
+  a031=(a141+a031);
+  a031=(a131*a031);
+  a018=(a018+a031);
   a018=casadi_fabs(a018);
-  a091=(a091*a018);
+  a138=(a138*a018);
   a018=arg[4]? arg[4][36] : 0;
-  a079=(a079*a018);
-  a091=(a091-a079);
-  a165=(a165*a091);
-  if (res[1]!=0) res[1][1]=a165;
-  if (res[1]!=0) res[1][2]=a031;
-  a031=(a010*a009);
-  a165=(a011*a008);
-  a165=(a165*a014);
-  a031=(a031+a165);
-  a031=(a007*a031);
-  a165=(a010*a008);
-  a165=(a165*a014);
+  a078=(a078*a018);
+  a138=(a138-a078);
+  a169=(a169*a138);
+  if (res[1]!=0) res[1][1]=a169;
+  if (res[1]!=0) res[1][2]=a141;
+  a141=(2.*a123);
+  a169=(a010*a009);
+  a138=(a011*a008);
+  a138=(a138*a014);
+  a169=(a169+a138);
+  a169=(a007*a169);
+  a138=(a010*a008);
+  a138=(a138*a014);
   a009=(a009*a011);
-  a165=(a165-a009);
-  a165=(a017*a165);
-  a031=(a031+a165);
+  a138=(a138-a009);
+  a138=(a017*a138);
+  a169=(a169+a138);
   a020=(a020*a022);
   a020=(a020*a008);
-  a031=(a031+a020);
-  a020=(a031-a148);
-  a020=(a124*a020);
-  a020=(a020*a138);
+  a169=(a169+a020);
+  a020=(a169-a142);
+  a141=(a141*a020);
+  a141=(a141*a125);
+  a020=(2.*a127);
   a138=(a017*a010);
   a138=(a138*a022);
   a029=(a029+a138);
   a138=(a029-a034);
-  a138=(a128*a138);
-  a138=(a138*a140);
-  a020=(a020+a138);
-  a020=(a020+a169);
-  a020=(a020+a075);
-  a020=(a052*a020);
-  a001=(a001-a052);
-  a001=(a001*a144);
-  a020=(a020+a001);
-  if (res[2]!=0) res[2][0]=a020;
-  if (res[3]!=0) res[3][0]=a167;
+  a020=(a020*a138);
+  a020=(a020*a129);
+  a141=(a141+a020);
+  a141=(a141+a151);
+  a141=(a141+a146);
+  a141=(a051*a141);
+  a001=(a001-a051);
+  a001=(a001*a132);
+  a141=(a141+a001);
+  if (res[2]!=0) res[2][0]=a141;
+  if (res[3]!=0) res[3][0]=a148;
   a007=(a007*a022);
   a007=(a007*a011);
   a007=(a007*a008);
-  a007=(a007-a123);
+  a007=(a007-a122);
   a017=(a017*a010);
   a022=(a017*a022);
   a022=(a022*a008);
   a007=(a007+a022);
-  a022=(a035*a007);
-  a022=(a022*a124);
-  a022=(a022*a126);
-  a008=(a017*a014);
-  a008=(a023+a008);
-  a010=(a035*a008);
-  a010=(a010*a128);
-  a010=(a010*a130);
-  a010=(a022-a010);
   a007=(2.*a007);
-  a007=(a007*a124);
-  a007=(a007*a133);
-  a010=(a010+a007);
-  a008=(-a008);
-  a008=(2.*a008);
-  a008=(a008*a128);
-  a008=(a008*a135);
-  a010=(a010+a008);
-  a008=(a052*a010);
-  a010=(a137*a010);
-  a008=(a008+a010);
+  a007=(a007*a123);
+  a007=(a007*a125);
+  a022=(a017*a014);
+  a022=(a023+a022);
+  a022=(-a022);
+  a022=(2.*a022);
+  a022=(a022*a127);
+  a022=(a022*a129);
+  a022=(a007+a022);
+  a008=(a051*a022);
+  a022=(a131*a022);
+  a008=(a008+a022);
   if (res[4]!=0) res[4][0]=a008;
-  a008=(a035*a015);
-  a008=(a008*a124);
-  a008=(a008*a126);
   a015=(2.*a015);
-  a015=(a015*a124);
-  a015=(a015*a133);
+  a015=(a015*a123);
+  a015=(a015*a125);
+  a008=(a051*a015);
+  a015=(a131*a015);
   a008=(a008+a015);
-  a015=(a052*a008);
-  a008=(a137*a008);
-  a015=(a015+a008);
-  if (res[4]!=0) res[4][1]=a015;
-  a008=casadi_sq(a031);
-  a008=(a143*a008);
-  a149=(a143*a149);
-  a008=(a008+a149);
-  a149=casadi_sq(a029);
-  a149=(a150*a149);
-  a008=(a008+a149);
-  a151=(a150*a151);
-  a008=(a008+a151);
-  a008=(a008-a155);
-  a153=(a153*a156);
-  a008=(a008-a153);
-  a008=(a008-a159);
-  a157=(a157*a160);
-  a008=(a008-a157);
-  a157=(a035*a031);
-  a157=(a157*a124);
-  a159=(a157*a133);
-  a008=(a008+a159);
-  a153=(a035*a029);
-  a153=(a153*a128);
-  a155=(a153*a135);
-  a008=(a008+a155);
-  a151=(a143*a126);
-  a166=(a151*a166);
-  a008=(a008+a166);
-  a166=(a150*a130);
-  a039=(a166*a039);
-  a008=(a008+a039);
-  a039=(2.*a031);
-  a039=(a039*a124);
-  a149=(a039*a126);
-  a008=(a008+a149);
-  a010=(2.*a029);
-  a010=(a010*a128);
-  a123=(a010*a130);
-  a008=(a008+a123);
-  a008=(a008+a174);
-  a008=(a008+a177);
-  a031=(a178*a031);
-  a031=(a031*a124);
-  a031=(a031*a148);
-  a008=(a008+a031);
-  a178=(a178*a029);
-  a178=(a178*a128);
-  a178=(a178*a034);
-  a008=(a008+a178);
-  a157=(a157*a179);
-  a157=(a157*a133);
-  a008=(a008+a157);
-  a153=(a153*a179);
-  a153=(a153*a135);
-  a008=(a008+a153);
-  a143=(a143*a179);
-  a143=(a143*a126);
-  a143=(a143*a148);
-  a008=(a008+a143);
-  a150=(a150*a179);
-  a150=(a150*a130);
-  a150=(a150*a034);
-  a008=(a008+a150);
-  a039=(a039*a179);
-  a039=(a039*a126);
-  a008=(a008+a039);
-  a010=(a010*a179);
-  a010=(a010*a130);
-  a008=(a008+a010);
-  a010=(a172*a179);
-  a010=(a010*a133);
-  a039=(a010*a148);
-  a008=(a008+a039);
-  a172=(a172*a152);
-  a172=(a172*a133);
-  a172=(a172*a126);
-  a008=(a008+a172);
-  a179=(a175*a179);
-  a179=(a179*a135);
-  a172=(a179*a034);
-  a008=(a008+a172);
-  a175=(a175*a152);
-  a175=(a175*a135);
-  a175=(a175*a130);
-  a008=(a008+a175);
-  a008=(a052*a008);
-  a163=(a163*a156);
-  a154=(a154+a163);
-  a154=(a154+a158);
-  a180=(a180*a160);
-  a154=(a154+a180);
-  a159=(a159-a154);
-  a159=(a159+a155);
-  a151=(a151*a148);
-  a159=(a159+a151);
-  a166=(a166*a034);
-  a159=(a159+a166);
-  a159=(a159+a149);
-  a159=(a159+a123);
-  a173=(a173*a148);
-  a159=(a159+a173);
-  a176=(a176*a034);
-  a159=(a159+a176);
-  a010=(a010*a126);
-  a159=(a159+a010);
-  a179=(a179*a130);
-  a159=(a159+a179);
-  a159=(a137*a159);
-  a008=(a008+a159);
-  if (res[5]!=0) res[5][0]=a008;
+  if (res[4]!=0) res[4][1]=a008;
+  a015=casadi_sq(a169);
+  a015=(a137*a015);
+  a137=(a137*a143);
+  a015=(a015+a137);
+  a137=casadi_sq(a029);
+  a137=(a144*a137);
+  a015=(a015+a137);
+  a144=(a144*a145);
+  a015=(a015+a144);
+  a015=(a015-a149);
+  a015=(a015-a152);
+  a152=(a035*a169);
+  a152=(a152*a123);
+  a149=(a152*a125);
+  a015=(a015+a149);
+  a035=(a035*a029);
+  a035=(a035*a127);
+  a144=(a035*a129);
+  a015=(a015+a144);
+  a015=(a015+a159);
+  a015=(a015+a161);
+  a169=(a162*a169);
+  a169=(a169*a123);
+  a169=(a169*a142);
+  a015=(a015+a169);
+  a162=(a162*a029);
+  a162=(a162*a127);
+  a162=(a162*a034);
+  a015=(a015+a162);
+  a152=(a152*a163);
+  a152=(a152*a125);
+  a015=(a015+a152);
+  a035=(a035*a163);
+  a035=(a035*a129);
+  a015=(a015+a035);
+  a035=(a157*a163);
+  a035=(a035*a142);
+  a035=(a035*a125);
+  a015=(a015+a035);
+  a163=(a160*a163);
+  a163=(a163*a034);
+  a163=(a163*a129);
+  a015=(a015+a163);
+  a015=(a051*a015);
+  a149=(a149-a153);
+  a149=(a149+a144);
+  a157=(a157*a142);
+  a157=(a157*a125);
+  a149=(a149+a157);
+  a160=(a160*a034);
+  a160=(a160*a129);
+  a149=(a149+a160);
+  a149=(a131*a149);
+  a015=(a015+a149);
+  if (res[5]!=0) res[5][0]=a015;
   a017=(a017*a014);
   a023=(a023+a017);
-  a035=(a035*a023);
-  a035=(a035*a128);
-  a035=(a035*a130);
-  a022=(a022-a035);
-  a022=(a022+a007);
   a023=(-a023);
   a023=(2.*a023);
-  a023=(a023*a128);
-  a023=(a023*a135);
-  a022=(a022+a023);
-  a052=(a052*a022);
-  a137=(a137*a022);
-  a052=(a052+a137);
-  a052=casadi_sq(a052);
-  a168=(a168+a052);
-  a015=casadi_sq(a015);
-  a168=(a168+a015);
-  a052=(a052/a168);
-  a015=(a015/a168);
-  a052=(a052+a015);
-  if (res[6]!=0) res[6][0]=a052;
+  a023=(a023*a127);
+  a023=(a023*a129);
+  a007=(a007+a023);
+  a051=(a051*a007);
+  a131=(a131*a007);
+  a051=(a051+a131);
+  a051=casadi_sq(a051);
+  a156=(a156+a051);
+  a008=casadi_sq(a008);
+  a156=(a156+a008);
+  a051=(a051/a156);
+  a008=(a008/a156);
+  a051=(a051+a008);
+  if (res[6]!=0) res[6][0]=a051;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_outer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_outer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f3(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_outer_checkout(void) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_outer_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_outer_release(int mem) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_outer_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_outer_incref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_outer_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_outer_decref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_outer_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_outer_n_in(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_outer_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_outer_n_out(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_outer_n_out(void) { return 7;}
 
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_outer_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_outer_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_outer_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_outer_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "delta";
@@ -7402,7 +7195,7 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_outer_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_outer_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_outer_name_out(casadi_int i) {
   switch (i) {
     case 0: return "u";
     case 1: return "cs_dot";
@@ -7415,7 +7208,7 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_outer_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_outer_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_outer_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s3;
@@ -7427,7 +7220,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_outer_sparsity_in(casadi_int i
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_outer_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_outer_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s8;
@@ -7440,7 +7233,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_outer_sparsity_out(casadi_int 
   }
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_outer_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_outer_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 0;
@@ -7448,7 +7241,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_outer_work(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_outer_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_outer_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -7456,7 +7249,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_outer_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* agdi_remus_sample:(z[38],ref[6],gains[41],loop[10],p[77])->(z_sampled[38]) */
+/* agdi_fixed_thrust_fins_sample_agdi:(z[38],ref[8],gains[41],loop[11],p[77])->(z_sampled[38]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -7477,7 +7270,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a192, a193, a194, a195, a196, a197, a198, a199, a200, a201, a202, a203;
   casadi_real a204, a205, a206, a207, a208, a209, a210, a211, a212, a213, a214, a215;
   casadi_real a216, a217, a218, a219, a220, a221, a222, a223, a224, a225, a226, a227;
-  casadi_real a228, a229, a230, a231, a232, a233, a234, a235, a236;
+  casadi_real a228, a229, a230, a231, a232, a233, a234, a235;
   a000=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a000;
   a000=arg[0]? arg[0][1] : 0;
@@ -8321,49 +8114,49 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a226=(a226*a227);
   a225=(a225-a226);
   a226=(a049*a136);
-  a228=(a226*a151);
-  a229=arg[2]? arg[2][29] : 0;
-  a228=(a228*a229);
-  a230=arg[1]? arg[1][5] : 0;
-  a228=(a228*a230);
-  a225=(a225+a228);
-  a228=(2.*a136);
-  a231=(a228*a151);
-  a231=(a231*a229);
-  a232=(a006*a055);
-  a232=(a232*a068);
-  a233=(a007*a068);
-  a233=(a233*a002);
-  a232=(a232-a233);
-  a233=(a009*a002);
-  a234=tan(a003);
-  a233=(a233*a234);
-  a233=(a008+a233);
-  a235=(a010*a055);
-  a235=(a235*a234);
-  a233=(a233+a235);
+  a226=(a226*a151);
+  a228=arg[2]? arg[2][29] : 0;
+  a226=(a226*a228);
+  a229=arg[1]? arg[1][5] : 0;
+  a226=(a226*a229);
+  a225=(a225+a226);
+  a226=(2.*a136);
+  a230=(a226*a151);
+  a230=(a230*a228);
+  a231=(a006*a055);
+  a231=(a231*a068);
+  a232=(a007*a068);
+  a232=(a232*a002);
+  a231=(a231-a232);
+  a232=(a009*a002);
+  a233=tan(a003);
   a232=(a232*a233);
-  a235=(a108*a219);
-  a232=(a232-a235);
-  a235=arg[4]? arg[4][41] : 0;
-  a235=(a235*a111);
-  a236=arg[4]? arg[4][42] : 0;
+  a232=(a008+a232);
+  a234=(a010*a055);
+  a234=(a234*a233);
+  a232=(a232+a234);
+  a231=(a231*a232);
+  a234=(a108*a219);
+  a231=(a231-a234);
+  a234=arg[4]? arg[4][41] : 0;
+  a234=(a234*a111);
+  a235=arg[4]? arg[4][42] : 0;
   a147=(a005*a147);
   a012=(a012*a025);
   a147=(a147-a012);
   a012=(a028*a147);
   a134=(a134+a012);
-  a236=(a236*a134);
-  a235=(a235+a236);
-  a236=arg[4]? arg[4][43] : 0;
+  a235=(a235*a134);
+  a234=(a234+a235);
+  a235=arg[4]? arg[4][43] : 0;
   a128=(a005*a128);
   a011=(a011*a025);
   a128=(a128-a011);
   a011=(a028*a128);
   a149=(a149+a011);
-  a236=(a236*a149);
-  a235=(a235+a236);
-  a236=arg[4]? arg[4][44] : 0;
+  a235=(a235*a149);
+  a234=(a234+a235);
+  a235=arg[4]? arg[4][44] : 0;
   a011=(a109*a007);
   a163=(a163-a011);
   a163=(a163+a167);
@@ -8380,8 +8173,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a163=(a163-a178);
   a163=(a163+a180);
   a163=(a163-a182);
-  a182=(a236*a163);
-  a182=(a235+a182);
+  a182=(a235*a163);
+  a182=(a234+a182);
   a180=arg[4]? arg[4][45] : 0;
   a113=(a113*a005);
   a165=(a165+a113);
@@ -8429,7 +8222,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a147=(a128*a161);
   a182=(a182+a147);
   a147=(a182*a107);
-  a232=(a232-a147);
+  a231=(a231-a147);
   a147=arg[4]? arg[4][47] : 0;
   a147=(a147*a111);
   a123=arg[4]? arg[4][48] : 0;
@@ -8449,7 +8242,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a147=(a147+a123);
   a123=(a147*a068);
   a123=(a123*a002);
-  a232=(a232+a123);
+  a231=(a231+a123);
   a123=arg[4]? arg[4][53] : 0;
   a123=(a123*a111);
   a118=arg[4]? arg[4][54] : 0;
@@ -8469,55 +8262,46 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a123=(a123+a118);
   a118=(a123*a055);
   a118=(a118*a068);
-  a232=(a232+a118);
-  a231=(a231*a232);
-  a225=(a225+a231);
-  a231=arg[2]? arg[2][24] : 0;
+  a231=(a231+a118);
+  a230=(a230*a231);
+  a225=(a225+a230);
+  a230=arg[2]? arg[2][24] : 0;
   a223=(a223*a135);
   a118=(a005*a135);
   a118=(a118*a107);
   a223=(a223-a118);
   a220=(a220*a135);
   a223=(a223+a220);
-  a220=(a049*a223);
+  a220=(2.*a223);
   a118=arg[2]? arg[2][20] : 0;
   a161=(a220*a118);
   a171=arg[1]? arg[1][0] : 0;
-  a161=(a161*a171);
-  a163=(a049*a219);
-  a149=arg[2]? arg[2][21] : 0;
-  a134=(a163*a149);
-  a117=arg[1]? arg[1][1] : 0;
-  a134=(a134*a117);
-  a161=(a161-a134);
-  a134=(2.*a223);
-  a106=(a134*a118);
-  a106=(a106*a000);
-  a161=(a161+a106);
-  a106=(-a219);
-  a106=(2.*a106);
-  a126=(a106*a149);
-  a126=(a126*a001);
-  a161=(a161+a126);
-  a126=(a231*a161);
-  a208=(a016-a231);
-  a161=(a208*a161);
-  a126=(a126+a161);
+  a000=(a000-a171);
+  a161=(a161*a000);
+  a171=(-a219);
+  a171=(2.*a171);
+  a163=arg[2]? arg[2][21] : 0;
+  a149=(a171*a163);
+  a134=arg[1]? arg[1][1] : 0;
+  a001=(a001-a134);
+  a149=(a149*a001);
+  a161=(a161+a149);
+  a149=(a230*a161);
+  a134=(a016-a230);
+  a161=(a134*a161);
+  a149=(a149+a161);
   a161=arg[2]? arg[2][27] : 0;
-  a179=casadi_sq(a126);
-  a161=(a161+a179);
+  a117=casadi_sq(a149);
+  a161=(a161+a117);
   a226=(a226*a118);
-  a226=(a226*a171);
-  a228=(a228*a118);
-  a228=(a228*a000);
-  a226=(a226+a228);
-  a228=(a231*a226);
-  a226=(a208*a226);
-  a228=(a228+a226);
-  a226=casadi_sq(a228);
+  a226=(a226*a000);
+  a106=(a230*a226);
+  a226=(a134*a226);
+  a106=(a106+a226);
+  a226=casadi_sq(a106);
   a161=(a161+a226);
-  a154=(a126/a161);
-  a207=(a049*a118);
+  a126=(a149/a161);
+  a208=(a049*a118);
   a217=(a217*a107);
   a218=(a218+a217);
   a217=(a006*a218);
@@ -8528,179 +8312,125 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a140=(a140*a135);
   a217=(a217+a140);
   a140=casadi_sq(a217);
-  a140=(a207*a140);
+  a140=(a208*a140);
   a138=arg[1]? arg[1][2] : 0;
-  a206=casadi_sq(a138);
-  a206=(a207*a206);
+  a179=casadi_sq(a138);
+  a208=(a208*a179);
+  a140=(a140+a208);
+  a208=(a049*a163);
+  a179=casadi_sq(a224);
+  a179=(a208*a179);
+  a140=(a140+a179);
+  a179=casadi_sq(a227);
+  a208=(a208*a179);
+  a140=(a140+a208);
+  a208=arg[2]? arg[2][23] : 0;
+  a179=(a118*a208);
+  a154=casadi_sq(a000);
+  a179=(a179*a154);
+  a140=(a140-a179);
+  a179=(a163*a208);
+  a207=casadi_sq(a001);
+  a179=(a179*a207);
+  a140=(a140-a179);
+  a179=(a049*a217);
+  a179=(a179*a118);
+  a206=(a179*a000);
   a140=(a140+a206);
-  a206=(a049*a149);
-  a175=casadi_sq(a224);
-  a175=(a206*a175);
-  a140=(a140+a175);
-  a175=casadi_sq(a227);
-  a175=(a206*a175);
-  a140=(a140+a175);
-  a175=arg[2]? arg[2][23] : 0;
-  a205=(a118*a175);
-  a137=casadi_sq(a000);
-  a204=(a205*a137);
-  a140=(a140-a204);
-  a204=casadi_sq(a171);
-  a205=(a205*a204);
-  a140=(a140-a205);
-  a205=(a149*a175);
-  a202=casadi_sq(a001);
-  a109=(a205*a202);
-  a140=(a140-a109);
-  a109=casadi_sq(a117);
-  a205=(a205*a109);
-  a140=(a140-a205);
-  a205=(a049*a217);
-  a205=(a205*a118);
-  a197=(a205*a000);
-  a140=(a140+a197);
-  a125=(a049*a224);
-  a125=(a125*a149);
-  a181=(a125*a001);
-  a140=(a140+a181);
-  a196=(a207*a171);
-  a195=arg[1]? arg[1][4] : 0;
-  a194=(a196*a195);
-  a140=(a140+a194);
-  a194=(a206*a117);
-  a193=(a194*a230);
-  a140=(a140+a193);
-  a193=(2.*a217);
-  a193=(a193*a118);
-  a191=(a193*a171);
-  a140=(a140+a191);
-  a190=(2.*a224);
-  a190=(a190*a149);
-  a152=(a190*a117);
-  a140=(a140+a152);
-  a189=(2.*a118);
-  a187=(a189*a000);
-  a185=(a187*a195);
-  a140=(a140+a185);
-  a185=(2.*a149);
-  a165=(a185*a001);
-  a113=(a165*a230);
-  a140=(a140+a113);
-  a113=4.;
-  a178=(a113*a217);
-  a178=(a178*a118);
-  a178=(a178*a138);
-  a140=(a140+a178);
-  a178=(a113*a224);
-  a178=(a178*a149);
-  a178=(a178*a227);
-  a140=(a140+a178);
-  a178=arg[2]? arg[2][22] : 0;
-  a205=(a205*a178);
-  a205=(a205*a000);
+  a175=(a049*a224);
+  a175=(a175*a163);
+  a205=(a175*a001);
   a140=(a140+a205);
-  a125=(a125*a178);
-  a125=(a125*a001);
-  a140=(a140+a125);
-  a207=(a207*a178);
-  a207=(a207*a171);
-  a207=(a207*a138);
-  a140=(a140+a207);
-  a206=(a206*a178);
-  a206=(a206*a117);
-  a206=(a206*a227);
-  a140=(a140+a206);
-  a193=(a193*a178);
-  a193=(a193*a171);
-  a140=(a140+a193);
-  a190=(a190*a178);
-  a190=(a190*a117);
-  a140=(a140+a190);
-  a190=(a189*a178);
-  a190=(a190*a000);
-  a193=(a190*a138);
-  a140=(a140+a193);
-  a189=(a189*a175);
-  a189=(a189*a000);
-  a189=(a189*a171);
-  a140=(a140+a189);
-  a189=(a185*a178);
-  a189=(a189*a001);
-  a193=(a189*a227);
-  a140=(a140+a193);
-  a185=(a185*a175);
-  a185=(a185*a001);
-  a185=(a185*a117);
-  a140=(a140+a185);
-  a140=(a231*a140);
-  a185=(a118*a178);
-  a137=(a185*a137);
-  a185=(a185*a204);
-  a137=(a137+a185);
-  a185=(a149*a178);
-  a202=(a185*a202);
-  a137=(a137+a202);
-  a185=(a185*a109);
-  a137=(a137+a185);
-  a197=(a197-a137);
-  a197=(a197+a181);
-  a196=(a196*a138);
-  a197=(a197+a196);
-  a194=(a194*a227);
-  a197=(a197+a194);
-  a197=(a197+a191);
-  a197=(a197+a152);
-  a187=(a187*a138);
-  a197=(a197+a187);
-  a165=(a165*a227);
-  a197=(a197+a165);
-  a190=(a190*a171);
-  a197=(a197+a190);
-  a189=(a189*a117);
-  a197=(a197+a189);
-  a197=(a208*a197);
+  a137=(2.*a118);
+  a204=arg[1]? arg[1][4] : 0;
+  a202=(a137*a204);
+  a202=(a202*a000);
+  a140=(a140+a202);
+  a202=(2.*a163);
+  a109=(a202*a229);
+  a109=(a109*a001);
+  a140=(a140+a109);
+  a109=4.;
+  a197=(a109*a217);
+  a197=(a197*a118);
+  a197=(a197*a138);
   a140=(a140+a197);
-  a197=(a154*a140);
-  a197=(a197*a136);
-  a197=(a197*a219);
-  a197=(a197*a151);
-  a197=(a197*a143);
-  a225=(a225-a197);
+  a197=(a109*a224);
+  a197=(a197*a163);
+  a197=(a197*a227);
+  a140=(a140+a197);
+  a197=arg[2]? arg[2][22] : 0;
+  a179=(a179*a197);
+  a179=(a179*a000);
+  a140=(a140+a179);
+  a175=(a175*a197);
+  a175=(a175*a001);
+  a140=(a140+a175);
+  a175=(a137*a197);
+  a175=(a175*a138);
+  a175=(a175*a000);
+  a140=(a140+a175);
+  a175=(a202*a197);
+  a175=(a175*a227);
+  a175=(a175*a001);
+  a140=(a140+a175);
+  a140=(a230*a140);
+  a175=(a118*a197);
+  a175=(a175*a154);
+  a179=(a163*a197);
+  a179=(a179*a207);
+  a175=(a175+a179);
+  a206=(a206-a175);
+  a206=(a206+a205);
+  a205=(a137*a138);
+  a205=(a205*a000);
+  a206=(a206+a205);
+  a205=(a202*a227);
+  a205=(a205*a001);
+  a206=(a206+a205);
+  a206=(a134*a206);
+  a140=(a140+a206);
+  a206=(a126*a140);
+  a206=(a206*a136);
+  a206=(a206*a219);
+  a206=(a206*a151);
+  a206=(a206*a143);
+  a225=(a225-a206);
   a225=(a150*a225);
-  a197=(a136/a221);
-  a189=(a227-a224);
-  a190=(a154*a219);
-  a190=(a140*a190);
-  a189=(a189+a190);
-  a189=(a143*a189);
-  a190=(2.*a229);
-  a165=(a230-a232);
-  a190=(a190*a165);
-  a189=(a189+a190);
-  a197=(a197*a189);
-  a197=(a222*a197);
-  a225=(a225-a197);
-  a197=(a153*a225);
-  a190=(a179/a161);
-  a190=(a016-a190);
-  a190=(a190*a142);
-  a190=(a190*a225);
-  a197=(a197+a190);
-  a190=(a126*a228);
-  a190=(a190/a161);
-  a190=(a190*a142);
+  a206=(a136/a221);
+  a205=(a227-a224);
+  a175=(a126*a219);
+  a175=(a140*a175);
+  a205=(a205+a175);
+  a205=(a143*a205);
+  a175=(2.*a228);
+  a179=(a229-a231);
+  a175=(a175*a179);
+  a205=(a205+a175);
+  a206=(a206*a205);
+  a206=(a222*a206);
+  a225=(a225-a206);
+  a206=(a153*a225);
+  a175=(a117/a161);
+  a175=(a016-a175);
+  a175=(a175*a142);
+  a175=(a175*a225);
+  a206=(a206+a175);
+  a175=(a149*a106);
+  a175=(a175/a161);
+  a175=(a175*a142);
   a221=(a223/a221);
-  a221=(a221*a189);
-  a189=(a138-a217);
-  a154=(a154*a223);
-  a165=(a228/a161);
-  a187=(a165*a136);
-  a154=(a154+a187);
-  a154=(a140*a154);
-  a189=(a189-a154);
-  a189=(a151*a189);
-  a154=arg[2]? arg[2][28] : 0;
-  a187=(2.*a154);
+  a221=(a221*a205);
+  a205=(a138-a217);
+  a126=(a126*a223);
+  a179=(a106/a161);
+  a125=(a179*a136);
+  a126=(a126+a125);
+  a126=(a140*a126);
+  a205=(a205-a126);
+  a205=(a151*a205);
+  a126=arg[2]? arg[2][28] : 0;
+  a125=(2.*a126);
   a147=(a147*a218);
   a123=(a123*a216);
   a147=(a147+a123);
@@ -8709,197 +8439,189 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a006=(a006*a216);
   a007=(a007*a218);
   a006=(a006-a007);
-  a006=(a006*a233);
+  a006=(a006*a232);
   a147=(a147+a006);
   a006=(a188*a136);
   a147=(a147+a006);
   a182=(a182*a068);
   a182=(a182*a135);
   a147=(a147+a182);
-  a182=(a195-a147);
-  a187=(a187*a182);
-  a189=(a189+a187);
-  a189=(a189/a136);
-  a221=(a221+a189);
+  a182=(a204-a147);
+  a125=(a125*a182);
+  a205=(a205+a125);
+  a205=(a205/a136);
+  a221=(a221+a205);
   a222=(a222*a221);
   a221=(a223*a151);
   a221=(a221*a143);
   a221=(a221*a227);
-  a189=(a219*a217);
-  a189=(a189*a151);
-  a189=(a189*a143);
-  a221=(a221-a189);
-  a223=(a223*a224);
+  a205=(a219*a217);
+  a205=(a205*a151);
+  a205=(a205*a143);
+  a221=(a221-a205);
+  a205=(a223*a224);
+  a205=(a205*a151);
+  a205=(a205*a143);
+  a221=(a221-a205);
+  a205=(a219*a151);
+  a205=(a205*a143);
+  a205=(a205*a138);
+  a221=(a221+a205);
+  a223=(a049*a223);
   a223=(a223*a151);
-  a223=(a223*a143);
-  a221=(a221-a223);
-  a223=(a219*a151);
-  a223=(a223*a143);
-  a223=(a223*a138);
+  a223=(a223*a228);
+  a223=(a223*a231);
   a221=(a221+a223);
+  a223=(a049*a219);
+  a223=(a223*a143);
+  a223=(a223*a126);
+  a223=(a223*a204);
+  a221=(a221-a223);
   a220=(a220*a151);
+  a220=(a220*a228);
   a220=(a220*a229);
-  a220=(a220*a232);
   a221=(a221+a220);
-  a163=(a163*a143);
-  a163=(a163*a154);
-  a163=(a163*a195);
-  a221=(a221-a163);
-  a134=(a134*a151);
-  a134=(a134*a229);
-  a134=(a134*a230);
-  a221=(a221+a134);
-  a106=(a106*a143);
-  a106=(a106*a154);
-  a106=(a106*a147);
-  a221=(a221+a106);
-  a165=(a165*a140);
-  a165=(a165*a136);
-  a165=(a165*a219);
-  a165=(a165*a151);
-  a165=(a165*a143);
-  a221=(a221-a165);
+  a171=(a171*a143);
+  a171=(a171*a126);
+  a171=(a171*a147);
+  a221=(a221+a171);
+  a179=(a179*a140);
+  a179=(a179*a136);
+  a179=(a179*a219);
+  a179=(a179*a151);
+  a179=(a179*a143);
+  a221=(a221-a179);
   a150=(a150*a221);
   a222=(a222+a150);
-  a150=(a190*a222);
-  a197=(a197-a150);
-  a197=(a155*a197);
+  a150=(a175*a222);
+  a206=(a206-a150);
+  a206=(a155*a206);
   a150=arg[0]? arg[0][25] : 0;
-  a221=(a150+a179);
+  a221=(a150+a117);
   a221=(a221+a226);
-  a126=(a126/a221);
-  a165=(a126*a140);
-  a197=(a197+a165);
-  a165=arg[2]? arg[2][40] : 0;
-  a126=(a126*a165);
+  a149=(a149/a221);
+  a179=(a149*a140);
+  a206=(a206+a179);
+  a179=arg[2]? arg[2][40] : 0;
+  a149=(a149*a179);
   a143=arg[2]? arg[2][35] : 0;
   a151=arg[0]? arg[0][26] : 0;
-  a219=casadi_sq(a197);
+  a219=casadi_sq(a206);
   a153=(a153*a222);
-  a190=(a190*a225);
-  a153=(a153-a190);
+  a175=(a175*a225);
+  a153=(a153-a175);
   a161=(a226/a161);
   a016=(a016-a161);
   a016=(a016*a142);
   a016=(a016*a222);
   a153=(a153+a016);
   a155=(a155*a153);
-  a228=(a228/a221);
-  a140=(a228*a140);
+  a106=(a106/a221);
+  a140=(a106*a140);
   a155=(a155+a140);
   a140=casadi_sq(a155);
   a219=(a219+a140);
   a219=sqrt(a219);
   a140=(a151*a219);
   a143=(a143+a140);
-  a126=(a126*a143);
+  a149=(a149*a143);
   a140=0.;
   a153=arg[2]? arg[2][39] : 0;
   a016=(a140<a153);
   a217=(a217-a138);
-  a217=(a118*a217);
-  a138=(a049*a171);
-  a222=(2.*a000);
-  a138=(a138+a222);
-  a217=(a217*a138);
+  a137=(a137*a217);
+  a137=(a137*a000);
   a224=(a224-a227);
-  a224=(a149*a224);
-  a227=(a049*a117);
-  a138=(2.*a001);
-  a227=(a227+a138);
-  a224=(a224*a227);
-  a217=(a217+a224);
-  a000=(a000-a171);
-  a000=casadi_sq(a000);
-  a118=(a118*a000);
-  a001=(a001-a117);
-  a001=casadi_sq(a001);
-  a149=(a149*a001);
-  a118=(a118+a149);
-  a149=(a178*a118);
-  a217=(a217+a149);
-  a149=arg[0]? arg[0][27] : 0;
-  a175=(a175*a149);
-  a217=(a217+a175);
-  a231=(a231*a217);
-  a178=(a178*a149);
-  a178=(a118+a178);
-  a208=(a208*a178);
-  a231=(a231+a208);
-  a208=casadi_fabs(a231);
-  a153=(a153+a208);
-  a153=(a231/a153);
+  a202=(a202*a224);
+  a202=(a202*a001);
+  a137=(a137+a202);
+  a118=(a118*a154);
+  a163=(a163*a207);
+  a118=(a118+a163);
+  a163=(a197*a118);
+  a137=(a137+a163);
+  a163=arg[0]? arg[0][27] : 0;
+  a208=(a208*a163);
+  a137=(a137+a208);
+  a230=(a230*a137);
+  a197=(a197*a163);
+  a197=(a118+a197);
+  a134=(a134*a197);
+  a230=(a230+a134);
+  a134=casadi_fabs(a230);
+  a153=(a153+a134);
+  a153=(a230/a153);
   a153=(a016?a153:0);
   a016=(!a016);
-  a178=casadi_sign(a231);
-  a016=(a016?a178:0);
+  a197=casadi_sign(a230);
+  a016=(a016?a197:0);
   a153=(a153+a016);
-  a126=(a126*a153);
-  a197=(a197-a126);
-  a126=(-a156);
-  a197=casadi_fmax(a197,a126);
-  a156=casadi_fmin(a156,a197);
-  a197=(a003+a156);
-  a133=casadi_fmax(a133,a197);
+  a149=(a149*a153);
+  a206=(a206-a149);
+  a149=(-a156);
+  a206=casadi_fmax(a206,a149);
+  a156=casadi_fmin(a156,a206);
+  a206=(a003+a156);
+  a133=casadi_fmax(a133,a206);
   a157=casadi_fmin(a157,a133);
   a133=(a157-a053);
   a133=(a158*a133);
   a127=(a049*a127);
-  a197=arg[3]? arg[3][9] : 0;
-  a127=(a127*a197);
-  a197=(a127*a186);
-  a133=(a133+a197);
-  a197=(a146*a133);
-  a141=(a141+a197);
-  a126=(a124*a121);
+  a206=arg[3]? arg[3][9] : 0;
+  a127=(a127*a206);
+  a206=(a127*a186);
+  a133=(a133+a206);
+  a206=(a146*a133);
+  a141=(a141+a206);
+  a149=(a124*a121);
   a016=casadi_sq(a055);
-  a126=(a126*a016);
-  a141=(a141+a126);
-  a126=(a124*a122);
-  a178=casadi_sq(a002);
-  a126=(a126*a178);
-  a141=(a141+a126);
-  a126=(a166*a066);
-  a217=arg[3]? arg[3][5] : 0;
-  a175=(-a217);
-  a117=arg[3]? arg[3][7] : 0;
-  a228=(a228*a165);
-  a228=(a228*a143);
-  a228=(a228*a153);
-  a155=(a155-a228);
-  a228=(-a117);
-  a155=casadi_fmax(a155,a228);
-  a117=casadi_fmin(a117,a155);
-  a155=(a004+a117);
-  a175=casadi_fmax(a175,a155);
-  a217=casadi_fmin(a217,a175);
-  a175=(a217-a066);
-  a158=(a158*a175);
+  a149=(a149*a016);
+  a141=(a141+a149);
+  a149=(a124*a122);
+  a197=casadi_sq(a002);
+  a149=(a149*a197);
+  a141=(a141+a149);
+  a149=(a166*a066);
+  a137=arg[3]? arg[3][5] : 0;
+  a208=(-a137);
+  a202=arg[3]? arg[3][7] : 0;
+  a106=(a106*a179);
+  a106=(a106*a143);
+  a106=(a106*a153);
+  a155=(a155-a106);
+  a106=(-a202);
+  a155=casadi_fmax(a155,a106);
+  a202=casadi_fmin(a202,a155);
+  a155=(a004+a202);
+  a208=casadi_fmax(a208,a155);
+  a137=casadi_fmin(a137,a208);
+  a208=(a137-a066);
+  a158=(a158*a208);
   a127=(a127*a120);
   a158=(a158+a127);
-  a127=(a126*a158);
+  a127=(a149*a158);
   a141=(a141+a127);
-  a175=(2.*a051);
-  a155=(a175*a003);
-  a228=(a155*a133);
-  a141=(a141+a228);
+  a208=(2.*a051);
+  a155=(a208*a003);
+  a106=(a155*a133);
+  a141=(a141+a106);
   a153=(2.*a064);
   a143=(a153*a004);
-  a171=(a143*a158);
-  a141=(a141+a171);
+  a001=(a143*a158);
+  a141=(a141+a001);
   a224=-4.;
   a227=(a224*a051);
-  a138=(a227*a010);
-  a138=(a138*a186);
-  a138=(a138*a002);
-  a141=(a141+a138);
-  a138=(a049*a132);
-  a222=(a138*a051);
-  a222=(a222*a003);
-  a222=(a222*a055);
-  a141=(a141+a222);
-  a222=arg[4]? arg[4][71] : 0;
-  a111=(a222*a111);
+  a000=(a227*a010);
+  a000=(a000*a186);
+  a000=(a000*a002);
+  a141=(a141+a000);
+  a000=(a049*a132);
+  a217=(a000*a051);
+  a217=(a217*a003);
+  a217=(a217*a055);
+  a141=(a141+a217);
+  a217=arg[4]? arg[4][71] : 0;
+  a111=(a217*a111);
   a148=(a030*a148);
   a111=(a111+a148);
   a130=(a047*a130);
@@ -8919,7 +8641,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a199=(a166*a121);
   a148=casadi_sq(a068);
   a199=(a199/a148);
-  a199=(a199*a178);
+  a199=(a199*a197);
   a141=(a141+a199);
   a199=(a166*a122);
   a199=(a199*a016);
@@ -8931,42 +8653,42 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a199=(a199*a055);
   a141=(a141+a199);
   a199=(2.*a111);
-  a142=(a199*a051);
-  a142=(a142*a003);
-  a142=(a142*a002);
-  a141=(a141+a142);
-  a142=(a113*a051);
-  a161=(a142*a009);
-  a190=(a161*a186);
-  a190=(a190*a055);
-  a141=(a141+a190);
-  a138=(a138*a064);
-  a138=(a138*a004);
-  a138=(a138/a068);
+  a138=(a199*a051);
+  a138=(a138*a003);
   a138=(a138*a002);
   a141=(a141+a138);
+  a138=(a109*a051);
+  a222=(a138*a009);
+  a142=(a222*a186);
+  a142=(a142*a055);
+  a141=(a141+a142);
+  a000=(a000*a064);
+  a000=(a000*a004);
+  a000=(a000/a068);
+  a000=(a000*a002);
+  a141=(a141+a000);
   a210=(a210*a064);
   a210=(a210*a004);
   a210=(a210/a068);
   a210=(a210*a055);
   a141=(a141+a210);
   a210=(a124*a008);
-  a138=(a210*a009);
-  a138=(a138*a053);
-  a138=(a138*a002);
-  a141=(a141+a138);
-  a138=(a210*a010);
-  a138=(a138*a053);
-  a138=(a138*a055);
-  a141=(a141+a138);
-  a138=(a146*a121);
-  a138=(a138*a178);
-  a138=(a138*a234);
-  a141=(a141+a138);
-  a138=(a146*a122);
-  a138=(a138*a016);
-  a138=(a138*a234);
-  a141=(a141+a138);
+  a000=(a210*a009);
+  a000=(a000*a053);
+  a000=(a000*a002);
+  a141=(a141+a000);
+  a000=(a210*a010);
+  a000=(a000*a053);
+  a000=(a000*a055);
+  a141=(a141+a000);
+  a000=(a146*a121);
+  a000=(a000*a197);
+  a000=(a000*a233);
+  a141=(a141+a000);
+  a000=(a146*a122);
+  a000=(a000*a016);
+  a000=(a000*a233);
+  a141=(a141+a000);
   a132=(a132*a064);
   a132=(a132*a066);
   a132=(a132/a068);
@@ -8977,7 +8699,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a199=(a199/a068);
   a199=(a199*a055);
   a141=(a141+a199);
-  a199=(a175*a008);
+  a199=(a208*a008);
   a132=(a199*a009);
   a132=(a132*a003);
   a132=(a132*a002);
@@ -8987,24 +8709,24 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a132*a055);
   a141=(a141+a132);
   a132=(a155*a121);
-  a132=(a132*a178);
-  a132=(a132*a234);
+  a132=(a132*a197);
+  a132=(a132*a233);
   a141=(a141+a132);
   a132=(a155*a122);
   a132=(a132*a016);
-  a132=(a132*a234);
+  a132=(a132*a233);
   a141=(a141+a132);
-  a161=(a161*a010);
-  a132=(a161*a055);
+  a222=(a222*a010);
+  a132=(a222*a055);
   a132=(a132*a002);
   a141=(a141+a132);
-  a113=(a113*a064);
-  a113=(a113*a120);
-  a132=(a113*a009);
+  a109=(a109*a064);
+  a109=(a109*a120);
+  a132=(a109*a009);
   a132=(a132/a068);
   a132=(a132*a002);
   a141=(a141+a132);
-  a132=(a113*a010);
+  a132=(a109*a010);
   a132=(a132/a068);
   a132=(a132*a055);
   a141=(a141+a132);
@@ -9016,92 +8738,92 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a132*a002);
   a141=(a141+a132);
   a132=(a166*a008);
-  a138=(a132*a004);
-  a190=(a138*a009);
-  a190=(a190/a068);
-  a190=(a190*a055);
-  a141=(a141+a190);
+  a000=(a132*a004);
+  a142=(a000*a009);
+  a142=(a142/a068);
+  a142=(a142*a055);
+  a141=(a141+a142);
   a132=(a132*a066);
-  a190=(a132*a010);
-  a190=(a190/a068);
-  a190=(a190*a002);
-  a141=(a141+a190);
+  a142=(a132*a010);
+  a142=(a142/a068);
+  a142=(a142*a002);
+  a141=(a141+a142);
   a008=(a153*a008);
-  a190=(a008*a004);
-  a225=(a190*a010);
-  a225=(a225/a068);
-  a225=(a225*a002);
-  a141=(a141+a225);
+  a142=(a008*a004);
+  a161=(a142*a010);
+  a161=(a161/a068);
+  a161=(a161*a002);
+  a141=(a141+a161);
   a008=(a008*a066);
-  a225=(a008*a009);
-  a225=(a225/a068);
-  a225=(a225*a055);
+  a161=(a008*a009);
+  a161=(a161/a068);
+  a161=(a161*a055);
+  a141=(a141+a161);
+  a161=(a227*a009);
+  a161=(a161*a010);
+  a161=(a161*a053);
+  a161=(a161*a055);
+  a161=(a161*a002);
+  a161=(a161*a233);
+  a141=(a141+a161);
+  a161=(a166*a004);
+  a175=(a161*a009);
+  a175=(a175*a010);
+  a175=(a175*a016);
+  a225=(a175/a068);
+  a225=(a225*a233);
   a141=(a141+a225);
-  a225=(a227*a009);
-  a225=(a225*a010);
-  a225=(a225*a053);
+  a175=(a175/a148);
+  a175=(a175*a107);
+  a141=(a141+a175);
+  a175=(a161*a121);
+  a225=(a175/a068);
   a225=(a225*a055);
   a225=(a225*a002);
-  a225=(a225*a234);
+  a225=(a225*a233);
   a141=(a141+a225);
-  a225=(a166*a004);
-  a136=(a225*a009);
-  a136=(a136*a010);
-  a136=(a136*a016);
-  a106=(a136/a068);
-  a106=(a106*a234);
-  a141=(a141+a106);
-  a136=(a136/a148);
-  a136=(a136*a107);
-  a141=(a141+a136);
-  a136=(a225*a121);
-  a106=(a136/a068);
-  a106=(a106*a055);
-  a106=(a106*a002);
-  a106=(a106*a234);
-  a141=(a141+a106);
-  a136=(a136/a148);
-  a136=(a136*a055);
-  a136=(a136*a002);
-  a136=(a136*a107);
-  a141=(a141+a136);
-  a136=(a126*a009);
-  a136=(a136*a010);
-  a106=(a136/a068);
-  a106=(a106*a178);
-  a106=(a106*a234);
-  a141=(a141+a106);
-  a136=(a136/a148);
-  a136=(a136*a178);
-  a136=(a136*a107);
-  a141=(a141+a136);
-  a136=(a126*a122);
-  a106=(a136/a068);
-  a106=(a106*a055);
-  a106=(a106*a002);
-  a106=(a106*a234);
-  a141=(a141+a106);
-  a136=(a136/a148);
-  a136=(a136*a055);
-  a136=(a136*a002);
-  a136=(a136*a107);
-  a141=(a141+a136);
-  a136=(a143*a009);
-  a136=(a136*a010);
-  a106=(a136/a068);
-  a106=(a106*a178);
-  a106=(a106*a234);
-  a141=(a141+a106);
-  a136=(a136/a148);
-  a136=(a136*a178);
-  a136=(a136*a107);
-  a141=(a141+a136);
+  a175=(a175/a148);
+  a175=(a175*a055);
+  a175=(a175*a002);
+  a175=(a175*a107);
+  a141=(a141+a175);
+  a175=(a149*a009);
+  a175=(a175*a010);
+  a225=(a175/a068);
+  a225=(a225*a197);
+  a225=(a225*a233);
+  a141=(a141+a225);
+  a175=(a175/a148);
+  a175=(a175*a197);
+  a175=(a175*a107);
+  a141=(a141+a175);
+  a175=(a149*a122);
+  a225=(a175/a068);
+  a225=(a225*a055);
+  a225=(a225*a002);
+  a225=(a225*a233);
+  a141=(a141+a225);
+  a175=(a175/a148);
+  a175=(a175*a055);
+  a175=(a175*a002);
+  a175=(a175*a107);
+  a141=(a141+a175);
+  a175=(a143*a009);
+  a175=(a175*a010);
+  a225=(a175/a068);
+  a225=(a225*a197);
+  a225=(a225*a233);
+  a141=(a141+a225);
+  a175=(a175/a148);
+  a175=(a175*a197);
+  a175=(a175*a107);
+  a141=(a141+a175);
   a122=(a143*a122);
-  a136=(a122/a068);
-  a136=(a136*a055);
-  a136=(a136*a002);
-  a136=(a136*a234);
-  a141=(a141+a136);
+  a175=(a122/a068);
+  a175=(a175*a055);
+  a175=(a175*a002);
+  a175=(a175*a233);
+  a141=(a141+a175);
   a122=(a122/a148);
   a122=(a122*a055);
   a122=(a122*a002);
@@ -9111,9 +8833,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a122=(a153*a009);
   a122=(a122*a010);
   a122=(a122*a016);
-  a136=(a122/a068);
-  a136=(a136*a234);
-  a141=(a141+a136);
+  a175=(a122/a068);
+  a175=(a175*a233);
+  a141=(a141+a175);
   a122=(a122/a148);
   a122=(a122*a107);
   a141=(a141+a122);
@@ -9121,33 +8843,33 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a122=(a121/a068);
   a122=(a122*a055);
   a122=(a122*a002);
-  a122=(a122*a234);
+  a122=(a122*a233);
   a141=(a141+a122);
   a121=(a121/a148);
   a121=(a121*a055);
   a121=(a121*a002);
   a121=(a121*a107);
   a141=(a141+a121);
-  a161=(a161*a003);
-  a161=(a161*a055);
-  a161=(a161*a002);
-  a161=(a161*a234);
-  a141=(a141+a161);
-  a161=(a119*a141);
-  a121=casadi_fmax(a114,a161);
+  a222=(a222*a003);
+  a222=(a222*a055);
+  a222=(a222*a002);
+  a222=(a222*a233);
+  a141=(a141+a222);
+  a222=(a119*a141);
+  a121=casadi_fmax(a114,a222);
   a121=casadi_fmin(a145,a121);
   a122=(a022*a121);
   a209=(a209+a122);
   a122=(a081/a115);
   a141=(a122*a141);
-  a136=casadi_fmax(a114,a141);
-  a136=casadi_fmin(a145,a136);
-  a106=(a045*a136);
-  a209=(a209+a106);
-  a106=(a110*a055);
-  a147=(a211*a002);
-  a106=(a106-a147);
-  a192=(a192*a106);
+  a175=casadi_fmax(a114,a141);
+  a175=casadi_fmin(a145,a175);
+  a225=(a045*a175);
+  a209=(a209+a225);
+  a225=(a110*a055);
+  a136=(a211*a002);
+  a225=(a225-a136);
+  a192=(a192*a225);
   a215=(a215+a192);
   a215=(a215+a131);
   a131=(a110/a068);
@@ -9161,44 +8883,44 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a215=(a215+a031);
   a139=(a139-a215);
   a139=(a139+a162);
-  a139=(a139+a197);
-  a197=(a124*a212);
-  a197=(a197*a016);
-  a139=(a139+a197);
-  a197=(a124*a213);
-  a197=(a197*a178);
-  a139=(a139+a197);
+  a139=(a139+a206);
+  a206=(a124*a212);
+  a206=(a206*a016);
+  a139=(a139+a206);
+  a206=(a124*a213);
+  a206=(a206*a197);
+  a139=(a139+a206);
   a139=(a139+a127);
-  a139=(a139+a228);
-  a139=(a139+a171);
-  a171=(a227*a211);
-  a171=(a171*a186);
-  a171=(a171*a002);
-  a139=(a139+a171);
-  a171=(a049*a104);
-  a228=(a171*a051);
-  a228=(a228*a003);
-  a228=(a228*a055);
-  a139=(a139+a228);
-  a222=(a222*a105);
+  a139=(a139+a106);
+  a139=(a139+a001);
+  a001=(a227*a211);
+  a001=(a001*a186);
+  a001=(a001*a002);
+  a139=(a139+a001);
+  a001=(a049*a104);
+  a106=(a001*a051);
+  a106=(a106*a003);
+  a106=(a106*a055);
+  a139=(a139+a106);
+  a217=(a217*a105);
   a214=(a030*a214);
-  a222=(a222+a214);
+  a217=(a217+a214);
   a144=(a047*a144);
-  a222=(a222+a144);
+  a217=(a217+a144);
   a130=(a130*a160);
-  a222=(a222+a130);
+  a217=(a217+a130);
   a039=(a048*a039);
-  a222=(a222+a039);
+  a217=(a217+a039);
   a032=(a035*a032);
-  a222=(a222+a032);
-  a032=(a049*a222);
+  a217=(a217+a032);
+  a032=(a049*a217);
   a039=(a032*a051);
   a039=(a039*a053);
   a039=(a039*a002);
   a139=(a139+a039);
   a039=(a166*a212);
   a039=(a039/a148);
-  a039=(a039*a178);
+  a039=(a039*a197);
   a139=(a139+a039);
   a166=(a166*a213);
   a166=(a166*a016);
@@ -9209,20 +8931,20 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a039=(a039*a053);
   a039=(a039*a055);
   a139=(a139+a039);
-  a039=(2.*a222);
+  a039=(2.*a217);
   a051=(a039*a051);
   a051=(a051*a003);
   a051=(a051*a002);
   a139=(a139+a051);
-  a142=(a142*a110);
-  a051=(a142*a186);
+  a138=(a138*a110);
+  a051=(a138*a186);
   a051=(a051*a055);
   a139=(a139+a051);
-  a171=(a171*a064);
-  a171=(a171*a004);
-  a171=(a171/a068);
-  a171=(a171*a002);
-  a139=(a139+a171);
+  a001=(a001*a064);
+  a001=(a001*a004);
+  a001=(a001/a068);
+  a001=(a001*a002);
+  a139=(a139+a001);
   a032=(a032*a064);
   a032=(a032*a004);
   a032=(a032/a068);
@@ -9237,12 +8959,12 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a210=(a210*a055);
   a139=(a139+a210);
   a210=(a146*a212);
-  a210=(a210*a178);
-  a210=(a210*a234);
+  a210=(a210*a197);
+  a210=(a210*a233);
   a139=(a139+a210);
   a210=(a146*a213);
   a210=(a210*a016);
-  a210=(a210*a234);
+  a210=(a210*a233);
   a139=(a139+a210);
   a166=(a166*a064);
   a166=(a166*a066);
@@ -9263,43 +8985,43 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a199=(a199*a055);
   a139=(a139+a199);
   a199=(a155*a212);
-  a199=(a199*a178);
-  a199=(a199*a234);
+  a199=(a199*a197);
+  a199=(a199*a233);
   a139=(a139+a199);
   a199=(a155*a213);
   a199=(a199*a016);
-  a199=(a199*a234);
+  a199=(a199*a233);
   a139=(a139+a199);
-  a142=(a142*a211);
-  a199=(a142*a055);
+  a138=(a138*a211);
+  a199=(a138*a055);
   a199=(a199*a002);
   a139=(a139+a199);
-  a199=(a113*a110);
+  a199=(a109*a110);
   a199=(a199/a068);
   a199=(a199*a002);
   a139=(a139+a199);
-  a113=(a113*a211);
-  a113=(a113/a068);
-  a113=(a113*a055);
-  a139=(a139+a113);
+  a109=(a109*a211);
+  a109=(a109/a068);
+  a109=(a109*a055);
+  a139=(a139+a109);
   a224=(a224*a110);
   a224=(a224*a211);
   a224=(a224/a148);
   a224=(a224*a055);
   a224=(a224*a002);
   a139=(a139+a224);
-  a138=(a138*a110);
-  a138=(a138/a068);
-  a138=(a138*a055);
-  a139=(a139+a138);
+  a000=(a000*a110);
+  a000=(a000/a068);
+  a000=(a000*a055);
+  a139=(a139+a000);
   a132=(a132*a211);
   a132=(a132/a068);
   a132=(a132*a002);
   a139=(a139+a132);
-  a190=(a190*a211);
-  a190=(a190/a068);
-  a190=(a190*a002);
-  a139=(a139+a190);
+  a142=(a142*a211);
+  a142=(a142/a068);
+  a142=(a142*a002);
+  a139=(a139+a142);
   a008=(a008*a110);
   a008=(a008/a068);
   a008=(a008*a055);
@@ -9309,65 +9031,65 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a227=(a227*a053);
   a227=(a227*a055);
   a227=(a227*a002);
-  a227=(a227*a234);
+  a227=(a227*a233);
   a139=(a139+a227);
-  a227=(a225*a110);
+  a227=(a161*a110);
   a227=(a227*a211);
   a227=(a227*a016);
   a008=(a227/a068);
-  a008=(a008*a234);
+  a008=(a008*a233);
   a139=(a139+a008);
   a227=(a227/a148);
   a227=(a227*a107);
   a139=(a139+a227);
-  a225=(a225*a212);
-  a227=(a225/a068);
+  a161=(a161*a212);
+  a227=(a161/a068);
   a227=(a227*a055);
   a227=(a227*a002);
-  a227=(a227*a234);
+  a227=(a227*a233);
   a139=(a139+a227);
-  a225=(a225/a148);
-  a225=(a225*a055);
-  a225=(a225*a002);
-  a225=(a225*a107);
-  a139=(a139+a225);
-  a225=(a126*a110);
-  a225=(a225*a211);
-  a227=(a225/a068);
-  a227=(a227*a178);
-  a227=(a227*a234);
+  a161=(a161/a148);
+  a161=(a161*a055);
+  a161=(a161*a002);
+  a161=(a161*a107);
+  a139=(a139+a161);
+  a161=(a149*a110);
+  a161=(a161*a211);
+  a227=(a161/a068);
+  a227=(a227*a197);
+  a227=(a227*a233);
   a139=(a139+a227);
-  a225=(a225/a148);
-  a225=(a225*a178);
-  a225=(a225*a107);
-  a139=(a139+a225);
-  a225=(a126*a213);
-  a227=(a225/a068);
+  a161=(a161/a148);
+  a161=(a161*a197);
+  a161=(a161*a107);
+  a139=(a139+a161);
+  a161=(a149*a213);
+  a227=(a161/a068);
   a227=(a227*a055);
   a227=(a227*a002);
-  a227=(a227*a234);
+  a227=(a227*a233);
   a139=(a139+a227);
-  a225=(a225/a148);
-  a225=(a225*a055);
-  a225=(a225*a002);
-  a225=(a225*a107);
-  a139=(a139+a225);
-  a225=(a143*a110);
-  a225=(a225*a211);
-  a227=(a225/a068);
-  a227=(a227*a178);
-  a227=(a227*a234);
+  a161=(a161/a148);
+  a161=(a161*a055);
+  a161=(a161*a002);
+  a161=(a161*a107);
+  a139=(a139+a161);
+  a161=(a143*a110);
+  a161=(a161*a211);
+  a227=(a161/a068);
+  a227=(a227*a197);
+  a227=(a227*a233);
   a139=(a139+a227);
-  a225=(a225/a148);
-  a225=(a225*a178);
-  a225=(a225*a107);
-  a139=(a139+a225);
+  a161=(a161/a148);
+  a161=(a161*a197);
+  a161=(a161*a107);
+  a139=(a139+a161);
   a213=(a143*a213);
-  a225=(a213/a068);
-  a225=(a225*a055);
-  a225=(a225*a002);
-  a225=(a225*a234);
-  a139=(a139+a225);
+  a161=(a213/a068);
+  a161=(a161*a055);
+  a161=(a161*a002);
+  a161=(a161*a233);
+  a139=(a139+a161);
   a213=(a213/a148);
   a213=(a213*a055);
   a213=(a213*a002);
@@ -9377,7 +9099,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a213=(a213*a211);
   a213=(a213*a016);
   a016=(a213/a068);
-  a016=(a016*a234);
+  a016=(a016*a233);
   a139=(a139+a016);
   a213=(a213/a148);
   a213=(a213*a107);
@@ -9386,23 +9108,23 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a212=(a153/a068);
   a212=(a212*a055);
   a212=(a212*a002);
-  a212=(a212*a234);
+  a212=(a212*a233);
   a139=(a139+a212);
   a153=(a153/a148);
   a153=(a153*a055);
   a153=(a153*a002);
   a153=(a153*a107);
   a139=(a139+a153);
-  a142=(a142*a003);
-  a142=(a142*a055);
-  a142=(a142*a002);
-  a142=(a142*a234);
-  a139=(a139+a142);
-  a142=(a119*a139);
-  a142=casadi_fmax(a114,a142);
-  a142=casadi_fmin(a145,a142);
-  a234=(a022*a142);
-  a209=(a209-a234);
+  a138=(a138*a003);
+  a138=(a138*a055);
+  a138=(a138*a002);
+  a138=(a138*a233);
+  a139=(a139+a138);
+  a138=(a119*a139);
+  a138=casadi_fmax(a114,a138);
+  a138=casadi_fmin(a145,a138);
+  a233=(a022*a138);
+  a209=(a209-a233);
   a139=(a122*a139);
   a114=casadi_fmax(a114,a139);
   a145=casadi_fmin(a145,a114);
@@ -9410,19 +9132,19 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a209=(a209-a114);
   a082=(a082*a209);
   a139=(a082*a042);
-  a111=(a111-a222);
+  a111=(a111-a217);
   a121=(a020*a121);
   a111=(a111+a121);
-  a136=(a034*a136);
-  a111=(a111+a136);
-  a142=(a020*a142);
-  a111=(a111-a142);
+  a175=(a034*a175);
+  a111=(a111+a175);
+  a138=(a020*a138);
+  a111=(a111-a138);
   a145=(a034*a145);
   a111=(a111-a145);
   a085=(a085*a111);
-  a136=(a085*a042);
-  a139=(a139+a136);
-  a136=(a045*a101);
+  a175=(a085*a042);
+  a139=(a139+a175);
+  a175=(a045*a101);
   a021=(a019*a021);
   a021=(a021*a023);
   a021=(a021*a024);
@@ -9434,29 +9156,29 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a027=(a027*a029);
   a021=(a021-a027);
   a021=(a018*a021);
-  a236=(a236*a164);
-  a235=(a235+a236);
+  a235=(a235*a164);
+  a234=(a234+a235);
   a183=(a183+a036);
   a183=(a183-a198);
   a180=(a180*a183);
-  a235=(a235+a180);
+  a234=(a234+a180);
   a201=(a201+a028);
   a128=(a128*a201);
-  a235=(a235+a128);
-  a021=(a021*a235);
+  a234=(a234+a128);
+  a021=(a021*a234);
   a128=(a019*a023);
   a128=(a128*a017);
   a128=(a128*a024);
   a128=(a128*a005);
   a128=(a128*a029);
   a033=(a128/a033);
-  a033=(a033*a235);
+  a033=(a033*a234);
   a021=(a021-a033);
   a146=(a146*a055);
   a155=(a155*a055);
   a146=(a146+a155);
-  a126=(a126/a068);
-  a155=(a126*a002);
+  a149=(a149/a068);
+  a155=(a149*a002);
   a146=(a146+a155);
   a143=(a143/a068);
   a155=(a143*a002);
@@ -9473,14 +9195,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a048=(a048*a029);
   a047=(a047-a048);
   a047=(a018*a047);
-  a047=(a047*a235);
+  a047=(a047*a234);
   a124=(a124*a003);
   a124=(a124*a002);
-  a175=(a175*a053);
-  a175=(a175*a002);
-  a124=(a124+a175);
-  a126=(a126*a055);
-  a124=(a124+a126);
+  a208=(a208*a053);
+  a208=(a208*a002);
+  a124=(a124+a208);
+  a149=(a149*a055);
+  a124=(a124+a149);
   a143=(a143*a055);
   a124=(a124+a143);
   a047=(a047*a124);
@@ -9546,7 +9268,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a075=(a075/a068);
   a075=(a075*a002);
   a052=(a052+a075);
-  a052=(a233*a052);
+  a052=(a232*a052);
   a021=(a021+a052);
   a052=(2.*a081);
   a075=(a052*a077);
@@ -9566,7 +9288,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a046=(a046*a029);
   a044=(a044+a046);
   a044=(a018*a044);
-  a044=(a044*a235);
+  a044=(a044*a234);
   a044=(a044*a146);
   a030=(a019*a030);
   a030=(a030*a023);
@@ -9579,9 +9301,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a019=(a019*a029);
   a030=(a030+a019);
   a018=(a018*a030);
-  a018=(a018*a235);
+  a018=(a018*a234);
   a128=(a128/a040);
-  a128=(a128*a235);
+  a128=(a128*a234);
   a018=(a018+a128);
   a018=(a018*a124);
   a044=(a044+a018);
@@ -9646,16 +9368,16 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a098=(a098/a068);
   a098=(a098*a002);
   a080=(a080+a098);
-  a233=(a233*a080);
-  a044=(a044+a233);
-  a233=(2.*a054);
-  a080=(a233*a100);
+  a232=(a232*a080);
+  a044=(a044+a232);
+  a232=(2.*a054);
+  a080=(a232*a100);
   a080=(a080/a074);
   a098=(a054/a078);
   a080=(a080-a098);
   a080=(a044*a080);
   a075=(a075+a080);
-  a080=(a136*a075);
+  a080=(a175*a075);
   a098=(a080*a009);
   a139=(a139+a098);
   a098=(a049*a081);
@@ -9665,16 +9387,16 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a081=(a081/a074);
   a098=(a098+a081);
   a098=(a044*a098);
-  a233=(a233*a021);
-  a233=(a233*a100);
-  a233=(a233/a074);
-  a098=(a098+a233);
-  a233=(a136*a098);
-  a081=(a233*a010);
+  a232=(a232*a021);
+  a232=(a232*a100);
+  a232=(a232/a074);
+  a098=(a098+a232);
+  a232=(a175*a098);
+  a081=(a232*a010);
   a139=(a139+a081);
   a081=arg[2]? arg[2][11] : 0;
-  a136=(a136*a081);
-  a002=(a136*a010);
+  a175=(a175*a081);
+  a002=(a175*a010);
   a139=(a139+a002);
   a002=(a045*a102);
   a049=(a049*a054);
@@ -9744,10 +9466,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a139=(a139+a086);
   a080=(a080*a110);
   a139=(a139-a080);
-  a233=(a233*a211);
-  a139=(a139-a233);
-  a136=(a136*a211);
-  a139=(a139-a136);
+  a232=(a232*a211);
+  a139=(a139-a232);
+  a175=(a175*a211);
+  a139=(a139-a175);
   a052=(a052*a009);
   a139=(a139+a052);
   a074=(a074*a010);
@@ -9943,9 +9665,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a061=(a085*a082);
   a087=(a087-a061);
   a087=(a014*a087);
-  a087=(a087+a161);
-  a161=arg[2]? arg[2][19] : 0;
-  a119=(a119*a161);
+  a087=(a087+a222);
+  a222=arg[2]? arg[2][19] : 0;
+  a119=(a119*a222);
   a061=arg[2]? arg[2][14] : 0;
   a041=arg[0]? arg[0][23] : 0;
   a101=casadi_sq(a087);
@@ -9986,7 +9708,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a087=casadi_fmax(a087,a119);
   a087=casadi_fmin(a013,a087);
   if (res[0]!=0) res[0][14]=a087;
-  a122=(a122*a161);
+  a122=(a122*a222);
   a122=(a122*a061);
   a122=(a122*a141);
   a014=(a014-a122);
@@ -10013,21 +9735,21 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a158=(a013*a158);
   a120=(a120+a158);
   if (res[0]!=0) res[0][19]=a120;
-  a104=(a104+a234);
+  a104=(a104+a233);
   a104=(a104+a114);
   a104=(a013*a104);
   a110=(a110+a104);
   if (res[0]!=0) res[0][20]=a110;
-  a222=(a222+a142);
-  a222=(a222+a145);
-  a222=(a013*a222);
-  a211=(a211+a222);
+  a217=(a217+a138);
+  a217=(a217+a145);
+  a217=(a013*a217);
+  a211=(a211+a217);
   if (res[0]!=0) res[0][21]=a211;
   a211=arg[2]? arg[2][5] : 0;
-  a222=arg[2]? arg[2][6] : 0;
-  a222=(a222+a112);
-  a222=(a222+a038);
-  a211=(a211/a222);
+  a217=arg[2]? arg[2][6] : 0;
+  a217=(a217+a112);
+  a217=(a217+a038);
+  a211=(a211/a217);
   a211=(a211-a129);
   a211=(a013*a211);
   a129=(a129+a211);
@@ -10040,17 +9762,17 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a184=arg[2]? arg[2][15] : 0;
   a184=(a041*a184);
   a129=(a129-a184);
-  a161=(a161*a129);
-  a161=(a013*a161);
-  a041=(a041+a161);
+  a222=(a222*a129);
+  a222=(a013*a222);
+  a041=(a041+a222);
   if (res[0]!=0) res[0][23]=a041;
   a041=(a013*a159);
   a203=(a203+a041);
   if (res[0]!=0) res[0][24]=a203;
   a203=arg[2]? arg[2][25] : 0;
   a041=arg[2]? arg[2][26] : 0;
-  a041=(a041+a000);
-  a041=(a041+a001);
+  a041=(a041+a154);
+  a041=(a041+a207);
   a203=(a203/a041);
   a203=(a203-a150);
   a203=(a013*a203);
@@ -10060,64 +9782,64 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a203=arg[2]? arg[2][37] : 0;
   a150=(a150*a203);
   a150=(a150*a219);
-  a150=(a150*a208);
-  a208=arg[2]? arg[2][36] : 0;
-  a208=(a151*a208);
-  a150=(a150-a208);
-  a165=(a165*a150);
-  a165=(a013*a165);
-  a151=(a151+a165);
+  a150=(a150*a134);
+  a134=arg[2]? arg[2][36] : 0;
+  a134=(a151*a134);
+  a150=(a150-a134);
+  a179=(a179*a150);
+  a179=(a013*a179);
+  a151=(a151+a179);
   if (res[0]!=0) res[0][26]=a151;
   a013=(a013*a118);
-  a149=(a149+a013);
-  if (res[0]!=0) res[0][27]=a149;
+  a163=(a163+a013);
+  if (res[0]!=0) res[0][27]=a163;
   if (res[0]!=0) res[0][28]=a156;
-  if (res[0]!=0) res[0][29]=a117;
+  if (res[0]!=0) res[0][29]=a202;
   if (res[0]!=0) res[0][30]=a157;
-  if (res[0]!=0) res[0][31]=a217;
+  if (res[0]!=0) res[0][31]=a137;
   if (res[0]!=0) res[0][32]=a200;
-  if (res[0]!=0) res[0][33]=a231;
+  if (res[0]!=0) res[0][33]=a230;
   if (res[0]!=0) res[0][34]=a159;
   if (res[0]!=0) res[0][35]=a118;
   a077=(a077/a115);
   a100=(a100/a115);
   a077=(a077+a100);
   if (res[0]!=0) res[0][36]=a077;
-  a179=(a179/a221);
+  a117=(a117/a221);
   a226=(a226/a221);
-  a179=(a179+a226);
-  if (res[0]!=0) res[0][37]=a179;
+  a117=(a117+a226);
+  if (res[0]!=0) res[0][37]=a117;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_sample(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_sample_checkout(void) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_sample_release(int mem) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_sample_agdi_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_sample_incref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_sample_agdi_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_sample_decref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_sample_agdi_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_sample_n_in(void) { return 5;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_sample_agdi_n_in(void) { return 5;}
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_sample_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_sample_agdi_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_sample_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_sample_agdi_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_sample_agdi_name_in(casadi_int i) {
   switch (i) {
     case 0: return "z";
     case 1: return "ref";
@@ -10128,32 +9850,32 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_sample_agdi_name_out(casadi_int i) {
   switch (i) {
     case 0: return "z_sampled";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_agdi_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
-    case 1: return casadi_s5;
+    case 1: return casadi_s10;
     case 2: return casadi_s0;
-    case 3: return casadi_s10;
+    case 3: return casadi_s11;
     case 4: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_agdi_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_sample_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -10161,7 +9883,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_sample_work(casadi_int *sz_arg, casadi_int* 
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_sample_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -10169,8 +9891,175 @@ CASADI_SYMBOL_EXPORT int agdi_remus_sample_work_bytes(casadi_int *sz_arg, casadi
   return 0;
 }
 
-/* agdi_remus_advance:(z[38],t,dt,loop[10],env[7],p[77])->(z_next[38]) */
+/* agdi_fixed_thrust_fins_sample_open_loop:(z[38],ref[8],gains[41],loop[11],p[77])->(z_sampled[38]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  if (res[0]!=0) res[0][2]=a0;
+  a0=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][3]=a0;
+  a0=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][4]=a0;
+  a0=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][5]=a0;
+  a0=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a0;
+  a0=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a0;
+  a0=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a0;
+  a0=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a0;
+  a0=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a0;
+  a0=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a0;
+  a0=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a0;
+  a0=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a0;
+  a0=arg[3]? arg[3][1] : 0;
+  a1=arg[1]? arg[1][6] : 0;
+  a2=(-a0);
+  a1=casadi_fmax(a1,a2);
+  a1=casadi_fmin(a0,a1);
+  if (res[0]!=0) res[0][14]=a1;
+  a1=arg[1]? arg[1][7] : 0;
+  a1=casadi_fmax(a1,a2);
+  a0=casadi_fmin(a0,a1);
+  if (res[0]!=0) res[0][15]=a0;
+  a0=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a0;
+  a0=arg[0]? arg[0][17] : 0;
+  if (res[0]!=0) res[0][17]=a0;
+  a0=arg[0]? arg[0][18] : 0;
+  if (res[0]!=0) res[0][18]=a0;
+  a0=arg[0]? arg[0][19] : 0;
+  if (res[0]!=0) res[0][19]=a0;
+  a0=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a0;
+  a0=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a0;
+  a0=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a0;
+  a0=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a0;
+  a0=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a0;
+  a0=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a0;
+  a0=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a0;
+  a0=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a0;
+  a0=arg[0]? arg[0][28] : 0;
+  if (res[0]!=0) res[0][28]=a0;
+  a0=arg[0]? arg[0][29] : 0;
+  if (res[0]!=0) res[0][29]=a0;
+  a0=arg[0]? arg[0][30] : 0;
+  if (res[0]!=0) res[0][30]=a0;
+  a0=arg[0]? arg[0][31] : 0;
+  if (res[0]!=0) res[0][31]=a0;
+  a0=arg[0]? arg[0][32] : 0;
+  if (res[0]!=0) res[0][32]=a0;
+  a0=arg[0]? arg[0][33] : 0;
+  if (res[0]!=0) res[0][33]=a0;
+  a0=arg[0]? arg[0][34] : 0;
+  if (res[0]!=0) res[0][34]=a0;
+  a0=arg[0]? arg[0][35] : 0;
+  if (res[0]!=0) res[0][35]=a0;
+  a0=arg[0]? arg[0][36] : 0;
+  if (res[0]!=0) res[0][36]=a0;
+  a0=arg[0]? arg[0][37] : 0;
+  if (res[0]!=0) res[0][37]=a0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_open_loop(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_open_loop_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_sample_open_loop_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_sample_open_loop_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_sample_open_loop_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_sample_open_loop_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_sample_open_loop_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_sample_open_loop_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_sample_open_loop_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "ref";
+    case 2: return "gains";
+    case 3: return "loop";
+    case 4: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_sample_open_loop_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_sampled";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_open_loop_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s10;
+    case 2: return casadi_s0;
+    case 3: return casadi_s11;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_open_loop_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_open_loop_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_open_loop_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_fixed_thrust_fins_advance:(z[38],t,dt,loop[11],env[7],p[77])->(z_next[38]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12625,34 +12514,34 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_advance(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_advance(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_advance_checkout(void) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_advance_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_advance_release(int mem) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_advance_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_advance_incref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_advance_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_advance_decref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_advance_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_advance_n_in(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_advance_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_advance_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_advance_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_advance_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_advance_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_advance_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_advance_name_in(casadi_int i) {
   switch (i) {
     case 0: return "z";
     case 1: return "t";
@@ -12664,33 +12553,33 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_advance_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_advance_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_advance_name_out(casadi_int i) {
   switch (i) {
     case 0: return "z_next";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_advance_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_advance_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
     case 1: return casadi_s7;
     case 2: return casadi_s7;
-    case 3: return casadi_s10;
-    case 4: return casadi_s11;
+    case 3: return casadi_s11;
+    case 4: return casadi_s12;
     case 5: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_advance_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_advance_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_advance_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_advance_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -12698,7 +12587,7 @@ CASADI_SYMBOL_EXPORT int agdi_remus_advance_work(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_advance_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_advance_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -12706,128 +12595,190 @@ CASADI_SYMBOL_EXPORT int agdi_remus_advance_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* f_false:(i0[38],i1[6],i2[41],i3[10],i4[77])->(o0[38]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  const casadi_real *wr0;
-  /* #0: @0 = input[0][0] */
-  wr0 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: output[0][0] = @0 */
-  casadi_copy(wr0, 38, res[0]);
-  return 0;
-}
-
-/* f_true:(i0[38],i1[6],i2[41],i3[10],i4[77])->(o0[38]) */
+/* agdi_fixed_thrust_fins_hold:(z[38],ref[8],gains[41],loop[11],p[77])->(z_sampled[38]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w1=w+237, *w5=w+243;
-  const casadi_real **arg1=arg+5, *wr0, *wr2, *wr3, *wr4;
-  /* #0: @0 = input[0][0] */
-  wr0 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = input[1][0] */
-  casadi_copy(arg[1], 6, w1);
-  /* #2: @2 = input[2][0] */
-  wr2 = arg[2] ? arg[2] : casadi_zeros;
-  /* #3: @3 = input[3][0] */
-  wr3 = arg[3] ? arg[3] : casadi_zeros;
-  /* #4: @4 = input[4][0] */
-  wr4 = arg[4] ? arg[4] : casadi_zeros;
-  /* #5: @5 = agdi_remus_sample(@0, @1, @2, @3, @4) */
-  arg1[0]=wr0;
-  arg1[1]=w1;
-  arg1[2]=wr2;
-  arg1[3]=wr3;
-  arg1[4]=wr4;
-  res1[0]=w5;
-  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
-  /* #6: output[0][0] = @5 */
-  casadi_copy(w5, 38, res[0]);
+  casadi_real a0;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  if (res[0]!=0) res[0][2]=a0;
+  a0=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][3]=a0;
+  a0=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][4]=a0;
+  a0=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][5]=a0;
+  a0=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a0;
+  a0=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a0;
+  a0=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a0;
+  a0=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a0;
+  a0=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a0;
+  a0=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a0;
+  a0=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a0;
+  a0=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a0;
+  a0=arg[0]? arg[0][14] : 0;
+  if (res[0]!=0) res[0][14]=a0;
+  a0=arg[0]? arg[0][15] : 0;
+  if (res[0]!=0) res[0][15]=a0;
+  a0=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a0;
+  a0=arg[0]? arg[0][17] : 0;
+  if (res[0]!=0) res[0][17]=a0;
+  a0=arg[0]? arg[0][18] : 0;
+  if (res[0]!=0) res[0][18]=a0;
+  a0=arg[0]? arg[0][19] : 0;
+  if (res[0]!=0) res[0][19]=a0;
+  a0=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a0;
+  a0=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a0;
+  a0=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a0;
+  a0=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a0;
+  a0=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a0;
+  a0=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a0;
+  a0=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a0;
+  a0=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a0;
+  a0=arg[0]? arg[0][28] : 0;
+  if (res[0]!=0) res[0][28]=a0;
+  a0=arg[0]? arg[0][29] : 0;
+  if (res[0]!=0) res[0][29]=a0;
+  a0=arg[0]? arg[0][30] : 0;
+  if (res[0]!=0) res[0][30]=a0;
+  a0=arg[0]? arg[0][31] : 0;
+  if (res[0]!=0) res[0][31]=a0;
+  a0=arg[0]? arg[0][32] : 0;
+  if (res[0]!=0) res[0][32]=a0;
+  a0=arg[0]? arg[0][33] : 0;
+  if (res[0]!=0) res[0][33]=a0;
+  a0=arg[0]? arg[0][34] : 0;
+  if (res[0]!=0) res[0][34]=a0;
+  a0=arg[0]? arg[0][35] : 0;
+  if (res[0]!=0) res[0][35]=a0;
+  a0=arg[0]? arg[0][36] : 0;
+  if (res[0]!=0) res[0][36]=a0;
+  a0=arg[0]? arg[0][37] : 0;
+  if (res[0]!=0) res[0][37]=a0;
   return 0;
 }
 
-/* switch:(i0,i1[38],i2[6],i3[41],i4[10],i5[77])->(o0[38]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  if (arg[0] ? casadi_to_int(*arg[0]) : 0) {
+/* agdi_fixed_thrust_fins_sample:(i0,i1[38],i2[8],i3[41],i4[11],i5[77])->(o0[38]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
+    case 0:
     if (casadi_f9(arg+1, res, iw, w, 0)) return 1;
-  } else {
-    if (casadi_f8(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 1:
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 2:
+    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+    break;
+    default:
+    if (casadi_f9(arg+1, res, iw, w, 0)) return 1;
+    break;
   }
   return 0;
 }
 
-/* agdi_remus_step:(z[38],t,sample,dt,ref[6],gains[41],loop[10],env[7],p_plant[77],p_ctrl[77])->(z_next[38]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w0, *w1=w+447, *w2=w+485, *w6=w+491, w7, *w8=w+529;
-  const casadi_real **arg1=arg+10, *wr1, *wr3, *wr4, *wr5;
+/* agdi_fixed_thrust_fins_step:(z[38],t,sample,dt,ref[8],gains[41],loop[11],env[7],p_plant[77],p_ctrl[77])->(z_next[38]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w0, w1, w3, *w4=w+236, *w8=w+274, *w9=w+312;
+  const casadi_real **arg1=arg+10, *wr2, *wr4, *wr5, *wr6, *wr7;
   /* #0: @0 = input[2][0] */
   w0 = arg[2] ? arg[2][0] : 0;
-  /* #1: @1 = input[0][0] */
-  wr1 = arg[0] ? arg[0] : casadi_zeros;
-  /* #2: @2 = input[4][0] */
-  casadi_copy(arg[4], 6, w2);
-  /* #3: @3 = input[5][0] */
-  wr3 = arg[5] ? arg[5] : casadi_zeros;
-  /* #4: @4 = input[6][0] */
-  wr4 = arg[6] ? arg[6] : casadi_zeros;
-  /* #5: @5 = input[9][0] */
-  wr5 = arg[9] ? arg[9] : casadi_zeros;
-  /* #6: @6 = switch(@0, @1, @2, @3, @4, @5) */
+  /* #1: @1 = 1 */
+  w1 = 1.;
+  /* #2: @2 = input[6][0] */
+  wr2 = arg[6] ? arg[6] : casadi_zeros;
+  /* #3: @3 = @2[10] */
+  w3 = wr2[10];
+  /* #4: @1 = (@1+@3) */
+  w1 += w3;
+  /* #5: @0 = (@0*@1) */
+  w0 *= w1;
+  /* #6: @4 = input[0][0] */
+  wr4 = arg[0] ? arg[0] : casadi_zeros;
+  /* #7: @5 = input[4][0] */
+  wr5 = arg[4] ? arg[4] : casadi_zeros;
+  /* #8: @6 = input[5][0] */
+  wr6 = arg[5] ? arg[5] : casadi_zeros;
+  /* #9: @7 = input[9][0] */
+  wr7 = arg[9] ? arg[9] : casadi_zeros;
+  /* #10: @8 = agdi_fixed_thrust_fins_sample(@0, @4, @5, @6, @2, @7) */
   arg1[0]=(&w0);
-  arg1[1]=wr1;
-  arg1[2]=w2;
-  arg1[3]=wr3;
-  arg1[4]=wr4;
-  arg1[5]=wr5;
-  res1[0]=w6;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #7: @0 = input[1][0] */
+  arg1[1]=wr4;
+  arg1[2]=wr5;
+  arg1[3]=wr6;
+  arg1[4]=wr2;
+  arg1[5]=wr7;
+  res1[0]=w8;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  /* #11: @0 = input[1][0] */
   w0 = arg[1] ? arg[1][0] : 0;
-  /* #8: @7 = input[3][0] */
-  w7 = arg[3] ? arg[3][0] : 0;
-  /* #9: @8 = input[7][0] */
-  casadi_copy(arg[7], 7, w8);
-  /* #10: @5 = input[8][0] */
-  wr5 = arg[8] ? arg[8] : casadi_zeros;
-  /* #11: @1 = agdi_remus_advance(@6, @0, @7, @4, @8, @5) */
-  arg1[0]=w6;
+  /* #12: @1 = input[3][0] */
+  w1 = arg[3] ? arg[3][0] : 0;
+  /* #13: @9 = input[7][0] */
+  casadi_copy(arg[7], 7, w9);
+  /* #14: @7 = input[8][0] */
+  wr7 = arg[8] ? arg[8] : casadi_zeros;
+  /* #15: @4 = agdi_fixed_thrust_fins_advance(@8, @0, @1, @2, @9, @7) */
+  arg1[0]=w8;
   arg1[1]=(&w0);
-  arg1[2]=(&w7);
-  arg1[3]=wr4;
-  arg1[4]=w8;
-  arg1[5]=wr5;
-  res1[0]=w1;
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
-  /* #12: output[0][0] = @1 */
-  casadi_copy(w1, 38, res[0]);
+  arg1[2]=(&w1);
+  arg1[3]=wr2;
+  arg1[4]=w9;
+  arg1[5]=wr7;
+  res1[0]=w4;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #16: output[0][0] = @4 */
+  casadi_copy(w4, 38, res[0]);
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_step_checkout(void) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_step_release(int mem) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_step_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_step_incref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_step_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_step_decref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_step_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_step_n_in(void) { return 10;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_step_n_in(void) { return 10;}
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_step_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_step_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_step_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_step_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_step_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_step_name_in(casadi_int i) {
   switch (i) {
     case 0: return "z";
     case 1: return "t";
@@ -12843,55 +12794,55 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_step_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_step_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_step_name_out(casadi_int i) {
   switch (i) {
     case 0: return "z_next";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_step_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_step_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
     case 1: return casadi_s7;
     case 2: return casadi_s7;
     case 3: return casadi_s7;
-    case 4: return casadi_s5;
+    case 4: return casadi_s10;
     case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s11;
+    case 6: return casadi_s11;
+    case 7: return casadi_s12;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_step_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_step_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 26;
-  if (sz_res) *sz_res = 4;
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 536;
+  if (sz_w) *sz_w = 319;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 26*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 536*sizeof(casadi_real);
+  if (sz_w) *sz_w = 319*sizeof(casadi_real);
   return 0;
 }
 
-/* agdi_remus_chunk:(z[38],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7],p_plant[77],p_ctrl[77])->(z_steps[38x256]) */
+/* agdi_fixed_thrust_fins_chunk:(z[38],t[1x256],sample[1x256],dt,ref[8x256],gains[41],loop[11],env[7],p_plant[77],p_ctrl[77])->(z_steps[38x256]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w00=w+666, w02, w04, w05, *w10=w+704, *w13=w+711;
+  casadi_real **res1=res+1, *w00=w+459, w02, w04, w05, *w10=w+497, *w13=w+504;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr03, *wr06, *wr07, *wr08, *wr09, *wr11, *wr12;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -12907,7 +12858,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   w05 = arg[3] ? arg[3][0] : 0;
   /* #6: @6 = input[4][0] */
   wr06 = arg[4] ? arg[4] : casadi_zeros;
-  /* #7: @7 = @6[:6] */
+  /* #7: @7 = @6[:8] */
   wr07 = wr06+0;
   /* #8: @8 = input[5][0] */
   wr08 = arg[5] ? arg[5] : casadi_zeros;
@@ -12919,7 +12870,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   wr11 = arg[8] ? arg[8] : casadi_zeros;
   /* #12: @12 = input[9][0] */
   wr12 = arg[9] ? arg[9] : casadi_zeros;
-  /* #13: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #13: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=wr00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -12931,16 +12882,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #14: output[0][0] = @13 */
   casadi_copy(w13, 38, res[0]);
   /* #15: @2 = @1[1] */
   w02 = wr01[1];
   /* #16: @4 = @3[1] */
   w04 = wr03[1];
-  /* #17: @7 = @6[6:12] */
-  wr07 = wr06+6;
-  /* #18: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #17: @7 = @6[8:16] */
+  wr07 = wr06+8;
+  /* #18: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -12952,16 +12903,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #19: output[0][1] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+38);
   /* #20: @2 = @1[2] */
   w02 = wr01[2];
   /* #21: @4 = @3[2] */
   w04 = wr03[2];
-  /* #22: @7 = @6[12:18] */
-  wr07 = wr06+12;
-  /* #23: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #22: @7 = @6[16:24] */
+  wr07 = wr06+16;
+  /* #23: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -12973,16 +12924,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #24: output[0][2] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+76);
   /* #25: @2 = @1[3] */
   w02 = wr01[3];
   /* #26: @4 = @3[3] */
   w04 = wr03[3];
-  /* #27: @7 = @6[18:24] */
-  wr07 = wr06+18;
-  /* #28: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #27: @7 = @6[24:32] */
+  wr07 = wr06+24;
+  /* #28: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -12994,16 +12945,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #29: output[0][3] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+114);
   /* #30: @2 = @1[4] */
   w02 = wr01[4];
   /* #31: @4 = @3[4] */
   w04 = wr03[4];
-  /* #32: @7 = @6[24:30] */
-  wr07 = wr06+24;
-  /* #33: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #32: @7 = @6[32:40] */
+  wr07 = wr06+32;
+  /* #33: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13015,16 +12966,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][4] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+152);
   /* #35: @2 = @1[5] */
   w02 = wr01[5];
   /* #36: @4 = @3[5] */
   w04 = wr03[5];
-  /* #37: @7 = @6[30:36] */
-  wr07 = wr06+30;
-  /* #38: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #37: @7 = @6[40:48] */
+  wr07 = wr06+40;
+  /* #38: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13036,16 +12987,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #39: output[0][5] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+190);
   /* #40: @2 = @1[6] */
   w02 = wr01[6];
   /* #41: @4 = @3[6] */
   w04 = wr03[6];
-  /* #42: @7 = @6[36:42] */
-  wr07 = wr06+36;
-  /* #43: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #42: @7 = @6[48:56] */
+  wr07 = wr06+48;
+  /* #43: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13057,16 +13008,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #44: output[0][6] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+228);
   /* #45: @2 = @1[7] */
   w02 = wr01[7];
   /* #46: @4 = @3[7] */
   w04 = wr03[7];
-  /* #47: @7 = @6[42:48] */
-  wr07 = wr06+42;
-  /* #48: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #47: @7 = @6[56:64] */
+  wr07 = wr06+56;
+  /* #48: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13078,16 +13029,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #49: output[0][7] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+266);
   /* #50: @2 = @1[8] */
   w02 = wr01[8];
   /* #51: @4 = @3[8] */
   w04 = wr03[8];
-  /* #52: @7 = @6[48:54] */
-  wr07 = wr06+48;
-  /* #53: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #52: @7 = @6[64:72] */
+  wr07 = wr06+64;
+  /* #53: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13099,16 +13050,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #54: output[0][8] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+304);
   /* #55: @2 = @1[9] */
   w02 = wr01[9];
   /* #56: @4 = @3[9] */
   w04 = wr03[9];
-  /* #57: @7 = @6[54:60] */
-  wr07 = wr06+54;
-  /* #58: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #57: @7 = @6[72:80] */
+  wr07 = wr06+72;
+  /* #58: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13120,16 +13071,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #59: output[0][9] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+342);
   /* #60: @2 = @1[10] */
   w02 = wr01[10];
   /* #61: @4 = @3[10] */
   w04 = wr03[10];
-  /* #62: @7 = @6[60:66] */
-  wr07 = wr06+60;
-  /* #63: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #62: @7 = @6[80:88] */
+  wr07 = wr06+80;
+  /* #63: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13141,16 +13092,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][10] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+380);
   /* #65: @2 = @1[11] */
   w02 = wr01[11];
   /* #66: @4 = @3[11] */
   w04 = wr03[11];
-  /* #67: @7 = @6[66:72] */
-  wr07 = wr06+66;
-  /* #68: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #67: @7 = @6[88:96] */
+  wr07 = wr06+88;
+  /* #68: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13162,16 +13113,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #69: output[0][11] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+418);
   /* #70: @2 = @1[12] */
   w02 = wr01[12];
   /* #71: @4 = @3[12] */
   w04 = wr03[12];
-  /* #72: @7 = @6[72:78] */
-  wr07 = wr06+72;
-  /* #73: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #72: @7 = @6[96:104] */
+  wr07 = wr06+96;
+  /* #73: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13183,16 +13134,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #74: output[0][12] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+456);
   /* #75: @2 = @1[13] */
   w02 = wr01[13];
   /* #76: @4 = @3[13] */
   w04 = wr03[13];
-  /* #77: @7 = @6[78:84] */
-  wr07 = wr06+78;
-  /* #78: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #77: @7 = @6[104:112] */
+  wr07 = wr06+104;
+  /* #78: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13204,16 +13155,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #79: output[0][13] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+494);
   /* #80: @2 = @1[14] */
   w02 = wr01[14];
   /* #81: @4 = @3[14] */
   w04 = wr03[14];
-  /* #82: @7 = @6[84:90] */
-  wr07 = wr06+84;
-  /* #83: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #82: @7 = @6[112:120] */
+  wr07 = wr06+112;
+  /* #83: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13225,16 +13176,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][14] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+532);
   /* #85: @2 = @1[15] */
   w02 = wr01[15];
   /* #86: @4 = @3[15] */
   w04 = wr03[15];
-  /* #87: @7 = @6[90:96] */
-  wr07 = wr06+90;
-  /* #88: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #87: @7 = @6[120:128] */
+  wr07 = wr06+120;
+  /* #88: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13246,16 +13197,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #89: output[0][15] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+570);
   /* #90: @2 = @1[16] */
   w02 = wr01[16];
   /* #91: @4 = @3[16] */
   w04 = wr03[16];
-  /* #92: @7 = @6[96:102] */
-  wr07 = wr06+96;
-  /* #93: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #92: @7 = @6[128:136] */
+  wr07 = wr06+128;
+  /* #93: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13267,16 +13218,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #94: output[0][16] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+608);
   /* #95: @2 = @1[17] */
   w02 = wr01[17];
   /* #96: @4 = @3[17] */
   w04 = wr03[17];
-  /* #97: @7 = @6[102:108] */
-  wr07 = wr06+102;
-  /* #98: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #97: @7 = @6[136:144] */
+  wr07 = wr06+136;
+  /* #98: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13288,16 +13239,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #99: output[0][17] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+646);
   /* #100: @2 = @1[18] */
   w02 = wr01[18];
   /* #101: @4 = @3[18] */
   w04 = wr03[18];
-  /* #102: @7 = @6[108:114] */
-  wr07 = wr06+108;
-  /* #103: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #102: @7 = @6[144:152] */
+  wr07 = wr06+144;
+  /* #103: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13309,16 +13260,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #104: output[0][18] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+684);
   /* #105: @2 = @1[19] */
   w02 = wr01[19];
   /* #106: @4 = @3[19] */
   w04 = wr03[19];
-  /* #107: @7 = @6[114:120] */
-  wr07 = wr06+114;
-  /* #108: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #107: @7 = @6[152:160] */
+  wr07 = wr06+152;
+  /* #108: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13330,16 +13281,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #109: output[0][19] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+722);
   /* #110: @2 = @1[20] */
   w02 = wr01[20];
   /* #111: @4 = @3[20] */
   w04 = wr03[20];
-  /* #112: @7 = @6[120:126] */
-  wr07 = wr06+120;
-  /* #113: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #112: @7 = @6[160:168] */
+  wr07 = wr06+160;
+  /* #113: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13351,16 +13302,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][20] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+760);
   /* #115: @2 = @1[21] */
   w02 = wr01[21];
   /* #116: @4 = @3[21] */
   w04 = wr03[21];
-  /* #117: @7 = @6[126:132] */
-  wr07 = wr06+126;
-  /* #118: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #117: @7 = @6[168:176] */
+  wr07 = wr06+168;
+  /* #118: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13372,16 +13323,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #119: output[0][21] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+798);
   /* #120: @2 = @1[22] */
   w02 = wr01[22];
   /* #121: @4 = @3[22] */
   w04 = wr03[22];
-  /* #122: @7 = @6[132:138] */
-  wr07 = wr06+132;
-  /* #123: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #122: @7 = @6[176:184] */
+  wr07 = wr06+176;
+  /* #123: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13393,16 +13344,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #124: output[0][22] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+836);
   /* #125: @2 = @1[23] */
   w02 = wr01[23];
   /* #126: @4 = @3[23] */
   w04 = wr03[23];
-  /* #127: @7 = @6[138:144] */
-  wr07 = wr06+138;
-  /* #128: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #127: @7 = @6[184:192] */
+  wr07 = wr06+184;
+  /* #128: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13414,16 +13365,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #129: output[0][23] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+874);
   /* #130: @2 = @1[24] */
   w02 = wr01[24];
   /* #131: @4 = @3[24] */
   w04 = wr03[24];
-  /* #132: @7 = @6[144:150] */
-  wr07 = wr06+144;
-  /* #133: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #132: @7 = @6[192:200] */
+  wr07 = wr06+192;
+  /* #133: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13435,16 +13386,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #134: output[0][24] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+912);
   /* #135: @2 = @1[25] */
   w02 = wr01[25];
   /* #136: @4 = @3[25] */
   w04 = wr03[25];
-  /* #137: @7 = @6[150:156] */
-  wr07 = wr06+150;
-  /* #138: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #137: @7 = @6[200:208] */
+  wr07 = wr06+200;
+  /* #138: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13456,16 +13407,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #139: output[0][25] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+950);
   /* #140: @2 = @1[26] */
   w02 = wr01[26];
   /* #141: @4 = @3[26] */
   w04 = wr03[26];
-  /* #142: @7 = @6[156:162] */
-  wr07 = wr06+156;
-  /* #143: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #142: @7 = @6[208:216] */
+  wr07 = wr06+208;
+  /* #143: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13477,16 +13428,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #144: output[0][26] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+988);
   /* #145: @2 = @1[27] */
   w02 = wr01[27];
   /* #146: @4 = @3[27] */
   w04 = wr03[27];
-  /* #147: @7 = @6[162:168] */
-  wr07 = wr06+162;
-  /* #148: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #147: @7 = @6[216:224] */
+  wr07 = wr06+216;
+  /* #148: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13498,16 +13449,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #149: output[0][27] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1026);
   /* #150: @2 = @1[28] */
   w02 = wr01[28];
   /* #151: @4 = @3[28] */
   w04 = wr03[28];
-  /* #152: @7 = @6[168:174] */
-  wr07 = wr06+168;
-  /* #153: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #152: @7 = @6[224:232] */
+  wr07 = wr06+224;
+  /* #153: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13519,16 +13470,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #154: output[0][28] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1064);
   /* #155: @2 = @1[29] */
   w02 = wr01[29];
   /* #156: @4 = @3[29] */
   w04 = wr03[29];
-  /* #157: @7 = @6[174:180] */
-  wr07 = wr06+174;
-  /* #158: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #157: @7 = @6[232:240] */
+  wr07 = wr06+232;
+  /* #158: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13540,16 +13491,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #159: output[0][29] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1102);
   /* #160: @2 = @1[30] */
   w02 = wr01[30];
   /* #161: @4 = @3[30] */
   w04 = wr03[30];
-  /* #162: @7 = @6[180:186] */
-  wr07 = wr06+180;
-  /* #163: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #162: @7 = @6[240:248] */
+  wr07 = wr06+240;
+  /* #163: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13561,16 +13512,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #164: output[0][30] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1140);
   /* #165: @2 = @1[31] */
   w02 = wr01[31];
   /* #166: @4 = @3[31] */
   w04 = wr03[31];
-  /* #167: @7 = @6[186:192] */
-  wr07 = wr06+186;
-  /* #168: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #167: @7 = @6[248:256] */
+  wr07 = wr06+248;
+  /* #168: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13582,16 +13533,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #169: output[0][31] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1178);
   /* #170: @2 = @1[32] */
   w02 = wr01[32];
   /* #171: @4 = @3[32] */
   w04 = wr03[32];
-  /* #172: @7 = @6[192:198] */
-  wr07 = wr06+192;
-  /* #173: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #172: @7 = @6[256:264] */
+  wr07 = wr06+256;
+  /* #173: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13603,16 +13554,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #174: output[0][32] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1216);
   /* #175: @2 = @1[33] */
   w02 = wr01[33];
   /* #176: @4 = @3[33] */
   w04 = wr03[33];
-  /* #177: @7 = @6[198:204] */
-  wr07 = wr06+198;
-  /* #178: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #177: @7 = @6[264:272] */
+  wr07 = wr06+264;
+  /* #178: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13624,16 +13575,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #179: output[0][33] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1254);
   /* #180: @2 = @1[34] */
   w02 = wr01[34];
   /* #181: @4 = @3[34] */
   w04 = wr03[34];
-  /* #182: @7 = @6[204:210] */
-  wr07 = wr06+204;
-  /* #183: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #182: @7 = @6[272:280] */
+  wr07 = wr06+272;
+  /* #183: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13645,16 +13596,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #184: output[0][34] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1292);
   /* #185: @2 = @1[35] */
   w02 = wr01[35];
   /* #186: @4 = @3[35] */
   w04 = wr03[35];
-  /* #187: @7 = @6[210:216] */
-  wr07 = wr06+210;
-  /* #188: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #187: @7 = @6[280:288] */
+  wr07 = wr06+280;
+  /* #188: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13666,16 +13617,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #189: output[0][35] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1330);
   /* #190: @2 = @1[36] */
   w02 = wr01[36];
   /* #191: @4 = @3[36] */
   w04 = wr03[36];
-  /* #192: @7 = @6[216:222] */
-  wr07 = wr06+216;
-  /* #193: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #192: @7 = @6[288:296] */
+  wr07 = wr06+288;
+  /* #193: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13687,16 +13638,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #194: output[0][36] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1368);
   /* #195: @2 = @1[37] */
   w02 = wr01[37];
   /* #196: @4 = @3[37] */
   w04 = wr03[37];
-  /* #197: @7 = @6[222:228] */
-  wr07 = wr06+222;
-  /* #198: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #197: @7 = @6[296:304] */
+  wr07 = wr06+296;
+  /* #198: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13708,16 +13659,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #199: output[0][37] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1406);
   /* #200: @2 = @1[38] */
   w02 = wr01[38];
   /* #201: @4 = @3[38] */
   w04 = wr03[38];
-  /* #202: @7 = @6[228:234] */
-  wr07 = wr06+228;
-  /* #203: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #202: @7 = @6[304:312] */
+  wr07 = wr06+304;
+  /* #203: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13729,16 +13680,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #204: output[0][38] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1444);
   /* #205: @2 = @1[39] */
   w02 = wr01[39];
   /* #206: @4 = @3[39] */
   w04 = wr03[39];
-  /* #207: @7 = @6[234:240] */
-  wr07 = wr06+234;
-  /* #208: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #207: @7 = @6[312:320] */
+  wr07 = wr06+312;
+  /* #208: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13750,16 +13701,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #209: output[0][39] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1482);
   /* #210: @2 = @1[40] */
   w02 = wr01[40];
   /* #211: @4 = @3[40] */
   w04 = wr03[40];
-  /* #212: @7 = @6[240:246] */
-  wr07 = wr06+240;
-  /* #213: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #212: @7 = @6[320:328] */
+  wr07 = wr06+320;
+  /* #213: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13771,16 +13722,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #214: output[0][40] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1520);
   /* #215: @2 = @1[41] */
   w02 = wr01[41];
   /* #216: @4 = @3[41] */
   w04 = wr03[41];
-  /* #217: @7 = @6[246:252] */
-  wr07 = wr06+246;
-  /* #218: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #217: @7 = @6[328:336] */
+  wr07 = wr06+328;
+  /* #218: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13792,16 +13743,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #219: output[0][41] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1558);
   /* #220: @2 = @1[42] */
   w02 = wr01[42];
   /* #221: @4 = @3[42] */
   w04 = wr03[42];
-  /* #222: @7 = @6[252:258] */
-  wr07 = wr06+252;
-  /* #223: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #222: @7 = @6[336:344] */
+  wr07 = wr06+336;
+  /* #223: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13813,16 +13764,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #224: output[0][42] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1596);
   /* #225: @2 = @1[43] */
   w02 = wr01[43];
   /* #226: @4 = @3[43] */
   w04 = wr03[43];
-  /* #227: @7 = @6[258:264] */
-  wr07 = wr06+258;
-  /* #228: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #227: @7 = @6[344:352] */
+  wr07 = wr06+344;
+  /* #228: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13834,16 +13785,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #229: output[0][43] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1634);
   /* #230: @2 = @1[44] */
   w02 = wr01[44];
   /* #231: @4 = @3[44] */
   w04 = wr03[44];
-  /* #232: @7 = @6[264:270] */
-  wr07 = wr06+264;
-  /* #233: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #232: @7 = @6[352:360] */
+  wr07 = wr06+352;
+  /* #233: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13855,16 +13806,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #234: output[0][44] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1672);
   /* #235: @2 = @1[45] */
   w02 = wr01[45];
   /* #236: @4 = @3[45] */
   w04 = wr03[45];
-  /* #237: @7 = @6[270:276] */
-  wr07 = wr06+270;
-  /* #238: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #237: @7 = @6[360:368] */
+  wr07 = wr06+360;
+  /* #238: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13876,16 +13827,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #239: output[0][45] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1710);
   /* #240: @2 = @1[46] */
   w02 = wr01[46];
   /* #241: @4 = @3[46] */
   w04 = wr03[46];
-  /* #242: @7 = @6[276:282] */
-  wr07 = wr06+276;
-  /* #243: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #242: @7 = @6[368:376] */
+  wr07 = wr06+368;
+  /* #243: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13897,16 +13848,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #244: output[0][46] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1748);
   /* #245: @2 = @1[47] */
   w02 = wr01[47];
   /* #246: @4 = @3[47] */
   w04 = wr03[47];
-  /* #247: @7 = @6[282:288] */
-  wr07 = wr06+282;
-  /* #248: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #247: @7 = @6[376:384] */
+  wr07 = wr06+376;
+  /* #248: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13918,16 +13869,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #249: output[0][47] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1786);
   /* #250: @2 = @1[48] */
   w02 = wr01[48];
   /* #251: @4 = @3[48] */
   w04 = wr03[48];
-  /* #252: @7 = @6[288:294] */
-  wr07 = wr06+288;
-  /* #253: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #252: @7 = @6[384:392] */
+  wr07 = wr06+384;
+  /* #253: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13939,16 +13890,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #254: output[0][48] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1824);
   /* #255: @2 = @1[49] */
   w02 = wr01[49];
   /* #256: @4 = @3[49] */
   w04 = wr03[49];
-  /* #257: @7 = @6[294:300] */
-  wr07 = wr06+294;
-  /* #258: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #257: @7 = @6[392:400] */
+  wr07 = wr06+392;
+  /* #258: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13960,16 +13911,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #259: output[0][49] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1862);
   /* #260: @2 = @1[50] */
   w02 = wr01[50];
   /* #261: @4 = @3[50] */
   w04 = wr03[50];
-  /* #262: @7 = @6[300:306] */
-  wr07 = wr06+300;
-  /* #263: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #262: @7 = @6[400:408] */
+  wr07 = wr06+400;
+  /* #263: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -13981,16 +13932,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #264: output[0][50] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1900);
   /* #265: @2 = @1[51] */
   w02 = wr01[51];
   /* #266: @4 = @3[51] */
   w04 = wr03[51];
-  /* #267: @7 = @6[306:312] */
-  wr07 = wr06+306;
-  /* #268: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #267: @7 = @6[408:416] */
+  wr07 = wr06+408;
+  /* #268: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14002,16 +13953,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #269: output[0][51] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+1938);
   /* #270: @2 = @1[52] */
   w02 = wr01[52];
   /* #271: @4 = @3[52] */
   w04 = wr03[52];
-  /* #272: @7 = @6[312:318] */
-  wr07 = wr06+312;
-  /* #273: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #272: @7 = @6[416:424] */
+  wr07 = wr06+416;
+  /* #273: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14023,16 +13974,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #274: output[0][52] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+1976);
   /* #275: @2 = @1[53] */
   w02 = wr01[53];
   /* #276: @4 = @3[53] */
   w04 = wr03[53];
-  /* #277: @7 = @6[318:324] */
-  wr07 = wr06+318;
-  /* #278: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #277: @7 = @6[424:432] */
+  wr07 = wr06+424;
+  /* #278: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14044,16 +13995,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #279: output[0][53] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2014);
   /* #280: @2 = @1[54] */
   w02 = wr01[54];
   /* #281: @4 = @3[54] */
   w04 = wr03[54];
-  /* #282: @7 = @6[324:330] */
-  wr07 = wr06+324;
-  /* #283: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #282: @7 = @6[432:440] */
+  wr07 = wr06+432;
+  /* #283: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14065,16 +14016,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #284: output[0][54] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2052);
   /* #285: @2 = @1[55] */
   w02 = wr01[55];
   /* #286: @4 = @3[55] */
   w04 = wr03[55];
-  /* #287: @7 = @6[330:336] */
-  wr07 = wr06+330;
-  /* #288: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #287: @7 = @6[440:448] */
+  wr07 = wr06+440;
+  /* #288: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14086,16 +14037,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #289: output[0][55] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2090);
   /* #290: @2 = @1[56] */
   w02 = wr01[56];
   /* #291: @4 = @3[56] */
   w04 = wr03[56];
-  /* #292: @7 = @6[336:342] */
-  wr07 = wr06+336;
-  /* #293: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #292: @7 = @6[448:456] */
+  wr07 = wr06+448;
+  /* #293: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14107,16 +14058,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #294: output[0][56] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2128);
   /* #295: @2 = @1[57] */
   w02 = wr01[57];
   /* #296: @4 = @3[57] */
   w04 = wr03[57];
-  /* #297: @7 = @6[342:348] */
-  wr07 = wr06+342;
-  /* #298: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #297: @7 = @6[456:464] */
+  wr07 = wr06+456;
+  /* #298: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14128,16 +14079,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #299: output[0][57] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2166);
   /* #300: @2 = @1[58] */
   w02 = wr01[58];
   /* #301: @4 = @3[58] */
   w04 = wr03[58];
-  /* #302: @7 = @6[348:354] */
-  wr07 = wr06+348;
-  /* #303: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #302: @7 = @6[464:472] */
+  wr07 = wr06+464;
+  /* #303: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14149,16 +14100,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #304: output[0][58] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2204);
   /* #305: @2 = @1[59] */
   w02 = wr01[59];
   /* #306: @4 = @3[59] */
   w04 = wr03[59];
-  /* #307: @7 = @6[354:360] */
-  wr07 = wr06+354;
-  /* #308: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #307: @7 = @6[472:480] */
+  wr07 = wr06+472;
+  /* #308: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14170,16 +14121,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #309: output[0][59] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2242);
   /* #310: @2 = @1[60] */
   w02 = wr01[60];
   /* #311: @4 = @3[60] */
   w04 = wr03[60];
-  /* #312: @7 = @6[360:366] */
-  wr07 = wr06+360;
-  /* #313: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #312: @7 = @6[480:488] */
+  wr07 = wr06+480;
+  /* #313: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14191,16 +14142,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #314: output[0][60] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2280);
   /* #315: @2 = @1[61] */
   w02 = wr01[61];
   /* #316: @4 = @3[61] */
   w04 = wr03[61];
-  /* #317: @7 = @6[366:372] */
-  wr07 = wr06+366;
-  /* #318: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #317: @7 = @6[488:496] */
+  wr07 = wr06+488;
+  /* #318: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14212,16 +14163,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #319: output[0][61] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2318);
   /* #320: @2 = @1[62] */
   w02 = wr01[62];
   /* #321: @4 = @3[62] */
   w04 = wr03[62];
-  /* #322: @7 = @6[372:378] */
-  wr07 = wr06+372;
-  /* #323: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #322: @7 = @6[496:504] */
+  wr07 = wr06+496;
+  /* #323: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14233,16 +14184,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #324: output[0][62] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2356);
   /* #325: @2 = @1[63] */
   w02 = wr01[63];
   /* #326: @4 = @3[63] */
   w04 = wr03[63];
-  /* #327: @7 = @6[378:384] */
-  wr07 = wr06+378;
-  /* #328: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #327: @7 = @6[504:512] */
+  wr07 = wr06+504;
+  /* #328: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14254,16 +14205,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #329: output[0][63] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2394);
   /* #330: @2 = @1[64] */
   w02 = wr01[64];
   /* #331: @4 = @3[64] */
   w04 = wr03[64];
-  /* #332: @7 = @6[384:390] */
-  wr07 = wr06+384;
-  /* #333: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #332: @7 = @6[512:520] */
+  wr07 = wr06+512;
+  /* #333: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14275,16 +14226,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #334: output[0][64] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2432);
   /* #335: @2 = @1[65] */
   w02 = wr01[65];
   /* #336: @4 = @3[65] */
   w04 = wr03[65];
-  /* #337: @7 = @6[390:396] */
-  wr07 = wr06+390;
-  /* #338: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #337: @7 = @6[520:528] */
+  wr07 = wr06+520;
+  /* #338: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14296,16 +14247,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #339: output[0][65] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2470);
   /* #340: @2 = @1[66] */
   w02 = wr01[66];
   /* #341: @4 = @3[66] */
   w04 = wr03[66];
-  /* #342: @7 = @6[396:402] */
-  wr07 = wr06+396;
-  /* #343: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #342: @7 = @6[528:536] */
+  wr07 = wr06+528;
+  /* #343: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14317,16 +14268,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #344: output[0][66] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2508);
   /* #345: @2 = @1[67] */
   w02 = wr01[67];
   /* #346: @4 = @3[67] */
   w04 = wr03[67];
-  /* #347: @7 = @6[402:408] */
-  wr07 = wr06+402;
-  /* #348: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #347: @7 = @6[536:544] */
+  wr07 = wr06+536;
+  /* #348: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14338,16 +14289,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #349: output[0][67] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2546);
   /* #350: @2 = @1[68] */
   w02 = wr01[68];
   /* #351: @4 = @3[68] */
   w04 = wr03[68];
-  /* #352: @7 = @6[408:414] */
-  wr07 = wr06+408;
-  /* #353: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #352: @7 = @6[544:552] */
+  wr07 = wr06+544;
+  /* #353: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14359,16 +14310,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #354: output[0][68] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2584);
   /* #355: @2 = @1[69] */
   w02 = wr01[69];
   /* #356: @4 = @3[69] */
   w04 = wr03[69];
-  /* #357: @7 = @6[414:420] */
-  wr07 = wr06+414;
-  /* #358: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #357: @7 = @6[552:560] */
+  wr07 = wr06+552;
+  /* #358: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14380,16 +14331,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #359: output[0][69] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2622);
   /* #360: @2 = @1[70] */
   w02 = wr01[70];
   /* #361: @4 = @3[70] */
   w04 = wr03[70];
-  /* #362: @7 = @6[420:426] */
-  wr07 = wr06+420;
-  /* #363: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #362: @7 = @6[560:568] */
+  wr07 = wr06+560;
+  /* #363: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14401,16 +14352,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #364: output[0][70] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2660);
   /* #365: @2 = @1[71] */
   w02 = wr01[71];
   /* #366: @4 = @3[71] */
   w04 = wr03[71];
-  /* #367: @7 = @6[426:432] */
-  wr07 = wr06+426;
-  /* #368: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #367: @7 = @6[568:576] */
+  wr07 = wr06+568;
+  /* #368: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14422,16 +14373,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #369: output[0][71] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2698);
   /* #370: @2 = @1[72] */
   w02 = wr01[72];
   /* #371: @4 = @3[72] */
   w04 = wr03[72];
-  /* #372: @7 = @6[432:438] */
-  wr07 = wr06+432;
-  /* #373: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #372: @7 = @6[576:584] */
+  wr07 = wr06+576;
+  /* #373: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14443,16 +14394,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #374: output[0][72] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2736);
   /* #375: @2 = @1[73] */
   w02 = wr01[73];
   /* #376: @4 = @3[73] */
   w04 = wr03[73];
-  /* #377: @7 = @6[438:444] */
-  wr07 = wr06+438;
-  /* #378: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #377: @7 = @6[584:592] */
+  wr07 = wr06+584;
+  /* #378: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14464,16 +14415,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #379: output[0][73] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2774);
   /* #380: @2 = @1[74] */
   w02 = wr01[74];
   /* #381: @4 = @3[74] */
   w04 = wr03[74];
-  /* #382: @7 = @6[444:450] */
-  wr07 = wr06+444;
-  /* #383: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #382: @7 = @6[592:600] */
+  wr07 = wr06+592;
+  /* #383: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14485,16 +14436,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #384: output[0][74] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2812);
   /* #385: @2 = @1[75] */
   w02 = wr01[75];
   /* #386: @4 = @3[75] */
   w04 = wr03[75];
-  /* #387: @7 = @6[450:456] */
-  wr07 = wr06+450;
-  /* #388: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #387: @7 = @6[600:608] */
+  wr07 = wr06+600;
+  /* #388: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14506,16 +14457,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #389: output[0][75] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2850);
   /* #390: @2 = @1[76] */
   w02 = wr01[76];
   /* #391: @4 = @3[76] */
   w04 = wr03[76];
-  /* #392: @7 = @6[456:462] */
-  wr07 = wr06+456;
-  /* #393: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #392: @7 = @6[608:616] */
+  wr07 = wr06+608;
+  /* #393: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14527,16 +14478,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #394: output[0][76] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2888);
   /* #395: @2 = @1[77] */
   w02 = wr01[77];
   /* #396: @4 = @3[77] */
   w04 = wr03[77];
-  /* #397: @7 = @6[462:468] */
-  wr07 = wr06+462;
-  /* #398: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #397: @7 = @6[616:624] */
+  wr07 = wr06+616;
+  /* #398: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14548,16 +14499,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #399: output[0][77] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+2926);
   /* #400: @2 = @1[78] */
   w02 = wr01[78];
   /* #401: @4 = @3[78] */
   w04 = wr03[78];
-  /* #402: @7 = @6[468:474] */
-  wr07 = wr06+468;
-  /* #403: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #402: @7 = @6[624:632] */
+  wr07 = wr06+624;
+  /* #403: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14569,16 +14520,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #404: output[0][78] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+2964);
   /* #405: @2 = @1[79] */
   w02 = wr01[79];
   /* #406: @4 = @3[79] */
   w04 = wr03[79];
-  /* #407: @7 = @6[474:480] */
-  wr07 = wr06+474;
-  /* #408: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #407: @7 = @6[632:640] */
+  wr07 = wr06+632;
+  /* #408: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14590,16 +14541,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #409: output[0][79] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3002);
   /* #410: @2 = @1[80] */
   w02 = wr01[80];
   /* #411: @4 = @3[80] */
   w04 = wr03[80];
-  /* #412: @7 = @6[480:486] */
-  wr07 = wr06+480;
-  /* #413: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #412: @7 = @6[640:648] */
+  wr07 = wr06+640;
+  /* #413: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14611,16 +14562,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #414: output[0][80] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3040);
   /* #415: @2 = @1[81] */
   w02 = wr01[81];
   /* #416: @4 = @3[81] */
   w04 = wr03[81];
-  /* #417: @7 = @6[486:492] */
-  wr07 = wr06+486;
-  /* #418: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #417: @7 = @6[648:656] */
+  wr07 = wr06+648;
+  /* #418: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14632,16 +14583,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #419: output[0][81] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3078);
   /* #420: @2 = @1[82] */
   w02 = wr01[82];
   /* #421: @4 = @3[82] */
   w04 = wr03[82];
-  /* #422: @7 = @6[492:498] */
-  wr07 = wr06+492;
-  /* #423: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #422: @7 = @6[656:664] */
+  wr07 = wr06+656;
+  /* #423: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14653,16 +14604,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #424: output[0][82] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3116);
   /* #425: @2 = @1[83] */
   w02 = wr01[83];
   /* #426: @4 = @3[83] */
   w04 = wr03[83];
-  /* #427: @7 = @6[498:504] */
-  wr07 = wr06+498;
-  /* #428: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #427: @7 = @6[664:672] */
+  wr07 = wr06+664;
+  /* #428: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14674,16 +14625,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #429: output[0][83] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3154);
   /* #430: @2 = @1[84] */
   w02 = wr01[84];
   /* #431: @4 = @3[84] */
   w04 = wr03[84];
-  /* #432: @7 = @6[504:510] */
-  wr07 = wr06+504;
-  /* #433: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #432: @7 = @6[672:680] */
+  wr07 = wr06+672;
+  /* #433: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14695,16 +14646,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #434: output[0][84] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3192);
   /* #435: @2 = @1[85] */
   w02 = wr01[85];
   /* #436: @4 = @3[85] */
   w04 = wr03[85];
-  /* #437: @7 = @6[510:516] */
-  wr07 = wr06+510;
-  /* #438: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #437: @7 = @6[680:688] */
+  wr07 = wr06+680;
+  /* #438: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14716,16 +14667,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #439: output[0][85] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3230);
   /* #440: @2 = @1[86] */
   w02 = wr01[86];
   /* #441: @4 = @3[86] */
   w04 = wr03[86];
-  /* #442: @7 = @6[516:522] */
-  wr07 = wr06+516;
-  /* #443: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #442: @7 = @6[688:696] */
+  wr07 = wr06+688;
+  /* #443: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14737,16 +14688,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #444: output[0][86] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3268);
   /* #445: @2 = @1[87] */
   w02 = wr01[87];
   /* #446: @4 = @3[87] */
   w04 = wr03[87];
-  /* #447: @7 = @6[522:528] */
-  wr07 = wr06+522;
-  /* #448: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #447: @7 = @6[696:704] */
+  wr07 = wr06+696;
+  /* #448: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14758,16 +14709,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #449: output[0][87] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3306);
   /* #450: @2 = @1[88] */
   w02 = wr01[88];
   /* #451: @4 = @3[88] */
   w04 = wr03[88];
-  /* #452: @7 = @6[528:534] */
-  wr07 = wr06+528;
-  /* #453: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #452: @7 = @6[704:712] */
+  wr07 = wr06+704;
+  /* #453: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14779,16 +14730,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #454: output[0][88] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3344);
   /* #455: @2 = @1[89] */
   w02 = wr01[89];
   /* #456: @4 = @3[89] */
   w04 = wr03[89];
-  /* #457: @7 = @6[534:540] */
-  wr07 = wr06+534;
-  /* #458: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #457: @7 = @6[712:720] */
+  wr07 = wr06+712;
+  /* #458: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14800,16 +14751,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #459: output[0][89] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3382);
   /* #460: @2 = @1[90] */
   w02 = wr01[90];
   /* #461: @4 = @3[90] */
   w04 = wr03[90];
-  /* #462: @7 = @6[540:546] */
-  wr07 = wr06+540;
-  /* #463: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #462: @7 = @6[720:728] */
+  wr07 = wr06+720;
+  /* #463: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14821,16 +14772,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #464: output[0][90] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3420);
   /* #465: @2 = @1[91] */
   w02 = wr01[91];
   /* #466: @4 = @3[91] */
   w04 = wr03[91];
-  /* #467: @7 = @6[546:552] */
-  wr07 = wr06+546;
-  /* #468: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #467: @7 = @6[728:736] */
+  wr07 = wr06+728;
+  /* #468: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14842,16 +14793,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #469: output[0][91] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3458);
   /* #470: @2 = @1[92] */
   w02 = wr01[92];
   /* #471: @4 = @3[92] */
   w04 = wr03[92];
-  /* #472: @7 = @6[552:558] */
-  wr07 = wr06+552;
-  /* #473: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #472: @7 = @6[736:744] */
+  wr07 = wr06+736;
+  /* #473: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14863,16 +14814,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #474: output[0][92] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3496);
   /* #475: @2 = @1[93] */
   w02 = wr01[93];
   /* #476: @4 = @3[93] */
   w04 = wr03[93];
-  /* #477: @7 = @6[558:564] */
-  wr07 = wr06+558;
-  /* #478: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #477: @7 = @6[744:752] */
+  wr07 = wr06+744;
+  /* #478: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14884,16 +14835,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #479: output[0][93] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3534);
   /* #480: @2 = @1[94] */
   w02 = wr01[94];
   /* #481: @4 = @3[94] */
   w04 = wr03[94];
-  /* #482: @7 = @6[564:570] */
-  wr07 = wr06+564;
-  /* #483: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #482: @7 = @6[752:760] */
+  wr07 = wr06+752;
+  /* #483: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14905,16 +14856,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #484: output[0][94] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3572);
   /* #485: @2 = @1[95] */
   w02 = wr01[95];
   /* #486: @4 = @3[95] */
   w04 = wr03[95];
-  /* #487: @7 = @6[570:576] */
-  wr07 = wr06+570;
-  /* #488: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #487: @7 = @6[760:768] */
+  wr07 = wr06+760;
+  /* #488: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14926,16 +14877,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #489: output[0][95] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3610);
   /* #490: @2 = @1[96] */
   w02 = wr01[96];
   /* #491: @4 = @3[96] */
   w04 = wr03[96];
-  /* #492: @7 = @6[576:582] */
-  wr07 = wr06+576;
-  /* #493: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #492: @7 = @6[768:776] */
+  wr07 = wr06+768;
+  /* #493: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14947,16 +14898,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #494: output[0][96] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3648);
   /* #495: @2 = @1[97] */
   w02 = wr01[97];
   /* #496: @4 = @3[97] */
   w04 = wr03[97];
-  /* #497: @7 = @6[582:588] */
-  wr07 = wr06+582;
-  /* #498: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #497: @7 = @6[776:784] */
+  wr07 = wr06+776;
+  /* #498: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14968,16 +14919,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #499: output[0][97] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3686);
   /* #500: @2 = @1[98] */
   w02 = wr01[98];
   /* #501: @4 = @3[98] */
   w04 = wr03[98];
-  /* #502: @7 = @6[588:594] */
-  wr07 = wr06+588;
-  /* #503: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #502: @7 = @6[784:792] */
+  wr07 = wr06+784;
+  /* #503: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -14989,16 +14940,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #504: output[0][98] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3724);
   /* #505: @2 = @1[99] */
   w02 = wr01[99];
   /* #506: @4 = @3[99] */
   w04 = wr03[99];
-  /* #507: @7 = @6[594:600] */
-  wr07 = wr06+594;
-  /* #508: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #507: @7 = @6[792:800] */
+  wr07 = wr06+792;
+  /* #508: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15010,16 +14961,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #509: output[0][99] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3762);
   /* #510: @2 = @1[100] */
   w02 = wr01[100];
   /* #511: @4 = @3[100] */
   w04 = wr03[100];
-  /* #512: @7 = @6[600:606] */
-  wr07 = wr06+600;
-  /* #513: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #512: @7 = @6[800:808] */
+  wr07 = wr06+800;
+  /* #513: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15031,16 +14982,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #514: output[0][100] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3800);
   /* #515: @2 = @1[101] */
   w02 = wr01[101];
   /* #516: @4 = @3[101] */
   w04 = wr03[101];
-  /* #517: @7 = @6[606:612] */
-  wr07 = wr06+606;
-  /* #518: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #517: @7 = @6[808:816] */
+  wr07 = wr06+808;
+  /* #518: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15052,16 +15003,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #519: output[0][101] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3838);
   /* #520: @2 = @1[102] */
   w02 = wr01[102];
   /* #521: @4 = @3[102] */
   w04 = wr03[102];
-  /* #522: @7 = @6[612:618] */
-  wr07 = wr06+612;
-  /* #523: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #522: @7 = @6[816:824] */
+  wr07 = wr06+816;
+  /* #523: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15073,16 +15024,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #524: output[0][102] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3876);
   /* #525: @2 = @1[103] */
   w02 = wr01[103];
   /* #526: @4 = @3[103] */
   w04 = wr03[103];
-  /* #527: @7 = @6[618:624] */
-  wr07 = wr06+618;
-  /* #528: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #527: @7 = @6[824:832] */
+  wr07 = wr06+824;
+  /* #528: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15094,16 +15045,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #529: output[0][103] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3914);
   /* #530: @2 = @1[104] */
   w02 = wr01[104];
   /* #531: @4 = @3[104] */
   w04 = wr03[104];
-  /* #532: @7 = @6[624:630] */
-  wr07 = wr06+624;
-  /* #533: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #532: @7 = @6[832:840] */
+  wr07 = wr06+832;
+  /* #533: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15115,16 +15066,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #534: output[0][104] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+3952);
   /* #535: @2 = @1[105] */
   w02 = wr01[105];
   /* #536: @4 = @3[105] */
   w04 = wr03[105];
-  /* #537: @7 = @6[630:636] */
-  wr07 = wr06+630;
-  /* #538: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #537: @7 = @6[840:848] */
+  wr07 = wr06+840;
+  /* #538: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15136,16 +15087,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #539: output[0][105] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+3990);
   /* #540: @2 = @1[106] */
   w02 = wr01[106];
   /* #541: @4 = @3[106] */
   w04 = wr03[106];
-  /* #542: @7 = @6[636:642] */
-  wr07 = wr06+636;
-  /* #543: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #542: @7 = @6[848:856] */
+  wr07 = wr06+848;
+  /* #543: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15157,16 +15108,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #544: output[0][106] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4028);
   /* #545: @2 = @1[107] */
   w02 = wr01[107];
   /* #546: @4 = @3[107] */
   w04 = wr03[107];
-  /* #547: @7 = @6[642:648] */
-  wr07 = wr06+642;
-  /* #548: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #547: @7 = @6[856:864] */
+  wr07 = wr06+856;
+  /* #548: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15178,16 +15129,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #549: output[0][107] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4066);
   /* #550: @2 = @1[108] */
   w02 = wr01[108];
   /* #551: @4 = @3[108] */
   w04 = wr03[108];
-  /* #552: @7 = @6[648:654] */
-  wr07 = wr06+648;
-  /* #553: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #552: @7 = @6[864:872] */
+  wr07 = wr06+864;
+  /* #553: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15199,16 +15150,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #554: output[0][108] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4104);
   /* #555: @2 = @1[109] */
   w02 = wr01[109];
   /* #556: @4 = @3[109] */
   w04 = wr03[109];
-  /* #557: @7 = @6[654:660] */
-  wr07 = wr06+654;
-  /* #558: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #557: @7 = @6[872:880] */
+  wr07 = wr06+872;
+  /* #558: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15220,16 +15171,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #559: output[0][109] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4142);
   /* #560: @2 = @1[110] */
   w02 = wr01[110];
   /* #561: @4 = @3[110] */
   w04 = wr03[110];
-  /* #562: @7 = @6[660:666] */
-  wr07 = wr06+660;
-  /* #563: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #562: @7 = @6[880:888] */
+  wr07 = wr06+880;
+  /* #563: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15241,16 +15192,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #564: output[0][110] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4180);
   /* #565: @2 = @1[111] */
   w02 = wr01[111];
   /* #566: @4 = @3[111] */
   w04 = wr03[111];
-  /* #567: @7 = @6[666:672] */
-  wr07 = wr06+666;
-  /* #568: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #567: @7 = @6[888:896] */
+  wr07 = wr06+888;
+  /* #568: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15262,16 +15213,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #569: output[0][111] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4218);
   /* #570: @2 = @1[112] */
   w02 = wr01[112];
   /* #571: @4 = @3[112] */
   w04 = wr03[112];
-  /* #572: @7 = @6[672:678] */
-  wr07 = wr06+672;
-  /* #573: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #572: @7 = @6[896:904] */
+  wr07 = wr06+896;
+  /* #573: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15283,16 +15234,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #574: output[0][112] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4256);
   /* #575: @2 = @1[113] */
   w02 = wr01[113];
   /* #576: @4 = @3[113] */
   w04 = wr03[113];
-  /* #577: @7 = @6[678:684] */
-  wr07 = wr06+678;
-  /* #578: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #577: @7 = @6[904:912] */
+  wr07 = wr06+904;
+  /* #578: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15304,16 +15255,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #579: output[0][113] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4294);
   /* #580: @2 = @1[114] */
   w02 = wr01[114];
   /* #581: @4 = @3[114] */
   w04 = wr03[114];
-  /* #582: @7 = @6[684:690] */
-  wr07 = wr06+684;
-  /* #583: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #582: @7 = @6[912:920] */
+  wr07 = wr06+912;
+  /* #583: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15325,16 +15276,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #584: output[0][114] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4332);
   /* #585: @2 = @1[115] */
   w02 = wr01[115];
   /* #586: @4 = @3[115] */
   w04 = wr03[115];
-  /* #587: @7 = @6[690:696] */
-  wr07 = wr06+690;
-  /* #588: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #587: @7 = @6[920:928] */
+  wr07 = wr06+920;
+  /* #588: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15346,16 +15297,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #589: output[0][115] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4370);
   /* #590: @2 = @1[116] */
   w02 = wr01[116];
   /* #591: @4 = @3[116] */
   w04 = wr03[116];
-  /* #592: @7 = @6[696:702] */
-  wr07 = wr06+696;
-  /* #593: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #592: @7 = @6[928:936] */
+  wr07 = wr06+928;
+  /* #593: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15367,16 +15318,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #594: output[0][116] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4408);
   /* #595: @2 = @1[117] */
   w02 = wr01[117];
   /* #596: @4 = @3[117] */
   w04 = wr03[117];
-  /* #597: @7 = @6[702:708] */
-  wr07 = wr06+702;
-  /* #598: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #597: @7 = @6[936:944] */
+  wr07 = wr06+936;
+  /* #598: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15388,16 +15339,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #599: output[0][117] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4446);
   /* #600: @2 = @1[118] */
   w02 = wr01[118];
   /* #601: @4 = @3[118] */
   w04 = wr03[118];
-  /* #602: @7 = @6[708:714] */
-  wr07 = wr06+708;
-  /* #603: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #602: @7 = @6[944:952] */
+  wr07 = wr06+944;
+  /* #603: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15409,16 +15360,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #604: output[0][118] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4484);
   /* #605: @2 = @1[119] */
   w02 = wr01[119];
   /* #606: @4 = @3[119] */
   w04 = wr03[119];
-  /* #607: @7 = @6[714:720] */
-  wr07 = wr06+714;
-  /* #608: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #607: @7 = @6[952:960] */
+  wr07 = wr06+952;
+  /* #608: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15430,16 +15381,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #609: output[0][119] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4522);
   /* #610: @2 = @1[120] */
   w02 = wr01[120];
   /* #611: @4 = @3[120] */
   w04 = wr03[120];
-  /* #612: @7 = @6[720:726] */
-  wr07 = wr06+720;
-  /* #613: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #612: @7 = @6[960:968] */
+  wr07 = wr06+960;
+  /* #613: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15451,16 +15402,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #614: output[0][120] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4560);
   /* #615: @2 = @1[121] */
   w02 = wr01[121];
   /* #616: @4 = @3[121] */
   w04 = wr03[121];
-  /* #617: @7 = @6[726:732] */
-  wr07 = wr06+726;
-  /* #618: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #617: @7 = @6[968:976] */
+  wr07 = wr06+968;
+  /* #618: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15472,16 +15423,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #619: output[0][121] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4598);
   /* #620: @2 = @1[122] */
   w02 = wr01[122];
   /* #621: @4 = @3[122] */
   w04 = wr03[122];
-  /* #622: @7 = @6[732:738] */
-  wr07 = wr06+732;
-  /* #623: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #622: @7 = @6[976:984] */
+  wr07 = wr06+976;
+  /* #623: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15493,16 +15444,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #624: output[0][122] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4636);
   /* #625: @2 = @1[123] */
   w02 = wr01[123];
   /* #626: @4 = @3[123] */
   w04 = wr03[123];
-  /* #627: @7 = @6[738:744] */
-  wr07 = wr06+738;
-  /* #628: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #627: @7 = @6[984:992] */
+  wr07 = wr06+984;
+  /* #628: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15514,16 +15465,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #629: output[0][123] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4674);
   /* #630: @2 = @1[124] */
   w02 = wr01[124];
   /* #631: @4 = @3[124] */
   w04 = wr03[124];
-  /* #632: @7 = @6[744:750] */
-  wr07 = wr06+744;
-  /* #633: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #632: @7 = @6[992:1000] */
+  wr07 = wr06+992;
+  /* #633: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15535,16 +15486,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #634: output[0][124] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4712);
   /* #635: @2 = @1[125] */
   w02 = wr01[125];
   /* #636: @4 = @3[125] */
   w04 = wr03[125];
-  /* #637: @7 = @6[750:756] */
-  wr07 = wr06+750;
-  /* #638: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #637: @7 = @6[1000:1008] */
+  wr07 = wr06+1000;
+  /* #638: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15556,16 +15507,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #639: output[0][125] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4750);
   /* #640: @2 = @1[126] */
   w02 = wr01[126];
   /* #641: @4 = @3[126] */
   w04 = wr03[126];
-  /* #642: @7 = @6[756:762] */
-  wr07 = wr06+756;
-  /* #643: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #642: @7 = @6[1008:1016] */
+  wr07 = wr06+1008;
+  /* #643: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15577,16 +15528,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #644: output[0][126] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4788);
   /* #645: @2 = @1[127] */
   w02 = wr01[127];
   /* #646: @4 = @3[127] */
   w04 = wr03[127];
-  /* #647: @7 = @6[762:768] */
-  wr07 = wr06+762;
-  /* #648: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #647: @7 = @6[1016:1024] */
+  wr07 = wr06+1016;
+  /* #648: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15598,16 +15549,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #649: output[0][127] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4826);
   /* #650: @2 = @1[128] */
   w02 = wr01[128];
   /* #651: @4 = @3[128] */
   w04 = wr03[128];
-  /* #652: @7 = @6[768:774] */
-  wr07 = wr06+768;
-  /* #653: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #652: @7 = @6[1024:1032] */
+  wr07 = wr06+1024;
+  /* #653: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15619,16 +15570,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #654: output[0][128] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4864);
   /* #655: @2 = @1[129] */
   w02 = wr01[129];
   /* #656: @4 = @3[129] */
   w04 = wr03[129];
-  /* #657: @7 = @6[774:780] */
-  wr07 = wr06+774;
-  /* #658: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #657: @7 = @6[1032:1040] */
+  wr07 = wr06+1032;
+  /* #658: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15640,16 +15591,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #659: output[0][129] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4902);
   /* #660: @2 = @1[130] */
   w02 = wr01[130];
   /* #661: @4 = @3[130] */
   w04 = wr03[130];
-  /* #662: @7 = @6[780:786] */
-  wr07 = wr06+780;
-  /* #663: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #662: @7 = @6[1040:1048] */
+  wr07 = wr06+1040;
+  /* #663: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15661,16 +15612,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #664: output[0][130] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+4940);
   /* #665: @2 = @1[131] */
   w02 = wr01[131];
   /* #666: @4 = @3[131] */
   w04 = wr03[131];
-  /* #667: @7 = @6[786:792] */
-  wr07 = wr06+786;
-  /* #668: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #667: @7 = @6[1048:1056] */
+  wr07 = wr06+1048;
+  /* #668: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15682,16 +15633,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #669: output[0][131] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+4978);
   /* #670: @2 = @1[132] */
   w02 = wr01[132];
   /* #671: @4 = @3[132] */
   w04 = wr03[132];
-  /* #672: @7 = @6[792:798] */
-  wr07 = wr06+792;
-  /* #673: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #672: @7 = @6[1056:1064] */
+  wr07 = wr06+1056;
+  /* #673: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15703,16 +15654,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #674: output[0][132] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5016);
   /* #675: @2 = @1[133] */
   w02 = wr01[133];
   /* #676: @4 = @3[133] */
   w04 = wr03[133];
-  /* #677: @7 = @6[798:804] */
-  wr07 = wr06+798;
-  /* #678: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #677: @7 = @6[1064:1072] */
+  wr07 = wr06+1064;
+  /* #678: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15724,16 +15675,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #679: output[0][133] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5054);
   /* #680: @2 = @1[134] */
   w02 = wr01[134];
   /* #681: @4 = @3[134] */
   w04 = wr03[134];
-  /* #682: @7 = @6[804:810] */
-  wr07 = wr06+804;
-  /* #683: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #682: @7 = @6[1072:1080] */
+  wr07 = wr06+1072;
+  /* #683: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15745,16 +15696,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #684: output[0][134] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5092);
   /* #685: @2 = @1[135] */
   w02 = wr01[135];
   /* #686: @4 = @3[135] */
   w04 = wr03[135];
-  /* #687: @7 = @6[810:816] */
-  wr07 = wr06+810;
-  /* #688: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #687: @7 = @6[1080:1088] */
+  wr07 = wr06+1080;
+  /* #688: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15766,16 +15717,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #689: output[0][135] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5130);
   /* #690: @2 = @1[136] */
   w02 = wr01[136];
   /* #691: @4 = @3[136] */
   w04 = wr03[136];
-  /* #692: @7 = @6[816:822] */
-  wr07 = wr06+816;
-  /* #693: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #692: @7 = @6[1088:1096] */
+  wr07 = wr06+1088;
+  /* #693: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15787,16 +15738,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #694: output[0][136] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5168);
   /* #695: @2 = @1[137] */
   w02 = wr01[137];
   /* #696: @4 = @3[137] */
   w04 = wr03[137];
-  /* #697: @7 = @6[822:828] */
-  wr07 = wr06+822;
-  /* #698: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #697: @7 = @6[1096:1104] */
+  wr07 = wr06+1096;
+  /* #698: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15808,16 +15759,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #699: output[0][137] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5206);
   /* #700: @2 = @1[138] */
   w02 = wr01[138];
   /* #701: @4 = @3[138] */
   w04 = wr03[138];
-  /* #702: @7 = @6[828:834] */
-  wr07 = wr06+828;
-  /* #703: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #702: @7 = @6[1104:1112] */
+  wr07 = wr06+1104;
+  /* #703: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15829,16 +15780,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #704: output[0][138] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5244);
   /* #705: @2 = @1[139] */
   w02 = wr01[139];
   /* #706: @4 = @3[139] */
   w04 = wr03[139];
-  /* #707: @7 = @6[834:840] */
-  wr07 = wr06+834;
-  /* #708: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #707: @7 = @6[1112:1120] */
+  wr07 = wr06+1112;
+  /* #708: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15850,16 +15801,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #709: output[0][139] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5282);
   /* #710: @2 = @1[140] */
   w02 = wr01[140];
   /* #711: @4 = @3[140] */
   w04 = wr03[140];
-  /* #712: @7 = @6[840:846] */
-  wr07 = wr06+840;
-  /* #713: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #712: @7 = @6[1120:1128] */
+  wr07 = wr06+1120;
+  /* #713: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15871,16 +15822,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #714: output[0][140] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5320);
   /* #715: @2 = @1[141] */
   w02 = wr01[141];
   /* #716: @4 = @3[141] */
   w04 = wr03[141];
-  /* #717: @7 = @6[846:852] */
-  wr07 = wr06+846;
-  /* #718: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #717: @7 = @6[1128:1136] */
+  wr07 = wr06+1128;
+  /* #718: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15892,16 +15843,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #719: output[0][141] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5358);
   /* #720: @2 = @1[142] */
   w02 = wr01[142];
   /* #721: @4 = @3[142] */
   w04 = wr03[142];
-  /* #722: @7 = @6[852:858] */
-  wr07 = wr06+852;
-  /* #723: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #722: @7 = @6[1136:1144] */
+  wr07 = wr06+1136;
+  /* #723: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15913,16 +15864,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #724: output[0][142] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5396);
   /* #725: @2 = @1[143] */
   w02 = wr01[143];
   /* #726: @4 = @3[143] */
   w04 = wr03[143];
-  /* #727: @7 = @6[858:864] */
-  wr07 = wr06+858;
-  /* #728: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #727: @7 = @6[1144:1152] */
+  wr07 = wr06+1144;
+  /* #728: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15934,16 +15885,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #729: output[0][143] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5434);
   /* #730: @2 = @1[144] */
   w02 = wr01[144];
   /* #731: @4 = @3[144] */
   w04 = wr03[144];
-  /* #732: @7 = @6[864:870] */
-  wr07 = wr06+864;
-  /* #733: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #732: @7 = @6[1152:1160] */
+  wr07 = wr06+1152;
+  /* #733: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15955,16 +15906,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #734: output[0][144] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5472);
   /* #735: @2 = @1[145] */
   w02 = wr01[145];
   /* #736: @4 = @3[145] */
   w04 = wr03[145];
-  /* #737: @7 = @6[870:876] */
-  wr07 = wr06+870;
-  /* #738: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #737: @7 = @6[1160:1168] */
+  wr07 = wr06+1160;
+  /* #738: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15976,16 +15927,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #739: output[0][145] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5510);
   /* #740: @2 = @1[146] */
   w02 = wr01[146];
   /* #741: @4 = @3[146] */
   w04 = wr03[146];
-  /* #742: @7 = @6[876:882] */
-  wr07 = wr06+876;
-  /* #743: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #742: @7 = @6[1168:1176] */
+  wr07 = wr06+1168;
+  /* #743: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -15997,16 +15948,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #744: output[0][146] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5548);
   /* #745: @2 = @1[147] */
   w02 = wr01[147];
   /* #746: @4 = @3[147] */
   w04 = wr03[147];
-  /* #747: @7 = @6[882:888] */
-  wr07 = wr06+882;
-  /* #748: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #747: @7 = @6[1176:1184] */
+  wr07 = wr06+1176;
+  /* #748: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16018,16 +15969,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #749: output[0][147] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5586);
   /* #750: @2 = @1[148] */
   w02 = wr01[148];
   /* #751: @4 = @3[148] */
   w04 = wr03[148];
-  /* #752: @7 = @6[888:894] */
-  wr07 = wr06+888;
-  /* #753: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #752: @7 = @6[1184:1192] */
+  wr07 = wr06+1184;
+  /* #753: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16039,16 +15990,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #754: output[0][148] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5624);
   /* #755: @2 = @1[149] */
   w02 = wr01[149];
   /* #756: @4 = @3[149] */
   w04 = wr03[149];
-  /* #757: @7 = @6[894:900] */
-  wr07 = wr06+894;
-  /* #758: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #757: @7 = @6[1192:1200] */
+  wr07 = wr06+1192;
+  /* #758: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16060,16 +16011,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #759: output[0][149] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5662);
   /* #760: @2 = @1[150] */
   w02 = wr01[150];
   /* #761: @4 = @3[150] */
   w04 = wr03[150];
-  /* #762: @7 = @6[900:906] */
-  wr07 = wr06+900;
-  /* #763: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #762: @7 = @6[1200:1208] */
+  wr07 = wr06+1200;
+  /* #763: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16081,16 +16032,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #764: output[0][150] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5700);
   /* #765: @2 = @1[151] */
   w02 = wr01[151];
   /* #766: @4 = @3[151] */
   w04 = wr03[151];
-  /* #767: @7 = @6[906:912] */
-  wr07 = wr06+906;
-  /* #768: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #767: @7 = @6[1208:1216] */
+  wr07 = wr06+1208;
+  /* #768: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16102,16 +16053,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #769: output[0][151] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5738);
   /* #770: @2 = @1[152] */
   w02 = wr01[152];
   /* #771: @4 = @3[152] */
   w04 = wr03[152];
-  /* #772: @7 = @6[912:918] */
-  wr07 = wr06+912;
-  /* #773: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #772: @7 = @6[1216:1224] */
+  wr07 = wr06+1216;
+  /* #773: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16123,16 +16074,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #774: output[0][152] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5776);
   /* #775: @2 = @1[153] */
   w02 = wr01[153];
   /* #776: @4 = @3[153] */
   w04 = wr03[153];
-  /* #777: @7 = @6[918:924] */
-  wr07 = wr06+918;
-  /* #778: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #777: @7 = @6[1224:1232] */
+  wr07 = wr06+1224;
+  /* #778: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16144,16 +16095,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #779: output[0][153] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5814);
   /* #780: @2 = @1[154] */
   w02 = wr01[154];
   /* #781: @4 = @3[154] */
   w04 = wr03[154];
-  /* #782: @7 = @6[924:930] */
-  wr07 = wr06+924;
-  /* #783: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #782: @7 = @6[1232:1240] */
+  wr07 = wr06+1232;
+  /* #783: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16165,16 +16116,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #784: output[0][154] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5852);
   /* #785: @2 = @1[155] */
   w02 = wr01[155];
   /* #786: @4 = @3[155] */
   w04 = wr03[155];
-  /* #787: @7 = @6[930:936] */
-  wr07 = wr06+930;
-  /* #788: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #787: @7 = @6[1240:1248] */
+  wr07 = wr06+1240;
+  /* #788: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16186,16 +16137,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #789: output[0][155] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5890);
   /* #790: @2 = @1[156] */
   w02 = wr01[156];
   /* #791: @4 = @3[156] */
   w04 = wr03[156];
-  /* #792: @7 = @6[936:942] */
-  wr07 = wr06+936;
-  /* #793: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #792: @7 = @6[1248:1256] */
+  wr07 = wr06+1248;
+  /* #793: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16207,16 +16158,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #794: output[0][156] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+5928);
   /* #795: @2 = @1[157] */
   w02 = wr01[157];
   /* #796: @4 = @3[157] */
   w04 = wr03[157];
-  /* #797: @7 = @6[942:948] */
-  wr07 = wr06+942;
-  /* #798: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #797: @7 = @6[1256:1264] */
+  wr07 = wr06+1256;
+  /* #798: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16228,16 +16179,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #799: output[0][157] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+5966);
   /* #800: @2 = @1[158] */
   w02 = wr01[158];
   /* #801: @4 = @3[158] */
   w04 = wr03[158];
-  /* #802: @7 = @6[948:954] */
-  wr07 = wr06+948;
-  /* #803: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #802: @7 = @6[1264:1272] */
+  wr07 = wr06+1264;
+  /* #803: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16249,16 +16200,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #804: output[0][158] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6004);
   /* #805: @2 = @1[159] */
   w02 = wr01[159];
   /* #806: @4 = @3[159] */
   w04 = wr03[159];
-  /* #807: @7 = @6[954:960] */
-  wr07 = wr06+954;
-  /* #808: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #807: @7 = @6[1272:1280] */
+  wr07 = wr06+1272;
+  /* #808: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16270,16 +16221,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #809: output[0][159] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6042);
   /* #810: @2 = @1[160] */
   w02 = wr01[160];
   /* #811: @4 = @3[160] */
   w04 = wr03[160];
-  /* #812: @7 = @6[960:966] */
-  wr07 = wr06+960;
-  /* #813: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #812: @7 = @6[1280:1288] */
+  wr07 = wr06+1280;
+  /* #813: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16291,16 +16242,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #814: output[0][160] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6080);
   /* #815: @2 = @1[161] */
   w02 = wr01[161];
   /* #816: @4 = @3[161] */
   w04 = wr03[161];
-  /* #817: @7 = @6[966:972] */
-  wr07 = wr06+966;
-  /* #818: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #817: @7 = @6[1288:1296] */
+  wr07 = wr06+1288;
+  /* #818: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16312,16 +16263,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #819: output[0][161] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6118);
   /* #820: @2 = @1[162] */
   w02 = wr01[162];
   /* #821: @4 = @3[162] */
   w04 = wr03[162];
-  /* #822: @7 = @6[972:978] */
-  wr07 = wr06+972;
-  /* #823: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #822: @7 = @6[1296:1304] */
+  wr07 = wr06+1296;
+  /* #823: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16333,16 +16284,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #824: output[0][162] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6156);
   /* #825: @2 = @1[163] */
   w02 = wr01[163];
   /* #826: @4 = @3[163] */
   w04 = wr03[163];
-  /* #827: @7 = @6[978:984] */
-  wr07 = wr06+978;
-  /* #828: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #827: @7 = @6[1304:1312] */
+  wr07 = wr06+1304;
+  /* #828: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16354,16 +16305,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #829: output[0][163] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6194);
   /* #830: @2 = @1[164] */
   w02 = wr01[164];
   /* #831: @4 = @3[164] */
   w04 = wr03[164];
-  /* #832: @7 = @6[984:990] */
-  wr07 = wr06+984;
-  /* #833: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #832: @7 = @6[1312:1320] */
+  wr07 = wr06+1312;
+  /* #833: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16375,16 +16326,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #834: output[0][164] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6232);
   /* #835: @2 = @1[165] */
   w02 = wr01[165];
   /* #836: @4 = @3[165] */
   w04 = wr03[165];
-  /* #837: @7 = @6[990:996] */
-  wr07 = wr06+990;
-  /* #838: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #837: @7 = @6[1320:1328] */
+  wr07 = wr06+1320;
+  /* #838: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16396,16 +16347,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #839: output[0][165] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6270);
   /* #840: @2 = @1[166] */
   w02 = wr01[166];
   /* #841: @4 = @3[166] */
   w04 = wr03[166];
-  /* #842: @7 = @6[996:1002] */
-  wr07 = wr06+996;
-  /* #843: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #842: @7 = @6[1328:1336] */
+  wr07 = wr06+1328;
+  /* #843: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16417,16 +16368,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #844: output[0][166] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6308);
   /* #845: @2 = @1[167] */
   w02 = wr01[167];
   /* #846: @4 = @3[167] */
   w04 = wr03[167];
-  /* #847: @7 = @6[1002:1008] */
-  wr07 = wr06+1002;
-  /* #848: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #847: @7 = @6[1336:1344] */
+  wr07 = wr06+1336;
+  /* #848: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16438,16 +16389,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #849: output[0][167] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6346);
   /* #850: @2 = @1[168] */
   w02 = wr01[168];
   /* #851: @4 = @3[168] */
   w04 = wr03[168];
-  /* #852: @7 = @6[1008:1014] */
-  wr07 = wr06+1008;
-  /* #853: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #852: @7 = @6[1344:1352] */
+  wr07 = wr06+1344;
+  /* #853: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16459,16 +16410,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #854: output[0][168] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6384);
   /* #855: @2 = @1[169] */
   w02 = wr01[169];
   /* #856: @4 = @3[169] */
   w04 = wr03[169];
-  /* #857: @7 = @6[1014:1020] */
-  wr07 = wr06+1014;
-  /* #858: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #857: @7 = @6[1352:1360] */
+  wr07 = wr06+1352;
+  /* #858: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16480,16 +16431,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #859: output[0][169] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6422);
   /* #860: @2 = @1[170] */
   w02 = wr01[170];
   /* #861: @4 = @3[170] */
   w04 = wr03[170];
-  /* #862: @7 = @6[1020:1026] */
-  wr07 = wr06+1020;
-  /* #863: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #862: @7 = @6[1360:1368] */
+  wr07 = wr06+1360;
+  /* #863: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16501,16 +16452,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #864: output[0][170] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6460);
   /* #865: @2 = @1[171] */
   w02 = wr01[171];
   /* #866: @4 = @3[171] */
   w04 = wr03[171];
-  /* #867: @7 = @6[1026:1032] */
-  wr07 = wr06+1026;
-  /* #868: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #867: @7 = @6[1368:1376] */
+  wr07 = wr06+1368;
+  /* #868: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16522,16 +16473,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #869: output[0][171] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6498);
   /* #870: @2 = @1[172] */
   w02 = wr01[172];
   /* #871: @4 = @3[172] */
   w04 = wr03[172];
-  /* #872: @7 = @6[1032:1038] */
-  wr07 = wr06+1032;
-  /* #873: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #872: @7 = @6[1376:1384] */
+  wr07 = wr06+1376;
+  /* #873: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16543,16 +16494,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #874: output[0][172] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6536);
   /* #875: @2 = @1[173] */
   w02 = wr01[173];
   /* #876: @4 = @3[173] */
   w04 = wr03[173];
-  /* #877: @7 = @6[1038:1044] */
-  wr07 = wr06+1038;
-  /* #878: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #877: @7 = @6[1384:1392] */
+  wr07 = wr06+1384;
+  /* #878: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16564,16 +16515,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #879: output[0][173] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6574);
   /* #880: @2 = @1[174] */
   w02 = wr01[174];
   /* #881: @4 = @3[174] */
   w04 = wr03[174];
-  /* #882: @7 = @6[1044:1050] */
-  wr07 = wr06+1044;
-  /* #883: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #882: @7 = @6[1392:1400] */
+  wr07 = wr06+1392;
+  /* #883: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16585,16 +16536,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #884: output[0][174] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6612);
   /* #885: @2 = @1[175] */
   w02 = wr01[175];
   /* #886: @4 = @3[175] */
   w04 = wr03[175];
-  /* #887: @7 = @6[1050:1056] */
-  wr07 = wr06+1050;
-  /* #888: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #887: @7 = @6[1400:1408] */
+  wr07 = wr06+1400;
+  /* #888: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16606,16 +16557,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #889: output[0][175] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6650);
   /* #890: @2 = @1[176] */
   w02 = wr01[176];
   /* #891: @4 = @3[176] */
   w04 = wr03[176];
-  /* #892: @7 = @6[1056:1062] */
-  wr07 = wr06+1056;
-  /* #893: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #892: @7 = @6[1408:1416] */
+  wr07 = wr06+1408;
+  /* #893: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16627,16 +16578,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #894: output[0][176] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6688);
   /* #895: @2 = @1[177] */
   w02 = wr01[177];
   /* #896: @4 = @3[177] */
   w04 = wr03[177];
-  /* #897: @7 = @6[1062:1068] */
-  wr07 = wr06+1062;
-  /* #898: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #897: @7 = @6[1416:1424] */
+  wr07 = wr06+1416;
+  /* #898: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16648,16 +16599,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #899: output[0][177] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6726);
   /* #900: @2 = @1[178] */
   w02 = wr01[178];
   /* #901: @4 = @3[178] */
   w04 = wr03[178];
-  /* #902: @7 = @6[1068:1074] */
-  wr07 = wr06+1068;
-  /* #903: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #902: @7 = @6[1424:1432] */
+  wr07 = wr06+1424;
+  /* #903: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16669,16 +16620,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #904: output[0][178] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6764);
   /* #905: @2 = @1[179] */
   w02 = wr01[179];
   /* #906: @4 = @3[179] */
   w04 = wr03[179];
-  /* #907: @7 = @6[1074:1080] */
-  wr07 = wr06+1074;
-  /* #908: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #907: @7 = @6[1432:1440] */
+  wr07 = wr06+1432;
+  /* #908: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16690,16 +16641,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #909: output[0][179] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6802);
   /* #910: @2 = @1[180] */
   w02 = wr01[180];
   /* #911: @4 = @3[180] */
   w04 = wr03[180];
-  /* #912: @7 = @6[1080:1086] */
-  wr07 = wr06+1080;
-  /* #913: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #912: @7 = @6[1440:1448] */
+  wr07 = wr06+1440;
+  /* #913: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16711,16 +16662,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #914: output[0][180] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6840);
   /* #915: @2 = @1[181] */
   w02 = wr01[181];
   /* #916: @4 = @3[181] */
   w04 = wr03[181];
-  /* #917: @7 = @6[1086:1092] */
-  wr07 = wr06+1086;
-  /* #918: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #917: @7 = @6[1448:1456] */
+  wr07 = wr06+1448;
+  /* #918: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16732,16 +16683,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #919: output[0][181] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6878);
   /* #920: @2 = @1[182] */
   w02 = wr01[182];
   /* #921: @4 = @3[182] */
   w04 = wr03[182];
-  /* #922: @7 = @6[1092:1098] */
-  wr07 = wr06+1092;
-  /* #923: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #922: @7 = @6[1456:1464] */
+  wr07 = wr06+1456;
+  /* #923: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16753,16 +16704,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #924: output[0][182] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6916);
   /* #925: @2 = @1[183] */
   w02 = wr01[183];
   /* #926: @4 = @3[183] */
   w04 = wr03[183];
-  /* #927: @7 = @6[1098:1104] */
-  wr07 = wr06+1098;
-  /* #928: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #927: @7 = @6[1464:1472] */
+  wr07 = wr06+1464;
+  /* #928: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16774,16 +16725,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #929: output[0][183] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+6954);
   /* #930: @2 = @1[184] */
   w02 = wr01[184];
   /* #931: @4 = @3[184] */
   w04 = wr03[184];
-  /* #932: @7 = @6[1104:1110] */
-  wr07 = wr06+1104;
-  /* #933: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #932: @7 = @6[1472:1480] */
+  wr07 = wr06+1472;
+  /* #933: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16795,16 +16746,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #934: output[0][184] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+6992);
   /* #935: @2 = @1[185] */
   w02 = wr01[185];
   /* #936: @4 = @3[185] */
   w04 = wr03[185];
-  /* #937: @7 = @6[1110:1116] */
-  wr07 = wr06+1110;
-  /* #938: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #937: @7 = @6[1480:1488] */
+  wr07 = wr06+1480;
+  /* #938: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16816,16 +16767,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #939: output[0][185] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7030);
   /* #940: @2 = @1[186] */
   w02 = wr01[186];
   /* #941: @4 = @3[186] */
   w04 = wr03[186];
-  /* #942: @7 = @6[1116:1122] */
-  wr07 = wr06+1116;
-  /* #943: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #942: @7 = @6[1488:1496] */
+  wr07 = wr06+1488;
+  /* #943: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16837,16 +16788,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #944: output[0][186] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7068);
   /* #945: @2 = @1[187] */
   w02 = wr01[187];
   /* #946: @4 = @3[187] */
   w04 = wr03[187];
-  /* #947: @7 = @6[1122:1128] */
-  wr07 = wr06+1122;
-  /* #948: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #947: @7 = @6[1496:1504] */
+  wr07 = wr06+1496;
+  /* #948: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16858,16 +16809,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #949: output[0][187] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7106);
   /* #950: @2 = @1[188] */
   w02 = wr01[188];
   /* #951: @4 = @3[188] */
   w04 = wr03[188];
-  /* #952: @7 = @6[1128:1134] */
-  wr07 = wr06+1128;
-  /* #953: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #952: @7 = @6[1504:1512] */
+  wr07 = wr06+1504;
+  /* #953: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16879,16 +16830,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #954: output[0][188] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7144);
   /* #955: @2 = @1[189] */
   w02 = wr01[189];
   /* #956: @4 = @3[189] */
   w04 = wr03[189];
-  /* #957: @7 = @6[1134:1140] */
-  wr07 = wr06+1134;
-  /* #958: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #957: @7 = @6[1512:1520] */
+  wr07 = wr06+1512;
+  /* #958: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16900,16 +16851,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #959: output[0][189] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7182);
   /* #960: @2 = @1[190] */
   w02 = wr01[190];
   /* #961: @4 = @3[190] */
   w04 = wr03[190];
-  /* #962: @7 = @6[1140:1146] */
-  wr07 = wr06+1140;
-  /* #963: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #962: @7 = @6[1520:1528] */
+  wr07 = wr06+1520;
+  /* #963: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16921,16 +16872,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #964: output[0][190] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7220);
   /* #965: @2 = @1[191] */
   w02 = wr01[191];
   /* #966: @4 = @3[191] */
   w04 = wr03[191];
-  /* #967: @7 = @6[1146:1152] */
-  wr07 = wr06+1146;
-  /* #968: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #967: @7 = @6[1528:1536] */
+  wr07 = wr06+1528;
+  /* #968: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16942,16 +16893,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #969: output[0][191] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7258);
   /* #970: @2 = @1[192] */
   w02 = wr01[192];
   /* #971: @4 = @3[192] */
   w04 = wr03[192];
-  /* #972: @7 = @6[1152:1158] */
-  wr07 = wr06+1152;
-  /* #973: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #972: @7 = @6[1536:1544] */
+  wr07 = wr06+1536;
+  /* #973: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16963,16 +16914,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #974: output[0][192] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7296);
   /* #975: @2 = @1[193] */
   w02 = wr01[193];
   /* #976: @4 = @3[193] */
   w04 = wr03[193];
-  /* #977: @7 = @6[1158:1164] */
-  wr07 = wr06+1158;
-  /* #978: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #977: @7 = @6[1544:1552] */
+  wr07 = wr06+1544;
+  /* #978: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -16984,16 +16935,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #979: output[0][193] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7334);
   /* #980: @2 = @1[194] */
   w02 = wr01[194];
   /* #981: @4 = @3[194] */
   w04 = wr03[194];
-  /* #982: @7 = @6[1164:1170] */
-  wr07 = wr06+1164;
-  /* #983: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #982: @7 = @6[1552:1560] */
+  wr07 = wr06+1552;
+  /* #983: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17005,16 +16956,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #984: output[0][194] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7372);
   /* #985: @2 = @1[195] */
   w02 = wr01[195];
   /* #986: @4 = @3[195] */
   w04 = wr03[195];
-  /* #987: @7 = @6[1170:1176] */
-  wr07 = wr06+1170;
-  /* #988: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #987: @7 = @6[1560:1568] */
+  wr07 = wr06+1560;
+  /* #988: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17026,16 +16977,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #989: output[0][195] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7410);
   /* #990: @2 = @1[196] */
   w02 = wr01[196];
   /* #991: @4 = @3[196] */
   w04 = wr03[196];
-  /* #992: @7 = @6[1176:1182] */
-  wr07 = wr06+1176;
-  /* #993: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #992: @7 = @6[1568:1576] */
+  wr07 = wr06+1568;
+  /* #993: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17047,16 +16998,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #994: output[0][196] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7448);
   /* #995: @2 = @1[197] */
   w02 = wr01[197];
   /* #996: @4 = @3[197] */
   w04 = wr03[197];
-  /* #997: @7 = @6[1182:1188] */
-  wr07 = wr06+1182;
-  /* #998: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #997: @7 = @6[1576:1584] */
+  wr07 = wr06+1576;
+  /* #998: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17068,16 +17019,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #999: output[0][197] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7486);
   /* #1000: @2 = @1[198] */
   w02 = wr01[198];
   /* #1001: @4 = @3[198] */
   w04 = wr03[198];
-  /* #1002: @7 = @6[1188:1194] */
-  wr07 = wr06+1188;
-  /* #1003: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1002: @7 = @6[1584:1592] */
+  wr07 = wr06+1584;
+  /* #1003: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17089,16 +17040,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1004: output[0][198] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7524);
   /* #1005: @2 = @1[199] */
   w02 = wr01[199];
   /* #1006: @4 = @3[199] */
   w04 = wr03[199];
-  /* #1007: @7 = @6[1194:1200] */
-  wr07 = wr06+1194;
-  /* #1008: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1007: @7 = @6[1592:1600] */
+  wr07 = wr06+1592;
+  /* #1008: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17110,16 +17061,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1009: output[0][199] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7562);
   /* #1010: @2 = @1[200] */
   w02 = wr01[200];
   /* #1011: @4 = @3[200] */
   w04 = wr03[200];
-  /* #1012: @7 = @6[1200:1206] */
-  wr07 = wr06+1200;
-  /* #1013: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1012: @7 = @6[1600:1608] */
+  wr07 = wr06+1600;
+  /* #1013: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17131,16 +17082,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1014: output[0][200] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7600);
   /* #1015: @2 = @1[201] */
   w02 = wr01[201];
   /* #1016: @4 = @3[201] */
   w04 = wr03[201];
-  /* #1017: @7 = @6[1206:1212] */
-  wr07 = wr06+1206;
-  /* #1018: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1017: @7 = @6[1608:1616] */
+  wr07 = wr06+1608;
+  /* #1018: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17152,16 +17103,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1019: output[0][201] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7638);
   /* #1020: @2 = @1[202] */
   w02 = wr01[202];
   /* #1021: @4 = @3[202] */
   w04 = wr03[202];
-  /* #1022: @7 = @6[1212:1218] */
-  wr07 = wr06+1212;
-  /* #1023: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1022: @7 = @6[1616:1624] */
+  wr07 = wr06+1616;
+  /* #1023: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17173,16 +17124,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1024: output[0][202] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7676);
   /* #1025: @2 = @1[203] */
   w02 = wr01[203];
   /* #1026: @4 = @3[203] */
   w04 = wr03[203];
-  /* #1027: @7 = @6[1218:1224] */
-  wr07 = wr06+1218;
-  /* #1028: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1027: @7 = @6[1624:1632] */
+  wr07 = wr06+1624;
+  /* #1028: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17194,16 +17145,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1029: output[0][203] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7714);
   /* #1030: @2 = @1[204] */
   w02 = wr01[204];
   /* #1031: @4 = @3[204] */
   w04 = wr03[204];
-  /* #1032: @7 = @6[1224:1230] */
-  wr07 = wr06+1224;
-  /* #1033: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1032: @7 = @6[1632:1640] */
+  wr07 = wr06+1632;
+  /* #1033: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17215,16 +17166,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1034: output[0][204] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7752);
   /* #1035: @2 = @1[205] */
   w02 = wr01[205];
   /* #1036: @4 = @3[205] */
   w04 = wr03[205];
-  /* #1037: @7 = @6[1230:1236] */
-  wr07 = wr06+1230;
-  /* #1038: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1037: @7 = @6[1640:1648] */
+  wr07 = wr06+1640;
+  /* #1038: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17236,16 +17187,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1039: output[0][205] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7790);
   /* #1040: @2 = @1[206] */
   w02 = wr01[206];
   /* #1041: @4 = @3[206] */
   w04 = wr03[206];
-  /* #1042: @7 = @6[1236:1242] */
-  wr07 = wr06+1236;
-  /* #1043: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1042: @7 = @6[1648:1656] */
+  wr07 = wr06+1648;
+  /* #1043: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17257,16 +17208,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1044: output[0][206] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7828);
   /* #1045: @2 = @1[207] */
   w02 = wr01[207];
   /* #1046: @4 = @3[207] */
   w04 = wr03[207];
-  /* #1047: @7 = @6[1242:1248] */
-  wr07 = wr06+1242;
-  /* #1048: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1047: @7 = @6[1656:1664] */
+  wr07 = wr06+1656;
+  /* #1048: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17278,16 +17229,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1049: output[0][207] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7866);
   /* #1050: @2 = @1[208] */
   w02 = wr01[208];
   /* #1051: @4 = @3[208] */
   w04 = wr03[208];
-  /* #1052: @7 = @6[1248:1254] */
-  wr07 = wr06+1248;
-  /* #1053: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1052: @7 = @6[1664:1672] */
+  wr07 = wr06+1664;
+  /* #1053: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17299,16 +17250,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1054: output[0][208] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7904);
   /* #1055: @2 = @1[209] */
   w02 = wr01[209];
   /* #1056: @4 = @3[209] */
   w04 = wr03[209];
-  /* #1057: @7 = @6[1254:1260] */
-  wr07 = wr06+1254;
-  /* #1058: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1057: @7 = @6[1672:1680] */
+  wr07 = wr06+1672;
+  /* #1058: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17320,16 +17271,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1059: output[0][209] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+7942);
   /* #1060: @2 = @1[210] */
   w02 = wr01[210];
   /* #1061: @4 = @3[210] */
   w04 = wr03[210];
-  /* #1062: @7 = @6[1260:1266] */
-  wr07 = wr06+1260;
-  /* #1063: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1062: @7 = @6[1680:1688] */
+  wr07 = wr06+1680;
+  /* #1063: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17341,16 +17292,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1064: output[0][210] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+7980);
   /* #1065: @2 = @1[211] */
   w02 = wr01[211];
   /* #1066: @4 = @3[211] */
   w04 = wr03[211];
-  /* #1067: @7 = @6[1266:1272] */
-  wr07 = wr06+1266;
-  /* #1068: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1067: @7 = @6[1688:1696] */
+  wr07 = wr06+1688;
+  /* #1068: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17362,16 +17313,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1069: output[0][211] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8018);
   /* #1070: @2 = @1[212] */
   w02 = wr01[212];
   /* #1071: @4 = @3[212] */
   w04 = wr03[212];
-  /* #1072: @7 = @6[1272:1278] */
-  wr07 = wr06+1272;
-  /* #1073: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1072: @7 = @6[1696:1704] */
+  wr07 = wr06+1696;
+  /* #1073: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17383,16 +17334,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1074: output[0][212] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8056);
   /* #1075: @2 = @1[213] */
   w02 = wr01[213];
   /* #1076: @4 = @3[213] */
   w04 = wr03[213];
-  /* #1077: @7 = @6[1278:1284] */
-  wr07 = wr06+1278;
-  /* #1078: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1077: @7 = @6[1704:1712] */
+  wr07 = wr06+1704;
+  /* #1078: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17404,16 +17355,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1079: output[0][213] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8094);
   /* #1080: @2 = @1[214] */
   w02 = wr01[214];
   /* #1081: @4 = @3[214] */
   w04 = wr03[214];
-  /* #1082: @7 = @6[1284:1290] */
-  wr07 = wr06+1284;
-  /* #1083: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1082: @7 = @6[1712:1720] */
+  wr07 = wr06+1712;
+  /* #1083: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17425,16 +17376,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1084: output[0][214] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8132);
   /* #1085: @2 = @1[215] */
   w02 = wr01[215];
   /* #1086: @4 = @3[215] */
   w04 = wr03[215];
-  /* #1087: @7 = @6[1290:1296] */
-  wr07 = wr06+1290;
-  /* #1088: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1087: @7 = @6[1720:1728] */
+  wr07 = wr06+1720;
+  /* #1088: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17446,16 +17397,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1089: output[0][215] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8170);
   /* #1090: @2 = @1[216] */
   w02 = wr01[216];
   /* #1091: @4 = @3[216] */
   w04 = wr03[216];
-  /* #1092: @7 = @6[1296:1302] */
-  wr07 = wr06+1296;
-  /* #1093: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1092: @7 = @6[1728:1736] */
+  wr07 = wr06+1728;
+  /* #1093: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17467,16 +17418,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1094: output[0][216] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8208);
   /* #1095: @2 = @1[217] */
   w02 = wr01[217];
   /* #1096: @4 = @3[217] */
   w04 = wr03[217];
-  /* #1097: @7 = @6[1302:1308] */
-  wr07 = wr06+1302;
-  /* #1098: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1097: @7 = @6[1736:1744] */
+  wr07 = wr06+1736;
+  /* #1098: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17488,16 +17439,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1099: output[0][217] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8246);
   /* #1100: @2 = @1[218] */
   w02 = wr01[218];
   /* #1101: @4 = @3[218] */
   w04 = wr03[218];
-  /* #1102: @7 = @6[1308:1314] */
-  wr07 = wr06+1308;
-  /* #1103: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1102: @7 = @6[1744:1752] */
+  wr07 = wr06+1744;
+  /* #1103: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17509,16 +17460,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1104: output[0][218] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8284);
   /* #1105: @2 = @1[219] */
   w02 = wr01[219];
   /* #1106: @4 = @3[219] */
   w04 = wr03[219];
-  /* #1107: @7 = @6[1314:1320] */
-  wr07 = wr06+1314;
-  /* #1108: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1107: @7 = @6[1752:1760] */
+  wr07 = wr06+1752;
+  /* #1108: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17530,16 +17481,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1109: output[0][219] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8322);
   /* #1110: @2 = @1[220] */
   w02 = wr01[220];
   /* #1111: @4 = @3[220] */
   w04 = wr03[220];
-  /* #1112: @7 = @6[1320:1326] */
-  wr07 = wr06+1320;
-  /* #1113: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1112: @7 = @6[1760:1768] */
+  wr07 = wr06+1760;
+  /* #1113: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17551,16 +17502,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1114: output[0][220] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8360);
   /* #1115: @2 = @1[221] */
   w02 = wr01[221];
   /* #1116: @4 = @3[221] */
   w04 = wr03[221];
-  /* #1117: @7 = @6[1326:1332] */
-  wr07 = wr06+1326;
-  /* #1118: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1117: @7 = @6[1768:1776] */
+  wr07 = wr06+1768;
+  /* #1118: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17572,16 +17523,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1119: output[0][221] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8398);
   /* #1120: @2 = @1[222] */
   w02 = wr01[222];
   /* #1121: @4 = @3[222] */
   w04 = wr03[222];
-  /* #1122: @7 = @6[1332:1338] */
-  wr07 = wr06+1332;
-  /* #1123: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1122: @7 = @6[1776:1784] */
+  wr07 = wr06+1776;
+  /* #1123: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17593,16 +17544,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1124: output[0][222] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8436);
   /* #1125: @2 = @1[223] */
   w02 = wr01[223];
   /* #1126: @4 = @3[223] */
   w04 = wr03[223];
-  /* #1127: @7 = @6[1338:1344] */
-  wr07 = wr06+1338;
-  /* #1128: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1127: @7 = @6[1784:1792] */
+  wr07 = wr06+1784;
+  /* #1128: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17614,16 +17565,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1129: output[0][223] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8474);
   /* #1130: @2 = @1[224] */
   w02 = wr01[224];
   /* #1131: @4 = @3[224] */
   w04 = wr03[224];
-  /* #1132: @7 = @6[1344:1350] */
-  wr07 = wr06+1344;
-  /* #1133: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1132: @7 = @6[1792:1800] */
+  wr07 = wr06+1792;
+  /* #1133: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17635,16 +17586,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1134: output[0][224] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8512);
   /* #1135: @2 = @1[225] */
   w02 = wr01[225];
   /* #1136: @4 = @3[225] */
   w04 = wr03[225];
-  /* #1137: @7 = @6[1350:1356] */
-  wr07 = wr06+1350;
-  /* #1138: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1137: @7 = @6[1800:1808] */
+  wr07 = wr06+1800;
+  /* #1138: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17656,16 +17607,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1139: output[0][225] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8550);
   /* #1140: @2 = @1[226] */
   w02 = wr01[226];
   /* #1141: @4 = @3[226] */
   w04 = wr03[226];
-  /* #1142: @7 = @6[1356:1362] */
-  wr07 = wr06+1356;
-  /* #1143: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1142: @7 = @6[1808:1816] */
+  wr07 = wr06+1808;
+  /* #1143: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17677,16 +17628,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1144: output[0][226] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8588);
   /* #1145: @2 = @1[227] */
   w02 = wr01[227];
   /* #1146: @4 = @3[227] */
   w04 = wr03[227];
-  /* #1147: @7 = @6[1362:1368] */
-  wr07 = wr06+1362;
-  /* #1148: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1147: @7 = @6[1816:1824] */
+  wr07 = wr06+1816;
+  /* #1148: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17698,16 +17649,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1149: output[0][227] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8626);
   /* #1150: @2 = @1[228] */
   w02 = wr01[228];
   /* #1151: @4 = @3[228] */
   w04 = wr03[228];
-  /* #1152: @7 = @6[1368:1374] */
-  wr07 = wr06+1368;
-  /* #1153: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1152: @7 = @6[1824:1832] */
+  wr07 = wr06+1824;
+  /* #1153: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17719,16 +17670,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1154: output[0][228] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8664);
   /* #1155: @2 = @1[229] */
   w02 = wr01[229];
   /* #1156: @4 = @3[229] */
   w04 = wr03[229];
-  /* #1157: @7 = @6[1374:1380] */
-  wr07 = wr06+1374;
-  /* #1158: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1157: @7 = @6[1832:1840] */
+  wr07 = wr06+1832;
+  /* #1158: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17740,16 +17691,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1159: output[0][229] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8702);
   /* #1160: @2 = @1[230] */
   w02 = wr01[230];
   /* #1161: @4 = @3[230] */
   w04 = wr03[230];
-  /* #1162: @7 = @6[1380:1386] */
-  wr07 = wr06+1380;
-  /* #1163: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1162: @7 = @6[1840:1848] */
+  wr07 = wr06+1840;
+  /* #1163: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17761,16 +17712,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1164: output[0][230] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8740);
   /* #1165: @2 = @1[231] */
   w02 = wr01[231];
   /* #1166: @4 = @3[231] */
   w04 = wr03[231];
-  /* #1167: @7 = @6[1386:1392] */
-  wr07 = wr06+1386;
-  /* #1168: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1167: @7 = @6[1848:1856] */
+  wr07 = wr06+1848;
+  /* #1168: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17782,16 +17733,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1169: output[0][231] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8778);
   /* #1170: @2 = @1[232] */
   w02 = wr01[232];
   /* #1171: @4 = @3[232] */
   w04 = wr03[232];
-  /* #1172: @7 = @6[1392:1398] */
-  wr07 = wr06+1392;
-  /* #1173: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1172: @7 = @6[1856:1864] */
+  wr07 = wr06+1856;
+  /* #1173: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17803,16 +17754,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1174: output[0][232] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8816);
   /* #1175: @2 = @1[233] */
   w02 = wr01[233];
   /* #1176: @4 = @3[233] */
   w04 = wr03[233];
-  /* #1177: @7 = @6[1398:1404] */
-  wr07 = wr06+1398;
-  /* #1178: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1177: @7 = @6[1864:1872] */
+  wr07 = wr06+1864;
+  /* #1178: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17824,16 +17775,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1179: output[0][233] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8854);
   /* #1180: @2 = @1[234] */
   w02 = wr01[234];
   /* #1181: @4 = @3[234] */
   w04 = wr03[234];
-  /* #1182: @7 = @6[1404:1410] */
-  wr07 = wr06+1404;
-  /* #1183: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1182: @7 = @6[1872:1880] */
+  wr07 = wr06+1872;
+  /* #1183: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17845,16 +17796,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1184: output[0][234] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8892);
   /* #1185: @2 = @1[235] */
   w02 = wr01[235];
   /* #1186: @4 = @3[235] */
   w04 = wr03[235];
-  /* #1187: @7 = @6[1410:1416] */
-  wr07 = wr06+1410;
-  /* #1188: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1187: @7 = @6[1880:1888] */
+  wr07 = wr06+1880;
+  /* #1188: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17866,16 +17817,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1189: output[0][235] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+8930);
   /* #1190: @2 = @1[236] */
   w02 = wr01[236];
   /* #1191: @4 = @3[236] */
   w04 = wr03[236];
-  /* #1192: @7 = @6[1416:1422] */
-  wr07 = wr06+1416;
-  /* #1193: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1192: @7 = @6[1888:1896] */
+  wr07 = wr06+1888;
+  /* #1193: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17887,16 +17838,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1194: output[0][236] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+8968);
   /* #1195: @2 = @1[237] */
   w02 = wr01[237];
   /* #1196: @4 = @3[237] */
   w04 = wr03[237];
-  /* #1197: @7 = @6[1422:1428] */
-  wr07 = wr06+1422;
-  /* #1198: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1197: @7 = @6[1896:1904] */
+  wr07 = wr06+1896;
+  /* #1198: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17908,16 +17859,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1199: output[0][237] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9006);
   /* #1200: @2 = @1[238] */
   w02 = wr01[238];
   /* #1201: @4 = @3[238] */
   w04 = wr03[238];
-  /* #1202: @7 = @6[1428:1434] */
-  wr07 = wr06+1428;
-  /* #1203: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1202: @7 = @6[1904:1912] */
+  wr07 = wr06+1904;
+  /* #1203: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17929,16 +17880,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1204: output[0][238] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9044);
   /* #1205: @2 = @1[239] */
   w02 = wr01[239];
   /* #1206: @4 = @3[239] */
   w04 = wr03[239];
-  /* #1207: @7 = @6[1434:1440] */
-  wr07 = wr06+1434;
-  /* #1208: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1207: @7 = @6[1912:1920] */
+  wr07 = wr06+1912;
+  /* #1208: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17950,16 +17901,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1209: output[0][239] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9082);
   /* #1210: @2 = @1[240] */
   w02 = wr01[240];
   /* #1211: @4 = @3[240] */
   w04 = wr03[240];
-  /* #1212: @7 = @6[1440:1446] */
-  wr07 = wr06+1440;
-  /* #1213: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1212: @7 = @6[1920:1928] */
+  wr07 = wr06+1920;
+  /* #1213: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17971,16 +17922,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1214: output[0][240] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9120);
   /* #1215: @2 = @1[241] */
   w02 = wr01[241];
   /* #1216: @4 = @3[241] */
   w04 = wr03[241];
-  /* #1217: @7 = @6[1446:1452] */
-  wr07 = wr06+1446;
-  /* #1218: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1217: @7 = @6[1928:1936] */
+  wr07 = wr06+1928;
+  /* #1218: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -17992,16 +17943,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1219: output[0][241] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9158);
   /* #1220: @2 = @1[242] */
   w02 = wr01[242];
   /* #1221: @4 = @3[242] */
   w04 = wr03[242];
-  /* #1222: @7 = @6[1452:1458] */
-  wr07 = wr06+1452;
-  /* #1223: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1222: @7 = @6[1936:1944] */
+  wr07 = wr06+1936;
+  /* #1223: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18013,16 +17964,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1224: output[0][242] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9196);
   /* #1225: @2 = @1[243] */
   w02 = wr01[243];
   /* #1226: @4 = @3[243] */
   w04 = wr03[243];
-  /* #1227: @7 = @6[1458:1464] */
-  wr07 = wr06+1458;
-  /* #1228: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1227: @7 = @6[1944:1952] */
+  wr07 = wr06+1944;
+  /* #1228: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18034,16 +17985,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1229: output[0][243] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9234);
   /* #1230: @2 = @1[244] */
   w02 = wr01[244];
   /* #1231: @4 = @3[244] */
   w04 = wr03[244];
-  /* #1232: @7 = @6[1464:1470] */
-  wr07 = wr06+1464;
-  /* #1233: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1232: @7 = @6[1952:1960] */
+  wr07 = wr06+1952;
+  /* #1233: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18055,16 +18006,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1234: output[0][244] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9272);
   /* #1235: @2 = @1[245] */
   w02 = wr01[245];
   /* #1236: @4 = @3[245] */
   w04 = wr03[245];
-  /* #1237: @7 = @6[1470:1476] */
-  wr07 = wr06+1470;
-  /* #1238: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1237: @7 = @6[1960:1968] */
+  wr07 = wr06+1960;
+  /* #1238: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18076,16 +18027,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1239: output[0][245] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9310);
   /* #1240: @2 = @1[246] */
   w02 = wr01[246];
   /* #1241: @4 = @3[246] */
   w04 = wr03[246];
-  /* #1242: @7 = @6[1476:1482] */
-  wr07 = wr06+1476;
-  /* #1243: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1242: @7 = @6[1968:1976] */
+  wr07 = wr06+1968;
+  /* #1243: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18097,16 +18048,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1244: output[0][246] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9348);
   /* #1245: @2 = @1[247] */
   w02 = wr01[247];
   /* #1246: @4 = @3[247] */
   w04 = wr03[247];
-  /* #1247: @7 = @6[1482:1488] */
-  wr07 = wr06+1482;
-  /* #1248: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1247: @7 = @6[1976:1984] */
+  wr07 = wr06+1976;
+  /* #1248: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18118,16 +18069,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1249: output[0][247] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9386);
   /* #1250: @2 = @1[248] */
   w02 = wr01[248];
   /* #1251: @4 = @3[248] */
   w04 = wr03[248];
-  /* #1252: @7 = @6[1488:1494] */
-  wr07 = wr06+1488;
-  /* #1253: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1252: @7 = @6[1984:1992] */
+  wr07 = wr06+1984;
+  /* #1253: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18139,16 +18090,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1254: output[0][248] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9424);
   /* #1255: @2 = @1[249] */
   w02 = wr01[249];
   /* #1256: @4 = @3[249] */
   w04 = wr03[249];
-  /* #1257: @7 = @6[1494:1500] */
-  wr07 = wr06+1494;
-  /* #1258: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1257: @7 = @6[1992:2000] */
+  wr07 = wr06+1992;
+  /* #1258: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18160,16 +18111,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1259: output[0][249] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9462);
   /* #1260: @2 = @1[250] */
   w02 = wr01[250];
   /* #1261: @4 = @3[250] */
   w04 = wr03[250];
-  /* #1262: @7 = @6[1500:1506] */
-  wr07 = wr06+1500;
-  /* #1263: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1262: @7 = @6[2000:2008] */
+  wr07 = wr06+2000;
+  /* #1263: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18181,16 +18132,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1264: output[0][250] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9500);
   /* #1265: @2 = @1[251] */
   w02 = wr01[251];
   /* #1266: @4 = @3[251] */
   w04 = wr03[251];
-  /* #1267: @7 = @6[1506:1512] */
-  wr07 = wr06+1506;
-  /* #1268: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1267: @7 = @6[2008:2016] */
+  wr07 = wr06+2008;
+  /* #1268: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18202,16 +18153,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1269: output[0][251] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9538);
   /* #1270: @2 = @1[252] */
   w02 = wr01[252];
   /* #1271: @4 = @3[252] */
   w04 = wr03[252];
-  /* #1272: @7 = @6[1512:1518] */
-  wr07 = wr06+1512;
-  /* #1273: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1272: @7 = @6[2016:2024] */
+  wr07 = wr06+2016;
+  /* #1273: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18223,16 +18174,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1274: output[0][252] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9576);
   /* #1275: @2 = @1[253] */
   w02 = wr01[253];
   /* #1276: @4 = @3[253] */
   w04 = wr03[253];
-  /* #1277: @7 = @6[1518:1524] */
-  wr07 = wr06+1518;
-  /* #1278: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1277: @7 = @6[2024:2032] */
+  wr07 = wr06+2024;
+  /* #1278: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18244,16 +18195,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1279: output[0][253] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9614);
   /* #1280: @2 = @1[254] */
   w02 = wr01[254];
   /* #1281: @4 = @3[254] */
   w04 = wr03[254];
-  /* #1282: @7 = @6[1524:1530] */
-  wr07 = wr06+1524;
-  /* #1283: @13 = agdi_remus_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1282: @7 = @6[2032:2040] */
+  wr07 = wr06+2032;
+  /* #1283: @13 = agdi_fixed_thrust_fins_step(@0, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18265,16 +18216,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1284: output[0][254] = @13 */
   if (res[0]) casadi_copy(w13, 38, res[0]+9652);
   /* #1285: @2 = @1[255] */
   w02 = wr01[255];
   /* #1286: @4 = @3[255] */
   w04 = wr03[255];
-  /* #1287: @7 = @6[1530:1536] */
-  wr07 = wr06+1530;
-  /* #1288: @0 = agdi_remus_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
+  /* #1287: @7 = @6[2040:2048] */
+  wr07 = wr06+2040;
+  /* #1288: @0 = agdi_fixed_thrust_fins_step(@13, @2, @4, @5, @7, @8, @9, @10, @11, @12) */
   arg1[0]=w13;
   arg1[1]=(&w02);
   arg1[2]=(&w04);
@@ -18286,40 +18237,40 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #1289: output[0][255] = @0 */
   if (res[0]) casadi_copy(w00, 38, res[0]+9690);
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_chunk(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_chunk(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f10(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_chunk_checkout(void) {
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_chunk_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_chunk_release(int mem) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_chunk_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_chunk_incref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_chunk_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void agdi_remus_chunk_decref(void) {
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_chunk_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_chunk_n_in(void) { return 10;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_chunk_n_in(void) { return 10;}
 
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_chunk_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_chunk_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_chunk_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_chunk_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_chunk_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_chunk_name_in(casadi_int i) {
   switch (i) {
     case 0: return "z";
     case 1: return "t";
@@ -18335,277 +18286,49 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_chunk_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* agdi_remus_chunk_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_chunk_name_out(casadi_int i) {
   switch (i) {
     case 0: return "z_steps";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_chunk_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_chunk_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
     case 3: return casadi_s7;
-    case 4: return casadi_s13;
+    case 4: return casadi_s14;
     case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s11;
+    case 6: return casadi_s11;
+    case 7: return casadi_s12;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_chunk_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s14;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int agdi_remus_chunk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 36;
-  if (sz_res) *sz_res = 5;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 749;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int agdi_remus_chunk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 36*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 749*sizeof(casadi_real);
-  return 0;
-}
-
-/* ompmap2_agdi_remus_chunk:(z[38x2],t[1x512],sample[1x512],dt[1x2],ref[6x512],gains[41x2],loop[10x2],env[7x2],p_plant[77x2],p_ctrl[77x2])->(z_steps[38x512]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int cflag=0, i;
-  const double* *arg1;
-  double* *res1;
-  #pragma omp parallel for private(i,arg1,res1) reduction(||:cflag)
-  for (i=0; i<2; ++i) {
-    arg1 = arg + 10+i*36;
-    arg1[0] = arg[0] ? arg[0]+i*38: 0;
-    arg1[1] = arg[1] ? arg[1]+i*256: 0;
-    arg1[2] = arg[2] ? arg[2]+i*256: 0;
-    arg1[3] = arg[3] ? arg[3]+i*1: 0;
-    arg1[4] = arg[4] ? arg[4]+i*1536: 0;
-    arg1[5] = arg[5] ? arg[5]+i*41: 0;
-    arg1[6] = arg[6] ? arg[6]+i*10: 0;
-    arg1[7] = arg[7] ? arg[7]+i*7: 0;
-    arg1[8] = arg[8] ? arg[8]+i*77: 0;
-    arg1[9] = arg[9] ? arg[9]+i*77: 0;
-    res1 = res + 1+i*5;
-    res1[0] = res[0] ?res[0]+i*9728: 0;
-    cflag = casadi_f10(arg1, res1, iw+i*0, w+i*3011, 0) || cflag;
-  }
-  if (cflag) return 1;
-  return 0;
-}
-
-/* agdi_remus_batch_map:(z[38x2],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[38x512]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+1, *w02=w+6022, *w03=w+6534, w04, *w05=w+7046, *w07=w+7048, *w09=w+10120, *w11=w+10202, *w15=w+10222, *w16=w+10376;
-  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr06, *wr08, *wr10, *wr12, *wr13, *wr14;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = input[1][0] */
-  wr01 = arg[1] ? arg[1] : casadi_zeros;
-  /* #2: @2 = repmat(@1, 2) */
-  for (i=0;i<2;++i) {
-    casadi_copy(wr01, 256, w02+ i*256);
-  }
-  /* #3: @1 = input[2][0] */
-  wr01 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @3 = repmat(@1, 2) */
-  for (i=0;i<2;++i) {
-    casadi_copy(wr01, 256, w03+ i*256);
-  }
-  /* #5: @4 = input[3][0] */
-  w04 = arg[3] ? arg[3][0] : 0;
-  /* #6: @5 = repmat(@4, 2) */
-  for (i=0;i<2;++i) {
-    casadi_copy((&w04), 1, w05+ i*1);
-  }
-  /* #7: @6 = input[4][0] */
-  wr06 = arg[4] ? arg[4] : casadi_zeros;
-  /* #8: @7 = repmat(@6, 2) */
-  for (i=0;i<2;++i) {
-    casadi_copy(wr06, 1536, w07+ i*1536);
-  }
-  /* #9: @8 = input[5][0] */
-  wr08 = arg[5] ? arg[5] : casadi_zeros;
-  /* #10: @9 = repmat(@8, 2) */
-  for (i=0;i<2;++i) {
-    casadi_copy(wr08, 41, w09+ i*41);
-  }
-  /* #11: @10 = input[6][0] */
-  wr10 = arg[6] ? arg[6] : casadi_zeros;
-  /* #12: @11 = repmat(@10, 2) */
-  for (i=0;i<2;++i) {
-    casadi_copy(wr10, 10, w11+ i*10);
-  }
-  /* #13: @12 = input[7][0] */
-  wr12 = arg[7] ? arg[7] : casadi_zeros;
-  /* #14: @13 = input[8][0] */
-  wr13 = arg[8] ? arg[8] : casadi_zeros;
-  /* #15: @14 = input[9][0] */
-  wr14 = arg[9] ? arg[9] : casadi_zeros;
-  /* #16: @15 = repmat(@14, 2) */
-  for (i=0;i<2;++i) {
-    casadi_copy(wr14, 77, w15+ i*77);
-  }
-  /* #17: @16 = ompmap2_agdi_remus_chunk(@0, @2, @3, @5, @7, @9, @11, @12, @13, @15) */
-  arg1[0]=wr00;
-  arg1[1]=w02;
-  arg1[2]=w03;
-  arg1[3]=w05;
-  arg1[4]=w07;
-  arg1[5]=w09;
-  arg1[6]=w11;
-  arg1[7]=wr12;
-  arg1[8]=wr13;
-  arg1[9]=w15;
-  res1[0]=w16;
-  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #18: output[0][0] = @16 */
-  casadi_copy(w16, 19456, res[0]);
-  return 0;
-}
-
-/* agdi_remus_batch:(z[38x2],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[38x512]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w03, *w10=w+31997;
-  const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = input[1][0] */
-  wr01 = arg[1] ? arg[1] : casadi_zeros;
-  /* #2: @2 = input[2][0] */
-  wr02 = arg[2] ? arg[2] : casadi_zeros;
-  /* #3: @3 = input[3][0] */
-  w03 = arg[3] ? arg[3][0] : 0;
-  /* #4: @4 = input[4][0] */
-  wr04 = arg[4] ? arg[4] : casadi_zeros;
-  /* #5: @5 = input[5][0] */
-  wr05 = arg[5] ? arg[5] : casadi_zeros;
-  /* #6: @6 = input[6][0] */
-  wr06 = arg[6] ? arg[6] : casadi_zeros;
-  /* #7: @7 = input[7][0] */
-  wr07 = arg[7] ? arg[7] : casadi_zeros;
-  /* #8: @8 = input[8][0] */
-  wr08 = arg[8] ? arg[8] : casadi_zeros;
-  /* #9: @9 = input[9][0] */
-  wr09 = arg[9] ? arg[9] : casadi_zeros;
-  /* #10: @10 = agdi_remus_batch_map(@0, @1, @2, @3, @4, @5, @6, @7, @8, @9) */
-  arg1[0]=wr00;
-  arg1[1]=wr01;
-  arg1[2]=wr02;
-  arg1[3]=(&w03);
-  arg1[4]=wr04;
-  arg1[5]=wr05;
-  arg1[6]=wr06;
-  arg1[7]=wr07;
-  arg1[8]=wr08;
-  arg1[9]=wr09;
-  res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 19456, res[0]);
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int agdi_remus_batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int agdi_remus_batch_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void agdi_remus_batch_release(int mem) {
-}
-
-CASADI_SYMBOL_EXPORT void agdi_remus_batch_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void agdi_remus_batch_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_batch_n_in(void) { return 10;}
-
-CASADI_SYMBOL_EXPORT casadi_int agdi_remus_batch_n_out(void) { return 1;}
-
-CASADI_SYMBOL_EXPORT casadi_real agdi_remus_batch_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* agdi_remus_batch_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "z";
-    case 1: return "t";
-    case 2: return "sample";
-    case 3: return "dt";
-    case 4: return "ref";
-    case 5: return "gains";
-    case 6: return "loop";
-    case 7: return "env";
-    case 8: return "p_plant";
-    case 9: return "p_ctrl";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* agdi_remus_batch_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "z_steps";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_batch_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_chunk_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s15;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s7;
-    case 4: return casadi_s13;
-    case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s16;
-    case 8: return casadi_s17;
-    case 9: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_batch_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s18;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int agdi_remus_batch_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 102;
-  if (sz_res) *sz_res = 13;
-  if (sz_iw) *sz_iw = 2;
-  if (sz_w) *sz_w = 51453;
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_chunk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 31;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 542;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int agdi_remus_batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 102*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 2*sizeof(casadi_int);
-  if (sz_w) *sz_w = 51453*sizeof(casadi_real);
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_chunk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 31*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 542*sizeof(casadi_real);
   return 0;
 }
 
