@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from agdi import driver, figures, metrics, results, runner, scenario
+from agdi import driver, figures, metrics, results, runner, scenario, trajectory
 
 # Points of each run's error trace kept for the spread figure (the figure shows at most
 # figures.MAX_POINTS per line anyway).
@@ -67,12 +67,11 @@ def run_batch(path: str, out: Path | None, overrides: list[str], runs: int,
                 sc_i = scenario.with_seed(base, first + i)
                 _, inputs, facts = scenario.build(sc_i, k, draw_disturbances=True)
                 run = driver.run(k, inputs, progress=bar.update if bar else None)
-                arrays = runner.trajectory_arrays(run, con.layout("z"), con.layout("ref"))
+                arrays = trajectory.arrays(run, con.layout("z"), con.layout("ref"))
                 summary = runner.summary_of(sc_i, run, arrays, facts, k.mode)
                 results.write_json(stage / f"run_{i:03d}" / "summary.json", summary)
                 summaries.append(summary)
-                error = metrics.tracking_errors(arrays["state"], arrays["reference"][:, 1:])
-                traces.append(error[::every, 2].copy())
+                traces.append(metrics.tracking_errors(arrays)[::every, 2].copy())
                 del run, arrays  # a run's log is not kept past its summary
         except KeyboardInterrupt:
             interrupted = True

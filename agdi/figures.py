@@ -19,6 +19,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from agdi.trajectory import column, columns
+
 MAX_POINTS = 5000   # per plotted line: long runs (~150k samples) stay fast to render
 ERROR_FLOOR = 1e-4  # m, lower bound of the log-scale error so a perfect sample is not log(0)
 DPI = 120
@@ -67,19 +69,21 @@ def _decimated(data: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
     idx = np.arange(0, n, stride)
     if idx[-1] != n - 1:
         idx = np.append(idx, n - 1)
-    return {key: np.asarray(data[key], dtype=float)[idx] for key in _COLUMNS}
+    out = {key: np.asarray(data[key], dtype=float)[idx] for key in _COLUMNS}
+    return out | {f"{key}_names": data[f"{key}_names"] for key in _COLUMNS
+                  if f"{key}_names" in data}
 
 
 def _overview(d: dict[str, np.ndarray], title: str, max_deflection_deg: float) -> Figure:
     """Panels (a) 3-D path, (b) attitude, (c) gimbal deflections, (d) body rates."""
-    t, x, ref = d["t"], d["state"], d["reference"]
+    t = d["t"]
     fig = Figure(figsize=(13, 9.5), layout="constrained")
     fig.suptitle(title)
 
     ax = fig.add_subplot(2, 2, 1, projection="3d")
-    ax.plot(x[:, 0], x[:, 1], x[:, 2], color="C0", label="actual")
-    ax.plot(ref[:, 0], ref[:, 1], ref[:, 2], color="k", linestyle="--", linewidth=1.0,
-            label="reference")
+    ax.plot(*columns(d, "state", "x", "y", "z").T, color="C0", label="actual")
+    ax.plot(*columns(d, "reference", "x", "y_d", "z_d").T, color="k", linestyle="--",
+            linewidth=1.0, label="reference")
     ax.invert_zaxis()  # NED: z is depth, so deeper must be drawn lower
     ax.set_xlabel("x (north) [m]", labelpad=8)
     ax.set_ylabel("y (east) [m]", labelpad=8)
@@ -90,8 +94,8 @@ def _overview(d: dict[str, np.ndarray], title: str, max_deflection_deg: float) -
     ax.legend(loc="upper left")
 
     ax = fig.add_subplot(2, 2, 2)
-    att, ref_att, cmd = (np.degrees(a) for a in (x[:, 4:6], d["attitude_ref"],
-                                                 d["attitude_cmd"]))
+    att, ref_att, cmd = (np.degrees(a) for a in (columns(d, "state", "theta", "psi"),
+                                                 d["attitude_ref"], d["attitude_cmd"]))
     for i, (name, colour) in enumerate(((r"\theta", THETA), (r"\psi", PSI))):
         ax.plot(t, att[:, i], color=colour, label=f"${name}$")
         ax.plot(t, ref_att[:, i], color=colour, linestyle="--", label=f"${name}_d$")
@@ -113,7 +117,7 @@ def _overview(d: dict[str, np.ndarray], title: str, max_deflection_deg: float) -
     _legend_outside(ax)
 
     ax = fig.add_subplot(2, 2, 4)
-    rates = np.degrees(x[:, 9:12])
+    rates = np.degrees(columns(d, "state", "p", "q", "r"))
     for i, name in enumerate("pqr"):
         ax.plot(t, rates[:, i], label=f"${name}$")
     _label(ax, "(d) body rates", "rate [deg/s]")
@@ -123,8 +127,9 @@ def _overview(d: dict[str, np.ndarray], title: str, max_deflection_deg: float) -
 
 def _errors(d: dict[str, np.ndarray], title: str, transient_s: float) -> Figure:
     """Cross-track errors e_y, e_z (linear) and their norm (log scale, floored)."""
-    t, x, ref = d["t"], d["state"], d["reference"]
-    e_y, e_z = x[:, 1] - ref[:, 1], x[:, 2] - ref[:, 2]
+    t = d["t"]
+    e_y = column(d, "state", "y") - column(d, "reference", "y_d")
+    e_z = column(d, "state", "z") - column(d, "reference", "z_d")
     fig = Figure(figsize=(11, 7.5), layout="constrained")
     fig.suptitle(title)
     top, bottom = fig.subplots(2, 1, sharex=True)

@@ -2,19 +2,22 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
+from agdi.trajectory import column, columns
 
-def tracking_errors(state: np.ndarray, reference: np.ndarray) -> np.ndarray:
-    """e_y, e_z and the cross-track error sqrt(e_y^2 + e_z^2) (N x 3) [m].
+
+def tracking_errors(data: Mapping[str, np.ndarray]) -> np.ndarray:
+    """e_y, e_z and the cross-track error sqrt(e_y^2 + e_z^2) (N x 3) [m] of a trajectory.
 
     The references fix y and z as functions of time; the along-track x is free (the paper's
     outer loop controls depth and east only), so the 3-D error is the distance to the
     reference point in the plane normal to the track.
     """
-    e = state[:, 1:3] - reference[:, 0:2]
+    e = columns(data, "state", "y", "z") - columns(data, "reference", "y_d", "z_d")
     return np.column_stack([e, np.hypot(e[:, 0], e[:, 1])])
 
 
@@ -25,12 +28,16 @@ def _stats(e: np.ndarray) -> tuple[dict[str, float], dict[str, float]]:
     return rms, peak
 
 
-def settling_times(t: np.ndarray, state: np.ndarray, reference: np.ndarray,
-                   step_period: float, steps: int, band: float = 0.02) -> list[dict[str, Any]]:
+# Settling: within this fraction of the step size, the usual 2% band of control texts.
+SETTLING_BAND = 0.02
+
+
+def settling_times(data: Mapping[str, np.ndarray], step_period: float, steps: int,
+                   band: float = SETTLING_BAND) -> list[dict[str, Any]]:
     """Per staircase step: the time after the step when y and z enter, and stay in, the band
     of `band` times that axis's step size until the next step; None when they never do."""
     out = []
-    ref_y, ref_z = reference[:, 0], reference[:, 1]
+    t = data["t"]
     for j in range(steps):
         t0, t1 = j * step_period, (j + 1) * step_period
         window = (t >= t0) & (t < t1) if j < steps - 1 else t >= t0
@@ -38,10 +45,11 @@ def settling_times(t: np.ndarray, state: np.ndarray, reference: np.ndarray,
         if not np.any(window):  # the run stopped before this step
             out.append({**entry, "y": None, "z": None})
             continue
-        for axis, col, ref in (("y", 1, ref_y), ("z", 2, ref_z)):
+        for axis in ("y", "z"):
+            ref = column(data, "reference", f"{axis}_d")
             before = ref[np.searchsorted(t, t0) - 1] if j > 0 else 0.0
             size = abs(ref[window][0] - before)
-            err = np.abs(state[window, col] - ref[window])
+            err = np.abs(column(data, "state", axis)[window] - ref[window])
             outside = np.nonzero(err > band * size)[0]
             if outside.size == 0:
                 entry[axis] = 0.0
@@ -53,20 +61,26 @@ def settling_times(t: np.ndarray, state: np.ndarray, reference: np.ndarray,
     return out
 
 
-def summarize(t: np.ndarray, state: np.ndarray, delta: np.ndarray, delta_cmd: np.ndarray,
-              reference: np.ndarray, transient: float, max_deflection: float) -> dict[str, Any]:
+# A command counts as saturated at its limit, to round-off (the kernels clip it exactly).
+SATURATION_TOLERANCE = 1e-9
+
+
+def summarize(data: Mapping[str, np.ndarray], transient: float, max_deflection: float
+              ) -> dict[str, Any]:
     """The metrics of summary.json (errors after `transient` seconds)."""
-    window = t >= transient
-    e = tracking_errors(state[window], reference[window])
+    t = data["t"]
+    e = tracking_errors(data)[t >= transient]
     rms, peak = _stats(e) if e.size else ({}, {})
-    saturated = np.any(np.abs(delta_cmd) >= max_deflection * (1 - 1e-9), axis=1)
+    saturated = np.any(np.abs(data["delta_cmd"])
+                       >= max_deflection * (1 - SATURATION_TOLERANCE), axis=1)
+    x = column(data, "state", "x")
     return {
         "rms_error_m": rms,
         "max_error_m": peak,
         "max_abs_deflection_deg": {
-            "theta": float(np.degrees(np.max(np.abs(delta[:, 0])))),
-            "psi": float(np.degrees(np.max(np.abs(delta[:, 1])))),
+            axis: float(np.degrees(np.max(np.abs(column(data, "delta", f"delta_{axis}")))))
+            for axis in ("theta", "psi")
         },
         "saturated_fraction": float(np.mean(saturated)),
-        "along_track_m": float(state[-1, 0] - state[0, 0]),
+        "along_track_m": float(x[-1] - x[0]),
     }

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from agdi import driver, figures, metrics, results, scenario
+from agdi import driver, figures, metrics, results, scenario, trajectory
 from agdi.errors import SimulationStoppedError
 from derive.ports import Layout
 
@@ -16,31 +16,6 @@ from derive.ports import Layout
 # take more than a couple of seconds.
 US_PER_STEP = {"compiled": 3.0, "vm": 40.0}
 PROGRESS_MIN_S = 2.0
-
-
-# Blocks of z that are the plant and its actuator; the rest is the controller's.
-PLANT_BLOCKS = ("plant", "actuator")
-
-
-def trajectory_arrays(run: driver.Run, z_layout: Layout, ref_layout: Layout
-                      ) -> dict[str, np.ndarray]:
-    """The arrays of trajectory.npz: t, state, delta, reference and the controller states."""
-    z = run.z
-
-    def cols(*names: str) -> np.ndarray:
-        return z[:, z_layout.indices(*names)]
-
-    ctrl = [i for b in z_layout.block_names if b not in PLANT_BLOCKS
-            for i in z_layout.block_range(b)]
-    reference = np.column_stack([cols("x")[:, 0],
-                                 run.reference[:, ref_layout.indices("y_d", "z_d")]])
-    return {
-        "t": run.t, "state": cols("plant"), "delta": cols("actuator"),
-        "reference": reference, "delta_cmd": cols("command"),
-        "attitude_cmd": cols("theta_cmd", "psi_cmd"), "attitude_ref": cols("theta_f", "psi_f"),
-        "controller_states": z[:, ctrl],
-        "controller_state_names": np.array([z_layout.names[i] for i in ctrl]),
-    }
 
 
 def progress_bar(total: int, mode: str) -> Any:
@@ -56,7 +31,7 @@ def stop_message(run: driver.Run, z_layout: Layout) -> str:
     """The time, the state and the likely cause of an early stop."""
     last = run.z[-1]
     shown = ", ".join(f"{z_layout.names[k]}={last[k]:.4g}"
-                      for k in z_layout.indices(*PLANT_BLOCKS))
+                      for k in z_layout.indices(*trajectory.PLANT_BLOCKS))
     return f"{run.stopped}; state: {shown}"
 
 
@@ -72,7 +47,7 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
         run = driver.run(kernels, inputs, progress=bar.update if bar else None)
         if bar is not None:
             bar.close()
-        arrays = trajectory_arrays(run, con.layout("z"), con.layout("ref"))
+        arrays = trajectory.arrays(run, con.layout("z"), con.layout("ref"))
         summary = summary_of(sc, run, arrays, facts, kernels.mode)
         results.write_npz(stage / "trajectory.npz", arrays)
         if with_figures:
@@ -96,18 +71,14 @@ def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndar
         "dt_s": sc.data["time"]["dt"], "sim_time_s": float(run.t[-1]),
         "wall_time_s": run.wall_s, "us_per_step": run.wall_s / max(steps, 1) * 1e6,
         "transient_s": sc.data["time"]["transient"], "stopped": run.stopped,
-        **metrics.summarize(arrays["t"], arrays["state"], arrays["delta"], arrays["delta_cmd"],
-                            arrays["reference"][:, 1:], sc.data["time"]["transient"],
-                            facts["max_deflection_rad"]),
+        **metrics.summarize(arrays, sc.data["time"]["transient"], facts["max_deflection_rad"]),
     }
     ref = sc.data["reference"]
     if ref["kind"] == "staircase":
         # the levels that begin within the scenario's duration (a stopped run reports the
         # ones it did not reach as never settled)
         levels = min(ref["steps"], math.ceil(sc.data["time"]["duration"] / ref["step_period"]))
-        doc["settling_time_s"] = metrics.settling_times(
-            arrays["t"], arrays["state"], arrays["reference"][:, 1:], ref["step_period"],
-            levels)
+        doc["settling_time_s"] = metrics.settling_times(arrays, ref["step_period"], levels)
     doc["settings"] = {k: sc.data[k] for k in ("time", "initial", "reference", "environment",
                                                "perturbation", "controller", "loop")}
     return doc

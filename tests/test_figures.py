@@ -47,6 +47,9 @@ def synthetic_run(n: int, duration: float = 100.0) -> dict[str, np.ndarray]:
         "reference": np.column_stack([x, y_d, z_d]),
         "attitude_cmd": np.column_stack([theta_d + 0.1 * decay, psi_d - 0.15 * decay]),
         "attitude_ref": np.column_stack([theta_d, psi_d]),
+        "state_names": np.array(["x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p",
+                                 "q", "r"]),
+        "reference_names": np.array(["x", "y_d", "z_d"]),
     }
 
 

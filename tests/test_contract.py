@@ -1,0 +1,221 @@
+"""The contract between derive/ and agdi/: layouts, units and the packing of every port.
+
+Each value a scenario or vehicle sets is packed by name and unit; these tests give every
+entry a distinct value and read it back by name, so a swapped, mis-converted or mis-read
+entry fails.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agdi import contract, driver, packing, reference, scenario, vehicle
+from agdi import kernels as kn
+from agdi.errors import UserError
+from derive import closed_loop, controller, export
+from derive.symbols import FINS, RING_WING, STATE
+
+ROOT = Path(__file__).resolve().parent.parent
+HELIX = ROOT / "scenarios" / "helix.toml"
+CON = kn.read_contract(RING_WING)
+
+
+def test_layouts_in_the_manifest_are_those_of_derive():
+    """What derive/ declares is what the manifest says and the runtime reads."""
+    for name, layout in export.LAYOUTS.items():
+        assert CON.layout(name) == layout, name
+    assert CON.layout("z").names == closed_loop.Z_NAMES
+    assert CON.layout("x").names == tuple(str(s) for s in STATE)
+    assert CON.laws == closed_loop.LAWS
+    assert CON.plant_parameters[:3] == ("rho", "g", "m")
+
+
+def test_z_blocks_and_units():
+    """z is the plant state, the gimbal, the held command, the filter, the controller states
+    and the diagnostics, in that order; the plant's units are SI."""
+    z = CON.layout("z")
+    assert z.block_names == ("plant", "actuator", "command", "filter", "inner", "outer",
+                             "diagnostics")
+    units = dict(zip(z.names, (e.unit for e in z.entries), strict=True))
+    assert [units[n] for n in ("x", "phi", "u", "p", "delta_psi", "psi_f_dot")] == \
+        ["m", "rad", "m/s", "rad/s", "rad", "rad/s"]
+    assert list(z.block_range("actuator")) == [12, 13]
+
+
+def distinct_scenario() -> scenario.Scenario:
+    """The helix with a distinct value for every loop and water setting."""
+    sets = ["loop.control_rate_hz=5", "time.dt=0.1", "loop.theta_max_deg=21",
+            "loop.psi_max_deg=43", "loop.dtheta_max_deg=17", "loop.dpsi_max_deg=29",
+            "loop.filter_omega=0.7", "loop.filter_zeta=0.9", "loop.servo_time_constant_s=0.3",
+            "environment.current_N=0.11", "environment.current_E=-0.13",
+            "environment.current_D=0.017", "environment.wave_amplitude=0.8",
+            "environment.wave_period=9.5", "environment.wave_direction_deg=75",
+            "environment.wave_phase_deg=33", "controller.c_3=0.37", "controller.a_2=1.9",
+            "controller.null_on_i=0", "time.duration=1", "time.transient=0"]
+    return scenario.load(HELIX, sets)
+
+
+def test_loop_and_water_are_packed_by_name_in_si_units():
+    """Each loop and water entry holds its scenario value, converted to the kernel's unit."""
+    _, inp, _ = scenario.build(distinct_scenario())
+    loop = dict(zip(CON.layout("loop").names, inp.loop, strict=True))
+    env = dict(zip(CON.layout("env").names, inp.env, strict=True))
+    assert loop["T_c"] == pytest.approx(0.2)
+    assert loop["theta_max"] == pytest.approx(math.radians(21))
+    assert loop["psi_max"] == pytest.approx(math.radians(43))
+    assert loop["dtheta_max"] == pytest.approx(math.radians(17))
+    assert loop["dpsi_max"] == pytest.approx(math.radians(29))
+    assert (loop["filter_omega"], loop["filter_zeta"]) == (0.7, 0.9)
+    assert loop["servo_tau"] == 0.3
+    assert loop["delta_max"] == pytest.approx(math.radians(15.0))   # the vehicle's limit
+    assert loop["gimbal_rate"] == pytest.approx(math.radians(20.0))
+    assert CON.laws[int(loop["law"])] == "agdi"
+    assert (env["current_N"], env["current_E"], env["current_D"]) == (0.11, -0.13, 0.017)
+    assert (env["wave_amplitude"], env["wave_period"]) == (0.8, 9.5)
+    assert env["wave_direction"] == pytest.approx(math.radians(75))
+    assert env["wave_phase"] == pytest.approx(math.radians(33))
+    gains = dict(zip(CON.gains, inp.gains, strict=True))
+    assert (gains["c_3"], gains["a_2"], gains["null_on_i"]) == (0.37, 1.9, 0.0)
+    assert inp.steps_per_sample == 2
+
+
+def test_unit_conversions():
+    """deg -> rad, deg/s -> rad/s, Hz -> s; an unknown pair is refused."""
+    assert packing.convert(180.0, "deg", "rad") == pytest.approx(math.pi)
+    assert packing.convert(90.0, "deg/s", "rad/s") == pytest.approx(math.pi / 2)
+    assert packing.convert(4.0, "Hz", "s") == 0.25
+    assert packing.convert(3.0, "m", "m") == 3.0
+    with pytest.raises(ValueError, match="no conversion"):
+        packing.convert(1.0, "ft", "m")
+
+
+def test_reference_is_packed_by_name():
+    """The per-step input holds y_d, z_d and their rates by name; the schedule is zero."""
+    sc = scenario.load(HELIX, ["time.duration=400", "time.transient=0"])
+    _, inp, _ = scenario.build(sc)
+    ref = CON.layout("ref")
+    t = np.arange(inp.reference.shape[0]) * inp.dt
+    cols = reference.helix(t, 30.0, 10.0, 200.0, math.pi / 2, 150.0, 200.0)
+    for name in ("y_d", "z_d", "y_d_dot", "z_d_dot", "y_d_ddot", "z_d_ddot"):
+        np.testing.assert_array_equal(inp.reference[:, ref.index(name)], cols[name])
+    assert not inp.reference[:, ref.indices("schedule")].any()
+
+
+def test_initial_state_starts_the_filter_and_command_at_the_attitude():
+    """z(0): the vehicle at the given speed, depth, east, attitude; the command filter and
+    the held attitude command at that attitude; nu small; everything else zero."""
+    z = CON.layout("z")
+    init = {"speed": 1.4, "depth": 3.0, "east": -2.0, "heading_deg": 20.0, "pitch_deg": -5.0,
+            "roll_deg": 4.0}
+    z0 = dict(zip(z.names, scenario.initial_state(z, init), strict=True))
+    assert (z0["u"], z0["z"], z0["y"]) == (1.4, 3.0, -2.0)
+    for name in ("theta", "theta_f", "theta_cmd"):
+        assert z0[name] == pytest.approx(math.radians(-5.0))
+    for name in ("psi", "psi_f", "psi_cmd"):
+        assert z0[name] == pytest.approx(math.radians(20.0))
+    assert z0["phi"] == pytest.approx(math.radians(4.0))
+    assert z0["nu_i"] == z0["nu_o"] == 1e-6
+    set_ = {"u", "z", "y", "theta", "theta_f", "theta_cmd", "psi", "psi_f", "psi_cmd", "phi",
+            "nu_i", "nu_o"}
+    assert all(v == 0.0 for n, v in z0.items() if n not in set_)
+
+
+def test_seeded_variants_turn_the_current_and_draw_the_wave_phase():
+    """draw_disturbances keeps the current's speed, turns it by up to 45 deg (a different
+    turn per seed) and draws the wave phase; without it the water is the scenario's."""
+    sc = scenario.load(HELIX, ["time.duration=1", "time.transient=0"])
+    env_layout = CON.layout("env")
+    turns, phases = [], []
+    for seed in range(6):
+        _, inp, _ = scenario.build(scenario.with_seed(sc, seed), draw_disturbances=True)
+        env = dict(zip(env_layout.names, inp.env, strict=True))
+        assert math.hypot(env["current_N"], env["current_E"]) == pytest.approx(math.hypot(0.1,
+                                                                                          0.15))
+        turn = math.atan2(env["current_E"], env["current_N"]) - math.atan2(0.15, 0.1)
+        assert abs(turn) <= math.pi / 4 + 1e-12
+        turns.append(turn)
+        phases.append(env["wave_phase"])
+    assert len(set(np.round(turns, 9))) == 6 and len(set(np.round(phases, 9))) == 6
+    assert max(abs(t) for t in turns) > 0.05
+    _, plain, _ = scenario.build(sc)
+    env = dict(zip(env_layout.names, plain.env, strict=True))
+    assert (env["current_N"], env["current_E"], env["wave_phase"]) == (0.1, 0.15, 0.0)
+
+
+def test_turned_current():
+    """A current turned by 90 deg about the vertical: north becomes east."""
+    env = scenario.turned_current({"current_N": 0.3, "current_E": 0.0}, math.pi / 2)
+    assert env["current_N"] == pytest.approx(0.0, abs=1e-15) and env["current_E"] == 0.3
+
+
+def test_net_buoyancy_is_buoyancy_minus_weight(tmp_path):
+    """B = m g + net_buoyancy: a positively buoyant vehicle has B > W."""
+    path = tmp_path / "light.toml"
+    text = Path(vehicle.vehicle_path("mbari")).read_text()
+    path.write_text(text.replace("net_buoyancy = 0.0", "net_buoyancy = 7.0"))
+    v = vehicle.load_vehicle(str(path), CON.plant_parameters)
+    assert v.params["B"] - v.params["m"] * v.params["g"] == pytest.approx(7.0)
+
+
+def limits() -> dict[str, float]:
+    return {"speed": 10.0, "rate": 3.0, "error": 500.0}
+
+
+@pytest.mark.parametrize("name, value, cause", [
+    ("q", 3.5, "body rate 3.5 rad/s beyond 3 rad/s"),
+    ("p", -3.2, "body rate 3.2 rad/s beyond 3 rad/s"),
+    ("v", 10.5, "speed 10.5 m/s beyond 10 m/s"),
+    ("z", 700.0, "tracking error 700 m beyond 500 m"),
+    ("theta", 1.6, "pitch beyond 85 deg"),
+    ("r_d", math.nan, "non-finite r_d"),
+])
+def test_stop_rule(name, value, cause):
+    """Each bound of the stop rule stops a run; inside them nothing does."""
+    z_layout, ref_layout = CON.layout("z"), CON.layout("ref")
+    z = np.zeros((3, len(z_layout)))
+    ref = np.zeros((3, len(ref_layout)))
+    assert driver.divergence(z, ref, z_layout, ref_layout, limits()) is None
+    z[1, z_layout.index(name)] = value
+    assert cause in driver.divergence(z, ref, z_layout, ref_layout, limits())
+
+
+def test_manifest_records_the_generated_files():
+    """The manifest holds each generated file's sha256; verify passes on the committed tree."""
+    for structure in (RING_WING, FINS):
+        con = kn.read_contract(structure)
+        for kind in ("c", "vm"):
+            con.verify(kind)
+        assert con.path("c").name == f"agdi_{structure}_kernels.c"
+
+
+@pytest.mark.parametrize("damage", ["", "{", '{"structure": 3}', "\xff\xfe"])
+def test_damaged_manifest_is_one_line_naming_the_file(tmp_path, damage):
+    """An empty, truncated or wrong manifest: a UserError naming the file and the fix."""
+    folder = tmp_path / RING_WING
+    folder.mkdir()
+    (folder / "manifest.json").write_bytes(damage.encode("latin-1"))
+    with pytest.raises(UserError) as err:
+        contract.read(folder)
+    assert "manifest.json" in str(err.value) and "agdi generate" in str(err.value)
+    assert "\n" not in str(err.value)
+
+
+def test_manifest_of_another_structure_is_refused(tmp_path):
+    """A folder whose manifest is for another structure is not used."""
+    folder = tmp_path / FINS
+    folder.mkdir()
+    doc = json.loads((CON.folder / "manifest.json").read_text())
+    (folder / "manifest.json").write_text(json.dumps(doc))
+    with pytest.raises(UserError, match="is for structure 'thrust_vector_ring_wing'"):
+        contract.read(folder)
+
+
+def test_gain_layout_marks_the_flags():
+    """The variant switches are flags in the contract; the scenario checks them to {0, 1}."""
+    flags = {e.name for e in CON.layout("gains").entries if e.unit == "flag"}
+    assert flags == set(controller.FLAGS)

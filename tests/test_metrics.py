@@ -1,0 +1,83 @@
+"""Run metrics on trajectories whose answers are known: errors, settling, saturation."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from agdi import metrics
+
+STATE = np.array(["x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r"])
+
+
+def trajectory(t: np.ndarray, y: np.ndarray, z: np.ndarray, y_d: np.ndarray, z_d: np.ndarray,
+               delta_cmd: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    state = np.zeros((t.size, 12))
+    state[:, 0], state[:, 1], state[:, 2] = 1.5 * t, y, z
+    cmd = np.zeros((t.size, 2)) if delta_cmd is None else delta_cmd
+    return {"t": t, "state": state, "state_names": STATE,
+            "reference": np.column_stack([1.5 * t, y_d, z_d]),
+            "reference_names": np.array(["x", "y_d", "z_d"]),
+            "delta": np.clip(cmd, -0.2, 0.2), "delta_names": np.array(["delta_theta",
+                                                                        "delta_psi"]),
+            "delta_cmd": cmd}
+
+
+def step_response(t: np.ndarray, t_settle: float, size: float) -> np.ndarray:
+    """Reaches size * (1 - 0.021) just before t_settle and size * (1 - 0.019) at it."""
+    return np.where(t < t_settle, size * (1 - 0.021) * t / t_settle, size * (1 - 0.019))
+
+
+def test_settling_time_is_the_entry_into_the_two_percent_band():
+    """A response that enters the 2% band at 40 s (y) and 70 s (z) and stays: those times;
+    a 20% band would have been entered at once."""
+    t = np.arange(0, 300, 0.1)
+    d = trajectory(t, step_response(t, 40.0, 25.0), step_response(t, 70.0, 50.0),
+                   np.full(t.size, 25.0), np.full(t.size, 50.0))
+    (entry,) = metrics.settling_times(d, 300.0, 1)
+    assert entry["y"] == pytest.approx(40.0) and entry["z"] == pytest.approx(70.0)
+    assert metrics.SETTLING_BAND == 0.02
+
+
+def test_settling_never_when_the_band_is_left_at_the_end():
+    """An error of 2.1% of the step at the end: never settled (None)."""
+    t = np.arange(0, 100, 0.1)
+    d = trajectory(t, np.full(t.size, 25.0 * 0.979), np.full(t.size, 50.0),
+                   np.full(t.size, 25.0), np.full(t.size, 50.0))
+    (entry,) = metrics.settling_times(d, 100.0, 1)
+    assert entry["y"] is None and entry["z"] == 0.0
+
+
+def test_settling_of_later_steps_uses_their_own_size_and_start():
+    """Step 2 (from 25 to 35 m) settles 10 s after its start at t = 100 s."""
+    t = np.arange(0, 200, 0.1)
+    y_d = np.where(t < 100, 25.0, 35.0)
+    y = np.where(t < 100, 25.0, np.where(t < 110, 30.0, 35.0))
+    d = trajectory(t, y, np.zeros(t.size), y_d, np.zeros(t.size))
+    first, second = metrics.settling_times(d, 100.0, 2)
+    assert first["y"] == 0.0 and second["y"] == pytest.approx(10.0)
+    assert second["t_step_s"] == 100.0
+
+
+def test_saturated_fraction_counts_commands_at_the_limit():
+    """Commands at the limit count; at half or 99.9% of it they do not."""
+    t = np.arange(10.0)
+    cmd = np.zeros((10, 2))
+    cmd[0, 0], cmd[1, 1], cmd[2, 0] = 0.2, -0.2, 0.1
+    cmd[3, 1] = 0.2 * 0.999
+    d = trajectory(t, np.zeros(10), np.zeros(10), np.zeros(10), np.zeros(10), cmd)
+    doc = metrics.summarize(d, 0.0, 0.2)
+    assert doc["saturated_fraction"] == pytest.approx(0.2)
+    assert doc["max_abs_deflection_deg"]["theta"] == pytest.approx(np.degrees(0.2))
+
+
+def test_errors_after_the_transient():
+    """RMS and max of e_y, e_z and their norm, over t >= transient only."""
+    t = np.arange(0, 10, 1.0)
+    y = np.where(t < 5, 100.0, 3.0)
+    z = np.where(t < 5, 100.0, 4.0)
+    d = trajectory(t, y, z, np.zeros(10), np.zeros(10))
+    doc = metrics.summarize(d, 5.0, 0.2)
+    assert doc["rms_error_m"] == {"y": 3.0, "z": 4.0, "3d": 5.0}
+    assert doc["max_error_m"]["3d"] == 5.0
+    assert doc["along_track_m"] == pytest.approx(13.5)
