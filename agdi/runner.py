@@ -67,6 +67,7 @@ def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndar
     steps = len(run.t) - 1
     doc: dict[str, Any] = {
         "scenario": sc.name, "scenario_file": str(sc.path), "vehicle": facts["vehicle"],
+        "structure": facts["structure"],
         "seed": sc.data["seed"], "kernels": mode, "steps": steps,
         "dt_s": sc.data["time"]["dt"], "sim_time_s": float(run.t[-1]),
         "wall_time_s": run.wall_s, "us_per_step": run.wall_s / max(steps, 1) * 1e6,

@@ -129,6 +129,8 @@ def _check(data: dict[str, Any], con: ct.Contract) -> None:
              "letters, digits, '.', '_' and '-', starting with a letter or digit (it names "
              "the results folder)")
     _require(data["seed"] >= 0, "seed", data["seed"], ">= 0")
+    for key, value in data["limits"].items():
+        _require(value > 0, f"limits.{key}", value, "> 0")
     _check_time(data)
     _check_loop(data, con)
     _check_reference(data)
@@ -139,8 +141,6 @@ def _check(data: dict[str, Any], con: ct.Contract) -> None:
     _require(env["wave_period"] > 0, "environment.wave_period", env["wave_period"], "> 0 [s]")
     var = data["perturbation"]["table1_variation"]
     _require(0 <= var < 0.5, "perturbation.table1_variation", var, "in [0, 0.5)")
-    for key, value in data["limits"].items():
-        _require(value > 0, f"limits.{key}", value, "> 0")
 
 
 def _check_time(data: dict[str, Any]) -> None:

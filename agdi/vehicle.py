@@ -169,8 +169,11 @@ def fins_parameters(data: dict[str, Any]) -> dict[str, float]:
 def _checked(raw: dict[str, Any], schema: dict[str, Any], required: tuple[str, ...],
              names: list[str]) -> dict[str, Any]:
     """The vehicle table checked against its format: known keys, required tables complete."""
-    data = check_table(raw, {**schema, "coefficients": dict.fromkeys(names, float)}, "")
     where = f"vehicle {raw['name']}"
+    try:
+        data = check_table(raw, {**schema, "coefficients": dict.fromkeys(names, float)}, "")
+    except UserError as exc:  # say which format the key was checked against
+        raise UserError(f"{where} (structure {raw['structure']}): {exc}") from None
     for key in required:
         if key not in data:
             raise UserError(f"{where}: missing {key!r}")

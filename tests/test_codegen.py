@@ -161,3 +161,25 @@ def test_runtime_never_imports_sympy():
             "print('sympy' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_outer_constraint_keeps_its_digits_far_from_the_origin(compiled, p):
+    """B_o depends on the position only through e_o = x_o - x_od: 100 km along east and 10 km
+    deep with the same errors, the compiled B_o agrees with the one near the origin to the
+    digits the inputs carry there (an ulp of 1e5 is 1.5e-11 m; measured 1.1e-9 relative on
+    this sample). With (y - y_d)^2 expanded before export it was 2.7e-4 relative; the
+    errors are now formed first (derive/outer_loop.py)."""
+    a = random_inputs(np.random.default_rng(3))
+    gains = a["gains"].copy()
+    gains[list(controller.GAIN_NAMES).index("printed_outer")] = 0.0
+    near = a["x"].copy()
+    near[1:3] = [0.3, -0.2]
+    far = near.copy()
+    far[1:3] += [1e5, 1e4]
+    ref_near = np.concatenate([[1.1, 0.4], a["ref_o"][2:]])
+    ref_far = ref_near.copy()
+    ref_far[:2] += [1e5, 1e4]
+    args = dict(delta=a["delta"], cs=a["cs_o"], gains=gains, p=p)
+    b_near = float(compiled.functions["outer"](x=near, ref=ref_near, **args)["B"])
+    b_far = float(compiled.functions["outer"](x=far, ref=ref_far, **args)["B"])
+    assert abs(b_far - b_near) <= 1e-8 * abs(b_near)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from functools import cache
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,6 +11,7 @@ import sympy as sp
 
 from agdi import kernels as kn
 from agdi import vehicle
+from agdi.errors import UserError
 from derive.hydrodynamics import control_derivative, external_forces
 from derive.symbols import DELTA, FINS, PARAM, STATE, p, q, r, u, v, w
 
@@ -89,3 +91,20 @@ def test_remus_kernels_match_the_derivation():
         want = NumpyBackend().call(layer, x=x, delta=delta, p=p_vec, flow=flow)["x_dot"]
         got = np.asarray(K.functions["plant"](x, delta, p_vec, flow)).ravel()
         np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12 * np.max(np.abs(want)))
+
+
+@pytest.mark.parametrize("edit, message", [
+    (("mass = 30.48", "mass = 0.0"), "mass_properties.mass is 0.0; allowed: > 0"),
+    (("buoyancy = ", "buoyancy = -1.0 #"), "mass_properties.buoyancy is -1.0; allowed: > 0"),
+    (("X_prop = 3.86", "X_prop = -3.86"), "propulsion.X_prop is -3.86; allowed: > 0"),
+    (("max_deflection_deg = 15.0", "max_deflection_deg = 95.0"),
+     "limits.max_deflection_deg is 95.0; allowed: > 0 and < 90"),
+])
+def test_bad_fin_vehicle_file(tmp_path, edit, message):
+    """The fin format's physical checks: one line naming the field and what is allowed."""
+    text = Path(vehicle.vehicle_path("remus")).read_text()
+    assert edit[0] in text
+    path = tmp_path / "bad.toml"
+    path.write_text(text.replace(*edit, 1))
+    with pytest.raises(UserError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        vehicle.load_vehicle(str(path), K.contract.plant_parameters)

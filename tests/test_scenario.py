@@ -170,3 +170,70 @@ def test_remus_rejects_mbari_only_options(capsys):
     assert "no [table1] to vary" in capsys.readouterr().err
     assert main(["run", remus, "--set", "vehicle_sections=[{length=1.0, mass=1.0}]"]) == 2
     assert "unknown key 'midbody_sections'" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("override, message", [
+    ("seed=-1", "seed is -1; allowed: >= 0"),
+    ("time.duration=1e9", "time.duration is 1000000000.0; allowed: at most"),
+    ("time.duration=1e6", "steps would take about 15.8 GiB of memory"),
+    ("loop.control_rate_hz=1e-300", "loop.control_rate_hz is 1e-300; allowed: >= 0.00111111"),
+    ("loop.servo_time_constant_s=1e-9", "loop.servo_time_constant_s is 1e-09; allowed: >= time.dt"),
+    ("loop.filter_omega=20", "loop.filter_omega is 20.0; allowed: > 0 and <= 10 rad/s"),
+    ("loop.theta_max_deg=89", "loop.theta_max_deg is 89.0; allowed: > 0 and < 85"),
+    ("loop.psi_max_deg=90", "loop.psi_max_deg is 90.0; allowed: > 0 and < 90"),
+    ("controller.sliding_on_i=2", "controller.sliding_on_i is 2.0; allowed: 0 or 1"),
+    ("controller.printed_B_r=0.5", "controller.printed_B_r is 0.5; allowed: 0 or 1"),
+    ('controller.law="lqr"', "controller.law is 'lqr'; allowed: agdi"),
+    ('name="../../x"', "name is '../../x'; allowed: letters, digits"),
+    ("initial.speed=-1", "initial.speed is -1.0; allowed: >= 0 and < limits.speed"),
+    ("initial.depth=-3", "initial.depth is -3.0; allowed: >= 0"),
+    ("initial.pitch_deg=88", "initial.pitch_deg is 88.0; allowed: between -85 and 85"),
+    ("limits.memory_gib=0", "limits.memory_gib is 0.0; allowed: > 0"),
+    ("environment.wave_amplitude=-1", "environment.wave_amplitude is -1.0; allowed: >= 0"),
+    ("environment.wave_heading=3", "unknown key 'environment.wave_heading'"),
+    ("loop.servo_tau=0.1", "unknown key 'loop.servo_tau'"),
+])
+def test_out_of_range_values_exit_2_before_anything_runs(tmp_path, capsys, override, message):
+    """Values outside their range: one line naming the field, the value and what is allowed,
+    exit 2, nothing written."""
+    out = tmp_path / "out"
+    assert main(["run", str(write(tmp_path, STAIRCASE)), "--out", str(out),
+                 "--set", override]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err, err
+    assert not out.exists()
+
+
+def test_non_utf8_files_are_one_line(tmp_path, capsys):
+    """A scenario or vehicle file that is not UTF-8: one line, exit 2."""
+    bad = tmp_path / "bad.toml"
+    bad.write_bytes(b'name = "x\xff"\n')
+    assert main(["run", str(bad)]) == 2
+    assert "is not UTF-8 text" in capsys.readouterr().err
+    assert main(["run", str(write(tmp_path, STAIRCASE)), "--set", f"vehicle={bad}"]) == 2
+    err = capsys.readouterr().err
+    assert "vehicle file" in err and "is not UTF-8 text" in err
+
+
+def test_more_staircase_levels_than_the_run_reaches(tmp_path):
+    """reference.steps beyond the run is harmless: the levels that start are reported."""
+    out = tmp_path / "out"
+    assert main(["run", str(write(tmp_path, STAIRCASE)), "--out", str(out), "--no-figures",
+                 "--set", "reference.steps=10000000000", "--set", "time.duration=650"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert [s["step"] for s in summary["settling_time_s"]] == [1, 2, 3]
+
+
+def test_vehicle_file_of_a_known_structure_runs_from_anywhere(tmp_path):
+    """A copy of the MBARI file, renamed and lengthened, saved elsewhere: it runs on the
+    structure's kernels without generating, and the plant follows the new length."""
+    text = (ROOT / "agdi" / "data" / "mbari.toml").read_text()
+    path = tmp_path / "elsewhere" / "long.toml"
+    path.parent.mkdir()
+    path.write_text(text.replace('name = "mbari"', 'name = "remus"')
+                    .replace("length = 5.554 ", "length = 6.2 "))
+    out = tmp_path / "out"
+    assert main(["run", str(write(tmp_path, STAIRCASE)), "--out", str(out), "--no-figures",
+                 "--set", f"vehicle={path}", "--set", "time.duration=30"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["vehicle"] == "remus" and summary["structure"] == "thrust_vector_ring_wing"

@@ -90,6 +90,22 @@ def test_coefficient_override_by_value(tmp_path, k):
     (("mass = 1093.1", "mass = nan"), "table1.mass is nan; allowed: a finite number"),
     (("nose_length = 0.6", "nose_length = -0.6"), "nose_length is -0.6; allowed: > 0"),
     (("# Z_wdot = -1100.0", "Z_wdotx = 1.0"), "unknown key 'coefficients.Z_wdotx'"),
+    (("mass = 1093.1", "mass = -1093.1"), "table1.mass is -1093.1; allowed: > 0"),
+    (("J_x = 36.677", "J_x = 0.0"), "table1.J_x is 0.0; allowed: > 0"),
+    (("J_z = 2154.3", "J_z = -1.0"), "table1.J_z is -1.0; allowed: > 0"),
+    (("thrust = 52.0", "thrust = 0.0"), "table1.thrust is 0.0; allowed: > 0"),
+    (("g = 9.81", "g = 0.0"), "environment.g is 0.0; allowed: > 0"),
+    (("rho = 1025.0", "rho = -1025.0"), "environment.rho is -1025.0; allowed: > 0"),
+    (("max_deflection_deg = 15.0", "max_deflection_deg = 0.0"),
+     "table1.max_deflection_deg is 0.0; allowed: > 0 and < 90"),
+    (("max_deflection_deg = 15.0", "max_deflection_deg = 90.0"),
+     "table1.max_deflection_deg is 90.0; allowed: > 0 and < 90"),
+    (("gimbal_rate_limit_deg_s = 20.0", "gimbal_rate_limit_deg_s = -20.0"),
+     "propulsion.gimbal_rate_limit_deg_s is -20.0; allowed: > 0"),
+    (('structure = "thrust_vector_ring_wing"', 'structure = "fixed_thrust_fins"'),
+     "(structure fixed_thrust_fins): unknown key 'table1'"),
+    (('structure = "thrust_vector_ring_wing"', 'structure = "ring_wing"'),
+     "structure is 'ring_wing'; allowed: thrust_vector_ring_wing, fixed_thrust_fins"),
 ])
 def test_bad_vehicle_file(tmp_path, k, edit, message):
     """A bad vehicle file gives one line naming the field, the value and what is allowed."""

@@ -1,0 +1,99 @@
+"""Integrity of what runs: generated files against the manifest, the cached library against
+its seal, a failing compiler, damaged serialised kernels."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from agdi import kernels as kn
+from agdi.cli import main
+from agdi.errors import UserError
+from derive.symbols import RING_WING
+
+ROOT = Path(__file__).resolve().parent.parent
+STAIRCASE = str(ROOT / "scenarios" / "staircase.toml")
+SHORT = ["--set", "time.duration=5", "--no-figures"]
+
+
+@pytest.fixture
+def generated(tmp_path, monkeypatch) -> Path:
+    """A private copy of generated/ that the runtime uses, and an empty cache."""
+    root = tmp_path / "generated"
+    shutil.copytree(kn.generated_root(), root)
+    monkeypatch.setattr(kn, "generated_root", lambda: root)
+    monkeypatch.setenv("AGDI_CACHE", str(tmp_path / "cache"))
+    kn._LOADED.clear()
+    return root
+
+
+def library(tmp_path: Path) -> Path:
+    (found,) = (tmp_path / "cache").glob("*/*.so")
+    return found
+
+
+def test_hand_edited_c_is_refused_with_the_fix(generated, tmp_path, capsys):
+    """A generated C file that is not the manifest's is not compiled: exit 2, the command."""
+    c_file = generated / RING_WING / f"agdi_{RING_WING}_kernels.c"
+    c_file.write_text(c_file.read_text().replace("casadi_real a0", "casadi_real a0_edit", 1))
+    assert main(["run", STAIRCASE, "--out", str(tmp_path / "r"), *SHORT]) == 2
+    err = capsys.readouterr().err
+    assert "does not match its manifest" in err and "agdi generate" in err
+    assert err.count("\n") == 1 and not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize("damage", ["truncate", "empty", "garbage"])
+def test_damaged_cached_library_is_rebuilt(tmp_path, damage):
+    """A truncated, empty or overwritten cached library is rebuilt (one line), never loaded.
+    (In fresh processes: a library mapped into this one must not be truncated under it.)"""
+    env = {**os.environ, "AGDI_CACHE": str(tmp_path / "cache")}
+
+    def run(out: str) -> subprocess.CompletedProcess:
+        return subprocess.run([sys.executable, "-m", "agdi", "run", STAIRCASE, "--out",
+                               str(tmp_path / out), *SHORT], env=env, capture_output=True,
+                              text=True)
+
+    assert run("a").returncode == 0
+    lib = library(tmp_path)
+    data = lib.read_bytes()
+    lib.write_bytes({"truncate": data[:len(data) // 3], "empty": b"",
+                     "garbage": bytes(range(256)) * 1000}[damage])
+    second = run("b")
+    assert second.returncode == 0, second.stderr
+    assert "damaged; rebuilding it" in second.stderr and second.stderr.count("\n") == 1
+    assert lib.read_bytes() == data  # the same compiler and flags: the same library
+
+
+def test_failing_compiler_falls_back_to_the_vm(generated, tmp_path, monkeypatch, capsys):
+    """A C compiler that fails: one line naming it, then the VM runs the scenario."""
+    fake = tmp_path / "fakecc"
+    fake.write_text("#!/bin/sh\necho 'fakecc: out of licences' >&2\nexit 1\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("CC", str(fake))
+    assert main(["run", STAIRCASE, "--out", str(tmp_path / "r"), *SHORT]) == 0
+    out, err = capsys.readouterr()
+    assert "fakecc failed" in err and "out of licences" in err and "virtual machine" in err
+    assert err.count("\n") == 1 and "vm" in out
+
+
+@pytest.mark.parametrize("damage", ["", "# banner only\n", "agdi_x_step not-a-function\n"])
+def test_damaged_vm_file_is_one_line(generated, monkeypatch, damage):
+    """Without a compiler, a damaged .casadi file is a one-line error naming it (its hash
+    no longer matches the manifest)."""
+    vm = generated / RING_WING / f"agdi_{RING_WING}_kernels.casadi"
+    vm.write_text(damage)
+    monkeypatch.setattr(kn, "find_compiler", lambda: None)
+    with pytest.raises(UserError, match="casadi") as err:
+        kn.load_kernels(RING_WING)
+    assert "\n" not in str(err.value) and "agdi generate" in str(err.value)
+
+
+def test_unknown_structure_is_one_line():
+    """A structure without kernels: the allowed ones are named."""
+    with pytest.raises(UserError, match="allowed: fixed_thrust_fins, thrust_vector_ring_wing"):
+        kn.read_contract("paddle_wheel")
