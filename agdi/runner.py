@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +17,8 @@ from derive.ports import Layout
 # take more than a couple of seconds.
 US_PER_STEP = {"compiled": 3.0, "vm": 40.0}
 PROGRESS_MIN_S = 2.0
+# A run whose log takes more memory than this says so before it starts.
+ANNOUNCE_GIB = 1.0
 
 
 def progress_bar(total: int, mode: str) -> Any:
@@ -39,6 +42,10 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
                  with_figures: bool = True) -> dict[str, Any]:
     """Run a scenario and write DIR/summary.json, DIR/trajectory.npz and the figures."""
     sc = scenario.load(path, overrides)
+    memory = sc.steps * scenario.BYTES_PER_STEP / 2**30
+    if memory > ANNOUNCE_GIB:
+        print(f"agdi: {sc.steps} steps: this run takes about {memory:.1f} GiB of memory",
+              file=sys.stderr)
     kernels, inputs, facts = scenario.build(sc)
     out = out or Path("results") / sc.name
     con = kernels.contract

@@ -39,9 +39,11 @@ VARIED = (("table1", "length"), ("table1", "diameter"), ("table1", "mass"), ("ta
           ("table1", "J_y"), ("table1", "J_z"), ("table1", "thrust"))
 NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*")
 # Memory a run takes per step (the state log, the reference, the trajectory arrays, the
-# metrics and the .npz written from memory), measured with the helix: see
-# docs/performance.md. A run that would take more than limits.memory_gib is refused.
-BYTES_PER_STEP = 1700
+# metrics, the figures and the .npz written from memory): the peak resident size of
+# `agdi run scenarios/helix.toml` grew from 175 MiB at 67 000 steps to 866 MiB at 670 000,
+# 1.2 kB per step (docs/performance.md). A run that would need more than limits.memory_gib
+# is refused before anything is allocated.
+BYTES_PER_STEP = 1200
 
 
 def _sources(layout_name: str, prefix: str, con: ct.Contract) -> dict[str, Any]:

@@ -175,7 +175,7 @@ def test_remus_rejects_mbari_only_options(capsys):
 @pytest.mark.parametrize("override, message", [
     ("seed=-1", "seed is -1; allowed: >= 0"),
     ("time.duration=1e9", "time.duration is 1000000000.0; allowed: at most"),
-    ("time.duration=1e6", "steps would take about 15.8 GiB of memory"),
+    ("time.duration=1e6", "steps would take about 11.2 GiB of memory"),
     ("loop.control_rate_hz=1e-300", "loop.control_rate_hz is 1e-300; allowed: >= 0.00111111"),
     ("loop.servo_time_constant_s=1e-9", "loop.servo_time_constant_s is 1e-09; allowed: >= time.dt"),
     ("loop.filter_omega=20", "loop.filter_omega is 20.0; allowed: > 0 and <= 10 rad/s"),
