@@ -75,7 +75,7 @@ def test_constraint_dynamics_is_realised_when_unsaturated(tmp_path):
     """(12): with a fast gimbal (servo 2 ms, no rate limit), the controller sampled at 200 Hz
     and the scaled inverse near the exact one (delta = A A* > 0.99), the sampled xi_i obeys
     xi'' + c_1 xi' + c_2 xi = 0: median residual under 5% of the size of its terms.
-    At the defaults (20 Hz, 0.1 s servo) the held command and the servo lag keep it from
+    At the defaults (10 Hz, 0.1 s servo) the held command and the servo lag keep it from
     holding this closely (docs/controller.md)."""
     vehicle = tmp_path / "fast.toml"
     vehicle.write_text((ROOT / "agdi" / "data" / "mbari.toml").read_text().replace(
