@@ -219,3 +219,21 @@ def test_gain_layout_marks_the_flags():
     """The variant switches are flags in the contract; the scenario checks them to {0, 1}."""
     flags = {e.name for e in CON.layout("gains").entries if e.unit == "flag"}
     assert flags == set(controller.FLAGS)
+
+
+def test_by_name_fills_defaults_and_refuses_unknown_names():
+    """by_name: floats in layout order, the default where no value is given, and a name the
+    layout lacks is an error that names it."""
+    layout = CON.layout("x")
+    out = packing.by_name(layout, {"u": 1, "q": 2}, default=-1.0)
+    assert out.dtype == np.float64
+    assert out[layout.index("u")] == 1.0 and out[layout.index("q")] == 2.0
+    assert np.count_nonzero(out == -1.0) == 10
+    with pytest.raises(KeyError, match="has no entries \\['speed'\\]"):
+        packing.by_name(layout, {"speed": 1.0})
+
+
+def test_pack_needs_a_source_for_every_entry():
+    """A layout entry without a source cannot be packed from user values."""
+    with pytest.raises(ValueError, match="x.x has no source to pack from"):
+        packing.pack(CON.layout("x"), {})

@@ -13,10 +13,10 @@ STATE = np.array(["x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q",
 def trajectory(t: np.ndarray, y: np.ndarray, z: np.ndarray, y_d: np.ndarray, z_d: np.ndarray,
                delta_cmd: np.ndarray | None = None) -> dict[str, np.ndarray]:
     state = np.zeros((t.size, 12))
-    state[:, 0], state[:, 1], state[:, 2] = 1.5 * t, y, z
+    state[:, 0], state[:, 1], state[:, 2] = 1.5 * t + 7.0, y, z
     cmd = np.zeros((t.size, 2)) if delta_cmd is None else delta_cmd
     return {"t": t, "state": state, "state_names": STATE,
-            "reference": np.column_stack([1.5 * t, y_d, z_d]),
+            "reference": np.column_stack([1.5 * t + 7.0, y_d, z_d]),
             "reference_names": np.array(["x", "y_d", "z_d"]),
             "delta": np.clip(cmd, -0.2, 0.2), "delta_names": np.array(["delta_theta",
                                                                         "delta_psi"]),
@@ -81,3 +81,50 @@ def test_errors_after_the_transient():
     assert doc["rms_error_m"] == {"y": 3.0, "z": 4.0, "3d": 5.0}
     assert doc["max_error_m"]["3d"] == 5.0
     assert doc["along_track_m"] == pytest.approx(13.5)
+
+
+def staircase_response(t: np.ndarray, levels: list[float], period: float,
+                       settle: list[float]) -> tuple[np.ndarray, np.ndarray]:
+    """A reference of `levels` held `period` each and a response that sits on the previous
+    level at each step's first sample, then 3% short of the new level until settle[j]
+    after the step, then exactly on it."""
+    ref = np.array(levels)[np.minimum((t // period).astype(int), len(levels) - 1)]
+    y = ref.copy()
+    for j, (level, after) in enumerate(zip(levels, settle, strict=True)):
+        before = levels[j - 1] if j else 0.0
+        start = j * period
+        moving = (t >= start) & (t < start + after)
+        y[moving] = level - 0.03 * (level - before)
+        y[t == start] = before
+    return y, ref
+
+
+def test_settling_of_each_level_of_a_three_step_staircase():
+    """Three levels, each with its own size and settling time; the first sample after each
+    step (still on the old level) counts as outside the band."""
+    t = np.round(np.arange(0, 300, 0.1), 10)
+    y, y_d = staircase_response(t, [25.0, 35.0, 5.0], 100.0, [30.0, 40.0, 12.3])
+    z, z_d = staircase_response(t, [50.0, 100.0, 150.0], 100.0, [70.0, 20.0, 0.1])
+    entries = metrics.settling_times(trajectory(t, y, z, y_d, z_d), 100.0, 3)
+    assert [e["step"] for e in entries] == [1, 2, 3]
+    assert [e["t_step_s"] for e in entries] == [0.0, 100.0, 200.0]
+    assert [e["y"] for e in entries] == [30.0, 40.0, 12.3]
+    assert [e["z"] for e in entries] == [70.0, 20.0, 0.1]
+
+
+def test_settling_reports_levels_a_stopped_run_did_not_reach():
+    """A run that stopped at 150 s of a three-level staircase: the third level has no
+    settling time for either axis."""
+    t = np.round(np.arange(0, 150, 0.1), 10)
+    y, y_d = staircase_response(t, [25.0, 35.0, 45.0], 100.0, [30.0, 40.0, 1.0])
+    entries = metrics.settling_times(trajectory(t, y, y, y_d, y_d), 100.0, 3)
+    assert entries[1]["y"] == 40.0
+    assert entries[2] == {"step": 3, "t_step_s": 200.0, "y": None, "z": None}
+
+
+def test_settling_band_edge():
+    """An error of exactly 2% of the step is inside the band."""
+    t = np.arange(0, 10, 1.0)
+    d = trajectory(t, np.full(10, 0.98 * 25.0), np.full(10, 50.0), np.full(10, 25.0),
+                   np.full(10, 50.0))
+    assert metrics.settling_times(d, 10.0, 1)[0]["y"] == 0.0
