@@ -235,5 +235,5 @@ def test_by_name_fills_defaults_and_refuses_unknown_names():
 
 def test_pack_needs_a_source_for_every_entry():
     """A layout entry without a source cannot be packed from user values."""
-    with pytest.raises(ValueError, match="x.x has no source to pack from"):
+    with pytest.raises(ValueError, match=r"x\.x has no source to pack from"):
         packing.pack(CON.layout("x"), {})
