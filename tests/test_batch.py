@@ -96,3 +96,20 @@ def test_bad_runs_count(capsys):
     """--runs 0 is a user error: one line, exit 2."""
     assert main(["run", str(HELIX), "--runs", "0"]) == 2
     assert "--runs 0; allowed: an integer >= 1" in capsys.readouterr().err
+
+
+def test_memory_per_run_is_bounded(tmp_path, monkeypatch):
+    """Each finished run leaves only its summary and a decimated error trace (at most
+    TRACE_POINTS + 1 points) behind: the spread figure gets no full-length logs."""
+    seen = {}
+
+    def capture(out_dir, t, errors, rms, **kwargs):
+        seen["shape"], seen["t"] = errors.shape, t
+
+    monkeypatch.setattr(batch.figures, "write_spread_figure", capture)
+    monkeypatch.setattr(batch, "TRACE_POINTS", 50)
+    out = tmp_path / "b"
+    assert main(["run", str(HELIX), "--runs", "2", "--out", str(out), *SHORT]) == 0
+    runs, points = seen["shape"]
+    assert runs == 2 and points <= 51
+    assert seen["t"][1] - seen["t"][0] == 600 // 50 * 0.1
