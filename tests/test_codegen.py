@@ -183,3 +183,20 @@ def test_outer_constraint_keeps_its_digits_far_from_the_origin(compiled, p):
     b_near = float(compiled.functions["outer"](x=near, ref=ref_near, **args)["B"])
     b_far = float(compiled.functions["outer"](x=far, ref=ref_far, **args)["B"])
     assert abs(b_far - b_near) <= 1e-8 * abs(b_near)
+
+
+def test_generated_files_ship_in_the_package():
+    """Every generated file is package data (pyproject maps generated/ to agdi/generated),
+    so a non-editable install has the kernels."""
+    import fnmatch
+    import tomllib
+
+    doc = tomllib.loads((generate.generated_root().parent / "pyproject.toml").read_text())
+    setup = doc["tool"]["setuptools"]
+    assert setup["package-dir"]["agdi.generated"] == "generated"
+    assert "agdi.generated" in setup["packages"]
+    globs = setup["package-data"]["agdi.generated"]
+    root = generate.generated_root()
+    files = [p.relative_to(root).as_posix() for p in root.rglob("*") if p.is_file()
+             and "__pycache__" not in p.parts]
+    assert files and all(any(fnmatch.fnmatch(f, g) for g in globs) for f in files), files
