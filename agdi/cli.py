@@ -1,4 +1,4 @@
-"""The `agdi` command line: generate, vehicle, run, bench."""
+"""The `agdi` command line: generate, vehicle, run, campaign, bench."""
 
 from __future__ import annotations
 
@@ -80,6 +80,13 @@ def _runs(args: argparse.Namespace) -> int:
     return 0
 
 
+def _campaign(args: argparse.Namespace) -> int:
+    from agdi.campaign import command
+
+    return command.run(args.spec, out=args.out, scheduler=args.scheduler, workers=args.workers,
+                       block=args.block, keep_trajectories=args.keep_trajectories)
+
+
 def _bench(args: argparse.Namespace) -> int:
     from agdi import bench
 
@@ -106,6 +113,18 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--runs", type=int, help="run N seeded variants, batched")
     run.add_argument("--seed", type=int, help="the (first) seed; overrides the file's")
     run.set_defaults(func=_run)
+    cam = sub.add_parser("campaign", help="seeded runs over a grid of scenario keys, on Dask")
+    cam.add_argument("spec", help="campaign TOML file (see scenarios/README.md)")
+    cam.add_argument("--scheduler", metavar="ADDRESS",
+                     help="run on this Dask scheduler (default: a local cluster)")
+    cam.add_argument("--workers", type=int, metavar="N",
+                     help="worker processes of the local cluster (default: one per core)")
+    cam.add_argument("--out", help="results folder (default results/<campaign name>)")
+    cam.add_argument("--block", type=int, metavar="RUNS",
+                     help="runs per task (default: about 1 s of work)")
+    cam.add_argument("--keep-trajectories", action="store_true",
+                     help="also write each run's trajectory, compressed")
+    cam.set_defaults(func=_campaign)
     ben = sub.add_parser("bench", help="time the closed loop on four paths (needs SymPy and cc)")
     ben.add_argument("--quick", action="store_true", help="fewer steps and repeats (< 1 min)")
     ben.add_argument("--json", metavar="FILE", help="also write the figures as JSON")

@@ -32,8 +32,9 @@ def write_json(path: Path, doc: dict[str, Any]) -> None:
     write_bytes(path, (json.dumps(doc, indent=2, sort_keys=True) + "\n").encode())
 
 
-def write_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
-    """An uncompressed .npz (NumPy writes it with fixed zip dates: same arrays, same bytes)."""
+def write_npz(path: Path, arrays: dict[str, np.ndarray], compressed: bool = False) -> None:
+    """A .npz, deflated if `compressed` (NumPy writes it with fixed zip dates: same arrays,
+    same bytes)."""
     buf = io.BytesIO()
-    np.savez(buf, **arrays)
+    (np.savez_compressed if compressed else np.savez)(buf, **arrays)
     write_bytes(path, buf.getvalue())
