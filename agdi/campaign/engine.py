@@ -32,6 +32,7 @@ from agdi.errors import UserError
 TARGET_BLOCK_S = 1.0     # seconds of work per block (Dask's cost per task: about 1-5 ms)
 BLOCKS_PER_WORKER = 4    # at least this many blocks per worker, for balance
 IN_FLIGHT_PER_WORKER = 3  # blocks submitted ahead per worker thread
+CONNECT_TIMEOUT = "10s"   # to reach an existing scheduler
 
 Rows = list[dict[str, Any]]
 
@@ -87,7 +88,7 @@ def connect(scheduler: str | None, workers: int | None) -> Iterator[Any]:
 
     if scheduler is not None:
         try:
-            client = Client(scheduler, timeout="10s")
+            client = Client(scheduler, timeout=CONNECT_TIMEOUT)
         except (OSError, TimeoutError, ValueError) as exc:
             raise UserError(f"--scheduler {scheduler!r}: cannot connect ({exc}); allowed: the "
                             "address of a running Dask scheduler, e.g. tcp://host:8786") from None
