@@ -19,6 +19,7 @@ import contextlib
 import importlib.util
 import logging
 import os
+import signal
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -95,11 +96,20 @@ def connect(scheduler: str | None, workers: int | None) -> Iterator[Any]:
         with client:
             yield client
         return
-    # ":0": any free port (another cluster on this machine may hold Dask's default 8787)
+    # ":0": any free port (another cluster on this machine may hold Dask's default 8787).
+    # The preload is this module's dask_setup, run in each worker process as it starts.
     with LocalCluster(n_workers=workers or cores(), threads_per_worker=1, processes=True,
                       dashboard_address=":0", silence_logs=logging.ERROR,
-                      env={"OMP_NUM_THREADS": "1"}) as cluster, Client(cluster) as client:
+                      env={"OMP_NUM_THREADS": "1"}, preload=[__name__]) as cluster, \
+            Client(cluster) as client:
         yield client
+
+
+def dask_setup(worker: Any) -> None:
+    """In a local worker process: Ctrl-C is the campaign's, not the worker's. The terminal
+    sends SIGINT to every process of the group; the client keeps the finished rows and
+    closes the cluster, so the workers ignore it (no traceback from each of them)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def dashboard(client: Any) -> str:
