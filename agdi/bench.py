@@ -201,6 +201,7 @@ def bench(quick: bool) -> dict[str, Any]:
         "generate_s": generate_s(),
         "compile_s": compile_s(compiled.vehicle),
         "batch": batch_speedups(runs=4, repeats=repeats),
+        "campaign": campaign_throughput(runs=8 if quick else 24),
     }
 
 
@@ -220,6 +221,7 @@ def report(doc: dict[str, Any]) -> str:
         f"{doc['batch']['runs']} helix runs, serial {doc['batch']['serial_s']:.2f} s: "
         f"OpenMP batch kernel {doc['batch']['openmp_speedup']:.2f}x, worker processes "
         f"{doc['batch']['processes_speedup']:.2f}x",
+        *campaign_report(doc["campaign"]),
     ]
     return "\n".join(lines)
 
@@ -273,3 +275,102 @@ def batch_speedups(runs: int, repeats: int) -> dict[str, float]:
     return {"runs": runs, "serial_s": base / 1e6,
             "openmp_speedup": base / _median_us(openmp, 1, repeats),
             "processes_speedup": base / _median_us(processes, 1, repeats)}
+
+
+def _load_average() -> str:
+    return " ".join(Path("/proc/loadavg").read_text().split()[:3])
+
+
+def _stages_ms(sc: scenario.Scenario, seeds: range) -> dict[str, float]:
+    """Median ms per run of the campaign's per-run work (agdi/campaign/block.py), by stage."""
+    from agdi import runner
+
+    k, _, _ = scenario.build(sc)
+    spent: dict[str, list[float]] = {"build": [], "stepping": [], "summary": []}
+    for seed in seeds:
+        run_sc = scenario.with_seed(sc, seed)
+        t0 = time.perf_counter()
+        _, inputs, facts = scenario.build(run_sc, k, draw_disturbances=True)
+        t1 = time.perf_counter()
+        run = simulate.run(k, inputs)
+        t2 = time.perf_counter()
+        runner.summary_of(run_sc, run, runner.trajectory_arrays(run, k.manifest["z"]), facts,
+                          k.mode)
+        t3 = time.perf_counter()
+        for key, dt in zip(spent, (t1 - t0, t2 - t1, t3 - t2), strict=True):
+            spent[key].append(dt * 1e3)
+    return {key: statistics.median(v) for key, v in spent.items()}
+
+
+def _warm(path: str) -> None:
+    """In a worker: load the kernels (one short run), as the first block of a campaign does."""
+    from agdi.campaign.block import run_block
+
+    run_block(scenario.load(path, ["time.duration=1", "time.transient=0"]), [0])
+
+
+def _campaign_rates(runs: int, workers: list[int]) -> dict[str, float]:
+    """Helix runs per second: serial (run_block in this process) and a campaign on each
+    number of workers (cluster up and kernels loaded: the start-up is timed apart)."""
+    from agdi.campaign import block, engine, spec
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "bench.toml"
+        path.write_text(f'name = "bench"\nscenarios = ["{HELIX}"]\nseeds = {runs}\n')
+        c = spec.read(path)
+        sc = c.points[0].scenario
+        block.run_block(sc, [0])  # the kernels loaded, as in a warm worker
+        start = time.perf_counter()
+        block.run_block(sc, c.seeds)
+        out = {"serial": runs / (time.perf_counter() - start)}
+        for n in workers:
+            start = time.perf_counter()
+            with engine.connect(None, n) as client:
+                client.run(_warm, str(HELIX))
+                out[f"startup_{n}_s"] = time.perf_counter() - start
+                size = {0: engine.block_runs(c, c.points[0], runs, n)}
+                todo = engine.blocks([(0, s) for s in c.seeds], size)
+                rows: list[dict[str, Any]] = []
+                start = time.perf_counter()
+                engine.execute(client, c, todo, Path(tmp), False, rows.extend)
+                out[f"workers_{n}"] = len(rows) / (time.perf_counter() - start)
+    return out
+
+
+def campaign_throughput(runs: int) -> dict[str, Any]:
+    """`agdi campaign` throughput on the helix: runs per second serially, on 1 worker and on
+    one worker per core, then again with a CPU-bound process running beside it; the
+    per-run stages; the load average before each part (other work on the machine)."""
+    from agdi.campaign import engine
+
+    per_core = engine.cores()
+    doc: dict[str, Any] = {"runs": runs, "cores": per_core, "load_idle": _load_average(),
+                           "stages_ms": _stages_ms(scenario.load(HELIX), range(5))}
+    doc["idle"] = _campaign_rates(runs, sorted({1, per_core}))
+    hog = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    try:
+        time.sleep(0.5)
+        doc["load_busy"] = _load_average()
+        doc["busy"] = _campaign_rates(runs, [per_core])
+    finally:
+        hog.kill()
+        hog.wait()
+    return doc
+
+
+def campaign_report(doc: dict[str, Any]) -> list[str]:
+    """The campaign lines of the bench table."""
+    n, idle, busy = doc["cores"], doc["idle"], doc["busy"]
+    st = doc["stages_ms"]
+    return [
+        f"campaign, {doc['runs']} helix runs (load average {doc['load_idle']}): serial "
+        f"{idle['serial']:.2f} runs/s; 1 worker {idle['workers_1']:.2f} runs/s "
+        f"({idle['workers_1'] / idle['serial']:.2f}x); {n} workers {idle[f'workers_{n}']:.2f} "
+        f"runs/s ({idle[f'workers_{n}'] / idle['serial']:.2f}x serial, goal >= 1.7x idle)",
+        f"  beside a CPU-bound process (load average {doc['load_busy']}): serial "
+        f"{busy['serial']:.2f} runs/s, {n} workers {busy[f'workers_{n}']:.2f} runs/s "
+        f"({busy[f'workers_{n}'] / busy['serial']:.2f}x, goal >= 1)",
+        f"  cluster start with the kernels loaded {idle[f'startup_{n}_s']:.1f} s; per run: "
+        f"build {st['build']:.1f} ms, stepping {st['stepping']:.1f} ms, summary "
+        f"{st['summary']:.1f} ms",
+    ]

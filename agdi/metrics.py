@@ -56,8 +56,8 @@ def settling_times(t: np.ndarray, state: np.ndarray, reference: np.ndarray,
 def summarize(t: np.ndarray, state: np.ndarray, delta: np.ndarray, delta_cmd: np.ndarray,
               reference: np.ndarray, transient: float, max_deflection: float) -> dict[str, Any]:
     """The metrics of summary.json (errors after `transient` seconds)."""
-    window = t >= transient
-    e = tracking_errors(state[window], reference[window])
+    start = int(np.searchsorted(t, transient))  # t is increasing: views, not masked copies
+    e = tracking_errors(state[start:], reference[start:])
     rms, peak = _stats(e) if e.size else ({}, {})
     saturated = np.any(np.abs(delta_cmd) >= max_deflection * (1 - 1e-9), axis=1)
     return {

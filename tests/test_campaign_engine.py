@@ -98,6 +98,9 @@ def test_killed_worker_is_replaced_and_its_block_rerun(tmp_path):
         engine.execute(client, c, engine.blocks(todo, size), tmp_path, False, plain.add)
         plain.write()
         pids = client.run(os.getpid)
+        environ = client.run(lambda: [os.environ.get(k) for k in ("OMP_NUM_THREADS",
+                                                                  "MALLOC_TRIM_THRESHOLD_")])
+        assert list(environ.values()) == [["1", None]] * 2
         hit = table.RunTable(tmp_path / "runs.parquet", c)
 
         def take(rows: list[dict]) -> None:
