@@ -16,6 +16,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -201,7 +202,7 @@ def bench(quick: bool) -> dict[str, Any]:
         "generate_s": generate_s(),
         "compile_s": compile_s(compiled.vehicle),
         "batch": batch_speedups(runs=4, repeats=repeats),
-        "campaign": campaign_throughput(runs=8 if quick else 24),
+        "campaign": campaign_throughput(runs=8 if quick else 24, repeats=2 if quick else 3),
     }
 
 
@@ -309,49 +310,64 @@ def _warm(path: str) -> None:
     run_block(scenario.load(path, ["time.duration=1", "time.transient=0"]), [0])
 
 
-def _campaign_rates(runs: int, workers: list[int]) -> dict[str, float]:
+def _campaign_rates(runs: int, workers: list[int], repeats: int) -> dict[str, float]:
     """Helix runs per second: serial (run_block in this process) and a campaign on each
-    number of workers (cluster up and kernels loaded: the start-up is timed apart)."""
+    number of workers (clusters up and kernels loaded: the start-up is timed apart). The
+    ways take turns `repeats` times and each keeps its best: on a machine shared with other
+    work that is the figure least disturbed by it."""
+    from contextlib import ExitStack
+
     from agdi.campaign import block, engine, spec
 
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp, ExitStack() as stack:
         path = Path(tmp) / "bench.toml"
         path.write_text(f'name = "bench"\nscenarios = ["{HELIX}"]\nseeds = {runs}\n')
         c = spec.read(path)
         sc = c.points[0].scenario
         block.run_block(sc, [0])  # the kernels loaded, as in a warm worker
-        start = time.perf_counter()
-        block.run_block(sc, c.seeds)
-        out = {"serial": runs / (time.perf_counter() - start)}
+        out: dict[str, float] = {}
+        clients = {}
         for n in workers:
             start = time.perf_counter()
-            with engine.connect(None, n) as client:
-                client.run(_warm, str(HELIX))
-                out[f"startup_{n}_s"] = time.perf_counter() - start
-                size = {0: engine.block_runs(c, c.points[0], runs, n)}
-                todo = engine.blocks([(0, s) for s in c.seeds], size)
-                rows: list[dict[str, Any]] = []
+            clients[n] = stack.enter_context(engine.connect(None, n))
+            clients[n].run(_warm, str(HELIX))
+            out[f"startup_{n}_s"] = time.perf_counter() - start
+
+        def serial() -> int:
+            return len(block.run_block(sc, c.seeds))
+
+        def campaign(n: int) -> int:
+            rows: list[dict[str, Any]] = []
+            todo = engine.blocks([(0, s) for s in c.seeds],
+                                 {0: engine.block_runs(c, c.points[0], runs, n)})
+            engine.execute(clients[n], c, todo, Path(tmp), False, rows.extend)
+            return len(rows)
+
+        ways = {"serial": serial, **{f"workers_{n}": partial(campaign, n) for n in workers}}
+        for _ in range(repeats):
+            for name, way in ways.items():
                 start = time.perf_counter()
-                engine.execute(client, c, todo, Path(tmp), False, rows.extend)
-                out[f"workers_{n}"] = len(rows) / (time.perf_counter() - start)
+                done = way()
+                out[name] = max(out.get(name, 0.0), done / (time.perf_counter() - start))
     return out
 
 
-def campaign_throughput(runs: int) -> dict[str, Any]:
+def campaign_throughput(runs: int, repeats: int) -> dict[str, Any]:
     """`agdi campaign` throughput on the helix: runs per second serially, on 1 worker and on
-    one worker per core, then again with a CPU-bound process running beside it; the
-    per-run stages; the load average before each part (other work on the machine)."""
+    one worker per core, then serially and on one per core with a CPU-bound process running
+    beside them; the per-run stages; the load average before each part."""
     from agdi.campaign import engine
 
     per_core = engine.cores()
-    doc: dict[str, Any] = {"runs": runs, "cores": per_core, "load_idle": _load_average(),
+    doc: dict[str, Any] = {"runs": runs, "repeats": repeats, "cores": per_core,
+                           "load_idle": _load_average(),
                            "stages_ms": _stages_ms(scenario.load(HELIX), range(5))}
-    doc["idle"] = _campaign_rates(runs, sorted({1, per_core}))
+    doc["idle"] = _campaign_rates(runs, sorted({1, per_core}), repeats)
     hog = subprocess.Popen([sys.executable, "-c", "while True: pass"])
     try:
         time.sleep(0.5)
         doc["load_busy"] = _load_average()
-        doc["busy"] = _campaign_rates(runs, [per_core])
+        doc["busy"] = _campaign_rates(runs, [per_core], repeats)
     finally:
         hog.kill()
         hog.wait()
@@ -363,7 +379,8 @@ def campaign_report(doc: dict[str, Any]) -> list[str]:
     n, idle, busy = doc["cores"], doc["idle"], doc["busy"]
     st = doc["stages_ms"]
     return [
-        f"campaign, {doc['runs']} helix runs (load average {doc['load_idle']}): serial "
+        f"campaign, {doc['runs']} helix runs, best of {doc['repeats']} (load average "
+        f"{doc['load_idle']}): serial "
         f"{idle['serial']:.2f} runs/s; 1 worker {idle['workers_1']:.2f} runs/s "
         f"({idle['workers_1'] / idle['serial']:.2f}x); {n} workers {idle[f'workers_{n}']:.2f} "
         f"runs/s ({idle[f'workers_{n}'] / idle['serial']:.2f}x serial, goal >= 1.7x idle)",

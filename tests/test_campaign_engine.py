@@ -4,6 +4,7 @@ a failing run is a row, an existing cluster by address. Short runs (60 s simulat
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import signal
 import zipfile
@@ -69,10 +70,14 @@ def test_reference_table_shape(reference):
     assert len({r["rms_error_m_3d"] for r in reference[4:8]}) == 4  # perturbed: all differ
 
 
-def test_two_workers_and_other_blocks_give_the_same_table(spec_file, reference, tmp_path):
+def test_two_workers_and_other_blocks_give_the_same_table(spec_file, reference, tmp_path,
+                                                          capsys):
     """2 workers, 3 runs per block: the same metrics, byte for byte; trajectories compressed."""
     assert main(["campaign", str(spec_file), "--workers", "2", "--block", "3", "--out",
                  str(tmp_path), "--keep-trajectories"]) == 0
+    err = capsys.readouterr().err
+    assert "2 workers, 3 runs per block; dashboard: " in err
+    assert ("dashboard: http" in err) == (importlib.util.find_spec("bokeh") is not None)
     assert metrics_of(tmp_path / "runs.parquet") == reference
     files = sorted((tmp_path / "trajectories").rglob("*.npz"))
     assert len(files) == 16

@@ -43,6 +43,8 @@ def test_shipped_campaign_plan():
     assert point.grid == {"perturbation.table1_variation": 0.1, "environment.current_E": 0.5}
     assert point.scenario.data["environment"]["current_E"] == 0.5
     assert point.scenario.data["perturbation"]["table1_variation"] == 0.1
+    big = spec.read(ROOT / "scenarios" / "campaigns" / "helix-1000.toml")
+    assert big.runs == 1000 and big.heatmap is None
 
 
 def test_a_key_only_some_scenarios_have(tmp_path):
