@@ -12,7 +12,11 @@ from typing import Any
 from agdi.campaign import engine, figures, spec, table
 from agdi.errors import UserError
 
-FLUSH_S = 1.0  # the table is rewritten at most this often while blocks finish (and at the end)
+# While blocks finish, the table is rewritten at most every FLUSH_S seconds, and at most
+# every FLUSH_SHARE times its last write's duration (a large table: about 23 ms for 1000
+# rows, measured), so the rewrites stay a small share of the client's time; and at the end.
+FLUSH_S = 1.0
+FLUSH_SHARE = 20.0
 
 
 def _todo(campaign: spec.Campaign, done: set[table.Key]) -> list[tuple[int, int]]:
@@ -71,15 +75,17 @@ def run(path: str, out: str | None = None, scheduler: str | None = None,
                   f"{low if low == high else f'{low}-{high}'} runs per block; "
                   f"{engine.dashboard(client)}", file=sys.stderr)
             bar = _progress(campaign.runs, resumed)
-            flushed = time.perf_counter()
+            flushed, cost = time.perf_counter(), 0.0
 
             def take(rows: list[dict[str, Any]]) -> None:
-                nonlocal flushed
+                nonlocal flushed, cost
                 runs.add(rows)
                 bar.update(len(rows))
-                if time.perf_counter() - flushed >= FLUSH_S:
+                if time.perf_counter() - flushed >= max(FLUSH_S, FLUSH_SHARE * cost):
+                    begin = time.perf_counter()
                     runs.write()
                     flushed = time.perf_counter()
+                    cost = flushed - begin
 
             try:
                 engine.execute(client, campaign, engine.blocks(todo, size), folder,
@@ -97,8 +103,8 @@ def run(path: str, out: str | None = None, scheduler: str | None = None,
     wall = time.perf_counter() - start
     agg = table.write_aggregate(folder / "aggregate.parquet", runs)
     rows = runs.ordered()
-    written = [figures.write_boxes(folder / "rms.png", campaign, rows),
-               figures.write_heatmap(folder / "heatmap.png", campaign, rows)]
+    written = [figures.write_boxes(folder / "rms.png", runs),
+               figures.write_heatmap(folder / "heatmap.png", runs)]
     stopped = sum(r["stopped"] is not None for r in rows)
     rate = f", {len(todo) / wall:.2f} runs/s" if todo else ""
     print(f"{campaign.name}: {len(rows)} runs in the table ({len(todo)} run now in "

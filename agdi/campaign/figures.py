@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
-from agdi.campaign.spec import Campaign
+from agdi.campaign.table import RunTable, by_point
 from agdi.figures import DPI, _save_atomically
 
 METRIC = "rms_error_m_3d"
@@ -26,24 +26,27 @@ def _finished(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return [r for r in rows if r["stopped"] is None and r.get(METRIC) is not None]
 
 
-def write_boxes(path: Path, campaign: Campaign, rows: list[dict[str, Any]]) -> Path:
+def write_boxes(path: Path, table: RunTable) -> Path:
     """rms.png: for each scenario, the distribution of METRIC over the seeds, per point."""
+    campaign = table.campaign
     names = list(dict.fromkeys(p.scenario.name for p in campaign.points))
     varied = [k for k, v in campaign.grid.items() if len(v) > 1]
     fig = Figure(figsize=(max(7.0, 0.55 * len(campaign.points) / len(names) + 3),
                           3.2 * len(names) + 0.6), dpi=DPI, layout="constrained")
     axes = np.atleast_1d(fig.subplots(len(names), 1, squeeze=False)[:, 0])
+    groups = by_point(table)
     for ax, name in zip(axes, names, strict=True):
-        points = [p for p in campaign.points if p.scenario.name == name]
         data, labels, stopped = [], [], []
-        for p in points:
-            mine = [r for r in rows if r["scenario"] == name
-                    and all(r.get(k) == v for k, v in p.grid.items())]
+        for p, mine in groups:
+            if p.scenario.name != name:
+                continue
             data.append([r[METRIC] for r in _finished(mine)])
             stopped.append(sum(r["stopped"] is not None for r in mine))
-            labels.append("\n".join(_text(p.grid[k]) for k in varied if p.grid[k] is not None))
-        ax.boxplot([d if d else [np.nan] for d in data], tick_labels=labels or None,
-                   showfliers=True)
+            labels.append("\n".join(_text(p.grid[k]) for k in varied if p.grid[k] is not None)
+                          or ", ".join(f"{k} = {_text(v)}" for k, v in p.grid.items()
+                                       if v is not None))
+        ax.boxplot([d if d else [np.nan] for d in data], showfliers=True)
+        ax.set_xticks(range(1, len(data) + 1), labels)
         for i, n in enumerate(stopped):
             if n:
                 ax.annotate(f"{n} stopped", (i + 1, 1.0), xycoords=("data", "axes fraction"),
@@ -56,9 +59,10 @@ def write_boxes(path: Path, campaign: Campaign, rows: list[dict[str, Any]]) -> P
     return _save_atomically(fig, path)
 
 
-def write_heatmap(path: Path, campaign: Campaign, rows: list[dict[str, Any]]) -> Path | None:
+def write_heatmap(path: Path, table: RunTable) -> Path | None:
     """heatmap.png: mean METRIC over the two heat-map factors (the other factors and the seeds
     pooled), for each scenario that has both; None when there are no two factors."""
+    campaign, rows = table.campaign, table.ordered()
     if campaign.heatmap is None:
         return None
     kx, ky = campaign.heatmap

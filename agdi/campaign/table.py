@@ -19,7 +19,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from agdi.campaign.spec import Campaign
+from agdi.campaign.spec import Campaign, Point
 from agdi.errors import UserError
 from agdi.results import write_bytes
 
@@ -124,14 +124,20 @@ def _stats(values: list[float]) -> tuple[float | None, float | None, float | Non
     return float(arr.mean()), float(np.percentile(arr, 95)), float(arr.max())
 
 
+def by_point(table: RunTable) -> list[tuple[Point, list[dict[str, Any]]]]:
+    """Each grid point of the campaign with its rows (seed order)."""
+    groups: dict[Key, list[dict[str, Any]]] = {}
+    for row in table.ordered():
+        groups.setdefault(run_key(row, table.grid_keys)[:-1], []).append(row)
+    return [(p, groups.get((p.scenario.name, *p.grid.values()), []))
+            for p in table.campaign.points]
+
+
 def aggregate(table: RunTable) -> list[dict[str, Any]]:
     """Per grid point: runs, the fraction stopped, and mean, p95 and max of every metric over
     the runs that finished (a stopped run's metrics cover only its part of the time)."""
-    keys = table.grid_keys
     out = []
-    for p in table.campaign.points:
-        point = (p.scenario.name, *(p.grid[k] for k in keys))
-        rows = [r for r in table.rows.values() if run_key(r, keys)[:-1] == point]
+    for p, rows in by_point(table):
         finished = [r for r in rows if r["stopped"] is None]
         doc: dict[str, Any] = {"scenario": p.scenario.name, **p.grid, "runs": len(rows),
                                "stopped_fraction": (len(rows) - len(finished)) / len(rows)
