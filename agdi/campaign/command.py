@@ -98,8 +98,6 @@ def run(path: str, out: str | None = None, scheduler: str | None = None,
                 return 130
             runs.write()
             bar.close()
-    else:
-        runs.write()
     wall = time.perf_counter() - start
     agg = table.write_aggregate(folder / "aggregate.parquet", runs)
     rows = runs.ordered()

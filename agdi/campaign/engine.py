@@ -129,9 +129,10 @@ def dask_setup(worker: Any) -> None:
 def dashboard(client: Any) -> str:
     """The dashboard's address, or a line saying there is none: the scheduler serves its
     pages only where bokeh is installed (agdi does not need it)."""
-    if client.run_on_scheduler(lambda: importlib.util.find_spec("bokeh") is not None):
+    served = "dashboard" in client.scheduler_info().get("services", {})
+    if served and client.run_on_scheduler(lambda: importlib.util.find_spec("bokeh") is not None):
         return f"dashboard: {client.dashboard_link}"
-    return "dashboard: none (bokeh is not installed where the scheduler runs)"
+    return "dashboard: none (the scheduler serves none, or has no bokeh installed)"
 
 
 def execute(client: Any, campaign: Campaign, todo: list[Block], out: Path,

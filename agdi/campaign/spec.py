@@ -18,6 +18,7 @@ from typing import Any
 from agdi import scenario
 from agdi.config import check_value, read_toml
 from agdi.errors import UserError
+from agdi.kernels import Kernels
 
 TOP_KEYS = {"name": str, "description": str, "scenarios": list, "seeds": int, "seed": int,
             "grid": dict, "heatmap": list}
@@ -133,13 +134,16 @@ def _accepts(path: Path, override: str) -> bool:
 def _points(base: scenario.Scenario, grid: dict[str, list[Any]], keys: list[str],
             first_seed: int, where: str) -> list[Point]:
     points = []
+    loaded: dict[str, Kernels] = {}  # by `vehicle`, a grid key too perhaps
     for combo in itertools.product(*(grid[k] for k in keys)):
         overrides = [f"{k}={_toml(v)}" for k, v in zip(keys, combo, strict=True)]
         at = ", ".join(f"{k} = {v!r}" for k, v in zip(keys, combo, strict=True))
         here = f"{where}: {base.path.name} at {at}" if at else f"{where}: {base.path.name}"
         sc = _load(here, base.path, overrides)
         try:  # the vehicle-dependent checks of build (e.g. a Table I variation on REMUS)
-            scenario.build(scenario.with_seed(sc, first_seed), draw_disturbances=True)
+            k, _, _ = scenario.build(scenario.with_seed(sc, first_seed),
+                                     loaded.get(sc.data["vehicle"]), draw_disturbances=True)
+            loaded[sc.data["vehicle"]] = k
         except UserError as exc:
             raise UserError(f"{here}: {exc}") from None
         values = dict.fromkeys(grid)
