@@ -177,3 +177,16 @@ def test_resume_refuses_a_table_of_another_study(tmp_path, capsys):
     assert main(["campaign", str(path), "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "holds runs of another study (scenarios" in err
+
+
+def test_blocks_are_about_a_second_and_several_per_worker():
+    """The helix (0.2 s a run at 3 us a step) goes 5 runs a block, fewer when the runs are
+    few for the workers; blocks never mix grid points and keep the plan's order."""
+    c = spec.read(ROOT / "scenarios" / "campaigns" / "robustness.toml")
+    helix, stair = c.points[0], c.points[12]
+    assert engine.block_runs(c, helix, runs=480, workers=2) == 5
+    assert engine.block_runs(c, stair, runs=480, workers=2) == 20  # 9000 steps: capped by seeds
+    assert engine.block_runs(c, helix, runs=24, workers=2) == 3
+    todo = [(0, 1), (0, 2), (0, 3), (1, 1), (1, 2)]
+    assert engine.blocks(todo, {0: 2, 1: 2}) == [
+        engine.Block(0, (1, 2)), engine.Block(0, (3,)), engine.Block(1, (1, 2))]
