@@ -16,12 +16,13 @@ import subprocess
 import sys
 import tempfile
 import time
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from agdi import driver, scenario
+from agdi import driver, scenario, trajectory
 from agdi import kernels as kn
 from agdi.contract import Contract
 from agdi.results import write_json
@@ -220,6 +221,7 @@ def bench(quick: bool) -> dict[str, Any]:
         "helix_steps": len(helix[0].t) - 1,
         "generate_s": generate_s(),
         "compile_s": compile_s(compiled.contract),
+        "campaign": campaign_throughput(runs=8 if quick else 24, repeats=2 if quick else 3),
     }
 
 
@@ -236,6 +238,7 @@ def report(doc: dict[str, Any]) -> str:
         f"{doc['helix_wall_s']:.3f} s wall  (goal < 0.5 s)",
         f"generation from scratch {doc['generate_s']:.1f} s  (goal < 30 s); "
         f"C compile {doc['compile_s']:.1f} s",
+        *campaign_report(doc["campaign"]),
     ]
     return "\n".join(lines)
 
@@ -249,3 +252,117 @@ def main(quick: bool, json_path: str | None) -> int:
     return 0
 
 
+def _load_average() -> str:
+    return " ".join(Path("/proc/loadavg").read_text().split()[:3])
+
+
+def _stages_ms(sc: scenario.Scenario, seeds: range) -> dict[str, float]:
+    """Median ms per run of the campaign's per-run work (agdi/campaign/block.py), by stage."""
+    from agdi import runner
+
+    k, _, _ = scenario.build(sc)
+    spent: dict[str, list[float]] = {"build": [], "stepping": [], "summary": []}
+    for seed in seeds:
+        run_sc = scenario.with_seed(sc, seed)
+        t0 = time.perf_counter()
+        _, inputs, facts = scenario.build(run_sc, k, draw_disturbances=True)
+        t1 = time.perf_counter()
+        run = driver.run(k, inputs)
+        t2 = time.perf_counter()
+        con = k.contract
+        runner.summary_of(run_sc, run, trajectory.arrays(run, con.layout("z"), con.layout("ref")),
+                          facts, k.mode)
+        t3 = time.perf_counter()
+        for key, dt in zip(spent, (t1 - t0, t2 - t1, t3 - t2), strict=True):
+            spent[key].append(dt * 1e3)
+    return {key: statistics.median(v) for key, v in spent.items()}
+
+
+def _warm(path: str) -> None:
+    """In a worker: load the kernels (one short run), as the first block of a campaign does."""
+    from agdi.campaign.block import run_block
+
+    run_block(scenario.load(path, ["time.duration=1", "time.transient=0"]), [0])
+
+
+def _campaign_rates(runs: int, workers: list[int], repeats: int) -> dict[str, float]:
+    """Helix runs per second: serial (run_block in this process) and a campaign on each
+    number of workers (clusters up and kernels loaded: the start-up is timed apart). The
+    ways take turns `repeats` times and each keeps its best: on a machine shared with other
+    work that is the figure least disturbed by it."""
+    from contextlib import ExitStack
+
+    from agdi.campaign import block, engine, spec
+
+    with tempfile.TemporaryDirectory() as tmp, ExitStack() as stack:
+        path = Path(tmp) / "bench.toml"
+        path.write_text(f'name = "bench"\nscenarios = ["{HELIX}"]\nseeds = {runs}\n')
+        c = spec.read(path)
+        sc = c.points[0].scenario
+        block.run_block(sc, [0])  # the kernels loaded, as in a warm worker
+        out: dict[str, float] = {}
+        clients = {}
+        for n in workers:
+            start = time.perf_counter()
+            clients[n] = stack.enter_context(engine.connect(None, n))
+            clients[n].run(_warm, str(HELIX))
+            out[f"startup_{n}_s"] = time.perf_counter() - start
+
+        def serial() -> int:
+            return len(block.run_block(sc, c.seeds))
+
+        def campaign(n: int) -> int:
+            rows: list[dict[str, Any]] = []
+            todo = engine.blocks([(0, s) for s in c.seeds],
+                                 {0: engine.block_runs(c, c.points[0], runs, n)})
+            engine.execute(clients[n], c, todo, Path(tmp), False, rows.extend)
+            return len(rows)
+
+        ways = {"serial": serial, **{f"workers_{n}": partial(campaign, n) for n in workers}}
+        for _ in range(repeats):
+            for name, way in ways.items():
+                start = time.perf_counter()
+                done = way()
+                out[name] = max(out.get(name, 0.0), done / (time.perf_counter() - start))
+    return out
+
+
+def campaign_throughput(runs: int, repeats: int) -> dict[str, Any]:
+    """`agdi campaign` throughput on the helix: runs per second serially, on 1 worker and on
+    one worker per core, then serially and on one per core with a CPU-bound process running
+    beside them; the per-run stages; the load average before each part."""
+    from agdi.campaign import engine
+
+    per_core = engine.cores()
+    doc: dict[str, Any] = {"runs": runs, "repeats": repeats, "cores": per_core,
+                           "load_idle": _load_average(),
+                           "stages_ms": _stages_ms(scenario.load(HELIX), range(5))}
+    doc["idle"] = _campaign_rates(runs, sorted({1, per_core}), repeats)
+    hog = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    try:
+        time.sleep(0.5)
+        doc["load_busy"] = _load_average()
+        doc["busy"] = _campaign_rates(runs, [per_core], repeats)
+    finally:
+        hog.kill()
+        hog.wait()
+    return doc
+
+
+def campaign_report(doc: dict[str, Any]) -> list[str]:
+    """The campaign lines of the bench table."""
+    n, idle, busy = doc["cores"], doc["idle"], doc["busy"]
+    st = doc["stages_ms"]
+    return [
+        f"campaign, {doc['runs']} helix runs, best of {doc['repeats']} (load average "
+        f"{doc['load_idle']}): serial "
+        f"{idle['serial']:.2f} runs/s; 1 worker {idle['workers_1']:.2f} runs/s "
+        f"({idle['workers_1'] / idle['serial']:.2f}x); {n} workers {idle[f'workers_{n}']:.2f} "
+        f"runs/s ({idle[f'workers_{n}'] / idle['serial']:.2f}x serial, goal >= 1.7x idle)",
+        f"  beside a CPU-bound process (load average {doc['load_busy']}): serial "
+        f"{busy['serial']:.2f} runs/s, {n} workers {busy[f'workers_{n}']:.2f} runs/s "
+        f"({busy[f'workers_{n}'] / busy['serial']:.2f}x, goal >= 1)",
+        f"  cluster start with the kernels loaded {idle[f'startup_{n}_s']:.1f} s; per run: "
+        f"build {st['build']:.1f} ms, stepping {st['stepping']:.1f} ms, summary "
+        f"{st['summary']:.1f} ms",
+    ]

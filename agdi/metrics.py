@@ -69,7 +69,8 @@ def summarize(data: Mapping[str, np.ndarray], transient: float, max_deflection: 
               ) -> dict[str, Any]:
     """The metrics of summary.json (errors after `transient` seconds)."""
     t = data["t"]
-    e = tracking_errors(data)[t >= transient]
+    start = int(np.searchsorted(t, transient))  # t is increasing: a view, not a masked copy
+    e = tracking_errors(data)[start:]
     rms, peak = _stats(e) if e.size else ({}, {})
     saturated = np.any(np.abs(data["delta_cmd"])
                        >= max_deflection * (1 - SATURATION_TOLERANCE), axis=1)
