@@ -40,22 +40,31 @@ REQUIRED = ("name", "structure", "environment", "table1", "hull", "hydrodynamics
 RING_WING, FINS = "thrust_vector_ring_wing", "fixed_thrust_fins"
 
 # A vehicle with fins gives its coefficients directly (Prestero's REMUS tables).
+FINS_COEFFICIENTS = {
+    "added_mass": ("X_udot", "Y_vdot", "Z_wdot", "K_pdot", "M_qdot", "N_rdot", "M_wdot",
+                   "N_vdot"),
+    "crossflow_drag": ("X_uu", "Y_vv", "Z_ww", "Y_rr", "Z_qq", "M_ww", "N_vv", "M_qq", "N_rr",
+                       "K_pp"),
+    "body_lift": ("Y_uvl", "Z_uwl", "M_uwl", "N_uvl"),
+}
 FINS_SCHEMA: dict[str, Any] = {
-    "name": str, "structure": str, "description": str,
+    "name": str, "structure": str, "description": str, "coefficient_set": str,
     "environment": {"rho": float, "g": float},
     "mass_properties": {"mass": float, "J_x": float, "J_y": float, "J_z": float, "x_g": float,
                         "y_g": float, "z_g": float, "buoyancy": float},
-    "added_mass": dict.fromkeys(("X_udot", "Y_vdot", "Z_wdot", "K_pdot", "M_qdot", "N_rdot",
-                                 "M_wdot", "N_vdot"), float),
-    "crossflow_drag": dict.fromkeys(("X_uu", "Y_vv", "Z_ww", "Y_rr", "Z_qq", "M_ww", "N_vv",
-                                     "M_qq", "N_rr", "K_pp"), float),
+    **{table: dict.fromkeys(names, float) for table, names in FINS_COEFFICIENTS.items()},
+    "adjustment": dict.fromkeys((n for names in FINS_COEFFICIENTS.values() for n in names),
+                                float),
     "fins": {"x_fin": float, "lift": float},
-    "body_lift": dict.fromkeys(("Y_uvl", "Z_uwl", "M_uwl", "N_uvl"), float),
     "propulsion": {"X_prop": float, "K_prop": float},
     "limits": {"max_deflection_deg": float, "fin_rate_limit_deg_s": float},
     "coefficients": {},
 }
-FINS_REQUIRED = tuple(k for k in FINS_SCHEMA if k not in ("description", "coefficients"))
+FINS_REQUIRED = tuple(k for k in FINS_SCHEMA if k not in (
+    "description", "coefficient_set", "adjustment", "coefficients"))
+# coefficient_set: the file's tables as they are, or multiplied by the factors of its
+# [adjustment] table (REMUS: Prestero's Table 8.2); "adjusted" is the default.
+COEFFICIENT_SETS = ("adjusted", "unadjusted")
 
 
 @dataclass(frozen=True)
@@ -68,6 +77,7 @@ class Vehicle:
     max_deflection_rad: float
     gimbal_rate_limit_rad_s: float
     estimated: dict[str, float] = field(default_factory=dict)
+    coefficient_set: str | None = None  # for a file with [adjustment]: which set is used
 
 
 def builtin_vehicles() -> list[str]:
@@ -135,22 +145,58 @@ def load_vehicle(name_or_path: str, plant_parameter_names: list[str]) -> Vehicle
     return vehicle_from_table(read_vehicle_file(name_or_path), plant_parameter_names)
 
 
+def coefficient_set(data: dict[str, Any]) -> str:
+    """The checked coefficient set of a vehicle table with fins ("adjusted" by default)."""
+    chosen = data.get("coefficient_set", "adjusted")
+    where = f"vehicle {data['name']}"
+    if chosen not in COEFFICIENT_SETS:
+        raise UserError(f"{where}: coefficient_set is {chosen!r}; allowed: "
+                        f"{' or '.join(map(repr, COEFFICIENT_SETS))}")
+    if chosen == "adjusted" and "adjustment" not in data:
+        raise UserError(f"{where}: coefficient_set is 'adjusted' but the file has no "
+                        "[adjustment] table of factors; allowed: 'unadjusted'")
+    return chosen
+
+
 def fins_parameters(data: dict[str, Any]) -> dict[str, float]:
     """Plant parameters of a vehicle with fins from its checked table.
 
     The fin lift k = rho/2 S_w CLa_w enters the model as the tail-surface lift at x_w; the
-    propeller thrust is T_p along the axis (no moment arm: x_R = 0 is unused).
+    propeller thrust is T_p along the axis (no moment arm: x_R = 0 is unused). The adjusted
+    set multiplies each coefficient named in [adjustment] by its factor.
     """
     env, mp = data["environment"], data["mass_properties"]
+    coefficients = {n: data[table][n] for table, names in FINS_COEFFICIENTS.items()
+                    for n in names}
+    if coefficient_set(data) == "adjusted":
+        coefficients = {n: c * data["adjustment"].get(n, 1.0) for n, c in coefficients.items()}
     return {
         "rho": env["rho"], "g": env["g"], "m": mp["mass"], "J_x": mp["J_x"],
         "J_y": mp["J_y"], "J_z": mp["J_z"], "x_g": mp["x_g"], "y_g": mp["y_g"],
         "z_g": mp["z_g"], "x_b": 0.0, "y_b": 0.0, "z_b": 0.0, "B": mp["buoyancy"],
-        **data["added_mass"], **data["crossflow_drag"], **data["body_lift"],
+        **coefficients,
         "x_w": data["fins"]["x_fin"], "S_w": 2.0 * data["fins"]["lift"] / env["rho"],
         "CLa_w": 1.0, "T_p": data["propulsion"]["X_prop"], "x_R": 0.0,
         "K_prop": data["propulsion"]["K_prop"],
     }
+
+
+def with_options(raw: dict[str, Any], coefficient_set: str | None = None,
+                 coefficients: dict[str, float] | None = None) -> dict[str, Any]:
+    """A vehicle table with a scenario's choices: the coefficient set, parameter overrides.
+
+    Only a file with an [adjustment] table has two coefficient sets to choose from.
+    """
+    out = dict(raw)
+    if coefficient_set is not None:
+        if "adjustment" not in raw:
+            raise UserError(f"coefficient_set is {coefficient_set!r}; allowed: only with a "
+                            f"vehicle whose file has an [adjustment] table (not "
+                            f"{raw['name']!r})")
+        out["coefficient_set"] = coefficient_set
+    if coefficients:
+        out["coefficients"] = {**raw.get("coefficients", {}), **coefficients}
+    return out
 
 
 def _checked(raw: dict[str, Any], schema: dict[str, Any], required: tuple[str, ...],
@@ -188,6 +234,7 @@ def vehicle_from_table(raw: dict[str, Any], plant_parameter_names: list[str]) ->
             params=_complete(data, fins_parameters(data), plant_parameter_names),
             max_deflection_rad=math.radians(limits["max_deflection_deg"]),
             gimbal_rate_limit_rad_s=math.radians(limits["fin_rate_limit_deg_s"]),
+            coefficient_set=coefficient_set(data),
         )
     data = _checked(raw, SCHEMA, REQUIRED, plant_parameter_names)
     for i, sec in enumerate(data.get("midbody_sections", [])):

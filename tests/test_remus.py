@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from functools import cache
 
 import numpy as np
@@ -10,6 +11,7 @@ import sympy as sp
 
 from agdi import kernels as kn
 from agdi import vehicle
+from agdi.errors import UserError
 from derive.hydrodynamics import control_derivative, external_forces
 from derive.symbols import DELTA, FINS, PARAM, STATE, p, q, r, u, v, w
 
@@ -18,15 +20,19 @@ REMUS = vehicle.load_vehicle("remus", K.manifest["plant_parameters"])
 VALUES = {PARAM[name]: value for name, value in REMUS.params.items()}
 AXES = dict(zip("XYZKMN", range(6), strict=True))
 
-# Prestero (2001) lumped coefficients as public copies of his tables give them: the
-# coefficient of each monomial in the force or moment, e.g. Y = ... + Y_ur u r + ...
+# Prestero (2001) lumped coefficients (Table B.1, App. C): the coefficient of each monomial
+# in the force or moment, e.g. Y = ... + Y_ur u r + ... Y_uv and Z_uw are the sums of
+# Sec. 4.7, Y_uvl + Y_uvf = -28.6 - 9.64 (Table B.1 prints the body lift -28.6 alone).
 PRESTERO = {
     ("X", w * q): -35.5, ("X", q * q): -1.93, ("X", v * r): 35.5, ("X", r * r): -1.93,
-    ("Y", u * r): 5.22, ("Y", w * p): 35.5, ("Y", p * q): 1.93, ("Y", u * v): -28.6,
-    ("Z", u * q): -5.22, ("Z", v * p): -35.5, ("Z", r * p): 1.93, ("Z", u * w): -28.6,
-    ("M", u * q): -2.00, ("M", v * p): -1.93, ("M", u * w): 24.0,
-    ("N", u * r): -2.00, ("N", w * p): -1.93, ("N", u * v): -24.0,
+    ("Y", u * r): 5.22, ("Y", w * p): 35.5, ("Y", p * q): 1.93, ("Y", u * v): -38.24,
+    ("Z", u * q): -5.22, ("Z", v * p): -35.5, ("Z", r * p): 1.93, ("Z", u * w): -38.24,
+    ("M", u * q): -2.00, ("M", v * p): -1.93,
+    ("N", u * r): -2.00, ("N", w * p): -1.93,
 }
+# Within 0.06: M_uw = M_uwa + M_uwl + M_uwf = 34.57 - 4.47 - 6.15 = 23.95 against the
+# printed 24.0, whose added-mass part is rounded to 34.6 (App. C.8).
+PRESTERO_ROUNDED = {("M", u * w): 24.0, ("N", u * v): -24.0}
 # Within 1%: the derived K_pdot - N_rdot = 4.81 against the printed 4.86 (likewise N_pq).
 PRESTERO_1PCT = {("M", r * p): 4.86, ("N", p * q): -4.86}
 
@@ -48,6 +54,12 @@ def lumped(axis: str, monomial: sp.Expr) -> float:
 def test_derived_cross_terms_are_prestero(key):
     """Added mass (Kirchhoff), body lift and fin lift together give Prestero's lumped term."""
     assert lumped(*key) == pytest.approx(PRESTERO[key], abs=0.011)
+
+
+@pytest.mark.parametrize("key", sorted(PRESTERO_ROUNDED, key=str))
+def test_derived_munk_terms_within_rounding(key):
+    """M_uw and N_uv: Munk moment, body lift (App. C.4) and fin, within the table's rounding."""
+    assert lumped(*key) == pytest.approx(PRESTERO_ROUNDED[key], abs=0.06)
 
 
 @pytest.mark.parametrize("key", sorted(PRESTERO_1PCT, key=str))
@@ -89,3 +101,61 @@ def test_remus_kernels_match_the_derivation():
         want = NumpyBackend().call(layer, x=x, delta=delta, p=p_vec, flow=flow)["x_dot"]
         got = np.asarray(K.functions["plant"](x, delta, p_vec, flow)).ravel()
         np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12 * np.max(np.abs(want)))
+
+
+# The adjusted set of App. B/C where it applies Table 8.2 as stated, and the two values the
+# vehicle file takes from Table 8.2 instead of the appendix (docs/validation.md).
+ADJUSTED = {"Y_vv": -1310.0, "N_rr": -94.0, "K_pp": -0.130, "K_pdot": -0.0704,
+            "Z_ww": -1310.0, "M_qq": -117.5}
+UNADJUSTED = {"Y_vv": -131.0, "N_rr": -9.40, "K_pp": -0.0013, "K_pdot": -0.0141,
+              "Z_ww": -131.0, "M_qq": -9.40}
+
+
+def _remus(**options) -> vehicle.Vehicle:
+    raw = vehicle.with_options(vehicle.read_vehicle_file("remus"), **options)
+    return vehicle.vehicle_from_table(raw, K.manifest["plant_parameters"])
+
+
+@pytest.mark.parametrize("chosen, table", [(None, ADJUSTED), ("adjusted", ADJUSTED),
+                                           ("unadjusted", UNADJUSTED)])
+def test_coefficient_sets(chosen, table):
+    """Tables 4.2/4.3 as they are, or times Table 8.2 (the default); nothing else changes."""
+    veh = _remus(coefficient_set=chosen)
+    assert veh.coefficient_set == (chosen or "adjusted")
+    for name, value in table.items():
+        assert veh.params[name] == pytest.approx(value, rel=2e-3), name
+    other = _remus(coefficient_set="unadjusted").params
+    changed = {n for n in veh.params if veh.params[n] != other[n]}
+    assert changed <= set(table)
+
+
+def test_both_sets_run_on_the_same_kernels():
+    """The coefficient set is parameters only: one manifest, generated/ current."""
+    from agdi import cli
+
+    for chosen in ("adjusted", "unadjusted"):
+        p_vec = kn.parameter_vector(K, _remus(coefficient_set=chosen).params)
+        x = np.zeros(12)
+        x[6] = 1.54
+        assert np.all(np.isfinite(np.asarray(K.functions["plant"](x, [0, 0], p_vec, [0] * 6))))
+    assert cli.main(["generate", "--check", "--vehicle", "remus"]) == 0
+
+
+@pytest.mark.parametrize("raw_edit, options, message", [
+    ({"coefficient_set": "final"}, {}, "coefficient_set is 'final'; allowed: 'adjusted' or"),
+    ({}, {"coefficient_set": "final"}, "coefficient_set is 'final'; allowed: 'adjusted' or"),
+    ({"adjustment": None}, {}, "has no [adjustment] table"),
+    ({"adjustment": {"B": 2.0}}, {}, "unknown key 'adjustment.B'"),
+])
+def test_bad_coefficient_set_is_a_user_error(raw_edit, options, message):
+    raw = {**vehicle.read_vehicle_file("remus"), **raw_edit}
+    raw = {k: v for k, v in raw.items() if v is not None}
+    with pytest.raises(UserError, match=re.escape(message)):
+        vehicle.vehicle_from_table(vehicle.with_options(raw, **options),
+                                   K.manifest["plant_parameters"])
+
+
+def test_coefficient_set_needs_an_adjustment_table():
+    """The MBARI file has no [adjustment]: choosing a set is a one-line error."""
+    with pytest.raises(UserError, match="only with a vehicle whose file has"):
+        vehicle.with_options(vehicle.read_vehicle_file("mbari"), "unadjusted")
