@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from agdi import figures, metrics, results, runner, scenario, simulate
+from agdi.errors import UserError
 from agdi.kernels import Kernels
 
 
@@ -97,6 +98,10 @@ def run_batch(path: str, out: Path | None, overrides: list[str], runs: int,
               seed: int | None) -> dict[str, Any]:
     """Run `runs` seeded variants; write run_NNN/summary.json, aggregate.json, spread.png."""
     base = scenario.load(path, overrides)
+    kind = base.data["reference"]["kind"]
+    if kind in scenario.OPEN_LOOP_KINDS:
+        raise UserError(f"--runs with reference.kind {kind!r}; allowed: a closed-loop kind "
+                        "(an open-loop run has no seeded variation)")
     first = seed if seed is not None else base.data["seed"]
     out = out or Path("results") / f"{base.name}-runs"
     k, _, _ = scenario.build(base)

@@ -1,4 +1,4 @@
-"""The `agdi` command line: generate, vehicle, run, bench."""
+"""The `agdi` command line: generate, vehicle, linearise, run, bench."""
 
 from __future__ import annotations
 
@@ -35,6 +35,35 @@ def _vehicle(args: argparse.Namespace) -> int:
     return 0
 
 
+def _linearise(args: argparse.Namespace) -> int:
+    from agdi import config, kernels, linearise, results, vehicle
+
+    raw = vehicle.read_vehicle_file(args.name)
+    manifest = kernels.read_manifest(raw["name"])
+    names = manifest["plant_parameters"]
+    overrides = {}
+    for text in args.set or []:
+        keys, value = config.parse_override(text)
+        where = f"--set {text!r}"
+        if len(keys) != 1 or keys[0] not in names:
+            raise UserError(f"{where}: {'.'.join(keys)!r} is not a plant parameter; allowed: "
+                            f"{', '.join(names)}")
+        overrides[keys[0]] = config.check_value(where, value, float)
+    raw = vehicle.with_options(raw, args.coefficient_set, overrides)
+    veh = vehicle.vehicle_from_table(raw, names)
+    k = kernels.load_kernels(veh.name, mode="vm")  # a CasADi graph to differentiate
+    speed = args.speed if args.speed is not None else linearise.cruise_speed(veh.params)
+    if not speed > 0:
+        raise UserError(f"--speed {speed!r}; allowed: > 0 [m/s]")
+    lin = linearise.linearise(k, kernels.parameter_vector(k, veh.params), speed)
+    doc = {**linearise.report(veh.name, lin), "coefficient_set": veh.coefficient_set,
+           "overrides": overrides}
+    print(linearise.format_report(doc, thesis=veh.name == "remus"))
+    if args.json:
+        results.write_json(Path(args.json), doc)
+    return 0
+
+
 def _run(args: argparse.Namespace) -> int:
     from agdi import runner
 
@@ -44,10 +73,13 @@ def _run(args: argparse.Namespace) -> int:
         args.set = [*(args.set or []), f"seed={args.seed}"]
     summary = runner.run_scenario(args.scenario, Path(args.out) if args.out else None,
                                   args.set or [], with_figures=not args.no_figures)
-    rms, peak = summary["rms_error_m"], summary["max_error_m"]
     print(f"{summary['scenario']}: {summary['steps']} steps, {summary['sim_time_s']:.0f} s "
           f"simulated in {summary['wall_time_s']:.3f} s ({summary['us_per_step']:.2f} us/step, "
           f"{summary['kernels']})")
+    if "manoeuvre" in summary:
+        _print_manoeuvre(summary["manoeuvre"])
+        return 0
+    rms, peak = summary["rms_error_m"], summary["max_error_m"]
     print(f"  after {summary['transient_s']:g} s: RMS error y {rms['y']:.3f} m, z {rms['z']:.3f} m,"
           f" 3-D {rms['3d']:.3f} m; max 3-D {peak['3d']:.3f} m")
     defl = summary["max_abs_deflection_deg"]
@@ -56,6 +88,39 @@ def _run(args: argparse.Namespace) -> int:
     for entry in summary.get("settling_time_s", []):
         print(f"  step {entry['step']}: settles in y {entry['y']} s, z {entry['z']} s")
     return 0
+
+
+def _fmt(value: float | None, unit: str, digits: int = 2) -> str:
+    return "n/a" if value is None else f"{value:.{digits}f} {unit}"
+
+
+def _print_manoeuvre(m: dict) -> None:
+    """The open-loop run's segments and, for a turning circle or zig-zag, its metrics."""
+    for i, seg in enumerate(m["segments"]):
+        row = m["schedule"][i]
+        print(f"  from {seg['t_start_s']:g} s (delta_theta {row[1]:g}, delta_psi {row[2]:g} "
+              f"deg): mean r {seg['mean_yaw_rate_deg_s']:.2f} deg/s, heading change "
+              f"{seg['net_heading_change_deg']:.1f} deg, roll {seg['mean_roll_deg']:.2f} deg, "
+              "pitch "
+              f"{seg['pitch_change_deg']['min']:.1f}..{seg['pitch_change_deg']['max']:.1f} "
+              f"deg, depth {seg['depth_change_m']['min']:.2f}..{seg['depth_change_m']['max']:.2f}"
+              f" m, speed at end {seg['speed_m_s']:.3f} m/s")
+    tc = m.get("turning_circle")
+    if tc:
+        loss = tc["speed_loss"]
+        print(f"  turning circle ({tc['direction']}): advance {_fmt(tc['advance_m'], 'm')}, "
+              f"transfer {_fmt(tc['transfer_m'], 'm')}, tactical diameter "
+              f"{_fmt(tc['tactical_diameter_m'], 'm')}, steady diameter "
+              f"{_fmt(tc['steady_turning_diameter_m'], 'm')}, speed loss "
+              f"{_fmt(None if loss is None else 100 * loss, '%', 1)}, drift angle "
+              f"{_fmt(tc['drift_angle_deg'], 'deg')}")
+    zz = m.get("zigzag")
+    if zz:
+        print(f"  zig-zag {zz['rudder_deg']:g}/{zz['check_deg']:g} ({zz['direction']} first): "
+              f"overshoots {_fmt(zz['first_overshoot_deg'], 'deg')}, "
+              f"{_fmt(zz['second_overshoot_deg'], 'deg')}; initial turning time "
+              f"{_fmt(zz['initial_turning_time_s'], 's')}; executes at "
+              f"{', '.join(f'{e:g}' for e in zz['execute_times_s'])} s")
 
 
 def _runs(args: argparse.Namespace) -> int:
@@ -97,6 +162,17 @@ def build_parser() -> argparse.ArgumentParser:
     veh = sub.add_parser("vehicle", help="print a vehicle's parameters and open-loop cruise speed")
     veh.add_argument("name", help="a shipped vehicle name (e.g. mbari) or a vehicle file")
     veh.set_defaults(func=_vehicle)
+    lin = sub.add_parser("linearise", help="eigenvalues and the depth-plane model of the "
+                         "plant linearised at cruise")
+    lin.add_argument("name", help="a shipped vehicle name (remus, mbari) or a vehicle file")
+    lin.add_argument("--speed", type=float, help="forward speed [m/s] (default: where the "
+                     "thrust balances the axial drag)")
+    lin.add_argument("--coefficient-set", choices=("adjusted", "unadjusted"),
+                     help="for a vehicle file with two sets (remus)")
+    lin.add_argument("--set", action="append", metavar="NAME=VALUE",
+                     help="override a plant parameter, e.g. B=299.0088")
+    lin.add_argument("--json", metavar="FILE", help="also write the numbers as JSON")
+    lin.set_defaults(func=_linearise)
     run = sub.add_parser("run", help="run a scenario file and write its results")
     run.add_argument("scenario", help="scenario TOML file (see scenarios/README.md)")
     run.add_argument("--out", help="results folder (default results/<scenario name>)")

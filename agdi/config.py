@@ -1,8 +1,8 @@
 """Reading and checking TOML input files against a schema, and dotted-key overrides.
 
-A schema maps each key to a type (float, int, str, bool), to a nested schema (a TOML table)
-or to [schema] (a list of tables). Anything else in the file is an error naming the key and
-what is allowed.
+A schema maps each key to a type (float, int, str, bool), to a nested schema (a TOML table),
+to [schema] (a list of tables) or to [(type, ...)] (a list of rows of that many values, as
+a schedule). Anything else in the file is an error naming the key and what is allowed.
 """
 
 from __future__ import annotations
@@ -48,6 +48,16 @@ def check_value(where: str, value: Any, kind: Any) -> Any:
         if not math.isfinite(value):
             raise UserError(f"{where} is {value!r}; allowed: a finite number")
         return float(value)
+    if isinstance(kind, list) and isinstance(kind[0], tuple):  # [(type, ...)]: rows
+        row = kind[0]
+        allowed = f"a list of rows of {len(row)} numbers"
+        if not isinstance(value, list) or not value:
+            raise UserError(f"{where} is {value!r}; allowed: {allowed}")
+        for i, v in enumerate(value):
+            if not isinstance(v, list) or len(v) != len(row):
+                raise UserError(f"{where}[{i}] is {v!r}; allowed: {len(row)} numbers")
+        return [[check_value(f"{where}[{i}][{j}]", x, kd) for j, (x, kd) in
+                 enumerate(zip(v, row, strict=True))] for i, v in enumerate(value)]
     if isinstance(kind, list):  # [schema]: a list of tables, each checked against schema
         if not isinstance(value, list):
             raise UserError(f"{where} is {value!r}; allowed: a list of tables of "

@@ -1,4 +1,5 @@
-"""Outer-loop references: [y_d, z_d, y_d', z_d', y_d'', z_d''] at the step times.
+"""References at the step times: the outer loop's [y_d, z_d, y_d', z_d', y_d'', z_d''], and
+the held actuator command of an open-loop run.
 
 The paper's Section VII gives the shapes (a staircase of 50 m in depth and 25 m in east; a
 descent to 30 m, then sinusoids of 10 m in y and z with a phase shift) but no timing; the
@@ -36,4 +37,19 @@ def helix(t: np.ndarray, depth: float, amplitude: float, period: float, phase_ra
         out[:, col] = base + a * s
         out[:, 2 + col] = a_dot * s + a * w * c
         out[:, 4 + col] = 2 * a_dot * w * c - a * w**2 * s
+    return out
+
+
+def open_loop_schedule(t: np.ndarray, schedule: list[list[float]]) -> np.ndarray:
+    """The held command [delta_theta, delta_psi] [rad] at the times t (N x 2).
+
+    schedule rows are [t_s, delta_theta_deg, delta_psi_deg] in increasing time; each row is
+    held from its time until the next row's, the last to the end; before the first row the
+    command is zero. A step time within 1e-9 s of a row's time already has that row.
+    """
+    rows = np.asarray(schedule, dtype=float).reshape(-1, 3)
+    row = np.searchsorted(rows[:, 0], np.asarray(t, dtype=float) + 1e-9, side="right") - 1
+    out = np.zeros((np.size(t), 2))
+    started = row >= 0
+    out[started] = np.radians(rows[row[started], 1:])
     return out

@@ -53,6 +53,10 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
                  with_figures: bool = True) -> dict[str, Any]:
     """Run a scenario and write DIR/summary.json, DIR/trajectory.npz and the figures."""
     sc = scenario.load(path, overrides)
+    if sc.data["reference"]["kind"] in scenario.OPEN_LOOP_KINDS:
+        from agdi import manoeuvre
+
+        return manoeuvre.run_scenario(sc, out, with_figures)
     kernels, inputs, facts = scenario.build(sc)
     out = out or Path("results") / sc.name
     names = kernels.manifest["z"]

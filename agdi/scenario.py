@@ -25,7 +25,16 @@ REFERENCE_KINDS = {
                   "steps": int},
     "helix": {"kind": str, "depth": float, "amplitude": float, "period": float,
               "phase_deg": float, "start": float, "ramp": float},
+    # Open-loop runs (agdi/manoeuvre.py): a scheduled actuator command, no controller.
+    "open_loop": {"kind": str, "schedule": [(float, float, float)]},
+    "turning_circle": {"kind": str, "execute_s": float, "rudder_deg": float,
+                       "stern_plane_deg": float},
+    "zigzag": {"kind": str, "execute_s": float, "rudder_deg": float, "check_deg": float,
+               "stern_plane_deg": float},
 }
+OPEN_LOOP_KINDS = ("open_loop", "turning_circle", "zigzag")
+REFERENCE_DEFAULTS = {"turning_circle": {"stern_plane_deg": 0.0},
+                      "zigzag": {"stern_plane_deg": 0.0}}
 LOOP_KEYS = ("control_rate_hz", "theta_max_deg", "psi_max_deg", "dtheta_max_deg",
              "dpsi_max_deg", "filter_omega", "filter_zeta", "servo_time_constant_s")
 ENV_KEYS = ("current_N", "current_E", "current_D", "wave_amplitude", "wave_period",
@@ -35,13 +44,14 @@ VARIED = (("table1", "length"), ("table1", "diameter"), ("table1", "mass"), ("ta
           ("table1", "J_y"), ("table1", "J_z"), ("table1", "thrust"))
 
 
-def _schema(gain_names: list[str]) -> dict[str, Any]:
+def _schema(gain_names: list[str], plant_parameters: list[str]) -> dict[str, Any]:
     return {
         "name": str, "description": str, "vehicle": str, "seed": int,
         "vehicle_sections": [{"length": float, "mass": float}],
+        "coefficient_set": str, "vehicle_coefficients": dict.fromkeys(plant_parameters, float),
         "time": {"duration": float, "dt": float, "transient": float},
         "initial": {"speed": float, "depth": float, "east": float, "heading_deg": float,
-                    "pitch_deg": float, "nu_i": float, "nu_o": float},
+                    "pitch_deg": float, "roll_deg": float, "nu_i": float, "nu_o": float},
         "reference": {k: v for kind in REFERENCE_KINDS.values() for k, v in kind.items()},
         "controller": dict.fromkeys(gain_names, float),
         "loop": dict.fromkeys(LOOP_KEYS, float),
@@ -77,8 +87,8 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     """Read a scenario file, apply `--set` overrides, fill defaults and check every value."""
     path = Path(path)
     raw = apply_overrides(read_toml(path, "scenario"), overrides or [])
-    manifest_gains = kn.read_manifest(_vehicle_name(raw)).get("gains", [])
-    data = check_table(raw, _schema(manifest_gains))
+    manifest = kn.read_manifest(_vehicle_name(raw))
+    data = check_table(raw, _schema(manifest.get("gains", []), manifest["plant_parameters"]))
     base = defaults()
     for table in ("controller", "loop"):
         data[table] = {**base[table], **data.get(table, {})}
@@ -125,6 +135,7 @@ def _check(data: dict[str, Any]) -> None:
     ref = data["reference"]
     kind = ref.get("kind")
     _require(kind in REFERENCE_KINDS, "reference.kind", kind, " or ".join(REFERENCE_KINDS))
+    data["reference"] = ref = {**REFERENCE_DEFAULTS.get(kind, {}), **ref}
     need = set(REFERENCE_KINDS[kind]) - {"kind"}
     extra, missing = sorted(set(ref) - set(REFERENCE_KINDS[kind])), sorted(need - set(ref))
     if extra:
@@ -135,9 +146,11 @@ def _check(data: dict[str, Any]) -> None:
     if kind == "staircase":
         _require(ref["steps"] >= 1, "reference.steps", ref["steps"], ">= 1")
         _require(ref["step_period"] > 0, "reference.step_period", ref["step_period"], "> 0")
-    else:
+    elif kind == "helix":
         for key in ("period", "ramp"):
             _require(ref[key] > 0, f"reference.{key}", ref[key], "> 0 [s]")
+    else:
+        _check_open_loop(ref, tm["duration"], period)
     env = data["environment"]
     _require(env["wave_amplitude"] >= 0, "environment.wave_amplitude", env["wave_amplitude"],
              ">= 0 [m]")
@@ -151,10 +164,38 @@ def _check(data: dict[str, Any]) -> None:
         _require(value > 0, f"limits.{key}", value, "> 0")
 
 
+def _on_sample(value: float, period: float) -> bool:
+    return abs(value / period - round(value / period)) < 1e-9
+
+
+def _check_open_loop(ref: dict[str, Any], duration: float, period: float) -> None:
+    """Schedule times (and execute times) in [0, duration), on control samples, increasing:
+    the fin command changes only where the controller would sample it."""
+    sample = f"a multiple of the control period {period:g} s"
+    if ref["kind"] == "open_loop":
+        times = [row[0] for row in ref["schedule"]]
+        for i, t_i in enumerate(times):
+            where = f"reference.schedule[{i}][0]"
+            _require(0 <= t_i < duration, where, t_i, f">= 0 and < time.duration ({duration:g})")
+            _require(_on_sample(t_i, period), where, t_i, sample)
+            if i:
+                _require(t_i > times[i - 1], where, t_i, f"> the previous row's {times[i - 1]:g}")
+        return
+    t_e = ref["execute_s"]
+    _require(0 <= t_e < duration, "reference.execute_s", t_e,
+             f">= 0 and < time.duration ({duration:g})")
+    _require(_on_sample(t_e, period), "reference.execute_s", t_e, sample)
+    _require(ref["rudder_deg"] != 0, "reference.rudder_deg", ref["rudder_deg"], "not 0")
+    if ref["kind"] == "zigzag":
+        _require(ref["check_deg"] > 0, "reference.check_deg", ref["check_deg"], "> 0 [deg]")
+
+
 def reference_table(sc: Scenario, t: np.ndarray) -> np.ndarray:
-    """The outer reference at the times t (N x 6)."""
+    """The outer reference at the times t (N x 6); zero for an open-loop run, which has none."""
     ref = dict(sc.data["reference"])
     kind = ref.pop("kind")
+    if kind in OPEN_LOOP_KINDS:
+        return np.zeros((t.size, 6))
     if kind == "staircase":
         return reference.staircase(t, ref["step_y"], ref["step_z"], ref["step_period"],
                                    ref["steps"])
@@ -194,6 +235,7 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
     if d.get("vehicle_sections"):  # midbody sections added for this scenario
         raw = {**raw, "midbody_sections": [*raw.get("midbody_sections", []),
                                            *d["vehicle_sections"]]}
+    raw = vehicle.with_options(raw, d.get("coefficient_set"), d.get("vehicle_coefficients"))
     k = kernels or kn.load_kernels(raw["name"])
     man = k.manifest
     nominal = vehicle.vehicle_from_table(raw, man["plant_parameters"])
@@ -241,12 +283,14 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
         limits=d["limits"],
     )
     facts = {"vehicle": nominal.name, "plant_parameters": plant.params,
-             "max_deflection_rad": nominal.max_deflection_rad}
+             "max_deflection_rad": nominal.max_deflection_rad,
+             "coefficient_set": nominal.coefficient_set}
     return k, inputs, facts
 
 
 def initial_state(names: list[str], init: dict[str, float]) -> np.ndarray:
-    """z at t = 0: the vehicle at cruise on the given heading and pitch, controller at rest.
+    """z at t = 0: the vehicle at cruise on the given heading, pitch and roll, controller at
+    rest.
 
     The command filter starts at the current attitude. (55) and (59) allow any nu(0) > 0;
     nu relaxes to gamma / ||e||^2 in about a second, and while it is large the scaled
@@ -256,6 +300,7 @@ def initial_state(names: list[str], init: dict[str, float]) -> np.ndarray:
     i = {n: k for k, n in enumerate(names)}
     theta = math.radians(init.get("pitch_deg", 0.0))
     psi = math.radians(init.get("heading_deg", 0.0))
+    z[i["phi"]] = math.radians(init.get("roll_deg", 0.0))
     z[i["u"]] = init.get("speed", 1.5)
     z[i["z"]] = init.get("depth", 0.0)
     z[i["y"]] = init.get("east", 0.0)
