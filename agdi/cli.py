@@ -95,8 +95,8 @@ def _fmt(value: float | None, unit: str, digits: int = 2) -> str:
 
 
 def _print_manoeuvre(m: dict) -> None:
-    """The open-loop run's segments and, for a turning circle or zig-zag, its metrics."""
-    for i, seg in enumerate(m["segments"]):
+    """An open_loop run's segments; a turning circle's or zig-zag's metrics."""
+    for i, seg in enumerate(m["segments"] if m["kind"] == "open_loop" else []):
         row = m["schedule"][i]
         print(f"  from {seg['t_start_s']:g} s (delta_theta {row[1]:g}, delta_psi {row[2]:g} "
               f"deg): mean r {seg['mean_yaw_rate_deg_s']:.2f} deg/s, heading change "

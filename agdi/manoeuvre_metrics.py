@@ -173,7 +173,7 @@ def schedule_response(t: np.ndarray, state: np.ndarray, row_times: list[float]
     bounds = [*row_times, float(t[-1])]
     for a, b in itertools.pairwise(bounds):
         i, j = index_at(t, a), index_at(t, b)
-        half = slice((i + j) // 2, j + 1)
+        half = slice((i + j) // 2, max(j, (i + j) // 2 + 1))  # sample j starts the next row
         segments.append({
             "t_start_s": float(t[i]), "t_end_s": float(t[j]),
             "net_heading_change_deg": float(heading_change_deg(state, i)[j]),

@@ -1,0 +1,134 @@
+"""Manoeuvre metrics on synthetic trajectories whose answers are known in closed form."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from agdi import manoeuvre_metrics as mm
+from agdi import reference
+
+DT = 0.01
+
+
+def turn(sign: float, radius: float, u0: float, u1: float, beta_deg: float, t_e: float,
+         duration: float) -> tuple[np.ndarray, np.ndarray]:
+    """North at u0 until t_e, then a circle of `radius` at u1 to starboard (sign +1) or
+    port, the bow `beta_deg` into the turn (the drift angle) from the first sample on."""
+    t = np.arange(round(duration / DT) + 1) * DT
+    state = np.zeros((t.size, 12))
+    before = t <= t_e
+    state[before, 0] = u0 * t[before]
+    arc = u1 * np.maximum(t - t_e, 0.0) / radius  # the course turned through [rad]
+    state[~before, 0] = u0 * t_e + radius * np.sin(arc[~before])
+    state[~before, 1] = sign * radius * (1 - np.cos(arc[~before]))
+    beta = math.radians(beta_deg) * (~before)
+    state[:, 5] = sign * (arc + beta)
+    speed = np.where(before, u0, u1)
+    state[:, 6], state[:, 7] = speed * np.cos(beta), -sign * speed * np.sin(beta)
+    return t, state
+
+
+@pytest.mark.parametrize("sign, name", [(1.0, "starboard"), (-1.0, "port")])
+def test_turning_circle_of_a_known_circle(sign, name):
+    """Advance R cos(beta), transfer R (1 - sin beta), tactical diameter R (1 + cos beta),
+    steady diameter 2R, speed loss 1 - u1/u0, drift beta, yaw rate u1/R."""
+    r, u0, u1, beta = 9.0, 1.5, 1.2, 4.0
+    t, state = turn(sign, r, u0, u1, beta, 10.0, 10.0 + 2.2 * 2 * math.pi * r / u1)
+    m = mm.turning_circle(t, state, 10.0)
+    b = math.radians(beta)
+    assert m["direction"] == name
+    assert m["advance_m"] == pytest.approx(r * math.cos(b), rel=1e-4)
+    assert m["transfer_m"] == pytest.approx(r * (1 - math.sin(b)), rel=1e-3)
+    assert m["tactical_diameter_m"] == pytest.approx(r * (1 + math.cos(b)), rel=1e-4)
+    assert m["steady_turning_diameter_m"] == pytest.approx(2 * r, rel=1e-6)
+    assert m["approach_speed_m_s"] == pytest.approx(u0)
+    assert m["steady_speed_m_s"] == pytest.approx(u1)
+    assert m["speed_loss"] == pytest.approx(1 - u1 / u0)
+    assert m["drift_angle_deg"] == pytest.approx(beta, abs=1e-3)
+    assert m["steady_yaw_rate_deg_s"] == pytest.approx(sign * math.degrees(u1 / r), rel=1e-4)
+    assert m["t_90_deg_s"] == pytest.approx((math.pi / 2 - b) * r / u1, abs=DT)
+
+
+def test_turning_circle_needs_a_full_steady_turn():
+    """Turned 400 deg: advance and tactical diameter, but no steady quantities."""
+    r, u = 9.0, 1.5
+    t, state = turn(1.0, r, u, u, 0.0, 5.0, 5.0 + math.radians(400) * r / u)
+    m = mm.turning_circle(t, state, 5.0)
+    assert m["tactical_diameter_m"] == pytest.approx(2 * r, rel=1e-4)
+    assert m["steady_turning_diameter_m"] is None and "540" in m["steady_note"]
+
+
+def test_turning_circle_that_never_turns():
+    """A straight run: no 90 deg point, every distance None."""
+    t, state = turn(1.0, 9.0, 1.5, 1.5, 0.0, 100.0, 50.0)
+    m = mm.turning_circle(t, state, 10.0)
+    assert m["advance_m"] is None and m["tactical_diameter_m"] is None
+
+
+def test_circle_fit_exact():
+    a = np.linspace(0.3, 5.0, 50)
+    cx, cy, r = mm.circle_fit(3 + 7 * np.cos(a), -2 + 7 * np.sin(a))
+    assert (cx, cy, r) == pytest.approx((3, -2, 7))
+
+
+@pytest.mark.parametrize("first_sign", [1.0, -1.0])
+def test_zigzag_of_a_sine_heading(first_sign):
+    """psi = A sin(w (t - t0)) after the execute t0, check angle c: reversals at psi = +-c,
+    overshoots A - c, time to check yaw (pi/2 - asin(c/A)) / w."""
+    a, c, w, t0 = 25.0, 10.0, 0.3, 5.0
+    t = np.arange(0, 60 + DT / 2, DT)
+    state = np.zeros((t.size, 12))
+    state[:, 5] = first_sign * np.radians(a * np.sin(w * np.maximum(t - t0, 0)))
+    s = math.asin(c / a)
+    executes = [t0, t0 + s / w, t0 + (math.pi + s) / w, t0 + (2 * math.pi + s) / w]
+    m = mm.zigzag(t, state, executes, c, first_sign)
+    assert m["first_overshoot_deg"] == pytest.approx(a - c, abs=1e-3)
+    assert m["second_overshoot_deg"] == pytest.approx(a - c, abs=1e-3)
+    assert m["initial_turning_time_s"] == pytest.approx(s / w)
+    assert m["first_time_to_check_yaw_s"] == pytest.approx((math.pi / 2 - s) / w, abs=DT)
+    assert m["direction"] == ("starboard" if first_sign > 0 else "port")
+
+
+def test_zigzag_not_checked_before_the_end():
+    """The heading still grows when the run ends: no overshoot is claimed."""
+    t = np.arange(0, 10 + DT / 2, DT)
+    state = np.zeros((t.size, 12))
+    state[:, 5] = np.radians(3.0 * t)
+    m = mm.zigzag(t, state, [0.0, 10.0 / 3.0], 10.0, 1.0)
+    assert m["first_overshoot_deg"] is None and m["second_overshoot_deg"] is None
+
+
+def test_schedule_response_segments_and_first_peak():
+    """A yaw rate of 2 then -3 deg/s, a pitch pulse peaking at t = 4 s: the segments'
+    mean rates and net heading changes, the first pitch peak and the depth there."""
+    t = np.arange(0, 10 + DT / 2, DT)
+    state = np.zeros((t.size, 12))
+    rate = np.where(t < 5, 2.0, -3.0)
+    state[:, 11] = np.radians(rate)
+    state[:, 5] = np.radians(np.where(t < 5, 2.0 * t, 10.0 - 3.0 * (t - 5)))
+    state[:, 4] = np.radians(12.0 * np.exp(-(((t - 4) / 0.8) ** 2)) * (t > 2))
+    state[:, 2] = -0.1 * np.maximum(t - 2, 0)
+    doc = mm.schedule_response(t, state, [0.0, 2.0, 5.0])
+    seg = doc["segments"]
+    assert [s["mean_yaw_rate_deg_s"] for s in seg] == pytest.approx([2.0, 2.0, -3.0])
+    assert seg[2]["net_heading_change_deg"] == pytest.approx(-15.0)
+    peak = doc["after_first_change"]["first_pitch_peak"]
+    assert peak["after_s"] == pytest.approx(2.0, abs=DT)
+    assert peak["pitch_change_deg"] == pytest.approx(12.0, abs=1e-3)
+    assert peak["depth_change_m"] == pytest.approx(-0.2, abs=1e-3)
+    assert doc["after_first_change"]["depth_change_m"]["min"] == pytest.approx(-0.8)
+
+
+def test_open_loop_schedule_holds_each_row():
+    """Each row from its time to the next; zero before the first; boundaries exact."""
+    t = np.arange(0, 5 + DT / 2, DT)
+    cmd = reference.open_loop_schedule(t, [[1.0, 2.0, 0.0], [3.0, 0.0, -4.0]])
+    deg = np.degrees(cmd)
+    assert np.all(deg[t < 1 - 1e-9] == 0)
+    assert deg[100] == pytest.approx([2.0, 0.0])   # t = 1.00 s: the row starts here
+    assert deg[299] == pytest.approx([2.0, 0.0])
+    assert deg[300] == pytest.approx([0.0, -4.0])
+    assert deg[-1] == pytest.approx([0.0, -4.0])

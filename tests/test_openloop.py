@@ -1,0 +1,216 @@
+"""Open-loop runs: the stepping seam, the scenario kinds, their inputs and their results."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agdi import kernels as kn
+from agdi import openloop, reference, scenario, vehicle
+from agdi.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+K = kn.load_kernels("remus")
+NAMES = K.manifest["z"]
+W = 30.48 * 9.81  # REMUS weight m g [N]
+
+
+def remus_p(**overrides: float) -> np.ndarray:
+    raw = vehicle.with_options(vehicle.read_vehicle_file("remus"), coefficients=overrides)
+    return kn.parameter_vector(K, vehicle.vehicle_from_table(
+        raw, K.manifest["plant_parameters"]).params)
+
+
+def loop_vector(servo_tau: float = 0.1, rate_deg_s: float = 20.0) -> np.ndarray:
+    values = {"T_c": 0.1, "delta_max": 1.0, "gimbal_rate": math.radians(rate_deg_s),
+              "servo_tau": servo_tau}
+    return np.array([values.get(n, 1.0) for n in K.manifest["loop"]])
+
+
+def cruise_z0(speed: float) -> np.ndarray:
+    z0 = np.zeros(len(NAMES))
+    z0[NAMES.index("u")] = speed
+    return z0
+
+
+def test_trimmed_vehicle_flies_straight_and_level():
+    """Neutral buoyancy, no propeller torque, thrust against drag at its speed: the plant
+    stays on its straight, level equilibrium (the unstable modes need a seed)."""
+    p = remus_p(B=W, K_prop=0.0)
+    speed = math.sqrt(3.86 / 1.62)
+    t = np.arange(501) * 0.01
+    states, delta = openloop.run_schedule(K, p, cruise_z0(speed), t, np.zeros((t.size, 2)),
+                                          loop_vector(), openloop.still_water(K))
+    assert states[-1, 0] == pytest.approx(speed * 5.0, rel=1e-9)
+    assert np.max(np.abs(states[:, 1:6])) < 1e-9 and np.max(np.abs(states[:, 7:])) < 1e-9
+    assert np.all(delta == 0)
+
+
+def test_fins_follow_the_schedule_through_the_rate_limited_servo():
+    """A 4 deg rudder step at t = 1 s: the rudder moves at the 20 deg/s limit (0.2 s),
+    then lags the command as the first-order servo; it holds between the rows."""
+    t = np.arange(401) * 0.01
+    cmd = reference.open_loop_schedule(t, [[0.0, 0.0, 0.0], [1.0, 0.0, 4.0], [3.0, 0.0, -2.0]])
+    _, delta = openloop.run_schedule(K, remus_p(), cruise_z0(1.54), t, cmd, loop_vector(),
+                                     openloop.still_water(K))
+    rudder = np.degrees(delta[:, 1])
+    assert np.all(rudder[:101] == 0) and np.all(delta[:, 0] == 0)
+    assert rudder[110] == pytest.approx(2.0, abs=1e-6)       # 0.1 s at 20 deg/s
+    assert np.all(np.diff(rudder[100:300]) <= 0.2 + 1e-9)    # never faster than the limit
+    assert rudder[299] == pytest.approx(4.0, abs=1e-3)       # settled before the next row
+    assert rudder[-1] == pytest.approx(-2.0, abs=1e-3)
+
+
+def test_positive_rudder_turns_remus_to_port():
+    """Prestero's convention (Fig. 8-2): positive delta_r, negative yaw."""
+    t = np.arange(301) * 0.01
+    cmd = reference.open_loop_schedule(t, [[0.0, 0.0, 4.0]])
+    states, _ = openloop.run_schedule(K, remus_p(B=W, K_prop=0.0), cruise_z0(1.54), t, cmd,
+                                      loop_vector(), openloop.still_water(K))
+    assert states[-1, 11] < -math.radians(2) and states[-1, 5] < 0
+
+
+def run(tmp_path: Path, name: str, *sets: str) -> dict:
+    out = tmp_path / name
+    args = ["run", str(ROOT / "scenarios" / f"{name}.toml"), "--out", str(out), "--no-figures"]
+    assert main([*args, *(a for s in sets for a in ("--set", s))]) == 0
+    return json.loads((out / "summary.json").read_text())
+
+
+def test_rudder_step_turn_radius_is_the_thesis(tmp_path):
+    """Neutrally buoyant REMUS: the steady turn at +4 deg of rudder has the radius of
+    Prestero's 10 deg/s at 1.54 m/s (8.8 m) within 5%, turning to port; -4 deg reverses
+    it (docs/validation.md)."""
+    doc = run(tmp_path, "remus-rudder-step", f"vehicle_coefficients.B={W}")
+    traj = np.load(tmp_path / "remus-rudder-step" / "trajectory.npz")
+    assert set(traj.files) == {"t", "state", "delta", "delta_cmd"}
+    assert traj["state"].shape == (6501, 12)
+    seg = doc["manoeuvre"]["segments"]
+    assert seg[1]["mean_yaw_rate_deg_s"] < 0 < seg[2]["mean_yaw_rate_deg_s"]
+    radius = seg[1]["speed_m_s"] / math.radians(-seg[1]["mean_yaw_rate_deg_s"])
+    assert radius == pytest.approx(1.54 / math.radians(10.0), rel=0.05)
+
+
+def test_zigzag_schedule_reproduces_as_an_open_loop_run(tmp_path):
+    """The zig-zag's schedule in summary.json, run as an open_loop scenario, gives the same
+    trajectory bit for bit (each reversal on a control sample)."""
+    doc = run(tmp_path, "mbari-zigzag", "time.duration=40")
+    rows = doc["manoeuvre"]["schedule"]
+    assert len(rows) >= 4 and all(abs(r[0] * 10 - round(r[0] * 10)) < 1e-9 for r in rows)
+    zz = doc["manoeuvre"]["zigzag"]
+    assert zz["first_overshoot_deg"] > 0 and zz["initial_turning_time_s"] > 0
+    text = (ROOT / "scenarios" / "mbari-zigzag.toml").read_text().split("[reference]")[0]
+    path = tmp_path / "again.toml"
+    path.write_text(f'{text}[reference]\nkind = "open_loop"\nschedule = {json.dumps(rows)}\n')
+    out = tmp_path / "again"
+    assert main(["run", str(path), "--out", str(out), "--no-figures",
+                 "--set", "time.duration=40"]) == 0
+    assert json.loads((out / "summary.json").read_text())["manoeuvre"]["schedule"] == rows
+    a = np.load(tmp_path / "mbari-zigzag" / "trajectory.npz")["state"]
+    assert np.array_equal(a, np.load(out / "trajectory.npz")["state"])
+
+
+def test_turning_circle_metrics_in_the_summary(tmp_path):
+    doc = run(tmp_path, "remus-turning-circle", "time.duration=40")
+    tc = doc["manoeuvre"]["turning_circle"]
+    assert tc["direction"] == "port" and tc["tactical_diameter_m"] > tc["transfer_m"] > 0
+    assert tc["steady_turning_diameter_m"] is None  # 40 s turn under 540 deg
+
+
+def test_open_loop_same_bytes(tmp_path):
+    """Same file, same bytes (but the wall-clock fields), figures included."""
+    path = ROOT / "scenarios" / "remus-pitch-up.toml"
+    outs = [tmp_path / "a", tmp_path / "b"]
+    for out in outs:
+        assert main(["run", str(path), "--out", str(out)]) == 0
+    for name in ("trajectory.npz", "planview.png", "response.png"):
+        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name
+    a, b = (json.loads((o / "summary.json").read_text()) for o in outs)
+    for doc in (a, b):
+        doc.pop("wall_time_s")
+        doc.pop("us_per_step")
+    assert a == b
+
+
+def test_coefficient_set_from_the_scenario(tmp_path):
+    """The scenario's coefficient_set reaches the vehicle (summary says which)."""
+    assert run(tmp_path, "remus-pitch-up")["coefficient_set"] == "adjusted"
+    doc = run(tmp_path, "remus-pitch-up", "coefficient_set=unadjusted")
+    assert doc["coefficient_set"] == "unadjusted"
+    assert doc["settings"]["coefficient_set"] == "unadjusted"
+
+
+@pytest.mark.parametrize("sets, message", [
+    (["reference.schedule=[[0.0, 0.0, 0.0], [2.05, 4.0, 0.0]]"],
+     "reference.schedule[1][0] is 2.05; allowed: a multiple of the control period 0.1 s"),
+    (["reference.schedule=[[2.0, 0.0, 0.0], [1.0, 4.0, 0.0]]"],
+     "reference.schedule[1][0] is 1.0; allowed: > the previous row's 2"),
+    (["reference.schedule=[[0.0, 0.0, 0.0], [20.0, 4.0, 0.0]]"],
+     "reference.schedule[1][0] is 20.0; allowed: >= 0 and < time.duration (10)"),
+    (["reference.schedule=[[0.0, 4.0]]"], "reference.schedule[0] is [0.0, 4.0]; allowed: 3"),
+    (["reference.schedule=[]"], "reference.schedule is []; allowed: a list of rows"),
+    (["reference.schedule=[[0.0, 20.0, 0.0]]"],
+     "reference.schedule[0][1] is 20.0; allowed: within +-13.6 deg"),
+    (["reference.schedule=[[0.0, \"up\", 0.0]]"],
+     "reference.schedule[0][1] is 'up'; allowed: a number"),
+    (["coefficient_set=final"], "coefficient_set is 'final'; allowed: 'adjusted' or"),
+    (["vehicle_coefficients.Q=1.0"], "unknown key 'vehicle_coefficients.Q'"),
+    (["initial.roll=1.0"], "unknown key 'initial.roll'"),
+])
+def test_bad_open_loop_input_is_one_line(tmp_path, capsys, sets, message):
+    path = ROOT / "scenarios" / "remus-pitch-up.toml"
+    out = tmp_path / "out"
+    args = ["run", str(path), "--out", str(out)]
+    assert main([*args, *(a for s in sets for a in ("--set", s))]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err, err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("name, sets, message", [
+    ("remus-turning-circle", ["reference.rudder_deg=20.0"],
+     "reference.rudder_deg is 20.0; allowed: within +-13.6 deg"),
+    ("remus-turning-circle", ["reference.execute_s=2.03"],
+     "reference.execute_s is 2.03; allowed: a multiple of the control period"),
+    ("remus-zigzag", ["reference.check_deg=0.0"], "reference.check_deg is 0.0; allowed: > 0"),
+    ("remus-zigzag", ["reference.rudder_deg=0.0"], "reference.rudder_deg is 0.0; allowed: not 0"),
+    ("mbari-zigzag", ["coefficient_set=unadjusted"], "only with a vehicle whose file has"),
+])
+def test_bad_manoeuvre_input_is_one_line(tmp_path, capsys, name, sets, message):
+    out = tmp_path / "out"
+    args = ["run", str(ROOT / "scenarios" / f"{name}.toml"), "--out", str(out)]
+    assert main([*args, *(a for s in sets for a in ("--set", s))]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err, err
+
+
+def test_open_loop_has_no_batched_runs(capsys):
+    assert main(["run", str(ROOT / "scenarios" / "remus-zigzag.toml"), "--runs", "2"]) == 2
+    assert "--runs with reference.kind 'zigzag'" in capsys.readouterr().err
+
+
+def test_diverging_open_loop_run_stops_cleanly(tmp_path, capsys):
+    """MBARI 800 N light (B far above W) rises past the speed bound: exit 1, the results so
+    far written, the summary saying where and why."""
+    out = tmp_path / "out"
+    path = ROOT / "scenarios" / "mbari-turning-circle.toml"
+    raw = vehicle.read_vehicle_file("mbari")
+    veh = vehicle.vehicle_from_table(raw, kn.read_manifest("mbari")["plant_parameters"])
+    light = veh.params["B"] + 20000.0
+    assert main(["run", str(path), "--out", str(out), "--no-figures",
+                 "--set", f"vehicle_coefficients.B={light}"]) == 1
+    assert "stopped at t =" in capsys.readouterr().err
+    doc = json.loads((out / "summary.json").read_text())
+    assert doc["stopped"].startswith("stopped at t =")
+    assert np.load(out / "trajectory.npz")["t"][-1] == pytest.approx(doc["sim_time_s"])
+
+
+def test_initial_roll_enters_the_state():
+    sc = scenario.load(ROOT / "scenarios" / "remus-steady.toml")
+    _, inputs, _ = scenario.build(sc)
+    assert inputs.z0[NAMES.index("phi")] == pytest.approx(math.radians(-5.0))
+    assert inputs.z0[NAMES.index("u")] == pytest.approx(1.54)
