@@ -104,7 +104,15 @@ def _print_manoeuvre(m: dict) -> None:
               "pitch "
               f"{seg['pitch_change_deg']['min']:.1f}..{seg['pitch_change_deg']['max']:.1f} "
               f"deg, depth {seg['depth_change_m']['min']:.2f}..{seg['depth_change_m']['max']:.2f}"
-              f" m, speed at end {seg['speed_m_s']:.3f} m/s")
+              f" m, mean speed {seg['mean_speed_m_s']:.3f} m/s, turn radius "
+              f"{_fmt(seg['turn_radius_m'], 'm')}")
+    after = m.get("after_first_change") if m["kind"] == "open_loop" else None
+    if after:
+        pitch, depth = after["first_pitch_peak"], after["first_depth_peak"]
+        print(f"  after {after['t_start_s']:g} s: first pitch peak "
+              f"{pitch['pitch_change_deg']:+.2f} deg at +{pitch['after_s']:.2f} s (depth change "
+              f"{pitch['depth_change_m']:+.3f} m there); first depth peak "
+              f"{depth['depth_change_m']:+.3f} m at +{depth['after_s']:.2f} s")
     tc = m.get("turning_circle")
     if tc:
         loss = tc["speed_loss"]

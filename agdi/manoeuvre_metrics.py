@@ -20,6 +20,7 @@ Angles are reported in degrees, times in seconds, distances in metres.
 from __future__ import annotations
 
 import itertools
+import math
 from typing import Any
 
 import numpy as np
@@ -163,8 +164,9 @@ def schedule_response(t: np.ndarray, state: np.ndarray, row_times: list[float]
                       ) -> dict[str, Any]:
     """Per schedule row (held until the next row or the end): the response of the vehicle.
 
-    Per segment: net heading change; mean yaw rate r and roll over its second half (the
-    steadiest part); speed at its end; the extremes of the pitch and depth changes from
+    Per segment: net heading change; mean yaw rate r, roll and speed over its second half
+    (the steadiest part), and the turn radius they give (speed / |r|, None under 0.1
+    deg/s); speed at its end; the extremes of the pitch and depth changes from
     the segment's start. after_first_change: the same extremes from the second row's time
     to the end of the run (the response to the first step of the schedule), and the pitch
     and depth changes at the first extreme of the pitch and at the first of the depth.
@@ -174,11 +176,15 @@ def schedule_response(t: np.ndarray, state: np.ndarray, row_times: list[float]
     for a, b in itertools.pairwise(bounds):
         i, j = index_at(t, a), index_at(t, b)
         half = slice((i + j) // 2, max(j, (i + j) // 2 + 1))  # sample j starts the next row
+        rate = float(np.mean(state[half, 11]))
+        speed = float(np.mean(np.linalg.norm(state[half, 6:9], axis=1)))
         segments.append({
             "t_start_s": float(t[i]), "t_end_s": float(t[j]),
             "net_heading_change_deg": float(heading_change_deg(state, i)[j]),
-            "mean_yaw_rate_deg_s": float(np.degrees(np.mean(state[half, 11]))),
+            "mean_yaw_rate_deg_s": math.degrees(rate),
             "mean_roll_deg": float(np.degrees(np.mean(state[half, 3]))),
+            "mean_speed_m_s": speed,
+            "turn_radius_m": speed / abs(rate) if abs(rate) > math.radians(0.1) else None,
             "speed_m_s": float(np.linalg.norm(state[j, 6:9])),
             **_extremes(state, i, j),
         })
