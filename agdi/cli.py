@@ -24,7 +24,8 @@ def _vehicle(args: argparse.Namespace) -> int:
     manifest = kernels.read_manifest(raw["name"])
     veh = vehicle.vehicle_from_table(raw, manifest["plant_parameters"])
     k = kernels.load_kernels(veh.name)
-    print(f"vehicle {veh.name} (structure {veh.structure}), kernels: {k.mode}")
+    print(f"vehicle {veh.name} (structure {veh.structure}), kernels: {k.mode}"
+          + (f", coefficient set {veh.coefficient_set}" if veh.coefficient_set else ""))
     for name in manifest["plant_parameters"]:
         print(f"  {name:8s} {veh.params[name]: .6g}")
     if veh.estimated:  # a vehicle whose coefficients are estimated from its hull

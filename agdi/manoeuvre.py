@@ -22,6 +22,7 @@ import numpy as np
 from agdi import manoeuvre_figures, openloop, reference, results, scenario, simulate
 from agdi import manoeuvre_metrics as mm
 from agdi.errors import SimulationStoppedError, UserError
+from agdi.kernels import Kernels
 
 Rows = list[list[float]]
 
@@ -70,7 +71,7 @@ def zigzag_rows(step: Callable[[Rows], np.ndarray], t: np.ndarray, ref: dict[str
         rows.append([round(t_rev, 9), ref["stern_plane_deg"], -rows[-1][2]])
 
 
-def rudder_turn_sign(kernels: Any, p: np.ndarray, x0: np.ndarray, stern_deg: float,
+def rudder_turn_sign(kernels: Kernels, p: np.ndarray, x0: np.ndarray, stern_deg: float,
                      rudder_deg: float) -> float:
     """+1 when the rudder angle accelerates the yaw rate r positive (a turn to starboard):
     the sign of its control derivative at the initial state, from the compiled plant."""

@@ -97,6 +97,8 @@ def summary_of(sc: scenario.Scenario, run: simulate.Run, arrays: dict[str, np.nd
             arrays["t"], arrays["state"], arrays["reference"][:, 1:], ref["step_period"],
             ref["steps"])
     doc["settings"] = {k: sc.data[k] for k in ("time", "initial", "reference", "environment",
-                                               "perturbation", "controller", "loop")}
+                                               "perturbation", "controller", "loop",
+                                               "coefficient_set", "vehicle_coefficients")
+                       if k in sc.data}
     return doc
 
