@@ -73,14 +73,18 @@ def summarize(data: Mapping[str, np.ndarray], transient: float, max_deflection: 
     rms, peak = _stats(e) if e.size else ({}, {})
     saturated = np.any(np.abs(data["delta_cmd"])
                        >= max_deflection * (1 - SATURATION_TOLERANCE), axis=1)
+    return {"rms_error_m": rms, "max_error_m": peak, **motion(data),
+            "saturated_fraction": float(np.mean(saturated))}
+
+
+def motion(data: Mapping[str, np.ndarray]) -> dict[str, Any]:
+    """The metrics of every run, open loop or closed: the largest deflections and the
+    distance along x."""
     x = column(data, "state", "x")
     return {
-        "rms_error_m": rms,
-        "max_error_m": peak,
         "max_abs_deflection_deg": {
             axis: float(np.degrees(np.max(np.abs(column(data, "delta", f"delta_{axis}")))))
             for axis in ("theta", "psi")
         },
-        "saturated_fraction": float(np.mean(saturated)),
         "along_track_m": float(x[-1] - x[0]),
     }

@@ -3,9 +3,13 @@
 They step the same driver and kernels as every closed-loop run (agdi/driver.py), with the
 kernels' `open_loop` law: at each sample the held command is the scheduled deflection, the
 servo moves towards it, and no controller runs. Still water, the shipped loop defaults.
+Open-loop scenarios (agdi/manoeuvre.py) take the same law from scenario.build, with the
+scenario's water and loop settings and one sample per control period.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -14,8 +18,9 @@ from agdi.errors import SimulationStoppedError
 from agdi.kernels import Kernels, parameter_vector
 from agdi.vehicle import Vehicle
 
-# Divergence bounds of a vehicle check: generous, the vehicle is not controlled.
-LIMITS = {"speed": 10.0, "rate": 3.0, "error": 1e9}
+# Divergence bounds of a vehicle check: generous, the vehicle is not controlled; no
+# reference to track, so no tracking-error bound.
+LIMITS = {"speed": 10.0, "rate": 3.0, "error": math.inf}
 
 
 def inputs(kernels: Kernels, veh: Vehicle, x0: np.ndarray, schedule: np.ndarray, dt: float,

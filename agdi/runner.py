@@ -1,4 +1,9 @@
-"""`agdi run`: one scenario from file to results (trajectory, summary, figures)."""
+"""`agdi run`: one scenario from file to results (trajectory, summary, figures).
+
+Closed-loop and open-loop scenarios (agdi/manoeuvre.py) take the same path: built by
+scenario.build, stepped by driver.run, written into a staged results folder; they differ
+in their metrics and figures only.
+"""
 
 from __future__ import annotations
 
@@ -9,7 +14,16 @@ from typing import Any
 
 import numpy as np
 
-from agdi import driver, figures, metrics, results, scenario, trajectory
+from agdi import (
+    driver,
+    figures,
+    manoeuvre,
+    manoeuvre_figures,
+    metrics,
+    results,
+    scenario,
+    trajectory,
+)
 from agdi.errors import SimulationStoppedError
 from derive.ports import Layout
 
@@ -47,6 +61,9 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
         print(f"agdi: {sc.steps} steps: this run takes about {memory:.1f} GiB of memory",
               file=sys.stderr)
     kernels, inputs, facts = scenario.build(sc)
+    plan = manoeuvre.plan(sc, kernels, inputs) if sc.open_loop else None
+    if plan is not None:
+        inputs = plan.inputs
     out = out or Path("results") / sc.name
     con = kernels.contract
     with results.staged(out) as stage:
@@ -55,12 +72,18 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
         if bar is not None:
             bar.close()
         arrays = trajectory.arrays(run, con.layout("z"), con.layout("ref"))
-        summary = summary_of(sc, run, arrays, facts, kernels.mode)
+        summary = summary_of(sc, run, arrays, facts, kernels.mode, plan)
         results.write_npz(stage / "trajectory.npz", arrays)
         if with_figures:
-            figures.write_figures(stage, arrays, title=f"{sc.name} ({facts['vehicle']})",
-                                  max_deflection_deg=math.degrees(facts["max_deflection_rad"]),
-                                  transient_s=sc.data["time"]["transient"])
+            title = f"{sc.name} ({facts['vehicle']})"
+            if plan is None:
+                figures.write_figures(stage, arrays, title=title,
+                                      max_deflection_deg=math.degrees(facts["max_deflection_rad"]),
+                                      transient_s=sc.data["time"]["transient"])
+            else:
+                manoeuvre_figures.write_figures(
+                    stage, arrays, title=title, executes=[row[0] for row in plan.rows[1:]],
+                    turning=summary["manoeuvre"].get("turning_circle"))
         results.write_json(stage / "summary.json", summary)
     if run.stopped:
         raise SimulationStoppedError(stop_message(run, con.layout("z"))
@@ -69,25 +92,34 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
 
 
 def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndarray],
-               facts: dict[str, Any], mode: str) -> dict[str, Any]:
-    """summary.json: the scenario, the vehicle, timing and the metrics."""
+               facts: dict[str, Any], mode: str, plan: manoeuvre.Plan | None = None
+               ) -> dict[str, Any]:
+    """summary.json: the scenario, the vehicle, timing and the metrics (of an open-loop run,
+    those of its manoeuvre)."""
     steps = len(run.t) - 1
     doc: dict[str, Any] = {
         "scenario": sc.name, "scenario_file": str(sc.path), "vehicle": facts["vehicle"],
-        "structure": facts["structure"],
+        "structure": facts["structure"], "coefficient_set": facts["coefficient_set"],
         "seed": sc.data["seed"], "kernels": mode, "steps": steps,
         "dt_s": sc.data["time"]["dt"], "sim_time_s": float(run.t[-1]),
         "wall_time_s": run.wall_s, "us_per_step": run.wall_s / max(steps, 1) * 1e6,
-        "transient_s": sc.data["time"]["transient"], "stopped": run.stopped,
-        **metrics.summarize(arrays, sc.data["time"]["transient"], facts["max_deflection_rad"]),
+        "stopped": run.stopped,
     }
+    settings = ["time", "initial", "reference", "environment", "perturbation", "loop",
+                "coefficient_set", "vehicle_coefficients"]
+    if plan is not None:  # no controller runs
+        doc.update(manoeuvre.summary(sc, arrays, plan))
+        doc["settings"] = {k: sc.data[k] for k in settings if k in sc.data}
+        return doc
+    doc["transient_s"] = sc.data["time"]["transient"]
+    doc.update(metrics.summarize(arrays, sc.data["time"]["transient"],
+                                 facts["max_deflection_rad"]))
     ref = sc.data["reference"]
     if ref["kind"] == "staircase":
         # the levels that begin within the scenario's duration (a stopped run reports the
         # ones it did not reach as never settled)
         levels = min(ref["steps"], math.ceil(sc.data["time"]["duration"] / ref["step_period"]))
         doc["settling_time_s"] = metrics.settling_times(arrays, ref["step_period"], levels)
-    doc["settings"] = {k: sc.data[k] for k in ("time", "initial", "reference", "environment",
-                                               "perturbation", "controller", "loop")}
+    doc["settings"] = {k: sc.data[k] for k in [*settings, "controller"] if k in sc.data}
     return doc
 
