@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from agdi import driver, figures, metrics, results, runner, scenario, trajectory
+from agdi.errors import UserError
 
 # Points of each run's error trace kept for the spread figure (the figure shows at most
 # figures.MAX_POINTS per line anyway).
@@ -51,6 +52,9 @@ def run_batch(path: str, out: Path | None, overrides: list[str], runs: int,
     interrupted.
     """
     base = scenario.load(path, overrides)
+    if base.open_loop:
+        raise UserError(f"--runs with reference.kind {base.data['reference']['kind']!r}; "
+                        "allowed: a closed-loop kind (an open-loop run has no seeded variation)")
     first = seed if seed is not None else base.data["seed"]
     out = out or Path("results") / f"{base.name}-runs"
     k, _, _ = scenario.build(base)

@@ -30,7 +30,19 @@ REFERENCE_KINDS = {
                   "steps": int},
     "helix": {"kind": str, "depth": float, "amplitude": float, "period": float,
               "phase_deg": float, "start": float, "ramp": float},
+    # Open-loop runs (agdi/manoeuvre.py): a scheduled actuator command, no controller.
+    "open_loop": {"kind": str, "schedule": [(float, float, float)]},
+    "turning_circle": {"kind": str, "execute_s": float, "rudder_deg": float,
+                       "stern_plane_deg": float},
+    "zigzag": {"kind": str, "execute_s": float, "rudder_deg": float, "check_deg": float,
+               "stern_plane_deg": float},
 }
+# The kinds that run the kernels' `open_loop` law: the schedule block of the per-step input
+# sets the held deflection command at each control sample, no controller runs.
+OPEN_LOOP_KINDS = ("open_loop", "turning_circle", "zigzag")
+REFERENCE_DEFAULTS = {"turning_circle": {"stern_plane_deg": 0.0},
+                      "zigzag": {"stern_plane_deg": 0.0}}
+Rows = list[list[float]]  # schedule rows [t_s, delta_theta_deg, delta_psi_deg]
 INITIAL = {"speed": float, "depth": float, "east": float, "heading_deg": float,
            "pitch_deg": float, "roll_deg": float, "nu_i": float, "nu_o": float}
 LIMITS = {"speed": float, "rate": float, "error": float, "memory_gib": float}
@@ -60,6 +72,8 @@ def _schema(con: ct.Contract) -> dict[str, Any]:
     return {
         "name": str, "description": str, "vehicle": str, "seed": int,
         "vehicle_sections": [{"length": float, "mass": float}],
+        "coefficient_set": str,
+        "vehicle_coefficients": dict.fromkeys(con.plant_parameters, float),
         "time": {"duration": float, "dt": float, "transient": float},
         "initial": INITIAL,
         "reference": {k: v for kind in REFERENCE_KINDS.values() for k, v in kind.items()},
@@ -93,6 +107,11 @@ class Scenario:
     def steps(self) -> int:
         return round(self.data["time"]["duration"] / self.data["time"]["dt"])
 
+    @property
+    def open_loop(self) -> bool:
+        """A manoeuvre of the open-loop law (no controller), not a tracking run."""
+        return self.data["reference"]["kind"] in OPEN_LOOP_KINDS
+
 
 def defaults() -> dict[str, Any]:
     """The shipped controller, loop and water defaults (agdi/data/controller.toml)."""
@@ -111,6 +130,7 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
                                            *raw["vehicle_sections"]]}
     con = kn.read_contract(veh["structure"])
     data = check_table(raw, _schema(con))
+    veh = vehicle.with_options(veh, data.get("coefficient_set"), data.get("vehicle_coefficients"))
     base = defaults()
     for table in ("controller", "loop", "environment"):
         data[table] = {**base[table], **data.get(table, {})}
@@ -204,6 +224,7 @@ def _check_reference(data: dict[str, Any]) -> None:
     ref = data["reference"]
     kind = ref.get("kind")
     _require(kind in REFERENCE_KINDS, "reference.kind", kind, " or ".join(REFERENCE_KINDS))
+    data["reference"] = ref = {**REFERENCE_DEFAULTS.get(kind, {}), **ref}
     need = set(REFERENCE_KINDS[kind]) - {"kind"}
     extra, missing = sorted(set(ref) - set(REFERENCE_KINDS[kind])), sorted(need - set(ref))
     if extra:
@@ -214,11 +235,64 @@ def _check_reference(data: dict[str, Any]) -> None:
     if kind == "staircase":
         _require(ref["step_period"] > 0, "reference.step_period", ref["step_period"], "> 0")
         _require(ref["steps"] >= 1, "reference.steps", ref["steps"], ">= 1")
-    else:
+    elif kind == "helix":
         for key in ("period", "ramp"):
             _require(ref[key] > 0, f"reference.{key}", ref[key], "> 0 [s]")
         for key in ("amplitude", "start"):
             _require(ref[key] >= 0, f"reference.{key}", ref[key], ">= 0")
+    else:
+        _check_open_loop(ref, data["time"]["duration"], 1.0 / data["loop"]["control_rate_hz"])
+
+
+def _on_sample(value: float, period: float) -> bool:
+    return abs(value / period - round(value / period)) < 1e-9
+
+
+def _check_open_loop(ref: dict[str, Any], duration: float, period: float) -> None:
+    """Schedule times (and execute times) in [0, duration), on control samples, increasing:
+    the open-loop law takes the command at the samples only."""
+    sample = f"a multiple of the control period {period:g} s"
+    if ref["kind"] == "open_loop":
+        times = [row[0] for row in ref["schedule"]]
+        for i, t_i in enumerate(times):
+            where = f"reference.schedule[{i}][0]"
+            _require(0 <= t_i < duration, where, t_i, f">= 0 and < time.duration ({duration:g})")
+            _require(_on_sample(t_i, period), where, t_i, sample)
+            if i:
+                _require(t_i > times[i - 1], where, t_i, f"> the previous row's {times[i - 1]:g}")
+        return
+    t_e = ref["execute_s"]
+    _require(0 <= t_e < duration, "reference.execute_s", t_e,
+             f">= 0 and < time.duration ({duration:g})")
+    _require(_on_sample(t_e, period), "reference.execute_s", t_e, sample)
+    _require(ref["rudder_deg"] != 0, "reference.rudder_deg", ref["rudder_deg"], "not 0")
+    if ref["kind"] == "zigzag":
+        _require(ref["check_deg"] > 0, "reference.check_deg", ref["check_deg"], "> 0 [deg]")
+
+
+def schedule_rows(ref: dict[str, Any]) -> Rows:
+    """The schedule of an open-loop kind before any zig-zag reversal: the rows as given, or
+    straight, then the rudder from the execute."""
+    if ref["kind"] == "open_loop":
+        return [list(row) for row in ref["schedule"]]
+    stern, rudder, t_e = ref["stern_plane_deg"], ref["rudder_deg"], ref["execute_s"]
+    execute = [t_e, stern, rudder]
+    return [execute] if t_e == 0 else [[0.0, stern, 0.0], execute]
+
+
+def _check_deflections(ref: dict[str, Any], limit_deg: float) -> None:
+    """Every scheduled angle within the vehicle's deflection limit."""
+    allowed = f"within +-{limit_deg:g} deg (the vehicle's deflection limit)"
+    if ref["kind"] == "open_loop":
+        for i, row in enumerate(ref["schedule"]):
+            for j in (1, 2):
+                if abs(row[j]) > limit_deg + 1e-9:
+                    raise UserError(f"reference.schedule[{i}][{j}] is {row[j]!r}; allowed: "
+                                    f"{allowed}")
+        return
+    for key in ("rudder_deg", "stern_plane_deg"):
+        if abs(ref[key]) > limit_deg + 1e-9:
+            raise UserError(f"reference.{key} is {ref[key]!r}; allowed: {allowed}")
 
 
 def _check_initial(data: dict[str, Any]) -> None:
@@ -238,17 +312,23 @@ def _check_initial(data: dict[str, Any]) -> None:
             _require(init[key] > 0, f"initial.{key}", init[key], "> 0")
 
 
-def reference_table(sc: Scenario, t: np.ndarray, layout: Layout) -> np.ndarray:
-    """The per-step input of the kernels at the times t (N x the "ref" layout)."""
+def reference_table(sc: Scenario, t: np.ndarray, layout: Layout, rows: Rows | None = None
+                    ) -> np.ndarray:
+    """The per-step input of the kernels at the times t (N x the "ref" layout): the outer
+    reference of a closed-loop kind, or the schedule block of an open-loop kind from `rows`
+    (default: schedule_rows); the block a kind does not use is zero."""
     ref = dict(sc.data["reference"])
     kind = ref.pop("kind")
-    if kind == "staircase":
+    if kind in OPEN_LOOP_KINDS:
+        columns = reference.open_loop(t, schedule_rows(sc.data["reference"]) if rows is None
+                                      else rows)
+    elif kind == "staircase":
         columns = reference.staircase(t, ref["step_y"], ref["step_z"], ref["step_period"],
                                       ref["steps"])
     else:
         columns = reference.helix(t, ref["depth"], ref["amplitude"], ref["period"],
                                   math.radians(ref["phase_deg"]), ref["start"], ref["ramp"])
-    zero = np.zeros(t.size)  # the schedule of the open-loop law: unused here
+    zero = np.zeros(t.size)
     return np.column_stack([columns.get(n, zero) for n in layout.names])
 
 
@@ -302,6 +382,8 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
     if fraction > 0:
         plant = vehicle.vehicle_from_table(perturbed_vehicle_table(raw, fraction, rng),
                                            con.plant_parameters)
+    if sc.open_loop:
+        _check_deflections(d["reference"], math.degrees(nominal.max_deflection_rad))
     env = dict(d["environment"])
     if draw_disturbances:
         env["wave_phase_deg"] = rng.uniform(0.0, 360.0)
@@ -309,6 +391,10 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
     sources = {f"{table}.{key}": value for table, values in
                (("controller", d["controller"]), ("loop", d["loop"]), ("environment", env))
                for key, value in values.items()} | nominal.sources()
+    limits = d["limits"]
+    if sc.open_loop:  # no controller, and no reference to track: the error bound is off
+        sources["controller.law"] = "open_loop"
+        limits = {**limits, "error": math.inf}
     tm, lp = d["time"], d["loop"]
     t = np.arange(sc.steps + 1) * tm["dt"]
     inputs = driver.Inputs(
@@ -320,11 +406,12 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
         p_plant=kn.parameter_vector(k, plant.params),
         p_ctrl=kn.parameter_vector(k, nominal.params), dt=tm["dt"],
         steps_per_sample=round(1.0 / lp["control_rate_hz"] / tm["dt"]),
-        limits=d["limits"],
+        limits=limits,
     )
     facts = {"vehicle": nominal.name, "structure": con.structure,
              "plant_parameters": plant.params, "max_deflection_rad": nominal.max_deflection_rad,
-             "deflection_rate_limit_rad_s": nominal.deflection_rate_limit_rad_s}
+             "deflection_rate_limit_rad_s": nominal.deflection_rate_limit_rad_s,
+             "coefficient_set": nominal.coefficient_set}
     return k, inputs, facts
 
 

@@ -90,16 +90,20 @@ def test_run_writes_results_and_overrides_apply(tmp_path):
                                                     "trajectory.npz"]
 
 
-def test_same_inputs_same_bytes(tmp_path):
-    """Two runs of the same perturbed scenario and seed: identical trajectory and figures;
-    the summaries differ only in the wall-clock fields."""
-    text = (ROOT / "scenarios" / "helix.toml").read_text()
+@pytest.mark.parametrize("scenario_name, figure_names", [
+    ("helix", ("overview.png", "errors.png")),
+    ("remus-pitch-up", ("planview.png", "response.png")),  # an open-loop manoeuvre
+])
+def test_same_inputs_same_bytes(tmp_path, scenario_name, figure_names):
+    """Two runs of the same scenario and seed (the helix perturbed): identical trajectory and
+    figures; the summaries differ only in the wall-clock fields."""
+    text = (ROOT / "scenarios" / f"{scenario_name}.toml").read_text()
     path = write(tmp_path, text.replace("duration = 6700.0", "duration = 30.0")
                  .replace("transient = 500.0", "transient = 10.0"))
     outs = [tmp_path / "a", tmp_path / "b"]
     for out in outs:
         assert main(["run", str(path), "--out", str(out)]) == 0
-    for name in ("trajectory.npz", "overview.png", "errors.png"):
+    for name in ("trajectory.npz", *figure_names):
         assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name
     a, b = (json.loads((o / "summary.json").read_text()) for o in outs)
     for doc in (a, b):

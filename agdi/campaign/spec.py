@@ -72,9 +72,14 @@ def _lookup(data: dict[str, Any], key: str) -> Any:
 
 def _load(where: str, path: Path, overrides: list[str]) -> scenario.Scenario:
     try:
-        return scenario.load(path, overrides)
+        sc = scenario.load(path, overrides)
     except UserError as exc:
         raise UserError(f"{where}: {exc}") from None
+    if sc.open_loop:  # a manoeuvre has no tracking metrics to compare across seeds
+        raise UserError(f"{where}: reference.kind is {sc.data['reference']['kind']!r}; "
+                        "allowed: a closed-loop scenario (an open-loop manoeuvre is run "
+                        "with `agdi run`)")
+    return sc
 
 
 def _check_top(raw: dict[str, Any], where: str) -> None:
