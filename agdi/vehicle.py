@@ -237,7 +237,15 @@ def _complete(data: dict[str, Any], params: dict[str, float],
     if sorted(params) != sorted(names):
         raise UserError(f"vehicle {data['name']}: structure {data['structure']!r} needs "
                         f"parameters {sorted(set(names) - set(params))}")
+    for name in POSITIVE_PARAMETERS:  # an override must be physical too
+        if name in params and not params[name] > 0:
+            raise UserError(f"vehicle {data['name']}: coefficients.{name} is {params[name]!r}; "
+                            "allowed: > 0")
     return {k: params[k] for k in names}
+
+
+# Plant parameters that only a positive value makes physical, whatever set them.
+POSITIVE_PARAMETERS = ("rho", "g", "m", "J_x", "J_y", "J_z", "B")
 
 
 # The physical checks of each format: (table, key, test, what is allowed).

@@ -104,6 +104,8 @@ def test_coefficient_override_by_value(tmp_path, k):
      "propulsion.gimbal_rate_limit_deg_s is -20.0; allowed: > 0"),
     (('structure = "thrust_vector_ring_wing"', 'structure = "fixed_thrust_fins"'),
      "(structure fixed_thrust_fins): unknown key 'table1'"),
+    (("# Z_wdot = -1100.0", "J_y = -5.0"), "coefficients.J_y is -5.0; allowed: > 0"),
+    (("# Z_wdot = -1100.0", "B = 0.0"), "coefficients.B is 0.0; allowed: > 0"),
     (('structure = "thrust_vector_ring_wing"', 'structure = "ring_wing"'),
      "structure is 'ring_wing'; allowed: thrust_vector_ring_wing, fixed_thrust_fins"),
 ])
