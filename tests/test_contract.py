@@ -166,22 +166,65 @@ def limits() -> dict[str, float]:
     return {"speed": 10.0, "rate": 3.0, "error": 500.0}
 
 
-@pytest.mark.parametrize("name, value, cause", [
-    ("q", 3.5, "body rate 3.5 rad/s beyond 3 rad/s"),
-    ("p", -3.2, "body rate 3.2 rad/s beyond 3 rad/s"),
-    ("v", 10.5, "speed 10.5 m/s beyond 10 m/s"),
-    ("z", 700.0, "tracking error 700 m beyond 500 m"),
-    ("theta", 1.6, "pitch beyond 85 deg"),
-    ("r_d", math.nan, "non-finite r_d"),
+@pytest.mark.parametrize("values, cause", [
+    ({"q": 3.5}, "body rate 3.5 rad/s beyond 3 rad/s"),
+    ({"p": -3.2}, "body rate 3.2 rad/s beyond 3 rad/s"),
+    ({"r": 3.01}, "body rate 3.01 rad/s beyond 3 rad/s"),
+    ({"u": 10.5}, "speed 10.5 m/s beyond 10 m/s"),
+    ({"w": 8.0, "v": 8.0}, "speed 11.3 m/s beyond 10 m/s"),
+    ({"z": 1000.0}, "tracking error 700 m beyond 500 m (the loop is not tracking: unstable "
+                    "gains?)"),
+    ({"y": 1100.0, "z": 310.0}, "tracking error 500.1 m beyond 500 m (the loop is not "
+                                "tracking: unstable gains?)"),
+    ({"theta": 1.6}, "pitch beyond 85 deg (Euler-angle singularity ahead)"),
+    ({"theta": -1.6}, "pitch beyond 85 deg (Euler-angle singularity ahead)"),
+    ({"r_d": math.nan}, "non-finite r_d (a singular or unstable controller)"),
+    ({"u": math.inf, "v": math.nan, "w": math.nan, "p": math.nan, "q": math.nan,
+      "r": math.nan, "x": math.nan}, "non-finite x, u, v, w, p, q (a singular or unstable "
+                                     "controller)"),
 ])
-def test_stop_rule(name, value, cause):
-    """Each bound of the stop rule stops a run; inside them nothing does."""
+def test_stop_rule(values, cause):
+    """Each bound of the stop rule stops a run with its cause; the errors are taken from
+    the reference (y_d = 600 m, z_d = 300 m here)."""
     z_layout, ref_layout = CON.layout("z"), CON.layout("ref")
     z = np.zeros((3, len(z_layout)))
     ref = np.zeros((3, len(ref_layout)))
+    ref[:, ref_layout.index("y_d")], ref[:, ref_layout.index("z_d")] = 600.0, 300.0
+    z[:, z_layout.index("y")], z[:, z_layout.index("z")] = 600.0, 300.0
     assert driver.divergence(z, ref, z_layout, ref_layout, limits()) is None
-    z[1, z_layout.index(name)] = value
-    assert cause in driver.divergence(z, ref, z_layout, ref_layout, limits())
+    for name, value in values.items():
+        z[1, z_layout.index(name)] = value
+    assert driver.divergence(z, ref, z_layout, ref_layout, limits()) == cause
+
+
+@pytest.mark.parametrize("values", [
+    {"u": 10.0}, {"q": 3.0}, {"y": 1100.0}, {"theta": driver.PITCH_LIMIT_RAD},
+    {"u": 6.0, "v": 8.0},
+])
+def test_stop_rule_bounds_are_inclusive(values):
+    """On a bound (speed 10 m/s, rate 3 rad/s, error 500 m, pitch 85 deg) a run goes on."""
+    z_layout, ref_layout = CON.layout("z"), CON.layout("ref")
+    z = np.zeros((2, len(z_layout)))
+    ref = np.zeros((2, len(ref_layout)))
+    ref[:, ref_layout.index("y_d")] = 600.0
+    z[:, z_layout.index("y")] = 600.0
+    for name, value in values.items():
+        z[1, z_layout.index(name)] = value
+    assert driver.divergence(z, ref, z_layout, ref_layout, limits()) is None
+
+
+def test_a_run_stops_at_the_first_bad_step_of_a_later_chunk():
+    """On the first level from the start, the staircase's second level at t = 300 s (in the
+    twelfth chunk) puts the error at 55.9 m, beyond a 40 m bound: the run stops at that very
+    step and keeps it."""
+    sc = scenario.load(ROOT / "scenarios" / "staircase.toml",
+                       ["initial.east=25", "initial.depth=50", "limits.error=40",
+                        "time.duration=400"])
+    k, inputs, _ = scenario.build(sc)
+    run = driver.run(k, inputs)
+    assert run.stopped.startswith("stopped at t = 300.000 s: tracking error 55.9")
+    assert run.t[-1] == pytest.approx(300.0) and len(run.t) == 3001
+    assert run.z.shape == (3001, len(CON.layout("z")))
 
 
 def test_manifest_records_the_generated_files():
