@@ -35,7 +35,8 @@ VARIED = (("table1", "length"), ("table1", "diameter"), ("table1", "mass"), ("ta
           ("table1", "J_y"), ("table1", "J_z"), ("table1", "thrust"))
 
 
-def _schema(gain_names: list[str]) -> dict[str, Any]:
+def _schema(gain_names: list[str], laws: list[str]) -> dict[str, Any]:
+    gains = dict.fromkeys(gain_names, float)
     return {
         "name": str, "description": str, "vehicle": str, "seed": int,
         "vehicle_sections": [{"length": float, "mass": float}],
@@ -43,7 +44,7 @@ def _schema(gain_names: list[str]) -> dict[str, Any]:
         "initial": {"speed": float, "depth": float, "east": float, "heading_deg": float,
                     "pitch_deg": float, "nu_i": float, "nu_o": float},
         "reference": {k: v for kind in REFERENCE_KINDS.values() for k, v in kind.items()},
-        "controller": dict.fromkeys(gain_names, float),
+        "controller": {"law": str, **gains, **{law: gains for law in laws}},
         "loop": dict.fromkeys(LOOP_KEYS, float),
         "environment": dict.fromkeys(ENV_KEYS, float),
         "perturbation": {"table1_variation": float},
@@ -77,11 +78,12 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     """Read a scenario file, apply `--set` overrides, fill defaults and check every value."""
     path = Path(path)
     raw = apply_overrides(read_toml(path, "scenario"), overrides or [])
-    manifest_gains = kn.read_manifest(_vehicle_name(raw)).get("gains", [])
-    data = check_table(raw, _schema(manifest_gains))
+    manifest = kn.read_manifest(_vehicle_name(raw))
+    data = check_table(raw, _schema(manifest.get("gains", []), manifest.get("laws", [])))
     base = defaults()
-    for table in ("controller", "loop"):
-        data[table] = {**base[table], **data.get(table, {})}
+    data["loop"] = {**base["loop"], **data.get("loop", {})}
+    data["controller"] = controller_settings(base["controller"], data.get("controller", {}),
+                                             manifest.get("laws", []))
     data.setdefault("environment", {})
     data["environment"] = {**dict.fromkeys(ENV_KEYS, 0.0), "wave_period": 8.0,
                            **data["environment"]}
@@ -92,6 +94,19 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     data.setdefault("seed", 0)
     _check(data)
     return Scenario(path, data)
+
+
+def controller_settings(base: dict[str, Any], chosen: dict[str, Any], laws: list[str]
+                        ) -> dict[str, Any]:
+    """The law and its gains: shared defaults < the law's defaults < the scenario's shared
+    gains < the scenario's gains for that law ([controller.<law>] tables)."""
+    law = chosen.get("law", base["law"])
+    _require(law in laws, "controller.law", law, ", ".join(laws))
+
+    def flat(table: dict[str, Any]) -> dict[str, Any]:
+        return {k: v for k, v in table.items() if k != "law" and not isinstance(v, dict)}
+
+    return {"law": law, **flat(base), **base.get(law, {}), **flat(chosen), **chosen.get(law, {})}
 
 
 def _vehicle_name(raw: dict[str, Any]) -> str:
@@ -221,6 +236,7 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
         "dtheta_max": math.radians(lp["dtheta_max_deg"]),
         "dpsi_max": math.radians(lp["dpsi_max_deg"]),
         "filter_omega": lp["filter_omega"], "filter_zeta": lp["filter_zeta"],
+        "law": float(man["laws"].index(d["controller"]["law"])),
     }
     env = dict(d["environment"])
     if draw_disturbances:

@@ -92,26 +92,40 @@ def build_kernels(vehicle: str, structure: str) -> KernelSet:
         functions.append(_function(
             pre + name, {"x": x, "delta": delta, "ref": ref, "cs": cs, "gains": gains, "p": p},
             {k: out[k] for k in ("u", "cs_dot", "s", "xi", "A", "B", "delta_scale")}))
-    functions.extend(step_kernels(bk, structure, pre, n_p, n_g))
+    functions.extend(step_kernels(bk, structure, pre, n_p))
     return KernelSet(vehicle, structure, tuple(functions))
 
 
-def step_kernels(bk: CasadiBackend, structure: str, pre: str, n_p: int, n_g: int
-                 ) -> list[ca.Function]:
-    """The controller sample, the RK4 advance, and the closed-loop step that joins them.
+def step_kernels(bk: CasadiBackend, structure: str, pre: str, n_p: int) -> list[ca.Function]:
+    """Each law's controller sample, the RK4 advance, and the closed-loop step.
 
-    step: at a sample (sample = 1) the controller, then RK4 over dt. The controller branch
-    is a conditional of the MX graph, so between samples the generated C skips it.
+    One SX sample function per structurally different law (closed_loop.LAW_FUNCTIONS);
+    `sample` selects among them by the law code (the loop entry `law`) with a CasADi
+    conditional. step: at a sample (sample = 1) the selected law, then RK4 over dt. Both
+    choices are conditionals of the MX graph, so the generated C runs only the chosen
+    law's code at a sample and no controller between samples.
     """
     n_z, n_loop, n_env = len(closed_loop.Z_NAMES), len(closed_loop.LOOP_NAMES), len(
         environment.ENV_NAMES)
     sx = {"z": ca.SX.sym("z", n_z), "ref": ca.SX.sym("ref", N_REF),
-          "gains": ca.SX.sym("gains", n_g), "loop": ca.SX.sym("loop", n_loop),
-          "env": ca.SX.sym("env", n_env), "p": ca.SX.sym("p", n_p),
-          "t": ca.SX.sym("t"), "dt": ca.SX.sym("dt")}
-    sample = _function(pre + "sample", {k: sx[k] for k in ("z", "ref", "gains", "loop", "p")},
-                       {"z_sampled": closed_loop.sample(bk, structure, sx["z"], sx["ref"],
-                                                        sx["gains"], sx["loop"], sx["p"])})
+          "gains": ca.SX.sym("gains", len(closed_loop.GAIN_NAMES)),
+          "loop": ca.SX.sym("loop", n_loop), "env": ca.SX.sym("env", n_env),
+          "p": ca.SX.sym("p", n_p), "t": ca.SX.sym("t"), "dt": ca.SX.sym("dt")}
+    sample_in = {k: sx[k] for k in ("z", "ref", "gains", "loop", "p")}
+    by_function: dict[str, ca.Function] = {}
+    for law in closed_loop.LAWS:
+        fn = closed_loop.LAW_FUNCTIONS[law]
+        if fn not in by_function:
+            by_function[fn] = _function(
+                pre + "sample_" + fn, sample_in,
+                {"z_sampled": closed_loop.sample(bk, structure, law, sx["z"], sx["ref"],
+                                                 sx["gains"], sx["loop"], sx["p"])})
+    per_law = [by_function[closed_loop.LAW_FUNCTIONS[law]] for law in closed_loop.LAWS]
+    chosen = ca.Function.conditional(pre + "sample_law", per_law, per_law[0])
+    mx_in = {k: ca.MX.sym(k, v.shape[0]) for k, v in sample_in.items()}
+    code = mx_in["loop"][closed_loop.LOOP_NAMES.index("law")]
+    sample = ca.Function(pre + "sample", list(mx_in.values()), [chosen(code, *mx_in.values())],
+                         list(mx_in), ["z_sampled"])
     advance = _function(pre + "advance",
                         {k: sx[k] for k in ("z", "t", "dt", "loop", "env", "p")},
                         {"z_next": closed_loop.advance(bk, structure, sx["z"], sx["t"],
@@ -127,7 +141,7 @@ def step_kernels(bk: CasadiBackend, structure: str, pre: str, n_p: int, n_g: int
               "p_ctrl": p_ctrl}
     step = ca.Function(pre + "step", list(inputs.values()), [z_next], list(inputs), ["z_next"])
     chunk = chunk_kernel(pre, step)
-    return [sample, advance, step, chunk, batch_kernel(pre, chunk)]
+    return [*by_function.values(), sample, advance, step, chunk, batch_kernel(pre, chunk)]
 
 
 def chunk_kernel(pre: str, step: ca.Function) -> ca.Function:
@@ -211,7 +225,8 @@ def manifest(kernels: KernelSet, source_hash: str) -> str:
         "state": [str(s) for s in STATE],
         "parameters": parameter_names(),
         "plant_parameters": [n for n, _ in PLANT_PARAMETERS],
-        "gains": list(controller.GAIN_NAMES),
+        "gains": list(closed_loop.GAIN_NAMES),
+        "laws": list(closed_loop.LAWS),
         "inner_states": list(controller.INNER_STATES),
         "outer_states": list(controller.OUTER_STATES),
         "z": list(closed_loop.Z_NAMES),

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.layers import Layer, column
+from derive.layers import Layer, column, vec
 from derive.symbols import d_dt
 
 
@@ -39,4 +39,27 @@ def inverse_layer(name: str) -> Layer:
         {"A": A, "A_dot": A_dot, "nu": sp.Matrix([nu]), "e": e, "gains": gains},
         {"pinv": pinv, "dsgi": dsgi, "P": sp.Matrix(list(P)), "P_dot": sp.Matrix(list(P_dot)),
          "nu_dot": sp.Matrix([nu_dot]), "delta": sp.Matrix([(row * dsgi)[0]])},
+    )
+
+
+def matrix_inverse_layer(name: str) -> Layer:
+    """The dynamically scaled inverse of a square 2x2 A (per-axis constraints):
+    A* = A^T (A A^T + nu I)^-1, the matrix form of (56), with nu' of (55) regularised.
+
+    For an invertible A, A* -> A^-1 as nu -> 0; nu > 0 bounds A* where A loses rank
+    (damped least squares). delta = trace(A A*) / 2 is 1 for the exact inverse (the
+    matrix form of the delta of (73), for diagnostics).
+    """
+    A = sp.Matrix(2, 2, list(column("A00", "A01", "A10", "A11")))
+    e = column("e0", "e1")
+    nu = sp.Symbol("nu", real=True)
+    gains = column("gamma", "nu_floor")
+    gamma, nu_floor = gains
+    gram = A * A.T + nu * sp.eye(2)
+    dsgi = A.T * gram.adjugate() / gram.det()
+    nu_dot = -nu + gamma / ((e.T * e)[0] + nu_floor)
+    return Layer(
+        name, {"A": vec(A), "nu": sp.Matrix([nu]), "e": e, "gains": gains},
+        {"dsgi": vec(dsgi), "nu_dot": sp.Matrix([nu_dot]),
+         "delta": sp.Matrix([(A * dsgi).trace() / 2])},
     )

@@ -178,3 +178,13 @@ class NumpyBackend:
 
 
 Backend = CasadiBackend | NumpyBackend
+
+
+def parts(bk: Backend, value: Any, names: tuple[str, ...] | list[str]) -> dict[str, Any]:
+    """The entries of a vector by name (one scalar each): vectors are indexed by name only."""
+    return {n: bk.take(value, [i]) for i, n in enumerate(names)}
+
+
+def gather(bk: Backend, named: Mapping[str, Any], names: tuple[str, ...] | list[str]) -> Any:
+    """The column of the named entries, in the order of `names`."""
+    return bk.vertcat(*[named[n] for n in names])

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.layers import Layer, column
+from derive.layers import Layer, column, vec
 
 
 def sliding_surface(order: int, xi: sp.Expr, xi_dot: sp.Expr, xi_int: sp.Expr,
@@ -59,3 +59,72 @@ def sliding_layer(name: str, order: int | None) -> Layer:
          "dsgi": dsgi, "B": sp.Matrix([B]), "w": w, "C_hat": sp.Matrix([C_hat]), "gains": gains},
         {"u": u, "s": sp.Matrix([s]), "u_eq": u_eq, "C_hat_dot": sp.Matrix([C_hat_dot])},
     )
+
+
+def vector_sliding_layer(name: str, order: int) -> Layer:
+    """Per-axis sliding term on signed surfaces with a bounded adaptive gain (corrected AGDI).
+
+    For the per-axis constraints of derive/attitude.py and derive/guidance.py each axis k
+    has its own surface of the constraint's order, s_k = sliding_surface(order, e_k, e_k',
+    I_k, c_a, c_b) with I_k = int(e_k), so that s' = A u - B ((66)/(71), per axis), and s_k
+    changes sign with e_k. The law replaces (61)-(63) by
+      u = A* (B - sliding_on v),   v_k = C_k sat(s_k / phi_k),   C_k = eta + C_hat_k,
+    sat the unit saturation (linear inside the boundary layer, the sign outside), with the
+    layer scaled to the surface and the gain, phi_k = C_k / lambda: inside it v = lambda s,
+    so that s' = -lambda s whatever C_k is (with A A* = I the closed loop of the surface is
+    (p + lambda)(p^2 + c_a p + c_b) for order 2, (p + lambda)(p + c_a) for order 1, and the
+    integral in s takes a constant disturbance d < C_k to e = 0); outside it v = C_k sign(s).
+    The adaptive gain grows only where the reaching condition fails: outside the layer
+    (a dead zone inside it) while |s_k| grows, at k times the rate of that growth, measured
+    between samples from the last sample's surface s_prev (T apart):
+      C_hat_k' = sliding_on adapt (k min(max(|s_k| - |s_prev_k|, 0) / T, C_max) - leak C_hat_k)
+    outside the layer, - sliding_on adapt leak C_hat_k inside. Against a disturbance d > C_k,
+    |s| grows at d - C_k, so C_k rises towards d at the rate k; a surface that shrinks (a
+    transient the nominal law is removing) adapts nothing, and a jump of the reference adds
+    at most k T C_max in one sample. The gain is projected onto [0, C_max] by the discrete
+    update (projection_layer): bounded whatever s does. (The printed (63) integrates
+    ||u_eq|| |s| and grows without bound while s != 0: docs/controller.md.)
+    The integral runs inside the layer only, I_k' = e_k if |s_k| <= phi_k else 0, so
+    it does not wind up through a large transient.
+    """
+    names = ["c_a", "c_b", "eta", "lam", "k", "leak", "C_max", "sliding_on", "adapt"]
+    if order == 1:
+        names.remove("c_b")
+    gains = column(*names)
+    g = dict(zip(names, gains, strict=True))
+    c_a, c_b = g["c_a"], g.get("c_b", sp.Integer(0))
+    e, e_dot, integral = column("e0", "e1"), column("ed0", "ed1"), column("I0", "I1")
+    C_hat, B = column("C_hat0", "C_hat1"), column("B0", "B1")
+    s_prev, T = column("s_prev0", "s_prev1"), sp.Symbol("T", real=True)
+    dsgi = sp.Matrix(2, 2, list(column("As00", "As01", "As10", "As11")))
+    s = sp.Matrix([sliding_surface(order, e[k], e_dot[k], integral[k], c_a, c_b)
+                   for k in range(2)])
+    gain = [g["eta"] + C_hat[k] for k in range(2)]
+    phi = [gain[k] / g["lam"] for k in range(2)]
+    v = sp.Matrix([gain[k] * sp.Min(sp.Max(s[k] / phi[k], -1), 1) for k in range(2)])
+    on = g["sliding_on"]
+    u = dsgi * (B - on * v)
+    growth = [sp.Piecewise(
+        (g["k"] * sp.Min(sp.Max(sp.Abs(s[k]) - sp.Abs(s_prev[k]), 0) / T, g["C_max"]),
+         sp.Abs(s[k]) > phi[k]), (0, True)) for k in range(2)]
+    C_hat_dot = sp.Matrix([on * g["adapt"] * (growth[k] - g["leak"] * C_hat[k])
+                           for k in range(2)])
+    I_dot = sp.Matrix([sp.Piecewise((e[k], sp.Abs(s[k]) <= phi[k]), (0, True))
+                       for k in range(2)])
+    return Layer(
+        name, {"e": e, "e_dot": e_dot, "I": integral, "dsgi": vec(dsgi), "B": B,
+               "C_hat": C_hat, "s_prev": s_prev, "T": sp.Matrix([T]), "gains": gains},
+        {"u": u, "u_eq": dsgi * B, "s": s, "C_hat_dot": C_hat_dot, "I_dot": I_dot},
+    )
+
+
+def projection_layer(name: str) -> Layer:
+    """The discrete adaptive law: C_hat + T C_hat', projected onto [0, C_max] per axis.
+
+    Forward Euler of the leaky law is stable for T leak < 2; the projection keeps the gain
+    bounded whatever the growth term does."""
+    C_hat, C_hat_dot = column("C_hat0", "C_hat1"), column("Cd0", "Cd1")
+    T, C_max = sp.symbols("T C_max", real=True)
+    nxt = (C_hat + T * C_hat_dot).applyfunc(lambda c: sp.Min(sp.Max(c, 0), C_max))
+    return Layer(name, {"C_hat": C_hat, "C_hat_dot": C_hat_dot, "T": sp.Matrix([T]),
+                        "C_max": sp.Matrix([C_max])}, {"C_hat_next": nxt})

@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from agdi import scenario, simulate
 from agdi.cli import main
@@ -23,22 +24,28 @@ def run(overrides: list[str]) -> tuple[simulate.Run, scenario.Scenario, dict]:
     return simulate.run(kernels, inputs), sc, names
 
 
-def test_step_kernel_matches_sympy_numerics():
-    """The compiled step (sample + RK4) equals the same layers lambdified by SymPy."""
+@pytest.mark.parametrize("law", closed_loop.LAWS)
+def test_step_kernel_matches_sympy_numerics(law):
+    """The compiled step (the law's sample + RK4), selected by the law code, equals the same
+    layers lambdified by SymPy for that law."""
     sc = scenario.load(ROOT / "scenarios" / "helix.toml", ["time.duration=10",
-                                                            "time.transient=1"])
+                                                            "time.transient=1",
+                                                            f"controller.law={law}"])
     kernels, inp, _ = scenario.build(sc)
     structure = kernels.manifest["structure"]
+    assert inp.loop[kernels.manifest["loop"].index("law")] == kernels.manifest["laws"].index(law)
     bk = NumpyBackend()
     rng = np.random.default_rng(5)
     f = kernels.functions["step"]
+    names = kernels.manifest["z"]
+    moving = [names.index(n) for n in (*names[:12], "delta_theta", "delta_psi",
+                                       "delta_theta_cmd", "delta_psi_cmd")]
     for sample in (0.0, 1.0):
         z = inp.z0.copy()
-        z[:12] += rng.uniform(-0.1, 0.1, 12)
-        z[12:16] = rng.uniform(-0.1, 0.1, 4)
+        z[moving] += rng.uniform(-0.1, 0.1, len(moving))
         t = 3.0
-        want = closed_loop.sample(bk, structure, z, inp.reference[60], inp.gains, inp.loop,
-                                  inp.p_ctrl) if sample else z
+        want = closed_loop.sample(bk, structure, law, z, inp.reference[60], inp.gains,
+                                  inp.loop, inp.p_ctrl) if sample else z
         want = closed_loop.advance(bk, structure, want, t, inp.dt, inp.loop, inp.env, inp.p_plant)
         got = np.asarray(f(z, t, sample, inp.dt, inp.reference[60], inp.gains, inp.loop,
                            inp.env, inp.p_plant, inp.p_ctrl)).ravel()
@@ -69,7 +76,8 @@ def test_constraint_dynamics_is_realised_when_unsaturated(tmp_path):
         "gimbal_rate_limit_deg_s = 20.0", "gimbal_rate_limit_deg_s = 1000.0"))
     r, sc, i = run([f"vehicle={vehicle}", "time.duration=40", "time.dt=0.001",
                     "loop.servo_time_constant_s=0.002", "loop.control_rate_hz=200",
-                    "reference.step_y=2", "reference.step_z=2", "controller.sliding_on_i=0",
+                    "reference.step_y=2", "reference.step_z=2", "controller.law=agdi_printed",
+                    "controller.sliding_on_i=0",
                     "controller.sliding_on_o=0", "controller.gamma_i=1e-10"])
     every, T = 5, 0.005
     xi = r.z[1::every, i["xi_i"]]  # xi at each sample (diagnostics of the sample)
@@ -91,7 +99,7 @@ def test_diverging_run_stops_cleanly(tmp_path, capsys):
     keeps what it computed up to there."""
     out = tmp_path / "out"
     code = main(["run", str(STAIRCASE), "--out", str(out), "--no-figures",
-                 "--set", "controller.c_3=-2", "--set", "limits.error=100"])
+                 "--set", "controller.pos_c3=-2", "--set", "limits.error=100"])
     assert code == 1
     err = capsys.readouterr().err
     assert "stopped at t =" in err and "state:" in err and "beyond" in err
@@ -107,7 +115,8 @@ def test_unprojected_outer_null_control_cancels_position_feedback():
     barely moves, while the projected default has more than halved it."""
     finals = {}
     for projected in (1, 0):
-        r, _, i = run(["time.duration=60", f"controller.null_projected_o={projected}"])
+        r, _, i = run(["time.duration=60", "controller.law=agdi_printed",
+                       f"controller.null_projected_o={projected}"])
         e_z = r.z[:, i["z"]] - r.reference[:, 1]
         finals[projected] = abs(e_z[-1]) / abs(e_z[0])
     assert finals[1] < 0.5 and finals[0] > 0.9

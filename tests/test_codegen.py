@@ -11,7 +11,7 @@ import pytest
 
 from agdi import kernels as kn
 from agdi import vehicle
-from derive import controller, generate
+from derive import closed_loop, controller, generate
 from derive.layers import NumpyBackend
 
 RNG_SEED = 42
@@ -122,7 +122,8 @@ def test_manifest_describes_the_kernels(compiled):
         assert [f.name_in(i) for i in range(f.n_in())] == list(spec["inputs"])
         assert [list(f.size_in(i)) for i in range(f.n_in())] == list(spec["inputs"].values())
         assert [f.name_out(i) for i in range(f.n_out())] == list(spec["outputs"])
-    assert compiled.manifest["gains"] == list(controller.GAIN_NAMES)
+    assert compiled.manifest["gains"] == list(closed_loop.GAIN_NAMES)
+    assert compiled.manifest["laws"] == list(closed_loop.LAWS)
 
 
 def test_generated_files_carry_the_banner():

@@ -4,13 +4,16 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: cd50a8f3c2b2e8498bca5eed91256433ecc262add73a1ec9737483b6065130a8
+ * derivation sources sha256: 775e8349543e163112492ca5bdcba3e7b80d6942aa7f535733511282ecee0e0e
  * agdi_mbari_mass_inverse: 576 instructions
  * agdi_mbari_plant: 619 instructions
  * agdi_mbari_inner: 4099 instructions
  * agdi_mbari_outer: 1552 instructions
- * agdi_mbari_sample: 2638 instructions
- * agdi_mbari_advance: 2499 instructions
+ * agdi_mbari_sample_agdi: 1314 instructions
+ * agdi_mbari_sample_agdi_printed: 2684 instructions
+ * agdi_mbari_sample_pid: 223 instructions
+ * agdi_mbari_sample: 8 instructions
+ * agdi_mbari_advance: 2545 instructions
  * agdi_mbari_step: 13 instructions
  * agdi_mbari_chunk: 1290 instructions
  * agdi_mbari_batch: 12 instructions
@@ -42,6 +45,10 @@
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
 #define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
+#define casadi_f15 CASADI_PREFIX(f15)
+#define casadi_f16 CASADI_PREFIX(f16)
+#define casadi_f17 CASADI_PREFIX(f17)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -64,6 +71,7 @@
 #define casadi_s16 CASADI_PREFIX(s16)
 #define casadi_s17 CASADI_PREFIX(s17)
 #define casadi_s18 CASADI_PREFIX(s18)
+#define casadi_s19 CASADI_PREFIX(s19)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -122,6 +130,8 @@ casadi_real casadi_fmin(casadi_real x, casadi_real y) {
 
 casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
 
+#define casadi_to_int(x) ((casadi_int) x)
+
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
@@ -132,8 +142,6 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
     }
   }
 }
-
-#define casadi_to_int(x) ((casadi_int) x)
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void agdi_mbari_kernels_casadi_version(int* major, int* minor, int* patch) {
@@ -153,16 +161,17 @@ static const casadi_int casadi_s5[3] = {6, 1, 1};
 static const casadi_int casadi_s6[3] = {5, 1, 1};
 static const casadi_int casadi_s7[3] = {1, 1, 1};
 static const casadi_int casadi_s8[3] = {3, 1, 1};
-static const casadi_int casadi_s9[3] = {38, 1, 1};
-static const casadi_int casadi_s10[3] = {10, 1, 1};
-static const casadi_int casadi_s11[3] = {7, 1, 1};
-static const casadi_int casadi_s12[3] = {1, 256, 1};
-static const casadi_int casadi_s13[3] = {6, 256, 1};
-static const casadi_int casadi_s14[3] = {38, 256, 1};
-static const casadi_int casadi_s15[3] = {38, 2, 1};
-static const casadi_int casadi_s16[3] = {7, 2, 1};
-static const casadi_int casadi_s17[3] = {77, 2, 1};
-static const casadi_int casadi_s18[3] = {38, 512, 1};
+static const casadi_int casadi_s9[3] = {61, 1, 1};
+static const casadi_int casadi_s10[3] = {81, 1, 1};
+static const casadi_int casadi_s11[3] = {11, 1, 1};
+static const casadi_int casadi_s12[3] = {7, 1, 1};
+static const casadi_int casadi_s13[3] = {1, 256, 1};
+static const casadi_int casadi_s14[3] = {6, 256, 1};
+static const casadi_int casadi_s15[3] = {61, 256, 1};
+static const casadi_int casadi_s16[3] = {61, 2, 1};
+static const casadi_int casadi_s17[3] = {7, 2, 1};
+static const casadi_int casadi_s18[3] = {77, 2, 1};
+static const casadi_int casadi_s19[3] = {61, 512, 1};
 
 static const casadi_real casadi_zeros[1536] = 
   {0.};
@@ -7421,8 +7430,1421 @@ CASADI_SYMBOL_EXPORT int agdi_mbari_outer_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* agdi_mbari_sample:(z[38],ref[6],gains[41],loop[10],p[77])->(z_sampled[38]) */
+/* agdi_mbari_sample_agdi:(z[61],ref[6],gains[81],loop[11],p[77])->(z_sampled[61]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  casadi_real a108, a109, a110, a111, a112, a113, a114, a115, a116, a117, a118, a119;
+  casadi_real a120, a121, a122, a123, a124, a125, a126, a127, a128, a129, a130, a131;
+  casadi_real a132, a133, a134, a135, a136, a137, a138, a139, a140, a141, a142, a143;
+  casadi_real a144, a145, a146, a147, a148, a149, a150, a151, a152, a153, a154, a155;
+  casadi_real a156, a157, a158, a159, a160, a161, a162, a163, a164, a165, a166, a167;
+  casadi_real a168, a169, a170, a171, a172;
+  a000=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a000;
+  a000=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a000;
+  a001=arg[0]? arg[0][2] : 0;
+  if (res[0]!=0) res[0][2]=a001;
+  a002=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][3]=a002;
+  a003=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][4]=a003;
+  a004=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][5]=a004;
+  a005=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a005;
+  a006=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a006;
+  a007=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a007;
+  a008=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a008;
+  a009=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a009;
+  a010=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a010;
+  a011=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a011;
+  a012=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a012;
+  a013=arg[3]? arg[3][1] : 0;
+  a014=arg[4]? arg[4][67] : 0;
+  a015=arg[4]? arg[4][38] : 0;
+  a016=5.0000000000000000e-01;
+  a017=arg[4]? arg[4][37] : 0;
+  a018=(a016*a017);
+  a019=arg[4]? arg[4][36] : 0;
+  a018=(a018*a019);
+  a020=arg[4]? arg[4][0] : 0;
+  a018=(a018*a020);
+  a021=arg[0]? arg[0][32] : 0;
+  a022=cos(a003);
+  a023=(a021*a022);
+  a024=sin(a004);
+  a023=(a023*a024);
+  a025=(a005-a023);
+  a026=arg[0]? arg[0][31] : 0;
+  a027=cos(a004);
+  a028=(a026*a027);
+  a028=(a028*a022);
+  a025=(a025-a028);
+  a029=casadi_sq(a025);
+  a030=(a018*a029);
+  a030=(a015+a030);
+  a031=(a014*a030);
+  a032=arg[4]? arg[4][69] : 0;
+  a033=-5.0000000000000000e-01;
+  a017=(a033*a017);
+  a017=(a017*a019);
+  a017=(a017*a020);
+  a020=arg[4]? arg[4][35] : 0;
+  a019=(a017*a020);
+  a034=(a019*a029);
+  a035=arg[4]? arg[4][39] : 0;
+  a035=(a015*a035);
+  a034=(a034-a035);
+  a036=(a032*a034);
+  a031=(a031+a036);
+  a036=cos(a002);
+  a037=(a031*a036);
+  a038=arg[4]? arg[4][73] : 0;
+  a039=(a038*a030);
+  a040=arg[4]? arg[4][75] : 0;
+  a034=(a040*a034);
+  a039=(a039+a034);
+  a002=sin(a002);
+  a034=(a039*a002);
+  a037=(a037-a034);
+  a034=arg[0]? arg[0][33] : 0;
+  a031=(a031/a022);
+  a031=(a031*a002);
+  a039=(a039/a022);
+  a039=(a039*a036);
+  a031=(a031+a039);
+  a039=casadi_sq(a031);
+  a041=(a034+a039);
+  a042=arg[4]? arg[4][66] : 0;
+  a043=(a042*a030);
+  a044=arg[4]? arg[4][70] : 0;
+  a018=(a018*a020);
+  a045=(a018*a029);
+  a045=(a035+a045);
+  a046=(a044*a045);
+  a043=(a043+a046);
+  a046=(a043/a022);
+  a046=(a046*a002);
+  a047=arg[4]? arg[4][72] : 0;
+  a030=(a047*a030);
+  a048=arg[4]? arg[4][76] : 0;
+  a045=(a048*a045);
+  a030=(a030+a045);
+  a045=(a030/a022);
+  a045=(a045*a036);
+  a046=(a046+a045);
+  a045=casadi_sq(a046);
+  a041=(a041+a045);
+  a049=(a037*a041);
+  a050=(a037*a031);
+  a043=(a043*a036);
+  a030=(a030*a002);
+  a043=(a043-a030);
+  a030=(a043*a046);
+  a050=(a050+a030);
+  a030=(a031*a050);
+  a049=(a049-a030);
+  a030=casadi_sq(a034);
+  a051=casadi_sq(a037);
+  a052=(a034*a051);
+  a030=(a030+a052);
+  a052=casadi_sq(a043);
+  a053=(a034*a052);
+  a030=(a030+a053);
+  a053=(a034*a039);
+  a030=(a030+a053);
+  a053=(a034*a045);
+  a030=(a030+a053);
+  a045=(a051*a045);
+  a030=(a030+a045);
+  a039=(a052*a039);
+  a030=(a030+a039);
+  a039=-2.;
+  a039=(a039*a037);
+  a039=(a039*a043);
+  a039=(a039*a031);
+  a039=(a039*a046);
+  a030=(a030+a039);
+  a039=(a049/a030);
+  a045=arg[2]? arg[2][67] : 0;
+  a053=casadi_sq(a045);
+  a054=arg[3]? arg[3][4] : 0;
+  a055=(-a054);
+  a056=arg[3]? arg[3][6] : 0;
+  a057=1.;
+  a058=arg[2]? arg[2][65] : 0;
+  a059=(a057-a058);
+  a060=(a036*a027);
+  a061=(a002*a024);
+  a062=sin(a003);
+  a063=(a061*a062);
+  a063=(a060+a063);
+  a064=(a021*a063);
+  a065=(a006-a064);
+  a066=(a027*a002);
+  a067=(a066*a062);
+  a068=(a036*a024);
+  a067=(a067-a068);
+  a069=(a026*a067);
+  a065=(a065-a069);
+  a070=(a065*a022);
+  a070=(a070*a002);
+  a070=(a070*a024);
+  a071=(a025*a024);
+  a071=(a071*a062);
+  a070=(a070-a071);
+  a068=(a068*a062);
+  a071=(a068-a066);
+  a072=(a021*a071);
+  a073=(a007-a072);
+  a060=(a060*a062);
+  a061=(a061+a060);
+  a060=(a026*a061);
+  a073=(a073-a060);
+  a074=(a073*a036);
+  a075=(a074*a022);
+  a075=(a075*a024);
+  a070=(a070+a075);
+  a070=(a059*a070);
+  a075=(a058*a025);
+  a076=(a075*a024);
+  a076=(a076*a062);
+  a070=(a070-a076);
+  a076=arg[0]? arg[0][36] : 0;
+  a077=(a025*a022);
+  a078=(a065*a002);
+  a078=(a078*a062);
+  a078=(a077+a078);
+  a074=(a074*a062);
+  a078=(a078+a074);
+  a078=(a059*a078);
+  a074=(a075*a022);
+  a078=(a078+a074);
+  a074=casadi_sq(a078);
+  a079=(a076+a074);
+  a080=(a070*a079);
+  a081=(a070*a078);
+  a082=(a078*a081);
+  a080=(a080-a082);
+  a082=casadi_sq(a076);
+  a083=casadi_sq(a070);
+  a084=(a076*a083);
+  a082=(a082+a084);
+  a084=(a061*a073);
+  a085=(a067*a065);
+  a084=(a084+a085);
+  a085=(a025*a027);
+  a085=(a085*a022);
+  a084=(a084+a085);
+  a084=(a059*a084);
+  a085=(a075*a027);
+  a085=(a085*a022);
+  a084=(a084+a085);
+  a085=casadi_sq(a084);
+  a086=(a076*a085);
+  a082=(a082+a086);
+  a086=(a076*a074);
+  a082=(a082+a086);
+  a074=(a085*a074);
+  a082=(a082+a074);
+  a074=(a080/a082);
+  a077=(a077*a024);
+  a077=(a021+a077);
+  a058=(a058*a077);
+  a077=(a021-a058);
+  a086=(a006*a063);
+  a087=(a007*a071);
+  a086=(a086+a087);
+  a087=(a005*a022);
+  a087=(a087*a024);
+  a086=(a086+a087);
+  a086=(a059*a086);
+  a077=(a077-a086);
+  a087=casadi_sq(a065);
+  a087=(a029+a087);
+  a088=casadi_sq(a073);
+  a087=(a087+a088);
+  a088=sqrt(a087);
+  a089=arg[3]? arg[3][5] : 0;
+  a090=sin(a089);
+  a091=(a088*a090);
+  a092=arg[1]? arg[1][2] : 0;
+  a093=(a092-a021);
+  a094=arg[2]? arg[2][55] : 0;
+  a095=arg[1]? arg[1][0] : 0;
+  a000=(a000-a095);
+  a095=(a094*a000);
+  a096=(a093-a095);
+  a097=(-a091);
+  a096=casadi_fmax(a096,a097);
+  a096=casadi_fmin(a091,a096);
+  a077=(a077+a096);
+  a096=arg[2]? arg[2][63] : 0;
+  a097=arg[0]? arg[0][41] : 0;
+  a098=arg[2]? arg[2][58] : 0;
+  a099=(a097+a098);
+  a100=(a096*a099);
+  a101=-1.;
+  a102=arg[2]? arg[2][59] : 0;
+  a103=(a102/a099);
+  a104=arg[0]? arg[0][37] : 0;
+  a105=(a104*a094);
+  a105=(a000+a105);
+  a103=(a103*a105);
+  a103=casadi_fmax(a101,a103);
+  a103=casadi_fmin(a057,a103);
+  a100=(a100*a103);
+  a077=(a077-a100);
+  a100=(a074*a077);
+  a103=(a070*a081);
+  a083=(a076+a083);
+  a083=(a083+a085);
+  a083=(a078*a083);
+  a103=(a103-a083);
+  a083=(a103/a082);
+  a075=(a075*a062);
+  a085=(a006*a022);
+  a085=(a085*a002);
+  a106=(a005*a062);
+  a085=(a085-a106);
+  a106=(a007*a036);
+  a106=(a106*a022);
+  a085=(a085+a106);
+  a059=(a059*a085);
+  a085=(a075-a059);
+  a106=sin(a054);
+  a088=(a088*a106);
+  a106=arg[1]? arg[1][3] : 0;
+  a107=arg[1]? arg[1][1] : 0;
+  a001=(a001-a107);
+  a107=(a094*a001);
+  a108=(a106-a107);
+  a109=(-a088);
+  a108=casadi_fmax(a108,a109);
+  a108=casadi_fmin(a088,a108);
+  a085=(a085+a108);
+  a108=arg[0]? arg[0][42] : 0;
+  a098=(a108+a098);
+  a109=(a096*a098);
+  a110=(a102/a098);
+  a111=arg[0]? arg[0][38] : 0;
+  a112=(a111*a094);
+  a112=(a001+a112);
+  a110=(a110*a112);
+  a110=casadi_fmax(a101,a110);
+  a110=casadi_fmin(a057,a110);
+  a109=(a109*a110);
+  a085=(a085-a109);
+  a109=(a083*a085);
+  a100=(a100+a109);
+  a109=(-a056);
+  a100=casadi_fmax(a100,a109);
+  a056=casadi_fmin(a056,a100);
+  a100=(a003+a056);
+  a055=casadi_fmax(a055,a100);
+  a055=casadi_fmin(a054,a055);
+  a109=arg[0]? arg[0][16] : 0;
+  a110=(a055-a109);
+  a110=(a053*a110);
+  a045=(2.*a045);
+  a113=arg[2]? arg[2][68] : 0;
+  a045=(a045*a113);
+  a100=casadi_fabs(a100);
+  a100=(a100<=a054);
+  a054=arg[2]? arg[2][66] : 0;
+  a113=(a021-a092);
+  a113=(a113+a095);
+  a113=casadi_fabs(a113);
+  a113=(a113<=a091);
+  a091=arg[1]? arg[1][4] : 0;
+  a058=(a058-a092);
+  a058=(a058+a086);
+  a058=(a094*a058);
+  a091=(a091-a058);
+  a074=(a074*a091);
+  a074=(a113?a074:0);
+  a107=(a107-a106);
+  a107=casadi_fabs(a107);
+  a107=(a107<=a088);
+  a088=arg[1]? arg[1][5] : 0;
+  a059=(a059-a106);
+  a059=(a059-a075);
+  a094=(a094*a059);
+  a088=(a088-a094);
+  a083=(a083*a088);
+  a083=(a107?a083:0);
+  a074=(a074+a083);
+  a074=(a054*a074);
+  a100=(a100?a074:0);
+  a074=arg[0]? arg[0][18] : 0;
+  a100=(a100-a074);
+  a100=(a045*a100);
+  a110=(a110+a100);
+  a100=arg[4]? arg[4][71] : 0;
+  a083=arg[4]? arg[4][12] : 0;
+  a094=(a083*a062);
+  a059=(a015+a094);
+  a075=arg[4]? arg[4][20] : 0;
+  a106=(a075*a010);
+  a058=arg[4]? arg[4][14] : 0;
+  a086=(a058*a065);
+  a106=(a106+a086);
+  a086=(a010*a106);
+  a059=(a059-a086);
+  a092=arg[4]? arg[4][13] : 0;
+  a095=(a064+a069);
+  a114=(a010*a095);
+  a115=(a072+a060);
+  a116=(a009*a115);
+  a114=(a114-a116);
+  a114=(a092*a114);
+  a059=(a059-a114);
+  a116=arg[4]? arg[4][19] : 0;
+  a117=(a116*a009);
+  a118=arg[4]? arg[4][15] : 0;
+  a119=(a118*a073);
+  a117=(a117+a119);
+  a119=(a009*a117);
+  a059=(a059+a119);
+  a120=arg[4]? arg[4][21] : 0;
+  a120=(a120*a025);
+  a121=(a023-a005);
+  a121=(a121+a028);
+  a121=casadi_fabs(a121);
+  a121=(a120*a121);
+  a059=(a059+a121);
+  a121=arg[4]? arg[4][2] : 0;
+  a122=(a121*a010);
+  a123=(a122*a006);
+  a059=(a059+a123);
+  a124=arg[4]? arg[4][6] : 0;
+  a125=(a121*a124);
+  a126=casadi_sq(a009);
+  a127=(a125*a126);
+  a059=(a059+a127);
+  a128=casadi_sq(a010);
+  a125=(a125*a128);
+  a059=(a059+a125);
+  a129=arg[4]? arg[4][1] : 0;
+  a129=(a129*a121);
+  a130=(a129*a062);
+  a059=(a059-a130);
+  a131=(a121*a009);
+  a132=(a131*a007);
+  a059=(a059-a132);
+  a133=(a121*a008);
+  a134=(a133*a009);
+  a135=arg[4]? arg[4][7] : 0;
+  a136=(a134*a135);
+  a059=(a059-a136);
+  a137=(a133*a010);
+  a138=arg[4]? arg[4][8] : 0;
+  a139=(a137*a138);
+  a059=(a059-a139);
+  a100=(a100*a059);
+  a140=(a092*a010);
+  a140=(a140*a025);
+  a141=(a008*a117);
+  a115=(a008*a115);
+  a023=(a023+a028);
+  a028=(a010*a023);
+  a115=(a115-a028);
+  a058=(a058*a115);
+  a141=(a141+a058);
+  a058=(a140-a141);
+  a028=arg[4]? arg[4][24] : 0;
+  a028=(a028*a010);
+  a142=casadi_fabs(a010);
+  a028=(a028*a142);
+  a058=(a058+a028);
+  a143=arg[4]? arg[4][31] : 0;
+  a143=(a143*a025);
+  a143=(a143*a065);
+  a058=(a058+a143);
+  a144=arg[4]? arg[4][22] : 0;
+  a144=(a144*a065);
+  a145=(a064-a006);
+  a145=(a145+a069);
+  a145=casadi_fabs(a145);
+  a144=(a144*a145);
+  a058=(a058+a144);
+  a146=(a133*a007);
+  a058=(a058+a146);
+  a147=(a121*a135);
+  a148=casadi_sq(a008);
+  a149=(a147*a148);
+  a058=(a058+a149);
+  a147=(a147*a128);
+  a058=(a058+a147);
+  a150=(a083*a022);
+  a150=(a150*a002);
+  a058=(a058-a150);
+  a122=(a122*a005);
+  a058=(a058-a122);
+  a151=(a129*a022);
+  a151=(a151*a002);
+  a058=(a058+a151);
+  a134=(a134*a124);
+  a058=(a058-a134);
+  a152=(a131*a010);
+  a153=(a152*a138);
+  a058=(a058-a153);
+  a154=(a017*a025);
+  a155=(a010*a020);
+  a155=(a006+a155);
+  a155=(a155-a064);
+  a155=(a155-a069);
+  a069=(a154*a155);
+  a058=(a058+a069);
+  a047=(a047*a058);
+  a100=(a100+a047);
+  a047=(a008*a106);
+  a023=(a009*a023);
+  a095=(a008*a095);
+  a023=(a023-a095);
+  a118=(a118*a023);
+  a095=(a047-a118);
+  a069=arg[4]? arg[4][25] : 0;
+  a069=(a069*a009);
+  a064=casadi_fabs(a009);
+  a069=(a069*a064);
+  a095=(a095+a069);
+  a156=arg[4]? arg[4][32] : 0;
+  a156=(a156*a025);
+  a156=(a156*a073);
+  a095=(a095+a156);
+  a157=arg[4]? arg[4][23] : 0;
+  a157=(a157*a073);
+  a066=(a066-a068);
+  a066=(a021*a066);
+  a068=(a007+a066);
+  a068=(a068-a060);
+  a068=casadi_fabs(a068);
+  a158=(a157*a068);
+  a095=(a095+a158);
+  a131=(a131*a005);
+  a095=(a095+a131);
+  a121=(a121*a138);
+  a148=(a121*a148);
+  a095=(a095+a148);
+  a121=(a121*a126);
+  a095=(a095+a121);
+  a158=(a083*a036);
+  a158=(a158*a022);
+  a095=(a095-a158);
+  a159=(a092*a009);
+  a159=(a159*a025);
+  a095=(a095-a159);
+  a133=(a133*a006);
+  a095=(a095-a133);
+  a160=(a129*a036);
+  a160=(a160*a022);
+  a095=(a095+a160);
+  a137=(a137*a124);
+  a095=(a095-a137);
+  a152=(a152*a135);
+  a095=(a095-a152);
+  a020=(a009*a020);
+  a161=(a073-a020);
+  a154=(a154*a161);
+  a095=(a095+a154);
+  a038=(a038*a095);
+  a100=(a100+a038);
+  a038=arg[4]? arg[4][74] : 0;
+  a154=arg[4]? arg[4][40] : 0;
+  a162=arg[4]? arg[4][17] : 0;
+  a162=(a162*a009);
+  a163=(a116*a073);
+  a162=(a162+a163);
+  a163=(a010*a162);
+  a154=(a154-a163);
+  a163=(a106*a073);
+  a154=(a154-a163);
+  a163=arg[4]? arg[4][18] : 0;
+  a163=(a163*a010);
+  a164=(a075*a065);
+  a163=(a163+a164);
+  a164=(a009*a163);
+  a154=(a154+a164);
+  a164=(a117*a065);
+  a154=(a154+a164);
+  a164=arg[4]? arg[4][4] : 0;
+  a165=(a164*a009);
+  a165=(a165*a010);
+  a154=(a154+a165);
+  a165=arg[4]? arg[4][30] : 0;
+  a165=(a165*a008);
+  a166=casadi_fabs(a008);
+  a165=(a165*a166);
+  a154=(a154+a165);
+  a165=arg[4]? arg[4][5] : 0;
+  a166=(a165*a009);
+  a166=(a166*a010);
+  a154=(a154-a166);
+  a166=arg[4]? arg[4][11] : 0;
+  a166=(a083*a166);
+  a167=(a166*a022);
+  a167=(a167*a002);
+  a154=(a154+a167);
+  a167=(a131*a135);
+  a154=(a154+a167);
+  a167=(a122*a138);
+  a154=(a154+a167);
+  a167=arg[4]? arg[4][10] : 0;
+  a167=(a083*a167);
+  a168=(a167*a036);
+  a168=(a168*a022);
+  a154=(a154-a168);
+  a168=(a133*a135);
+  a154=(a154-a168);
+  a168=(a146*a138);
+  a154=(a154-a168);
+  a168=(a129*a135);
+  a169=(a168*a036);
+  a169=(a169*a022);
+  a154=(a154+a169);
+  a169=(a129*a138);
+  a170=(a169*a022);
+  a170=(a170*a002);
+  a154=(a154-a170);
+  a038=(a038*a154);
+  a100=(a100+a038);
+  a166=(a166*a062);
+  a163=(a008*a163);
+  a117=(a117*a025);
+  a163=(a163+a117);
+  a116=(a116*a023);
+  a163=(a163+a116);
+  a166=(a166-a163);
+  a165=(a165*a008);
+  a165=(a165*a010);
+  a166=(a166+a165);
+  a165=arg[4]? arg[4][16] : 0;
+  a165=(a165*a008);
+  a163=(a165*a010);
+  a166=(a166+a163);
+  a163=arg[4]? arg[4][28] : 0;
+  a163=(a163*a009);
+  a163=(a163*a064);
+  a166=(a166+a163);
+  a163=arg[4]? arg[4][33] : 0;
+  a163=(a163*a025);
+  a163=(a163*a073);
+  a166=(a166+a163);
+  a163=arg[4]? arg[4][26] : 0;
+  a163=(a163*a073);
+  a068=(a163*a068);
+  a068=(a166+a068);
+  a092=(a092*a025);
+  a073=(a092*a073);
+  a068=(a068+a073);
+  a064=arg[4]? arg[4][3] : 0;
+  a064=(a064*a008);
+  a116=(a064*a010);
+  a068=(a068-a116);
+  a023=arg[4]? arg[4][9] : 0;
+  a083=(a083*a023);
+  a023=(a083*a036);
+  a023=(a023*a022);
+  a068=(a068+a023);
+  a117=(a133*a124);
+  a068=(a068+a117);
+  a038=(a123*a138);
+  a068=(a068+a038);
+  a169=(a169*a062);
+  a068=(a068-a169);
+  a170=(a131*a124);
+  a068=(a068-a170);
+  a138=(a132*a138);
+  a068=(a068-a138);
+  a129=(a129*a124);
+  a171=(a129*a036);
+  a171=(a171*a022);
+  a068=(a068-a171);
+  a172=(a018*a025);
+  a172=(a172*a161);
+  a068=(a068+a172);
+  a040=(a040*a068);
+  a100=(a100+a040);
+  a162=(a008*a162);
+  a075=(a075*a115);
+  a162=(a162-a075);
+  a106=(a106*a025);
+  a162=(a162+a106);
+  a064=(a064*a009);
+  a162=(a162+a064);
+  a064=arg[4]? arg[4][29] : 0;
+  a064=(a064*a010);
+  a064=(a064*a142);
+  a162=(a162+a064);
+  a064=arg[4]? arg[4][34] : 0;
+  a064=(a064*a025);
+  a064=(a064*a065);
+  a162=(a162+a064);
+  a064=arg[4]? arg[4][27] : 0;
+  a064=(a064*a065);
+  a064=(a064*a145);
+  a162=(a162+a064);
+  a167=(a167*a062);
+  a162=(a162-a167);
+  a164=(a164*a008);
+  a164=(a164*a009);
+  a162=(a162-a164);
+  a165=(a165*a009);
+  a162=(a162-a165);
+  a092=(a092*a065);
+  a162=(a162-a092);
+  a168=(a168*a062);
+  a092=(a162+a168);
+  a065=(a146*a124);
+  a092=(a092+a065);
+  a165=(a132*a135);
+  a092=(a092+a165);
+  a083=(a083*a022);
+  a083=(a083*a002);
+  a092=(a092-a083);
+  a124=(a122*a124);
+  a092=(a092-a124);
+  a135=(a123*a135);
+  a092=(a092-a135);
+  a129=(a129*a022);
+  a129=(a129*a002);
+  a092=(a092+a129);
+  a164=(a019*a025);
+  a164=(a164*a155);
+  a092=(a092+a164);
+  a048=(a048*a092);
+  a100=(a100+a048);
+  a048=(a100*a002);
+  a048=(a110+a048);
+  a164=arg[2]? arg[2][44] : 0;
+  a167=(a164*a074);
+  a048=(a048+a167);
+  a167=arg[2]? arg[2][45] : 0;
+  a064=(a167*a109);
+  a048=(a048+a064);
+  a064=arg[4]? arg[4][65] : 0;
+  a064=(a064*a059);
+  a042=(a042*a058);
+  a064=(a064+a042);
+  a014=(a014*a095);
+  a064=(a064+a014);
+  a014=arg[4]? arg[4][68] : 0;
+  a014=(a014*a154);
+  a064=(a064+a014);
+  a032=(a032*a068);
+  a064=(a064+a032);
+  a044=(a044*a092);
+  a064=(a064+a044);
+  a044=(a064*a036);
+  a048=(a048-a044);
+  a044=(a167*a003);
+  a048=(a048-a044);
+  a044=(a164*a010);
+  a092=(a044*a002);
+  a048=(a048+a092);
+  a092=(a008*a009);
+  a032=(a092*a002);
+  a048=(a048+a032);
+  a008=(a008*a010);
+  a032=(a008*a036);
+  a048=(a048+a032);
+  a032=casadi_sq(a002);
+  a068=(a126*a032);
+  a014=tan(a003);
+  a068=(a068*a014);
+  a048=(a048+a068);
+  a068=casadi_sq(a036);
+  a095=(a128*a068);
+  a095=(a095*a014);
+  a048=(a048+a095);
+  a095=(a164*a009);
+  a042=(a095*a036);
+  a048=(a048-a042);
+  a042=(2.*a009);
+  a042=(a042*a010);
+  a042=(a042*a036);
+  a042=(a042*a002);
+  a042=(a042*a014);
+  a048=(a048+a042);
+  a042=arg[2]? arg[2][53] : 0;
+  a058=arg[0]? arg[0][39] : 0;
+  a059=arg[2]? arg[2][48] : 0;
+  a145=(a058+a059);
+  a142=(a042*a145);
+  a106=arg[2]? arg[2][49] : 0;
+  a075=(a106/a145);
+  a115=(a009*a036);
+  a115=(a115-a074);
+  a040=(a010*a002);
+  a115=(a115-a040);
+  a040=arg[0]? arg[0][34] : 0;
+  a172=(a040*a167);
+  a115=(a115+a172);
+  a003=(a003-a109);
+  a172=(a164*a003);
+  a115=(a115+a172);
+  a075=(a075*a115);
+  a075=casadi_fmax(a101,a075);
+  a075=casadi_fmin(a057,a075);
+  a142=(a142*a075);
+  a048=(a048-a142);
+  a039=(a039*a048);
+  a051=(a034+a051);
+  a051=(a051+a052);
+  a052=(a031*a051);
+  a142=(a037*a050);
+  a052=(a052-a142);
+  a142=(a052/a030);
+  a075=(-a090);
+  a087=pow(a087,a033);
+  a087=(a087*a093);
+  a075=casadi_fmax(a075,a087);
+  a090=casadi_fmin(a090,a075);
+  a090=asin(a090);
+  a075=arg[0]? arg[0][17] : 0;
+  a087=(a090-a075);
+  a093=(-a089);
+  a033=(a004-a090);
+  a172=arg[3]? arg[3][7] : 0;
+  a079=(a084*a079);
+  a161=(a079/a082);
+  a077=(a161*a077);
+  a081=(a084*a081);
+  a081=(a081/a082);
+  a085=(a081*a085);
+  a077=(a077+a085);
+  a085=(-a172);
+  a077=casadi_fmax(a077,a085);
+  a172=casadi_fmin(a172,a077);
+  a033=(a033+a172);
+  a093=casadi_fmax(a093,a033);
+  a093=casadi_fmin(a089,a093);
+  a087=(a087+a093);
+  a053=(a053*a087);
+  a033=casadi_fabs(a033);
+  a033=(a033<=a089);
+  a161=(a161*a091);
+  a113=(a113?a161:0);
+  a081=(a081*a088);
+  a107=(a107?a081:0);
+  a113=(a113+a107);
+  a054=(a054*a113);
+  a033=(a033?a054:0);
+  a054=arg[0]? arg[0][19] : 0;
+  a033=(a033-a054);
+  a045=(a045*a033);
+  a053=(a053+a045);
+  a045=(a164*a054);
+  a045=(a053+a045);
+  a033=(a167*a075);
+  a045=(a045+a033);
+  a033=(a167*a004);
+  a045=(a045-a033);
+  a064=(a064/a022);
+  a064=(a064*a002);
+  a045=(a045-a064);
+  a100=(a100/a022);
+  a100=(a100*a036);
+  a045=(a045-a100);
+  a008=(a008/a022);
+  a008=(a008*a002);
+  a045=(a045+a008);
+  a095=(a095/a022);
+  a095=(a095*a002);
+  a045=(a045-a095);
+  a044=(a044/a022);
+  a044=(a044*a036);
+  a045=(a045-a044);
+  a092=(a092/a022);
+  a092=(a092*a036);
+  a045=(a045-a092);
+  a092=(a009*a010);
+  a044=(a092/a022);
+  a044=(a044*a032);
+  a044=(a044*a014);
+  a045=(a045+a044);
+  a044=casadi_sq(a022);
+  a095=(a092/a044);
+  a095=(a095*a032);
+  a095=(a095*a062);
+  a045=(a045+a095);
+  a095=(a128/a022);
+  a095=(a095*a036);
+  a095=(a095*a002);
+  a095=(a095*a014);
+  a045=(a045+a095);
+  a128=(a128/a044);
+  a128=(a128*a036);
+  a128=(a128*a002);
+  a128=(a128*a062);
+  a045=(a045+a128);
+  a092=(a092*a068);
+  a068=(a092/a022);
+  a068=(a068*a014);
+  a045=(a045-a068);
+  a092=(a092/a044);
+  a092=(a092*a062);
+  a045=(a045-a092);
+  a092=(a126/a022);
+  a092=(a092*a036);
+  a092=(a092*a002);
+  a092=(a092*a014);
+  a045=(a045-a092);
+  a126=(a126/a044);
+  a126=(a126*a036);
+  a126=(a126*a002);
+  a126=(a126*a062);
+  a045=(a045-a126);
+  a126=arg[0]? arg[0][40] : 0;
+  a059=(a126+a059);
+  a062=(a042*a059);
+  a044=(a106/a059);
+  a009=(a009/a022);
+  a009=(a009*a002);
+  a009=(a009-a054);
+  a010=(a010/a022);
+  a010=(a010*a036);
+  a009=(a009+a010);
+  a010=arg[0]? arg[0][35] : 0;
+  a167=(a010*a167);
+  a009=(a009+a167);
+  a004=(a004-a075);
+  a164=(a164*a004);
+  a009=(a009+a164);
+  a044=(a044*a009);
+  a101=casadi_fmax(a101,a044);
+  a057=casadi_fmin(a057,a101);
+  a062=(a062*a057);
+  a045=(a045-a062);
+  a142=(a142*a045);
+  a039=(a039+a142);
+  a142=(-a013);
+  a039=casadi_fmax(a039,a142);
+  a039=casadi_fmin(a013,a039);
+  if (res[0]!=0) res[0][14]=a039;
+  a041=(a043*a041);
+  a039=(a046*a050);
+  a041=(a041-a039);
+  a039=(a041/a030);
+  a039=(a039*a048);
+  a051=(a046*a051);
+  a050=(a043*a050);
+  a051=(a051-a050);
+  a050=(a051/a030);
+  a050=(a050*a045);
+  a039=(a039+a050);
+  a039=casadi_fmax(a039,a142);
+  a013=casadi_fmin(a013,a039);
+  if (res[0]!=0) res[0][15]=a013;
+  a013=arg[3]? arg[3][0] : 0;
+  a039=(a013*a074);
+  a109=(a109+a039);
+  a039=(a016*a110);
+  a142=casadi_sq(a013);
+  a039=(a039*a142);
+  a109=(a109+a039);
+  if (res[0]!=0) res[0][16]=a109;
+  a109=(a013*a054);
+  a075=(a075+a109);
+  a109=(a016*a053);
+  a109=(a109*a142);
+  a075=(a075+a109);
+  if (res[0]!=0) res[0][17]=a075;
+  a110=(a013*a110);
+  a074=(a074+a110);
+  if (res[0]!=0) res[0][18]=a074;
+  a053=(a013*a053);
+  a054=(a054+a053);
+  if (res[0]!=0) res[0][19]=a054;
+  a054=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a054;
+  a054=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a054;
+  a054=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a054;
+  a054=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a054;
+  a054=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a054;
+  a054=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a054;
+  a054=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a054;
+  a054=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a054;
+  a054=arg[0]? arg[0][28] : 0;
+  a053=arg[4]? arg[4][41] : 0;
+  a094=(a094-a086);
+  a094=(a094-a114);
+  a094=(a094+a119);
+  a119=cos(a012);
+  a119=(a015*a119);
+  a114=cos(a011);
+  a119=(a119*a114);
+  a094=(a094+a119);
+  a119=casadi_fabs(a025);
+  a120=(a120*a119);
+  a094=(a094+a120);
+  a094=(a094+a123);
+  a094=(a094+a127);
+  a094=(a094+a125);
+  a094=(a094-a130);
+  a094=(a094-a132);
+  a094=(a094-a136);
+  a094=(a094-a139);
+  a053=(a053*a094);
+  a139=arg[4]? arg[4][42] : 0;
+  a136=(a015*a114);
+  a132=sin(a012);
+  a136=(a136*a132);
+  a136=(a136-a141);
+  a136=(a136+a140);
+  a136=(a136+a028);
+  a136=(a136+a143);
+  a136=(a136+a144);
+  a136=(a136+a146);
+  a136=(a136+a149);
+  a136=(a136+a147);
+  a136=(a136-a150);
+  a136=(a136-a122);
+  a136=(a136+a151);
+  a136=(a136-a134);
+  a136=(a136-a153);
+  a155=(a025*a155);
+  a012=(a012*a029);
+  a155=(a155-a012);
+  a012=(a017*a155);
+  a136=(a136+a012);
+  a139=(a139*a136);
+  a053=(a053+a139);
+  a139=arg[4]? arg[4][43] : 0;
+  a012=sin(a011);
+  a015=(a015*a012);
+  a015=(a015-a118);
+  a015=(a015+a047);
+  a015=(a015+a069);
+  a015=(a015+a156);
+  a156=(a060-a007);
+  a156=(a156-a066);
+  a156=casadi_fabs(a156);
+  a157=(a157*a156);
+  a015=(a015+a157);
+  a015=(a015+a131);
+  a015=(a015+a148);
+  a015=(a015+a121);
+  a015=(a015-a158);
+  a015=(a015-a159);
+  a015=(a015-a133);
+  a015=(a015+a160);
+  a015=(a015-a137);
+  a015=(a015-a152);
+  a020=(a007-a020);
+  a020=(a020-a072);
+  a020=(a020-a060);
+  a025=(a025*a020);
+  a011=(a011*a029);
+  a025=(a025-a011);
+  a017=(a017*a025);
+  a015=(a015+a017);
+  a139=(a139*a015);
+  a053=(a053+a139);
+  a139=arg[4]? arg[4][44] : 0;
+  a139=(a139*a154);
+  a053=(a053+a139);
+  a139=arg[4]? arg[4][45] : 0;
+  a163=(a163*a156);
+  a166=(a166+a163);
+  a166=(a166+a073);
+  a166=(a166-a116);
+  a012=(a035*a012);
+  a166=(a166-a012);
+  a166=(a166+a023);
+  a166=(a166+a117);
+  a166=(a166+a038);
+  a166=(a166-a169);
+  a166=(a166-a170);
+  a166=(a166-a138);
+  a018=(a018*a025);
+  a166=(a166+a018);
+  a166=(a166-a171);
+  a139=(a139*a166);
+  a053=(a053+a139);
+  a139=arg[4]? arg[4][46] : 0;
+  a035=(a035*a114);
+  a035=(a035*a132);
+  a162=(a162+a035);
+  a162=(a162+a168);
+  a162=(a162+a065);
+  a162=(a162+a165);
+  a162=(a162-a083);
+  a162=(a162-a124);
+  a162=(a162-a135);
+  a162=(a162+a129);
+  a019=(a019*a155);
+  a162=(a162+a019);
+  a139=(a139*a162);
+  a053=(a053+a139);
+  a139=arg[2]? arg[2][41] : 0;
+  a005=(a005-a054);
+  a019=(a139*a005);
+  a053=(a053+a019);
+  a053=(a013*a053);
+  a054=(a054+a053);
+  if (res[0]!=0) res[0][28]=a054;
+  a054=arg[0]? arg[0][29] : 0;
+  a053=arg[4]? arg[4][47] : 0;
+  a053=(a053*a094);
+  a019=arg[4]? arg[4][48] : 0;
+  a019=(a019*a136);
+  a053=(a053+a019);
+  a019=arg[4]? arg[4][49] : 0;
+  a019=(a019*a015);
+  a053=(a053+a019);
+  a019=arg[4]? arg[4][50] : 0;
+  a019=(a019*a154);
+  a053=(a053+a019);
+  a019=arg[4]? arg[4][51] : 0;
+  a019=(a019*a166);
+  a053=(a053+a019);
+  a019=arg[4]? arg[4][52] : 0;
+  a019=(a019*a162);
+  a053=(a053+a019);
+  a006=(a006-a054);
+  a019=(a139*a006);
+  a053=(a053+a019);
+  a053=(a013*a053);
+  a054=(a054+a053);
+  if (res[0]!=0) res[0][29]=a054;
+  a054=arg[0]? arg[0][30] : 0;
+  a053=arg[4]? arg[4][53] : 0;
+  a053=(a053*a094);
+  a094=arg[4]? arg[4][54] : 0;
+  a094=(a094*a136);
+  a053=(a053+a094);
+  a094=arg[4]? arg[4][55] : 0;
+  a094=(a094*a015);
+  a053=(a053+a094);
+  a094=arg[4]? arg[4][56] : 0;
+  a094=(a094*a154);
+  a053=(a053+a094);
+  a094=arg[4]? arg[4][57] : 0;
+  a094=(a094*a166);
+  a053=(a053+a094);
+  a094=arg[4]? arg[4][58] : 0;
+  a094=(a094*a162);
+  a053=(a053+a094);
+  a007=(a007-a054);
+  a139=(a139*a007);
+  a053=(a053+a139);
+  a053=(a013*a053);
+  a054=(a054+a053);
+  if (res[0]!=0) res[0][30]=a054;
+  a054=arg[2]? arg[2][42] : 0;
+  a053=arg[2]? arg[2][43] : 0;
+  a054=(a054*a053);
+  a067=(a006*a067);
+  a061=(a007*a061);
+  a067=(a067+a061);
+  a027=(a005*a027);
+  a027=(a027*a022);
+  a067=(a067+a027);
+  a067=(a054*a067);
+  a067=(a013*a067);
+  a026=(a026+a067);
+  if (res[0]!=0) res[0][31]=a026;
+  a006=(a006*a063);
+  a007=(a007*a071);
+  a006=(a006+a007);
+  a005=(a005*a022);
+  a005=(a005*a024);
+  a006=(a006+a005);
+  a054=(a054*a006);
+  a054=(a013*a054);
+  a021=(a021+a054);
+  if (res[0]!=0) res[0][32]=a021;
+  a021=arg[2]? arg[2][46] : 0;
+  a054=arg[2]? arg[2][47] : 0;
+  a006=casadi_sq(a003);
+  a054=(a054+a006);
+  a006=casadi_sq(a004);
+  a054=(a054+a006);
+  a021=(a021/a054);
+  a021=(a021-a034);
+  a021=(a013*a021);
+  a034=(a034+a021);
+  if (res[0]!=0) res[0][33]=a034;
+  a034=casadi_fabs(a115);
+  a145=(a145/a106);
+  a021=(a034<=a145);
+  a003=(a013*a003);
+  a021=(a021?a003:0);
+  a040=(a040+a021);
+  if (res[0]!=0) res[0][34]=a040;
+  a040=casadi_fabs(a009);
+  a059=(a059/a106);
+  a106=(a040<=a059);
+  a004=(a013*a004);
+  a106=(a106?a004:0);
+  a010=(a010+a106);
+  if (res[0]!=0) res[0][35]=a010;
+  a010=arg[2]? arg[2][56] : 0;
+  a106=arg[2]? arg[2][57] : 0;
+  a004=casadi_sq(a000);
+  a106=(a106+a004);
+  a004=casadi_sq(a001);
+  a106=(a106+a004);
+  a010=(a010/a106);
+  a010=(a010-a076);
+  a010=(a013*a010);
+  a076=(a076+a010);
+  if (res[0]!=0) res[0][36]=a076;
+  a076=casadi_fabs(a105);
+  a099=(a099/a102);
+  a010=(a076<=a099);
+  a000=(a013*a000);
+  a010=(a010?a000:0);
+  a104=(a104+a010);
+  if (res[0]!=0) res[0][37]=a104;
+  a104=casadi_fabs(a112);
+  a098=(a098/a102);
+  a102=(a104<=a098);
+  a001=(a013*a001);
+  a102=(a102?a001:0);
+  a111=(a111+a102);
+  if (res[0]!=0) res[0][38]=a111;
+  a111=arg[2]? arg[2][52] : 0;
+  a102=0.;
+  a001=arg[2]? arg[2][54] : 0;
+  a001=(a001*a042);
+  a145=(a145<a034);
+  a042=arg[2]? arg[2][50] : 0;
+  a010=arg[0]? arg[0][57] : 0;
+  a010=casadi_fabs(a010);
+  a034=(a034-a010);
+  a034=casadi_fmax(a102,a034);
+  a034=(a034/a013);
+  a034=casadi_fmin(a111,a034);
+  a034=(a042*a034);
+  a145=(a145?a034:0);
+  a034=arg[2]? arg[2][51] : 0;
+  a010=(a058*a034);
+  a145=(a145-a010);
+  a145=(a001*a145);
+  a145=(a145*a013);
+  a058=(a058+a145);
+  a058=casadi_fmax(a102,a058);
+  a058=casadi_fmin(a111,a058);
+  if (res[0]!=0) res[0][39]=a058;
+  a059=(a059<a040);
+  a058=arg[0]? arg[0][58] : 0;
+  a058=casadi_fabs(a058);
+  a040=(a040-a058);
+  a040=casadi_fmax(a102,a040);
+  a040=(a040/a013);
+  a040=casadi_fmin(a111,a040);
+  a042=(a042*a040);
+  a059=(a059?a042:0);
+  a034=(a126*a034);
+  a059=(a059-a034);
+  a001=(a001*a059);
+  a001=(a001*a013);
+  a126=(a126+a001);
+  a126=casadi_fmax(a102,a126);
+  a111=casadi_fmin(a111,a126);
+  if (res[0]!=0) res[0][40]=a111;
+  a111=arg[2]? arg[2][62] : 0;
+  a126=arg[2]? arg[2][64] : 0;
+  a126=(a126*a096);
+  a099=(a099<a076);
+  a096=arg[2]? arg[2][60] : 0;
+  a001=arg[0]? arg[0][59] : 0;
+  a001=casadi_fabs(a001);
+  a076=(a076-a001);
+  a076=casadi_fmax(a102,a076);
+  a076=(a076/a013);
+  a076=casadi_fmin(a111,a076);
+  a076=(a096*a076);
+  a099=(a099?a076:0);
+  a076=arg[2]? arg[2][61] : 0;
+  a001=(a097*a076);
+  a099=(a099-a001);
+  a099=(a126*a099);
+  a099=(a099*a013);
+  a097=(a097+a099);
+  a097=casadi_fmax(a102,a097);
+  a097=casadi_fmin(a111,a097);
+  if (res[0]!=0) res[0][41]=a097;
+  a098=(a098<a104);
+  a097=arg[0]? arg[0][60] : 0;
+  a097=casadi_fabs(a097);
+  a104=(a104-a097);
+  a104=casadi_fmax(a102,a104);
+  a104=(a104/a013);
+  a104=casadi_fmin(a111,a104);
+  a096=(a096*a104);
+  a098=(a098?a096:0);
+  a076=(a108*a076);
+  a098=(a098-a076);
+  a126=(a126*a098);
+  a126=(a126*a013);
+  a108=(a108+a126);
+  a102=casadi_fmax(a102,a108);
+  a111=casadi_fmin(a111,a102);
+  if (res[0]!=0) res[0][42]=a111;
+  a111=arg[0]? arg[0][43] : 0;
+  if (res[0]!=0) res[0][43]=a111;
+  a111=arg[0]? arg[0][44] : 0;
+  if (res[0]!=0) res[0][44]=a111;
+  a111=arg[0]? arg[0][45] : 0;
+  if (res[0]!=0) res[0][45]=a111;
+  a111=arg[0]? arg[0][46] : 0;
+  if (res[0]!=0) res[0][46]=a111;
+  if (res[0]!=0) res[0][47]=a056;
+  if (res[0]!=0) res[0][48]=a172;
+  if (res[0]!=0) res[0][49]=a055;
+  a090=(a090+a093);
+  if (res[0]!=0) res[0][50]=a090;
+  a090=arg[0]? arg[0][51] : 0;
+  if (res[0]!=0) res[0][51]=a090;
+  a090=arg[0]? arg[0][52] : 0;
+  if (res[0]!=0) res[0][52]=a090;
+  a090=arg[0]? arg[0][53] : 0;
+  if (res[0]!=0) res[0][53]=a090;
+  a090=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a090;
+  a037=(a016*a037);
+  a037=(a037/a030);
+  a037=(a037*a049);
+  a043=(a016*a043);
+  a043=(a043/a030);
+  a043=(a043*a041);
+  a037=(a037+a043);
+  a031=(a016*a031);
+  a031=(a031/a030);
+  a031=(a031*a052);
+  a037=(a037+a031);
+  a046=(a016*a046);
+  a046=(a046/a030);
+  a046=(a046*a051);
+  a037=(a037+a046);
+  if (res[0]!=0) res[0][55]=a037;
+  a070=(a016*a070);
+  a070=(a070/a082);
+  a070=(a070*a080);
+  a084=(a016*a084);
+  a084=(a084/a082);
+  a084=(a084*a079);
+  a070=(a070+a084);
+  a016=(a016*a078);
+  a016=(a016/a082);
+  a016=(a016*a103);
+  a070=(a070-a016);
+  if (res[0]!=0) res[0][56]=a070;
+  if (res[0]!=0) res[0][57]=a115;
+  if (res[0]!=0) res[0][58]=a009;
+  if (res[0]!=0) res[0][59]=a105;
+  if (res[0]!=0) res[0][60]=a112;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_agdi(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_agdi_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_agdi_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_agdi_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_agdi_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_sample_agdi_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_sample_agdi_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_mbari_sample_agdi_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_sample_agdi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "ref";
+    case 2: return "gains";
+    case 3: return "loop";
+    case 4: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_sample_agdi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_sampled";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_sample_agdi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s5;
+    case 2: return casadi_s10;
+    case 3: return casadi_s11;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_sample_agdi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_agdi_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_agdi_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_mbari_sample_agdi_printed:(z[61],ref[6],gains[81],loop[11],p[77])->(z_sampled[61]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -10068,27 +11490,514 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a013=(a013*a108);
   a020=(a020+a013);
   if (res[0]!=0) res[0][27]=a020;
-  if (res[0]!=0) res[0][28]=a240;
-  if (res[0]!=0) res[0][29]=a113;
-  if (res[0]!=0) res[0][30]=a170;
-  if (res[0]!=0) res[0][31]=a252;
-  if (res[0]!=0) res[0][32]=a022;
-  if (res[0]!=0) res[0][33]=a266;
-  if (res[0]!=0) res[0][34]=a177;
-  if (res[0]!=0) res[0][35]=a108;
+  a020=arg[0]? arg[0][28] : 0;
+  if (res[0]!=0) res[0][28]=a020;
+  a020=arg[0]? arg[0][29] : 0;
+  if (res[0]!=0) res[0][29]=a020;
+  a020=arg[0]? arg[0][30] : 0;
+  if (res[0]!=0) res[0][30]=a020;
+  a020=arg[0]? arg[0][31] : 0;
+  if (res[0]!=0) res[0][31]=a020;
+  a020=arg[0]? arg[0][32] : 0;
+  if (res[0]!=0) res[0][32]=a020;
+  a020=arg[0]? arg[0][33] : 0;
+  if (res[0]!=0) res[0][33]=a020;
+  a020=arg[0]? arg[0][34] : 0;
+  if (res[0]!=0) res[0][34]=a020;
+  a020=arg[0]? arg[0][35] : 0;
+  if (res[0]!=0) res[0][35]=a020;
+  a020=arg[0]? arg[0][36] : 0;
+  if (res[0]!=0) res[0][36]=a020;
+  a020=arg[0]? arg[0][37] : 0;
+  if (res[0]!=0) res[0][37]=a020;
+  a020=arg[0]? arg[0][38] : 0;
+  if (res[0]!=0) res[0][38]=a020;
+  a020=arg[0]? arg[0][39] : 0;
+  if (res[0]!=0) res[0][39]=a020;
+  a020=arg[0]? arg[0][40] : 0;
+  if (res[0]!=0) res[0][40]=a020;
+  a020=arg[0]? arg[0][41] : 0;
+  if (res[0]!=0) res[0][41]=a020;
+  a020=arg[0]? arg[0][42] : 0;
+  if (res[0]!=0) res[0][42]=a020;
+  a020=arg[0]? arg[0][43] : 0;
+  if (res[0]!=0) res[0][43]=a020;
+  a020=arg[0]? arg[0][44] : 0;
+  if (res[0]!=0) res[0][44]=a020;
+  a020=arg[0]? arg[0][45] : 0;
+  if (res[0]!=0) res[0][45]=a020;
+  a020=arg[0]? arg[0][46] : 0;
+  if (res[0]!=0) res[0][46]=a020;
+  if (res[0]!=0) res[0][47]=a240;
+  if (res[0]!=0) res[0][48]=a113;
+  if (res[0]!=0) res[0][49]=a170;
+  if (res[0]!=0) res[0][50]=a252;
+  if (res[0]!=0) res[0][51]=a022;
+  if (res[0]!=0) res[0][52]=a266;
+  if (res[0]!=0) res[0][53]=a177;
+  if (res[0]!=0) res[0][54]=a108;
   a078=(a078/a117);
   a101=(a101/a117);
   a078=(a078+a101);
-  if (res[0]!=0) res[0][36]=a078;
+  if (res[0]!=0) res[0][55]=a078;
   a193=(a193/a256);
   a261=(a261/a256);
   a193=(a193+a261);
-  if (res[0]!=0) res[0][37]=a193;
+  if (res[0]!=0) res[0][56]=a193;
+  a193=arg[0]? arg[0][57] : 0;
+  if (res[0]!=0) res[0][57]=a193;
+  a193=arg[0]? arg[0][58] : 0;
+  if (res[0]!=0) res[0][58]=a193;
+  a193=arg[0]? arg[0][59] : 0;
+  if (res[0]!=0) res[0][59]=a193;
+  a193=arg[0]? arg[0][60] : 0;
+  if (res[0]!=0) res[0][60]=a193;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_agdi_printed(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_agdi_printed_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_agdi_printed_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_agdi_printed_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_agdi_printed_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_sample_agdi_printed_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_sample_agdi_printed_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_mbari_sample_agdi_printed_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_sample_agdi_printed_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "ref";
+    case 2: return "gains";
+    case 3: return "loop";
+    case 4: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_sample_agdi_printed_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_sampled";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_sample_agdi_printed_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s5;
+    case 2: return casadi_s10;
+    case 3: return casadi_s11;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_sample_agdi_printed_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_agdi_printed_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_agdi_printed_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_mbari_sample_pid:(z[61],ref[6],gains[81],loop[11],p[77])->(z_sampled[61]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24;
+  a00=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a01=arg[0]? arg[0][2] : 0;
+  if (res[0]!=0) res[0][2]=a01;
+  a02=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][3]=a02;
+  a02=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][4]=a02;
+  a03=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][5]=a03;
+  a04=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a04;
+  a05=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a05;
+  a06=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a06;
+  a07=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a07;
+  a07=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a07;
+  a08=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a08;
+  a09=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a09;
+  a09=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a09;
+  a09=arg[3]? arg[3][1] : 0;
+  a10=(-a09);
+  a11=arg[0]? arg[0][44] : 0;
+  a12=arg[2]? arg[2][71] : 0;
+  a13=arg[3]? arg[3][4] : 0;
+  a14=(-a13);
+  a15=arg[0]? arg[0][43] : 0;
+  a16=arg[2]? arg[2][69] : 0;
+  a17=arg[1]? arg[1][1] : 0;
+  a01=(a01-a17);
+  a16=(a16*a01);
+  a17=(a15+a16);
+  a18=arg[2]? arg[2][80] : 0;
+  a19=sin(a13);
+  a20=(-a19);
+  a21=arg[1]? arg[1][3] : 0;
+  a04=casadi_sq(a04);
+  a05=casadi_sq(a05);
+  a04=(a04+a05);
+  a06=casadi_sq(a06);
+  a04=(a04+a06);
+  a06=-5.0000000000000000e-01;
+  a04=pow(a04,a06);
+  a21=(a21*a04);
+  a20=casadi_fmax(a20,a21);
+  a19=casadi_fmin(a19,a20);
+  a19=asin(a19);
+  a19=(a18*a19);
+  a17=(a17-a19);
+  a14=casadi_fmax(a14,a17);
+  a13=casadi_fmin(a13,a14);
+  a02=(a13-a02);
+  a12=(a12*a02);
+  a14=(a11+a12);
+  a17=arg[2]? arg[2][73] : 0;
+  a17=(a17*a07);
+  a14=(a14-a17);
+  a14=casadi_fmax(a10,a14);
+  a14=casadi_fmin(a09,a14);
+  if (res[0]!=0) res[0][14]=a14;
+  a07=arg[0]? arg[0][46] : 0;
+  a20=arg[2]? arg[2][76] : 0;
+  a21=arg[3]? arg[3][5] : 0;
+  a06=sin(a21);
+  a05=(-a06);
+  a22=arg[1]? arg[1][2] : 0;
+  a22=(a22*a04);
+  a05=casadi_fmax(a05,a22);
+  a06=casadi_fmin(a06,a05);
+  a06=asin(a06);
+  a18=(a18*a06);
+  a06=(a18-a03);
+  a05=(-a21);
+  a22=arg[1]? arg[1][0] : 0;
+  a00=(a00-a22);
+  a22=arg[2]? arg[2][75] : 0;
+  a04=arg[0]? arg[0][45] : 0;
+  a22=(a22*a04);
+  a22=(a00+a22);
+  a23=arg[2]? arg[2][74] : 0;
+  a24=(a22/a23);
+  a24=atan(a24);
+  a24=(-a24);
+  a05=casadi_fmax(a05,a24);
+  a21=casadi_fmin(a21,a05);
+  a06=(a06+a21);
+  a05=sin(a06);
+  a06=cos(a06);
+  a05=atan2(a05,a06);
+  a20=(a20*a05);
+  a06=(a07+a20);
+  a24=arg[2]? arg[2][78] : 0;
+  a24=(a24*a08);
+  a06=(a06-a24);
+  a10=casadi_fmax(a10,a06);
+  a09=casadi_fmin(a09,a10);
+  a10=(-a09);
+  if (res[0]!=0) res[0][15]=a10;
+  if (res[0]!=0) res[0][16]=a13;
+  a18=(a18+a21);
+  if (res[0]!=0) res[0][17]=a18;
+  a21=0.;
+  if (res[0]!=0) res[0][18]=a21;
+  if (res[0]!=0) res[0][19]=a21;
+  a21=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a21;
+  a21=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a21;
+  a21=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a21;
+  a21=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a21;
+  a21=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a21;
+  a21=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a21;
+  a21=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a21;
+  a21=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a21;
+  a21=arg[0]? arg[0][28] : 0;
+  if (res[0]!=0) res[0][28]=a21;
+  a21=arg[0]? arg[0][29] : 0;
+  if (res[0]!=0) res[0][29]=a21;
+  a21=arg[0]? arg[0][30] : 0;
+  if (res[0]!=0) res[0][30]=a21;
+  a21=arg[0]? arg[0][31] : 0;
+  if (res[0]!=0) res[0][31]=a21;
+  a21=arg[0]? arg[0][32] : 0;
+  if (res[0]!=0) res[0][32]=a21;
+  a21=arg[0]? arg[0][33] : 0;
+  if (res[0]!=0) res[0][33]=a21;
+  a21=arg[0]? arg[0][34] : 0;
+  if (res[0]!=0) res[0][34]=a21;
+  a21=arg[0]? arg[0][35] : 0;
+  if (res[0]!=0) res[0][35]=a21;
+  a21=arg[0]? arg[0][36] : 0;
+  if (res[0]!=0) res[0][36]=a21;
+  a21=arg[0]? arg[0][37] : 0;
+  if (res[0]!=0) res[0][37]=a21;
+  a21=arg[0]? arg[0][38] : 0;
+  if (res[0]!=0) res[0][38]=a21;
+  a21=arg[0]? arg[0][39] : 0;
+  if (res[0]!=0) res[0][39]=a21;
+  a21=arg[0]? arg[0][40] : 0;
+  if (res[0]!=0) res[0][40]=a21;
+  a21=arg[0]? arg[0][41] : 0;
+  if (res[0]!=0) res[0][41]=a21;
+  a21=arg[0]? arg[0][42] : 0;
+  if (res[0]!=0) res[0][42]=a21;
+  a21=arg[3]? arg[3][0] : 0;
+  a10=arg[2]? arg[2][70] : 0;
+  a10=(a10*a01);
+  a19=(a19-a15);
+  a19=(a19-a16);
+  a19=(a19+a13);
+  a16=arg[2]? arg[2][79] : 0;
+  a19=(a19/a16);
+  a10=(a10+a19);
+  a10=(a21*a10);
+  a15=(a15+a10);
+  if (res[0]!=0) res[0][43]=a15;
+  a15=arg[2]? arg[2][72] : 0;
+  a15=(a15*a02);
+  a17=(a17-a11);
+  a17=(a17-a12);
+  a17=(a17+a14);
+  a17=(a17/a16);
+  a15=(a15+a17);
+  a15=(a21*a15);
+  a11=(a11+a15);
+  if (res[0]!=0) res[0][44]=a11;
+  a11=casadi_sq(a23);
+  a22=casadi_sq(a22);
+  a11=(a11+a22);
+  a23=(a23/a11);
+  a23=(a23*a00);
+  a23=(a21*a23);
+  a04=(a04+a23);
+  if (res[0]!=0) res[0][45]=a04;
+  a04=arg[2]? arg[2][77] : 0;
+  a04=(a04*a05);
+  a24=(a24-a07);
+  a24=(a24-a20);
+  a24=(a24+a09);
+  a24=(a24/a16);
+  a04=(a04+a24);
+  a21=(a21*a04);
+  a07=(a07+a21);
+  if (res[0]!=0) res[0][46]=a07;
+  if (res[0]!=0) res[0][47]=a02;
+  a03=(a18-a03);
+  if (res[0]!=0) res[0][48]=a03;
+  if (res[0]!=0) res[0][49]=a13;
+  if (res[0]!=0) res[0][50]=a18;
+  a18=arg[0]? arg[0][51] : 0;
+  if (res[0]!=0) res[0][51]=a18;
+  a18=arg[0]? arg[0][52] : 0;
+  if (res[0]!=0) res[0][52]=a18;
+  a18=arg[0]? arg[0][53] : 0;
+  if (res[0]!=0) res[0][53]=a18;
+  a18=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a18;
+  a18=arg[0]? arg[0][55] : 0;
+  if (res[0]!=0) res[0][55]=a18;
+  a18=arg[0]? arg[0][56] : 0;
+  if (res[0]!=0) res[0][56]=a18;
+  a18=arg[0]? arg[0][57] : 0;
+  if (res[0]!=0) res[0][57]=a18;
+  a18=arg[0]? arg[0][58] : 0;
+  if (res[0]!=0) res[0][58]=a18;
+  a18=arg[0]? arg[0][59] : 0;
+  if (res[0]!=0) res[0][59]=a18;
+  a18=arg[0]? arg[0][60] : 0;
+  if (res[0]!=0) res[0][60]=a18;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_pid(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_pid_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_pid_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_pid_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_mbari_sample_pid_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_sample_pid_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_mbari_sample_pid_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_mbari_sample_pid_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_sample_pid_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "ref";
+    case 2: return "gains";
+    case 3: return "loop";
+    case 4: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_mbari_sample_pid_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_sampled";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_sample_pid_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s5;
+    case 2: return casadi_s10;
+    case 3: return casadi_s11;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_sample_pid_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_pid_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_mbari_sample_pid_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_mbari_sample_law:(i0,i1[61],i2[6],i3[81],i4[11],i5[77])->(o0[61]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
+    case 0:
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 1:
+    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 2:
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 3:
+    if (casadi_f6(arg+1, res, iw, w, 0)) return 1;
+    break;
+    default:
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    break;
+  }
+  return 0;
+}
+
+/* agdi_mbari_sample:(z[61],ref[6],gains[81],loop[11],p[77])->(z_sampled[61]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w1, *w3=w+271, *w6=w+277;
+  const casadi_real **arg1=arg+5, *wr0, *wr2, *wr4, *wr5;
+  /* #0: @0 = input[3][0] */
+  wr0 = arg[3] ? arg[3] : casadi_zeros;
+  /* #1: @1 = @0[10] */
+  w1 = wr0[10];
+  /* #2: @2 = input[0][0] */
+  wr2 = arg[0] ? arg[0] : casadi_zeros;
+  /* #3: @3 = input[1][0] */
+  casadi_copy(arg[1], 6, w3);
+  /* #4: @4 = input[2][0] */
+  wr4 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[4][0] */
+  wr5 = arg[4] ? arg[4] : casadi_zeros;
+  /* #6: @6 = agdi_mbari_sample_law(@1, @2, @3, @4, @0, @5) */
+  arg1[0]=(&w1);
+  arg1[1]=wr2;
+  arg1[2]=w3;
+  arg1[3]=wr4;
+  arg1[4]=wr0;
+  arg1[5]=wr5;
+  res1[0]=w6;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  /* #7: output[0][0] = @6 */
+  casadi_copy(w6, 61, res[0]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_sample(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_sample_checkout(void) {
@@ -10136,8 +12045,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_sample_sparsity_in(casadi_int 
   switch (i) {
     case 0: return casadi_s9;
     case 1: return casadi_s5;
-    case 2: return casadi_s0;
-    case 3: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s11;
     case 4: return casadi_s4;
     default: return 0;
   }
@@ -10151,23 +12060,23 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_sample_sparsity_out(casadi_int
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_sample_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 5;
-  if (sz_res) *sz_res = 1;
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
+  if (sz_w) *sz_w = 338;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_sample_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  if (sz_w) *sz_w = 338*sizeof(casadi_real);
   return 0;
 }
 
-/* agdi_mbari_advance:(z[38],t,dt,loop[10],env[7],p[77])->(z_next[38]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* agdi_mbari_advance:(z[61],t,dt,loop[11],env[7],p[77])->(z_next[61]) */
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12685,11 +14594,57 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][36]=a174;
   a174=arg[0]? arg[0][37] : 0;
   if (res[0]!=0) res[0][37]=a174;
+  a174=arg[0]? arg[0][38] : 0;
+  if (res[0]!=0) res[0][38]=a174;
+  a174=arg[0]? arg[0][39] : 0;
+  if (res[0]!=0) res[0][39]=a174;
+  a174=arg[0]? arg[0][40] : 0;
+  if (res[0]!=0) res[0][40]=a174;
+  a174=arg[0]? arg[0][41] : 0;
+  if (res[0]!=0) res[0][41]=a174;
+  a174=arg[0]? arg[0][42] : 0;
+  if (res[0]!=0) res[0][42]=a174;
+  a174=arg[0]? arg[0][43] : 0;
+  if (res[0]!=0) res[0][43]=a174;
+  a174=arg[0]? arg[0][44] : 0;
+  if (res[0]!=0) res[0][44]=a174;
+  a174=arg[0]? arg[0][45] : 0;
+  if (res[0]!=0) res[0][45]=a174;
+  a174=arg[0]? arg[0][46] : 0;
+  if (res[0]!=0) res[0][46]=a174;
+  a174=arg[0]? arg[0][47] : 0;
+  if (res[0]!=0) res[0][47]=a174;
+  a174=arg[0]? arg[0][48] : 0;
+  if (res[0]!=0) res[0][48]=a174;
+  a174=arg[0]? arg[0][49] : 0;
+  if (res[0]!=0) res[0][49]=a174;
+  a174=arg[0]? arg[0][50] : 0;
+  if (res[0]!=0) res[0][50]=a174;
+  a174=arg[0]? arg[0][51] : 0;
+  if (res[0]!=0) res[0][51]=a174;
+  a174=arg[0]? arg[0][52] : 0;
+  if (res[0]!=0) res[0][52]=a174;
+  a174=arg[0]? arg[0][53] : 0;
+  if (res[0]!=0) res[0][53]=a174;
+  a174=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a174;
+  a174=arg[0]? arg[0][55] : 0;
+  if (res[0]!=0) res[0][55]=a174;
+  a174=arg[0]? arg[0][56] : 0;
+  if (res[0]!=0) res[0][56]=a174;
+  a174=arg[0]? arg[0][57] : 0;
+  if (res[0]!=0) res[0][57]=a174;
+  a174=arg[0]? arg[0][58] : 0;
+  if (res[0]!=0) res[0][58]=a174;
+  a174=arg[0]? arg[0][59] : 0;
+  if (res[0]!=0) res[0][59]=a174;
+  a174=arg[0]? arg[0][60] : 0;
+  if (res[0]!=0) res[0][60]=a174;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_advance(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_advance_checkout(void) {
@@ -12739,8 +14694,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_advance_sparsity_in(casadi_int
     case 0: return casadi_s9;
     case 1: return casadi_s7;
     case 2: return casadi_s7;
-    case 3: return casadi_s10;
-    case 4: return casadi_s11;
+    case 3: return casadi_s11;
+    case 4: return casadi_s12;
     case 5: return casadi_s4;
     default: return 0;
   }
@@ -12769,19 +14724,19 @@ CASADI_SYMBOL_EXPORT int agdi_mbari_advance_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* f_false:(i0[38],i1[6],i2[41],i3[10],i4[77])->(o0[38]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* f_false:(i0[61],i1[6],i2[81],i3[11],i4[77])->(o0[61]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   const casadi_real *wr0;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: output[0][0] = @0 */
-  casadi_copy(wr0, 38, res[0]);
+  casadi_copy(wr0, 61, res[0]);
   return 0;
 }
 
-/* f_true:(i0[38],i1[6],i2[41],i3[10],i4[77])->(o0[38]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w1=w+271, *w5=w+277;
+/* f_true:(i0[61],i1[6],i2[81],i3[11],i4[77])->(o0[61]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w1=w+569, *w5=w+575;
   const casadi_real **arg1=arg+5, *wr0, *wr2, *wr3, *wr4;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12800,25 +14755,25 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[3]=wr3;
   arg1[4]=wr4;
   res1[0]=w5;
-  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @5 */
-  casadi_copy(w5, 38, res[0]);
+  casadi_copy(w5, 61, res[0]);
   return 0;
 }
 
-/* switch:(i0,i1[38],i2[6],i3[41],i4[10],i5[77])->(o0[38]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* switch:(i0,i1[61],i2[6],i3[81],i4[11],i5[77])->(o0[61]) */
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   if (arg[0] ? casadi_to_int(*arg[0]) : 0) {
-    if (casadi_f9(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f13(arg+1, res, iw, w, 0)) return 1;
   } else {
-    if (casadi_f8(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
   }
   return 0;
 }
 
-/* agdi_mbari_step:(z[38],t,sample,dt,ref[6],gains[41],loop[10],env[7],p_plant[77],p_ctrl[77])->(z_next[38]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w0, *w1=w+481, *w2=w+519, *w6=w+525, w7, *w8=w+563;
+/* agdi_mbari_step:(z[61],t,sample,dt,ref[6],gains[81],loop[11],env[7],p_plant[77],p_ctrl[77])->(z_next[61]) */
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w0, *w1=w+866, *w2=w+927, *w6=w+933, w7, *w8=w+994;
   const casadi_real **arg1=arg+10, *wr1, *wr3, *wr4, *wr5;
   /* #0: @0 = input[2][0] */
   w0 = arg[2] ? arg[2][0] : 0;
@@ -12840,7 +14795,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[4]=wr4;
   arg1[5]=wr5;
   res1[0]=w6;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
   /* #7: @0 = input[1][0] */
   w0 = arg[1] ? arg[1][0] : 0;
   /* #8: @7 = input[3][0] */
@@ -12857,14 +14812,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[4]=w8;
   arg1[5]=wr5;
   res1[0]=w1;
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #12: output[0][0] = @1 */
-  casadi_copy(w1, 38, res[0]);
+  casadi_copy(w1, 61, res[0]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_step_checkout(void) {
@@ -12920,9 +14875,9 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_step_sparsity_in(casadi_int i)
     case 2: return casadi_s7;
     case 3: return casadi_s7;
     case 4: return casadi_s5;
-    case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s11;
+    case 5: return casadi_s10;
+    case 6: return casadi_s11;
+    case 7: return casadi_s12;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
@@ -12937,24 +14892,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_step_sparsity_out(casadi_int i
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 26;
-  if (sz_res) *sz_res = 4;
+  if (sz_arg) *sz_arg = 37;
+  if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 570;
+  if (sz_w) *sz_w = 1001;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 26*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 37*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 570*sizeof(casadi_real);
+  if (sz_w) *sz_w = 1001*sizeof(casadi_real);
   return 0;
 }
 
-/* agdi_mbari_chunk:(z[38],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7],p_plant[77],p_ctrl[77])->(z_steps[38x256]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w00=w+700, w02, w04, w05, *w10=w+738, *w13=w+745;
+/* agdi_mbari_chunk:(z[61],t[1x256],sample[1x256],dt,ref[6x256],gains[81],loop[11],env[7],p_plant[77],p_ctrl[77])->(z_steps[61x256]) */
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w00=w+1172, w02, w04, w05, *w10=w+1233, *w13=w+1240;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr03, *wr06, *wr07, *wr08, *wr09, *wr11, *wr12;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -12994,9 +14949,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #14: output[0][0] = @13 */
-  casadi_copy(w13, 38, res[0]);
+  casadi_copy(w13, 61, res[0]);
   /* #15: @2 = @1[1] */
   w02 = wr01[1];
   /* #16: @4 = @3[1] */
@@ -13015,9 +14970,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #19: output[0][1] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+38);
+  if (res[0]) casadi_copy(w00, 61, res[0]+61);
   /* #20: @2 = @1[2] */
   w02 = wr01[2];
   /* #21: @4 = @3[2] */
@@ -13036,9 +14991,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #24: output[0][2] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+76);
+  if (res[0]) casadi_copy(w13, 61, res[0]+122);
   /* #25: @2 = @1[3] */
   w02 = wr01[3];
   /* #26: @4 = @3[3] */
@@ -13057,9 +15012,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #29: output[0][3] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+114);
+  if (res[0]) casadi_copy(w00, 61, res[0]+183);
   /* #30: @2 = @1[4] */
   w02 = wr01[4];
   /* #31: @4 = @3[4] */
@@ -13078,9 +15033,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][4] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+152);
+  if (res[0]) casadi_copy(w13, 61, res[0]+244);
   /* #35: @2 = @1[5] */
   w02 = wr01[5];
   /* #36: @4 = @3[5] */
@@ -13099,9 +15054,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #39: output[0][5] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+190);
+  if (res[0]) casadi_copy(w00, 61, res[0]+305);
   /* #40: @2 = @1[6] */
   w02 = wr01[6];
   /* #41: @4 = @3[6] */
@@ -13120,9 +15075,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #44: output[0][6] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+228);
+  if (res[0]) casadi_copy(w13, 61, res[0]+366);
   /* #45: @2 = @1[7] */
   w02 = wr01[7];
   /* #46: @4 = @3[7] */
@@ -13141,9 +15096,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #49: output[0][7] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+266);
+  if (res[0]) casadi_copy(w00, 61, res[0]+427);
   /* #50: @2 = @1[8] */
   w02 = wr01[8];
   /* #51: @4 = @3[8] */
@@ -13162,9 +15117,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #54: output[0][8] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+304);
+  if (res[0]) casadi_copy(w13, 61, res[0]+488);
   /* #55: @2 = @1[9] */
   w02 = wr01[9];
   /* #56: @4 = @3[9] */
@@ -13183,9 +15138,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #59: output[0][9] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+342);
+  if (res[0]) casadi_copy(w00, 61, res[0]+549);
   /* #60: @2 = @1[10] */
   w02 = wr01[10];
   /* #61: @4 = @3[10] */
@@ -13204,9 +15159,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][10] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+380);
+  if (res[0]) casadi_copy(w13, 61, res[0]+610);
   /* #65: @2 = @1[11] */
   w02 = wr01[11];
   /* #66: @4 = @3[11] */
@@ -13225,9 +15180,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #69: output[0][11] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+418);
+  if (res[0]) casadi_copy(w00, 61, res[0]+671);
   /* #70: @2 = @1[12] */
   w02 = wr01[12];
   /* #71: @4 = @3[12] */
@@ -13246,9 +15201,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #74: output[0][12] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+456);
+  if (res[0]) casadi_copy(w13, 61, res[0]+732);
   /* #75: @2 = @1[13] */
   w02 = wr01[13];
   /* #76: @4 = @3[13] */
@@ -13267,9 +15222,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #79: output[0][13] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+494);
+  if (res[0]) casadi_copy(w00, 61, res[0]+793);
   /* #80: @2 = @1[14] */
   w02 = wr01[14];
   /* #81: @4 = @3[14] */
@@ -13288,9 +15243,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][14] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+532);
+  if (res[0]) casadi_copy(w13, 61, res[0]+854);
   /* #85: @2 = @1[15] */
   w02 = wr01[15];
   /* #86: @4 = @3[15] */
@@ -13309,9 +15264,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #89: output[0][15] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+570);
+  if (res[0]) casadi_copy(w00, 61, res[0]+915);
   /* #90: @2 = @1[16] */
   w02 = wr01[16];
   /* #91: @4 = @3[16] */
@@ -13330,9 +15285,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #94: output[0][16] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+608);
+  if (res[0]) casadi_copy(w13, 61, res[0]+976);
   /* #95: @2 = @1[17] */
   w02 = wr01[17];
   /* #96: @4 = @3[17] */
@@ -13351,9 +15306,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #99: output[0][17] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+646);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1037);
   /* #100: @2 = @1[18] */
   w02 = wr01[18];
   /* #101: @4 = @3[18] */
@@ -13372,9 +15327,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #104: output[0][18] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+684);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1098);
   /* #105: @2 = @1[19] */
   w02 = wr01[19];
   /* #106: @4 = @3[19] */
@@ -13393,9 +15348,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #109: output[0][19] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+722);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1159);
   /* #110: @2 = @1[20] */
   w02 = wr01[20];
   /* #111: @4 = @3[20] */
@@ -13414,9 +15369,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][20] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+760);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1220);
   /* #115: @2 = @1[21] */
   w02 = wr01[21];
   /* #116: @4 = @3[21] */
@@ -13435,9 +15390,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #119: output[0][21] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+798);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1281);
   /* #120: @2 = @1[22] */
   w02 = wr01[22];
   /* #121: @4 = @3[22] */
@@ -13456,9 +15411,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #124: output[0][22] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+836);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1342);
   /* #125: @2 = @1[23] */
   w02 = wr01[23];
   /* #126: @4 = @3[23] */
@@ -13477,9 +15432,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #129: output[0][23] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+874);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1403);
   /* #130: @2 = @1[24] */
   w02 = wr01[24];
   /* #131: @4 = @3[24] */
@@ -13498,9 +15453,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #134: output[0][24] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+912);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1464);
   /* #135: @2 = @1[25] */
   w02 = wr01[25];
   /* #136: @4 = @3[25] */
@@ -13519,9 +15474,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #139: output[0][25] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+950);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1525);
   /* #140: @2 = @1[26] */
   w02 = wr01[26];
   /* #141: @4 = @3[26] */
@@ -13540,9 +15495,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #144: output[0][26] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+988);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1586);
   /* #145: @2 = @1[27] */
   w02 = wr01[27];
   /* #146: @4 = @3[27] */
@@ -13561,9 +15516,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #149: output[0][27] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1026);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1647);
   /* #150: @2 = @1[28] */
   w02 = wr01[28];
   /* #151: @4 = @3[28] */
@@ -13582,9 +15537,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #154: output[0][28] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1064);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1708);
   /* #155: @2 = @1[29] */
   w02 = wr01[29];
   /* #156: @4 = @3[29] */
@@ -13603,9 +15558,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #159: output[0][29] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1102);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1769);
   /* #160: @2 = @1[30] */
   w02 = wr01[30];
   /* #161: @4 = @3[30] */
@@ -13624,9 +15579,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #164: output[0][30] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1140);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1830);
   /* #165: @2 = @1[31] */
   w02 = wr01[31];
   /* #166: @4 = @3[31] */
@@ -13645,9 +15600,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #169: output[0][31] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1178);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1891);
   /* #170: @2 = @1[32] */
   w02 = wr01[32];
   /* #171: @4 = @3[32] */
@@ -13666,9 +15621,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #174: output[0][32] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1216);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1952);
   /* #175: @2 = @1[33] */
   w02 = wr01[33];
   /* #176: @4 = @3[33] */
@@ -13687,9 +15642,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #179: output[0][33] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1254);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2013);
   /* #180: @2 = @1[34] */
   w02 = wr01[34];
   /* #181: @4 = @3[34] */
@@ -13708,9 +15663,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #184: output[0][34] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1292);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2074);
   /* #185: @2 = @1[35] */
   w02 = wr01[35];
   /* #186: @4 = @3[35] */
@@ -13729,9 +15684,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #189: output[0][35] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1330);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2135);
   /* #190: @2 = @1[36] */
   w02 = wr01[36];
   /* #191: @4 = @3[36] */
@@ -13750,9 +15705,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #194: output[0][36] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1368);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2196);
   /* #195: @2 = @1[37] */
   w02 = wr01[37];
   /* #196: @4 = @3[37] */
@@ -13771,9 +15726,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #199: output[0][37] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1406);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2257);
   /* #200: @2 = @1[38] */
   w02 = wr01[38];
   /* #201: @4 = @3[38] */
@@ -13792,9 +15747,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #204: output[0][38] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1444);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2318);
   /* #205: @2 = @1[39] */
   w02 = wr01[39];
   /* #206: @4 = @3[39] */
@@ -13813,9 +15768,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #209: output[0][39] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1482);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2379);
   /* #210: @2 = @1[40] */
   w02 = wr01[40];
   /* #211: @4 = @3[40] */
@@ -13834,9 +15789,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #214: output[0][40] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1520);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2440);
   /* #215: @2 = @1[41] */
   w02 = wr01[41];
   /* #216: @4 = @3[41] */
@@ -13855,9 +15810,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #219: output[0][41] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1558);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2501);
   /* #220: @2 = @1[42] */
   w02 = wr01[42];
   /* #221: @4 = @3[42] */
@@ -13876,9 +15831,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #224: output[0][42] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1596);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2562);
   /* #225: @2 = @1[43] */
   w02 = wr01[43];
   /* #226: @4 = @3[43] */
@@ -13897,9 +15852,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #229: output[0][43] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1634);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2623);
   /* #230: @2 = @1[44] */
   w02 = wr01[44];
   /* #231: @4 = @3[44] */
@@ -13918,9 +15873,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #234: output[0][44] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1672);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2684);
   /* #235: @2 = @1[45] */
   w02 = wr01[45];
   /* #236: @4 = @3[45] */
@@ -13939,9 +15894,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #239: output[0][45] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1710);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2745);
   /* #240: @2 = @1[46] */
   w02 = wr01[46];
   /* #241: @4 = @3[46] */
@@ -13960,9 +15915,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #244: output[0][46] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1748);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2806);
   /* #245: @2 = @1[47] */
   w02 = wr01[47];
   /* #246: @4 = @3[47] */
@@ -13981,9 +15936,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #249: output[0][47] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1786);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2867);
   /* #250: @2 = @1[48] */
   w02 = wr01[48];
   /* #251: @4 = @3[48] */
@@ -14002,9 +15957,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #254: output[0][48] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1824);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2928);
   /* #255: @2 = @1[49] */
   w02 = wr01[49];
   /* #256: @4 = @3[49] */
@@ -14023,9 +15978,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #259: output[0][49] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1862);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2989);
   /* #260: @2 = @1[50] */
   w02 = wr01[50];
   /* #261: @4 = @3[50] */
@@ -14044,9 +15999,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #264: output[0][50] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1900);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3050);
   /* #265: @2 = @1[51] */
   w02 = wr01[51];
   /* #266: @4 = @3[51] */
@@ -14065,9 +16020,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #269: output[0][51] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1938);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3111);
   /* #270: @2 = @1[52] */
   w02 = wr01[52];
   /* #271: @4 = @3[52] */
@@ -14086,9 +16041,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #274: output[0][52] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1976);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3172);
   /* #275: @2 = @1[53] */
   w02 = wr01[53];
   /* #276: @4 = @3[53] */
@@ -14107,9 +16062,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #279: output[0][53] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2014);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3233);
   /* #280: @2 = @1[54] */
   w02 = wr01[54];
   /* #281: @4 = @3[54] */
@@ -14128,9 +16083,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #284: output[0][54] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2052);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3294);
   /* #285: @2 = @1[55] */
   w02 = wr01[55];
   /* #286: @4 = @3[55] */
@@ -14149,9 +16104,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #289: output[0][55] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2090);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3355);
   /* #290: @2 = @1[56] */
   w02 = wr01[56];
   /* #291: @4 = @3[56] */
@@ -14170,9 +16125,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #294: output[0][56] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2128);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3416);
   /* #295: @2 = @1[57] */
   w02 = wr01[57];
   /* #296: @4 = @3[57] */
@@ -14191,9 +16146,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #299: output[0][57] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2166);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3477);
   /* #300: @2 = @1[58] */
   w02 = wr01[58];
   /* #301: @4 = @3[58] */
@@ -14212,9 +16167,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #304: output[0][58] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2204);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3538);
   /* #305: @2 = @1[59] */
   w02 = wr01[59];
   /* #306: @4 = @3[59] */
@@ -14233,9 +16188,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #309: output[0][59] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2242);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3599);
   /* #310: @2 = @1[60] */
   w02 = wr01[60];
   /* #311: @4 = @3[60] */
@@ -14254,9 +16209,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #314: output[0][60] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2280);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3660);
   /* #315: @2 = @1[61] */
   w02 = wr01[61];
   /* #316: @4 = @3[61] */
@@ -14275,9 +16230,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #319: output[0][61] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2318);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3721);
   /* #320: @2 = @1[62] */
   w02 = wr01[62];
   /* #321: @4 = @3[62] */
@@ -14296,9 +16251,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #324: output[0][62] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2356);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3782);
   /* #325: @2 = @1[63] */
   w02 = wr01[63];
   /* #326: @4 = @3[63] */
@@ -14317,9 +16272,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #329: output[0][63] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2394);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3843);
   /* #330: @2 = @1[64] */
   w02 = wr01[64];
   /* #331: @4 = @3[64] */
@@ -14338,9 +16293,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #334: output[0][64] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2432);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3904);
   /* #335: @2 = @1[65] */
   w02 = wr01[65];
   /* #336: @4 = @3[65] */
@@ -14359,9 +16314,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #339: output[0][65] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2470);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3965);
   /* #340: @2 = @1[66] */
   w02 = wr01[66];
   /* #341: @4 = @3[66] */
@@ -14380,9 +16335,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #344: output[0][66] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2508);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4026);
   /* #345: @2 = @1[67] */
   w02 = wr01[67];
   /* #346: @4 = @3[67] */
@@ -14401,9 +16356,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #349: output[0][67] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2546);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4087);
   /* #350: @2 = @1[68] */
   w02 = wr01[68];
   /* #351: @4 = @3[68] */
@@ -14422,9 +16377,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #354: output[0][68] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2584);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4148);
   /* #355: @2 = @1[69] */
   w02 = wr01[69];
   /* #356: @4 = @3[69] */
@@ -14443,9 +16398,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #359: output[0][69] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2622);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4209);
   /* #360: @2 = @1[70] */
   w02 = wr01[70];
   /* #361: @4 = @3[70] */
@@ -14464,9 +16419,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #364: output[0][70] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2660);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4270);
   /* #365: @2 = @1[71] */
   w02 = wr01[71];
   /* #366: @4 = @3[71] */
@@ -14485,9 +16440,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #369: output[0][71] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2698);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4331);
   /* #370: @2 = @1[72] */
   w02 = wr01[72];
   /* #371: @4 = @3[72] */
@@ -14506,9 +16461,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #374: output[0][72] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2736);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4392);
   /* #375: @2 = @1[73] */
   w02 = wr01[73];
   /* #376: @4 = @3[73] */
@@ -14527,9 +16482,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #379: output[0][73] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2774);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4453);
   /* #380: @2 = @1[74] */
   w02 = wr01[74];
   /* #381: @4 = @3[74] */
@@ -14548,9 +16503,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #384: output[0][74] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2812);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4514);
   /* #385: @2 = @1[75] */
   w02 = wr01[75];
   /* #386: @4 = @3[75] */
@@ -14569,9 +16524,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #389: output[0][75] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2850);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4575);
   /* #390: @2 = @1[76] */
   w02 = wr01[76];
   /* #391: @4 = @3[76] */
@@ -14590,9 +16545,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #394: output[0][76] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2888);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4636);
   /* #395: @2 = @1[77] */
   w02 = wr01[77];
   /* #396: @4 = @3[77] */
@@ -14611,9 +16566,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #399: output[0][77] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2926);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4697);
   /* #400: @2 = @1[78] */
   w02 = wr01[78];
   /* #401: @4 = @3[78] */
@@ -14632,9 +16587,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #404: output[0][78] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2964);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4758);
   /* #405: @2 = @1[79] */
   w02 = wr01[79];
   /* #406: @4 = @3[79] */
@@ -14653,9 +16608,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #409: output[0][79] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3002);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4819);
   /* #410: @2 = @1[80] */
   w02 = wr01[80];
   /* #411: @4 = @3[80] */
@@ -14674,9 +16629,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #414: output[0][80] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3040);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4880);
   /* #415: @2 = @1[81] */
   w02 = wr01[81];
   /* #416: @4 = @3[81] */
@@ -14695,9 +16650,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #419: output[0][81] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3078);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4941);
   /* #420: @2 = @1[82] */
   w02 = wr01[82];
   /* #421: @4 = @3[82] */
@@ -14716,9 +16671,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #424: output[0][82] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3116);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5002);
   /* #425: @2 = @1[83] */
   w02 = wr01[83];
   /* #426: @4 = @3[83] */
@@ -14737,9 +16692,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #429: output[0][83] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3154);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5063);
   /* #430: @2 = @1[84] */
   w02 = wr01[84];
   /* #431: @4 = @3[84] */
@@ -14758,9 +16713,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #434: output[0][84] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3192);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5124);
   /* #435: @2 = @1[85] */
   w02 = wr01[85];
   /* #436: @4 = @3[85] */
@@ -14779,9 +16734,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #439: output[0][85] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3230);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5185);
   /* #440: @2 = @1[86] */
   w02 = wr01[86];
   /* #441: @4 = @3[86] */
@@ -14800,9 +16755,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #444: output[0][86] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3268);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5246);
   /* #445: @2 = @1[87] */
   w02 = wr01[87];
   /* #446: @4 = @3[87] */
@@ -14821,9 +16776,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #449: output[0][87] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3306);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5307);
   /* #450: @2 = @1[88] */
   w02 = wr01[88];
   /* #451: @4 = @3[88] */
@@ -14842,9 +16797,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #454: output[0][88] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3344);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5368);
   /* #455: @2 = @1[89] */
   w02 = wr01[89];
   /* #456: @4 = @3[89] */
@@ -14863,9 +16818,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #459: output[0][89] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3382);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5429);
   /* #460: @2 = @1[90] */
   w02 = wr01[90];
   /* #461: @4 = @3[90] */
@@ -14884,9 +16839,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #464: output[0][90] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3420);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5490);
   /* #465: @2 = @1[91] */
   w02 = wr01[91];
   /* #466: @4 = @3[91] */
@@ -14905,9 +16860,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #469: output[0][91] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3458);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5551);
   /* #470: @2 = @1[92] */
   w02 = wr01[92];
   /* #471: @4 = @3[92] */
@@ -14926,9 +16881,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #474: output[0][92] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3496);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5612);
   /* #475: @2 = @1[93] */
   w02 = wr01[93];
   /* #476: @4 = @3[93] */
@@ -14947,9 +16902,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #479: output[0][93] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3534);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5673);
   /* #480: @2 = @1[94] */
   w02 = wr01[94];
   /* #481: @4 = @3[94] */
@@ -14968,9 +16923,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #484: output[0][94] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3572);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5734);
   /* #485: @2 = @1[95] */
   w02 = wr01[95];
   /* #486: @4 = @3[95] */
@@ -14989,9 +16944,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #489: output[0][95] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3610);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5795);
   /* #490: @2 = @1[96] */
   w02 = wr01[96];
   /* #491: @4 = @3[96] */
@@ -15010,9 +16965,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #494: output[0][96] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3648);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5856);
   /* #495: @2 = @1[97] */
   w02 = wr01[97];
   /* #496: @4 = @3[97] */
@@ -15031,9 +16986,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #499: output[0][97] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3686);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5917);
   /* #500: @2 = @1[98] */
   w02 = wr01[98];
   /* #501: @4 = @3[98] */
@@ -15052,9 +17007,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #504: output[0][98] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3724);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5978);
   /* #505: @2 = @1[99] */
   w02 = wr01[99];
   /* #506: @4 = @3[99] */
@@ -15073,9 +17028,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #509: output[0][99] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3762);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6039);
   /* #510: @2 = @1[100] */
   w02 = wr01[100];
   /* #511: @4 = @3[100] */
@@ -15094,9 +17049,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #514: output[0][100] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3800);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6100);
   /* #515: @2 = @1[101] */
   w02 = wr01[101];
   /* #516: @4 = @3[101] */
@@ -15115,9 +17070,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #519: output[0][101] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3838);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6161);
   /* #520: @2 = @1[102] */
   w02 = wr01[102];
   /* #521: @4 = @3[102] */
@@ -15136,9 +17091,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #524: output[0][102] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3876);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6222);
   /* #525: @2 = @1[103] */
   w02 = wr01[103];
   /* #526: @4 = @3[103] */
@@ -15157,9 +17112,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #529: output[0][103] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3914);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6283);
   /* #530: @2 = @1[104] */
   w02 = wr01[104];
   /* #531: @4 = @3[104] */
@@ -15178,9 +17133,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #534: output[0][104] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3952);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6344);
   /* #535: @2 = @1[105] */
   w02 = wr01[105];
   /* #536: @4 = @3[105] */
@@ -15199,9 +17154,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #539: output[0][105] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3990);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6405);
   /* #540: @2 = @1[106] */
   w02 = wr01[106];
   /* #541: @4 = @3[106] */
@@ -15220,9 +17175,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #544: output[0][106] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4028);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6466);
   /* #545: @2 = @1[107] */
   w02 = wr01[107];
   /* #546: @4 = @3[107] */
@@ -15241,9 +17196,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #549: output[0][107] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4066);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6527);
   /* #550: @2 = @1[108] */
   w02 = wr01[108];
   /* #551: @4 = @3[108] */
@@ -15262,9 +17217,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #554: output[0][108] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4104);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6588);
   /* #555: @2 = @1[109] */
   w02 = wr01[109];
   /* #556: @4 = @3[109] */
@@ -15283,9 +17238,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #559: output[0][109] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4142);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6649);
   /* #560: @2 = @1[110] */
   w02 = wr01[110];
   /* #561: @4 = @3[110] */
@@ -15304,9 +17259,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #564: output[0][110] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4180);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6710);
   /* #565: @2 = @1[111] */
   w02 = wr01[111];
   /* #566: @4 = @3[111] */
@@ -15325,9 +17280,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #569: output[0][111] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4218);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6771);
   /* #570: @2 = @1[112] */
   w02 = wr01[112];
   /* #571: @4 = @3[112] */
@@ -15346,9 +17301,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #574: output[0][112] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4256);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6832);
   /* #575: @2 = @1[113] */
   w02 = wr01[113];
   /* #576: @4 = @3[113] */
@@ -15367,9 +17322,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #579: output[0][113] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4294);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6893);
   /* #580: @2 = @1[114] */
   w02 = wr01[114];
   /* #581: @4 = @3[114] */
@@ -15388,9 +17343,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #584: output[0][114] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4332);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6954);
   /* #585: @2 = @1[115] */
   w02 = wr01[115];
   /* #586: @4 = @3[115] */
@@ -15409,9 +17364,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #589: output[0][115] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4370);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7015);
   /* #590: @2 = @1[116] */
   w02 = wr01[116];
   /* #591: @4 = @3[116] */
@@ -15430,9 +17385,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #594: output[0][116] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4408);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7076);
   /* #595: @2 = @1[117] */
   w02 = wr01[117];
   /* #596: @4 = @3[117] */
@@ -15451,9 +17406,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #599: output[0][117] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4446);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7137);
   /* #600: @2 = @1[118] */
   w02 = wr01[118];
   /* #601: @4 = @3[118] */
@@ -15472,9 +17427,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #604: output[0][118] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4484);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7198);
   /* #605: @2 = @1[119] */
   w02 = wr01[119];
   /* #606: @4 = @3[119] */
@@ -15493,9 +17448,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #609: output[0][119] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4522);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7259);
   /* #610: @2 = @1[120] */
   w02 = wr01[120];
   /* #611: @4 = @3[120] */
@@ -15514,9 +17469,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #614: output[0][120] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4560);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7320);
   /* #615: @2 = @1[121] */
   w02 = wr01[121];
   /* #616: @4 = @3[121] */
@@ -15535,9 +17490,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #619: output[0][121] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4598);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7381);
   /* #620: @2 = @1[122] */
   w02 = wr01[122];
   /* #621: @4 = @3[122] */
@@ -15556,9 +17511,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #624: output[0][122] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4636);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7442);
   /* #625: @2 = @1[123] */
   w02 = wr01[123];
   /* #626: @4 = @3[123] */
@@ -15577,9 +17532,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #629: output[0][123] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4674);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7503);
   /* #630: @2 = @1[124] */
   w02 = wr01[124];
   /* #631: @4 = @3[124] */
@@ -15598,9 +17553,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #634: output[0][124] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4712);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7564);
   /* #635: @2 = @1[125] */
   w02 = wr01[125];
   /* #636: @4 = @3[125] */
@@ -15619,9 +17574,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #639: output[0][125] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4750);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7625);
   /* #640: @2 = @1[126] */
   w02 = wr01[126];
   /* #641: @4 = @3[126] */
@@ -15640,9 +17595,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #644: output[0][126] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4788);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7686);
   /* #645: @2 = @1[127] */
   w02 = wr01[127];
   /* #646: @4 = @3[127] */
@@ -15661,9 +17616,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #649: output[0][127] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4826);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7747);
   /* #650: @2 = @1[128] */
   w02 = wr01[128];
   /* #651: @4 = @3[128] */
@@ -15682,9 +17637,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #654: output[0][128] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4864);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7808);
   /* #655: @2 = @1[129] */
   w02 = wr01[129];
   /* #656: @4 = @3[129] */
@@ -15703,9 +17658,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #659: output[0][129] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4902);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7869);
   /* #660: @2 = @1[130] */
   w02 = wr01[130];
   /* #661: @4 = @3[130] */
@@ -15724,9 +17679,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #664: output[0][130] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4940);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7930);
   /* #665: @2 = @1[131] */
   w02 = wr01[131];
   /* #666: @4 = @3[131] */
@@ -15745,9 +17700,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #669: output[0][131] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4978);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7991);
   /* #670: @2 = @1[132] */
   w02 = wr01[132];
   /* #671: @4 = @3[132] */
@@ -15766,9 +17721,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #674: output[0][132] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5016);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8052);
   /* #675: @2 = @1[133] */
   w02 = wr01[133];
   /* #676: @4 = @3[133] */
@@ -15787,9 +17742,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #679: output[0][133] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5054);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8113);
   /* #680: @2 = @1[134] */
   w02 = wr01[134];
   /* #681: @4 = @3[134] */
@@ -15808,9 +17763,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #684: output[0][134] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5092);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8174);
   /* #685: @2 = @1[135] */
   w02 = wr01[135];
   /* #686: @4 = @3[135] */
@@ -15829,9 +17784,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #689: output[0][135] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5130);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8235);
   /* #690: @2 = @1[136] */
   w02 = wr01[136];
   /* #691: @4 = @3[136] */
@@ -15850,9 +17805,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #694: output[0][136] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5168);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8296);
   /* #695: @2 = @1[137] */
   w02 = wr01[137];
   /* #696: @4 = @3[137] */
@@ -15871,9 +17826,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #699: output[0][137] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5206);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8357);
   /* #700: @2 = @1[138] */
   w02 = wr01[138];
   /* #701: @4 = @3[138] */
@@ -15892,9 +17847,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #704: output[0][138] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5244);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8418);
   /* #705: @2 = @1[139] */
   w02 = wr01[139];
   /* #706: @4 = @3[139] */
@@ -15913,9 +17868,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #709: output[0][139] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5282);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8479);
   /* #710: @2 = @1[140] */
   w02 = wr01[140];
   /* #711: @4 = @3[140] */
@@ -15934,9 +17889,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #714: output[0][140] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5320);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8540);
   /* #715: @2 = @1[141] */
   w02 = wr01[141];
   /* #716: @4 = @3[141] */
@@ -15955,9 +17910,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #719: output[0][141] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5358);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8601);
   /* #720: @2 = @1[142] */
   w02 = wr01[142];
   /* #721: @4 = @3[142] */
@@ -15976,9 +17931,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #724: output[0][142] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5396);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8662);
   /* #725: @2 = @1[143] */
   w02 = wr01[143];
   /* #726: @4 = @3[143] */
@@ -15997,9 +17952,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #729: output[0][143] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5434);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8723);
   /* #730: @2 = @1[144] */
   w02 = wr01[144];
   /* #731: @4 = @3[144] */
@@ -16018,9 +17973,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #734: output[0][144] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5472);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8784);
   /* #735: @2 = @1[145] */
   w02 = wr01[145];
   /* #736: @4 = @3[145] */
@@ -16039,9 +17994,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #739: output[0][145] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5510);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8845);
   /* #740: @2 = @1[146] */
   w02 = wr01[146];
   /* #741: @4 = @3[146] */
@@ -16060,9 +18015,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #744: output[0][146] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5548);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8906);
   /* #745: @2 = @1[147] */
   w02 = wr01[147];
   /* #746: @4 = @3[147] */
@@ -16081,9 +18036,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #749: output[0][147] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5586);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8967);
   /* #750: @2 = @1[148] */
   w02 = wr01[148];
   /* #751: @4 = @3[148] */
@@ -16102,9 +18057,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #754: output[0][148] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5624);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9028);
   /* #755: @2 = @1[149] */
   w02 = wr01[149];
   /* #756: @4 = @3[149] */
@@ -16123,9 +18078,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #759: output[0][149] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5662);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9089);
   /* #760: @2 = @1[150] */
   w02 = wr01[150];
   /* #761: @4 = @3[150] */
@@ -16144,9 +18099,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #764: output[0][150] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5700);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9150);
   /* #765: @2 = @1[151] */
   w02 = wr01[151];
   /* #766: @4 = @3[151] */
@@ -16165,9 +18120,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #769: output[0][151] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5738);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9211);
   /* #770: @2 = @1[152] */
   w02 = wr01[152];
   /* #771: @4 = @3[152] */
@@ -16186,9 +18141,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #774: output[0][152] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5776);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9272);
   /* #775: @2 = @1[153] */
   w02 = wr01[153];
   /* #776: @4 = @3[153] */
@@ -16207,9 +18162,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #779: output[0][153] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5814);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9333);
   /* #780: @2 = @1[154] */
   w02 = wr01[154];
   /* #781: @4 = @3[154] */
@@ -16228,9 +18183,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #784: output[0][154] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5852);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9394);
   /* #785: @2 = @1[155] */
   w02 = wr01[155];
   /* #786: @4 = @3[155] */
@@ -16249,9 +18204,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #789: output[0][155] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5890);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9455);
   /* #790: @2 = @1[156] */
   w02 = wr01[156];
   /* #791: @4 = @3[156] */
@@ -16270,9 +18225,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #794: output[0][156] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5928);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9516);
   /* #795: @2 = @1[157] */
   w02 = wr01[157];
   /* #796: @4 = @3[157] */
@@ -16291,9 +18246,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #799: output[0][157] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5966);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9577);
   /* #800: @2 = @1[158] */
   w02 = wr01[158];
   /* #801: @4 = @3[158] */
@@ -16312,9 +18267,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #804: output[0][158] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6004);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9638);
   /* #805: @2 = @1[159] */
   w02 = wr01[159];
   /* #806: @4 = @3[159] */
@@ -16333,9 +18288,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #809: output[0][159] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6042);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9699);
   /* #810: @2 = @1[160] */
   w02 = wr01[160];
   /* #811: @4 = @3[160] */
@@ -16354,9 +18309,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #814: output[0][160] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6080);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9760);
   /* #815: @2 = @1[161] */
   w02 = wr01[161];
   /* #816: @4 = @3[161] */
@@ -16375,9 +18330,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #819: output[0][161] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6118);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9821);
   /* #820: @2 = @1[162] */
   w02 = wr01[162];
   /* #821: @4 = @3[162] */
@@ -16396,9 +18351,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #824: output[0][162] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6156);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9882);
   /* #825: @2 = @1[163] */
   w02 = wr01[163];
   /* #826: @4 = @3[163] */
@@ -16417,9 +18372,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #829: output[0][163] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6194);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9943);
   /* #830: @2 = @1[164] */
   w02 = wr01[164];
   /* #831: @4 = @3[164] */
@@ -16438,9 +18393,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #834: output[0][164] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6232);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10004);
   /* #835: @2 = @1[165] */
   w02 = wr01[165];
   /* #836: @4 = @3[165] */
@@ -16459,9 +18414,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #839: output[0][165] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6270);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10065);
   /* #840: @2 = @1[166] */
   w02 = wr01[166];
   /* #841: @4 = @3[166] */
@@ -16480,9 +18435,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #844: output[0][166] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6308);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10126);
   /* #845: @2 = @1[167] */
   w02 = wr01[167];
   /* #846: @4 = @3[167] */
@@ -16501,9 +18456,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #849: output[0][167] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6346);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10187);
   /* #850: @2 = @1[168] */
   w02 = wr01[168];
   /* #851: @4 = @3[168] */
@@ -16522,9 +18477,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #854: output[0][168] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6384);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10248);
   /* #855: @2 = @1[169] */
   w02 = wr01[169];
   /* #856: @4 = @3[169] */
@@ -16543,9 +18498,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #859: output[0][169] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6422);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10309);
   /* #860: @2 = @1[170] */
   w02 = wr01[170];
   /* #861: @4 = @3[170] */
@@ -16564,9 +18519,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #864: output[0][170] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6460);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10370);
   /* #865: @2 = @1[171] */
   w02 = wr01[171];
   /* #866: @4 = @3[171] */
@@ -16585,9 +18540,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #869: output[0][171] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6498);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10431);
   /* #870: @2 = @1[172] */
   w02 = wr01[172];
   /* #871: @4 = @3[172] */
@@ -16606,9 +18561,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #874: output[0][172] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6536);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10492);
   /* #875: @2 = @1[173] */
   w02 = wr01[173];
   /* #876: @4 = @3[173] */
@@ -16627,9 +18582,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #879: output[0][173] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6574);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10553);
   /* #880: @2 = @1[174] */
   w02 = wr01[174];
   /* #881: @4 = @3[174] */
@@ -16648,9 +18603,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #884: output[0][174] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6612);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10614);
   /* #885: @2 = @1[175] */
   w02 = wr01[175];
   /* #886: @4 = @3[175] */
@@ -16669,9 +18624,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #889: output[0][175] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6650);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10675);
   /* #890: @2 = @1[176] */
   w02 = wr01[176];
   /* #891: @4 = @3[176] */
@@ -16690,9 +18645,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #894: output[0][176] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6688);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10736);
   /* #895: @2 = @1[177] */
   w02 = wr01[177];
   /* #896: @4 = @3[177] */
@@ -16711,9 +18666,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #899: output[0][177] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6726);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10797);
   /* #900: @2 = @1[178] */
   w02 = wr01[178];
   /* #901: @4 = @3[178] */
@@ -16732,9 +18687,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #904: output[0][178] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6764);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10858);
   /* #905: @2 = @1[179] */
   w02 = wr01[179];
   /* #906: @4 = @3[179] */
@@ -16753,9 +18708,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #909: output[0][179] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6802);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10919);
   /* #910: @2 = @1[180] */
   w02 = wr01[180];
   /* #911: @4 = @3[180] */
@@ -16774,9 +18729,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #914: output[0][180] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6840);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10980);
   /* #915: @2 = @1[181] */
   w02 = wr01[181];
   /* #916: @4 = @3[181] */
@@ -16795,9 +18750,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #919: output[0][181] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6878);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11041);
   /* #920: @2 = @1[182] */
   w02 = wr01[182];
   /* #921: @4 = @3[182] */
@@ -16816,9 +18771,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #924: output[0][182] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6916);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11102);
   /* #925: @2 = @1[183] */
   w02 = wr01[183];
   /* #926: @4 = @3[183] */
@@ -16837,9 +18792,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #929: output[0][183] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6954);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11163);
   /* #930: @2 = @1[184] */
   w02 = wr01[184];
   /* #931: @4 = @3[184] */
@@ -16858,9 +18813,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #934: output[0][184] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6992);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11224);
   /* #935: @2 = @1[185] */
   w02 = wr01[185];
   /* #936: @4 = @3[185] */
@@ -16879,9 +18834,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #939: output[0][185] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7030);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11285);
   /* #940: @2 = @1[186] */
   w02 = wr01[186];
   /* #941: @4 = @3[186] */
@@ -16900,9 +18855,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #944: output[0][186] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7068);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11346);
   /* #945: @2 = @1[187] */
   w02 = wr01[187];
   /* #946: @4 = @3[187] */
@@ -16921,9 +18876,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #949: output[0][187] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7106);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11407);
   /* #950: @2 = @1[188] */
   w02 = wr01[188];
   /* #951: @4 = @3[188] */
@@ -16942,9 +18897,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #954: output[0][188] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7144);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11468);
   /* #955: @2 = @1[189] */
   w02 = wr01[189];
   /* #956: @4 = @3[189] */
@@ -16963,9 +18918,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #959: output[0][189] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7182);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11529);
   /* #960: @2 = @1[190] */
   w02 = wr01[190];
   /* #961: @4 = @3[190] */
@@ -16984,9 +18939,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #964: output[0][190] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7220);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11590);
   /* #965: @2 = @1[191] */
   w02 = wr01[191];
   /* #966: @4 = @3[191] */
@@ -17005,9 +18960,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #969: output[0][191] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7258);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11651);
   /* #970: @2 = @1[192] */
   w02 = wr01[192];
   /* #971: @4 = @3[192] */
@@ -17026,9 +18981,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #974: output[0][192] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7296);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11712);
   /* #975: @2 = @1[193] */
   w02 = wr01[193];
   /* #976: @4 = @3[193] */
@@ -17047,9 +19002,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #979: output[0][193] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7334);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11773);
   /* #980: @2 = @1[194] */
   w02 = wr01[194];
   /* #981: @4 = @3[194] */
@@ -17068,9 +19023,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #984: output[0][194] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7372);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11834);
   /* #985: @2 = @1[195] */
   w02 = wr01[195];
   /* #986: @4 = @3[195] */
@@ -17089,9 +19044,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #989: output[0][195] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7410);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11895);
   /* #990: @2 = @1[196] */
   w02 = wr01[196];
   /* #991: @4 = @3[196] */
@@ -17110,9 +19065,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #994: output[0][196] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7448);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11956);
   /* #995: @2 = @1[197] */
   w02 = wr01[197];
   /* #996: @4 = @3[197] */
@@ -17131,9 +19086,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #999: output[0][197] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7486);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12017);
   /* #1000: @2 = @1[198] */
   w02 = wr01[198];
   /* #1001: @4 = @3[198] */
@@ -17152,9 +19107,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1004: output[0][198] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7524);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12078);
   /* #1005: @2 = @1[199] */
   w02 = wr01[199];
   /* #1006: @4 = @3[199] */
@@ -17173,9 +19128,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1009: output[0][199] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7562);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12139);
   /* #1010: @2 = @1[200] */
   w02 = wr01[200];
   /* #1011: @4 = @3[200] */
@@ -17194,9 +19149,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1014: output[0][200] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7600);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12200);
   /* #1015: @2 = @1[201] */
   w02 = wr01[201];
   /* #1016: @4 = @3[201] */
@@ -17215,9 +19170,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1019: output[0][201] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7638);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12261);
   /* #1020: @2 = @1[202] */
   w02 = wr01[202];
   /* #1021: @4 = @3[202] */
@@ -17236,9 +19191,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1024: output[0][202] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7676);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12322);
   /* #1025: @2 = @1[203] */
   w02 = wr01[203];
   /* #1026: @4 = @3[203] */
@@ -17257,9 +19212,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1029: output[0][203] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7714);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12383);
   /* #1030: @2 = @1[204] */
   w02 = wr01[204];
   /* #1031: @4 = @3[204] */
@@ -17278,9 +19233,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1034: output[0][204] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7752);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12444);
   /* #1035: @2 = @1[205] */
   w02 = wr01[205];
   /* #1036: @4 = @3[205] */
@@ -17299,9 +19254,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1039: output[0][205] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7790);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12505);
   /* #1040: @2 = @1[206] */
   w02 = wr01[206];
   /* #1041: @4 = @3[206] */
@@ -17320,9 +19275,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1044: output[0][206] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7828);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12566);
   /* #1045: @2 = @1[207] */
   w02 = wr01[207];
   /* #1046: @4 = @3[207] */
@@ -17341,9 +19296,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1049: output[0][207] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7866);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12627);
   /* #1050: @2 = @1[208] */
   w02 = wr01[208];
   /* #1051: @4 = @3[208] */
@@ -17362,9 +19317,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1054: output[0][208] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7904);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12688);
   /* #1055: @2 = @1[209] */
   w02 = wr01[209];
   /* #1056: @4 = @3[209] */
@@ -17383,9 +19338,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1059: output[0][209] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7942);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12749);
   /* #1060: @2 = @1[210] */
   w02 = wr01[210];
   /* #1061: @4 = @3[210] */
@@ -17404,9 +19359,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1064: output[0][210] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7980);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12810);
   /* #1065: @2 = @1[211] */
   w02 = wr01[211];
   /* #1066: @4 = @3[211] */
@@ -17425,9 +19380,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1069: output[0][211] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8018);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12871);
   /* #1070: @2 = @1[212] */
   w02 = wr01[212];
   /* #1071: @4 = @3[212] */
@@ -17446,9 +19401,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1074: output[0][212] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8056);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12932);
   /* #1075: @2 = @1[213] */
   w02 = wr01[213];
   /* #1076: @4 = @3[213] */
@@ -17467,9 +19422,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1079: output[0][213] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8094);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12993);
   /* #1080: @2 = @1[214] */
   w02 = wr01[214];
   /* #1081: @4 = @3[214] */
@@ -17488,9 +19443,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1084: output[0][214] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8132);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13054);
   /* #1085: @2 = @1[215] */
   w02 = wr01[215];
   /* #1086: @4 = @3[215] */
@@ -17509,9 +19464,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1089: output[0][215] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8170);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13115);
   /* #1090: @2 = @1[216] */
   w02 = wr01[216];
   /* #1091: @4 = @3[216] */
@@ -17530,9 +19485,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1094: output[0][216] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8208);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13176);
   /* #1095: @2 = @1[217] */
   w02 = wr01[217];
   /* #1096: @4 = @3[217] */
@@ -17551,9 +19506,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1099: output[0][217] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8246);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13237);
   /* #1100: @2 = @1[218] */
   w02 = wr01[218];
   /* #1101: @4 = @3[218] */
@@ -17572,9 +19527,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1104: output[0][218] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8284);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13298);
   /* #1105: @2 = @1[219] */
   w02 = wr01[219];
   /* #1106: @4 = @3[219] */
@@ -17593,9 +19548,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1109: output[0][219] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8322);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13359);
   /* #1110: @2 = @1[220] */
   w02 = wr01[220];
   /* #1111: @4 = @3[220] */
@@ -17614,9 +19569,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1114: output[0][220] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8360);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13420);
   /* #1115: @2 = @1[221] */
   w02 = wr01[221];
   /* #1116: @4 = @3[221] */
@@ -17635,9 +19590,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1119: output[0][221] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8398);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13481);
   /* #1120: @2 = @1[222] */
   w02 = wr01[222];
   /* #1121: @4 = @3[222] */
@@ -17656,9 +19611,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1124: output[0][222] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8436);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13542);
   /* #1125: @2 = @1[223] */
   w02 = wr01[223];
   /* #1126: @4 = @3[223] */
@@ -17677,9 +19632,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1129: output[0][223] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8474);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13603);
   /* #1130: @2 = @1[224] */
   w02 = wr01[224];
   /* #1131: @4 = @3[224] */
@@ -17698,9 +19653,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1134: output[0][224] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8512);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13664);
   /* #1135: @2 = @1[225] */
   w02 = wr01[225];
   /* #1136: @4 = @3[225] */
@@ -17719,9 +19674,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1139: output[0][225] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8550);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13725);
   /* #1140: @2 = @1[226] */
   w02 = wr01[226];
   /* #1141: @4 = @3[226] */
@@ -17740,9 +19695,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1144: output[0][226] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8588);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13786);
   /* #1145: @2 = @1[227] */
   w02 = wr01[227];
   /* #1146: @4 = @3[227] */
@@ -17761,9 +19716,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1149: output[0][227] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8626);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13847);
   /* #1150: @2 = @1[228] */
   w02 = wr01[228];
   /* #1151: @4 = @3[228] */
@@ -17782,9 +19737,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1154: output[0][228] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8664);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13908);
   /* #1155: @2 = @1[229] */
   w02 = wr01[229];
   /* #1156: @4 = @3[229] */
@@ -17803,9 +19758,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1159: output[0][229] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8702);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13969);
   /* #1160: @2 = @1[230] */
   w02 = wr01[230];
   /* #1161: @4 = @3[230] */
@@ -17824,9 +19779,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1164: output[0][230] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8740);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14030);
   /* #1165: @2 = @1[231] */
   w02 = wr01[231];
   /* #1166: @4 = @3[231] */
@@ -17845,9 +19800,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1169: output[0][231] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8778);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14091);
   /* #1170: @2 = @1[232] */
   w02 = wr01[232];
   /* #1171: @4 = @3[232] */
@@ -17866,9 +19821,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1174: output[0][232] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8816);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14152);
   /* #1175: @2 = @1[233] */
   w02 = wr01[233];
   /* #1176: @4 = @3[233] */
@@ -17887,9 +19842,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1179: output[0][233] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8854);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14213);
   /* #1180: @2 = @1[234] */
   w02 = wr01[234];
   /* #1181: @4 = @3[234] */
@@ -17908,9 +19863,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1184: output[0][234] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8892);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14274);
   /* #1185: @2 = @1[235] */
   w02 = wr01[235];
   /* #1186: @4 = @3[235] */
@@ -17929,9 +19884,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1189: output[0][235] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8930);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14335);
   /* #1190: @2 = @1[236] */
   w02 = wr01[236];
   /* #1191: @4 = @3[236] */
@@ -17950,9 +19905,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1194: output[0][236] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8968);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14396);
   /* #1195: @2 = @1[237] */
   w02 = wr01[237];
   /* #1196: @4 = @3[237] */
@@ -17971,9 +19926,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1199: output[0][237] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9006);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14457);
   /* #1200: @2 = @1[238] */
   w02 = wr01[238];
   /* #1201: @4 = @3[238] */
@@ -17992,9 +19947,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1204: output[0][238] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9044);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14518);
   /* #1205: @2 = @1[239] */
   w02 = wr01[239];
   /* #1206: @4 = @3[239] */
@@ -18013,9 +19968,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1209: output[0][239] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9082);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14579);
   /* #1210: @2 = @1[240] */
   w02 = wr01[240];
   /* #1211: @4 = @3[240] */
@@ -18034,9 +19989,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1214: output[0][240] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9120);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14640);
   /* #1215: @2 = @1[241] */
   w02 = wr01[241];
   /* #1216: @4 = @3[241] */
@@ -18055,9 +20010,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1219: output[0][241] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9158);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14701);
   /* #1220: @2 = @1[242] */
   w02 = wr01[242];
   /* #1221: @4 = @3[242] */
@@ -18076,9 +20031,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1224: output[0][242] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9196);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14762);
   /* #1225: @2 = @1[243] */
   w02 = wr01[243];
   /* #1226: @4 = @3[243] */
@@ -18097,9 +20052,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1229: output[0][243] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9234);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14823);
   /* #1230: @2 = @1[244] */
   w02 = wr01[244];
   /* #1231: @4 = @3[244] */
@@ -18118,9 +20073,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1234: output[0][244] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9272);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14884);
   /* #1235: @2 = @1[245] */
   w02 = wr01[245];
   /* #1236: @4 = @3[245] */
@@ -18139,9 +20094,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1239: output[0][245] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9310);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14945);
   /* #1240: @2 = @1[246] */
   w02 = wr01[246];
   /* #1241: @4 = @3[246] */
@@ -18160,9 +20115,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1244: output[0][246] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9348);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15006);
   /* #1245: @2 = @1[247] */
   w02 = wr01[247];
   /* #1246: @4 = @3[247] */
@@ -18181,9 +20136,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1249: output[0][247] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9386);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15067);
   /* #1250: @2 = @1[248] */
   w02 = wr01[248];
   /* #1251: @4 = @3[248] */
@@ -18202,9 +20157,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1254: output[0][248] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9424);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15128);
   /* #1255: @2 = @1[249] */
   w02 = wr01[249];
   /* #1256: @4 = @3[249] */
@@ -18223,9 +20178,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1259: output[0][249] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9462);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15189);
   /* #1260: @2 = @1[250] */
   w02 = wr01[250];
   /* #1261: @4 = @3[250] */
@@ -18244,9 +20199,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1264: output[0][250] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9500);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15250);
   /* #1265: @2 = @1[251] */
   w02 = wr01[251];
   /* #1266: @4 = @3[251] */
@@ -18265,9 +20220,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1269: output[0][251] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9538);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15311);
   /* #1270: @2 = @1[252] */
   w02 = wr01[252];
   /* #1271: @4 = @3[252] */
@@ -18286,9 +20241,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1274: output[0][252] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9576);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15372);
   /* #1275: @2 = @1[253] */
   w02 = wr01[253];
   /* #1276: @4 = @3[253] */
@@ -18307,9 +20262,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1279: output[0][253] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9614);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15433);
   /* #1280: @2 = @1[254] */
   w02 = wr01[254];
   /* #1281: @4 = @3[254] */
@@ -18328,9 +20283,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1284: output[0][254] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9652);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15494);
   /* #1285: @2 = @1[255] */
   w02 = wr01[255];
   /* #1286: @4 = @3[255] */
@@ -18349,14 +20304,14 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1289: output[0][255] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9690);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15555);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_chunk(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_checkout(void) {
@@ -18408,13 +20363,13 @@ CASADI_SYMBOL_EXPORT const char* agdi_mbari_chunk_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_chunk_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
     case 3: return casadi_s7;
-    case 4: return casadi_s13;
-    case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s11;
+    case 4: return casadi_s14;
+    case 5: return casadi_s10;
+    case 6: return casadi_s11;
+    case 7: return casadi_s12;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
@@ -18423,57 +20378,57 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_chunk_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_chunk_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
+    case 0: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 36;
-  if (sz_res) *sz_res = 5;
+  if (sz_arg) *sz_arg = 47;
+  if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 783;
+  if (sz_w) *sz_w = 1301;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_chunk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 36*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 47*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 783*sizeof(casadi_real);
+  if (sz_w) *sz_w = 1301*sizeof(casadi_real);
   return 0;
 }
 
-/* ompmap2_agdi_mbari_chunk:(z[38x2],t[1x512],sample[1x512],dt[1x2],ref[6x512],gains[41x2],loop[10x2],env[7x2],p_plant[77x2],p_ctrl[77x2])->(z_steps[38x512]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* ompmap2_agdi_mbari_chunk:(z[61x2],t[1x512],sample[1x512],dt[1x2],ref[6x512],gains[81x2],loop[11x2],env[7x2],p_plant[77x2],p_ctrl[77x2])->(z_steps[61x512]) */
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int cflag=0, i;
   const double* *arg1;
   double* *res1;
   #pragma omp parallel for private(i,arg1,res1) reduction(||:cflag)
   for (i=0; i<2; ++i) {
-    arg1 = arg + 10+i*36;
-    arg1[0] = arg[0] ? arg[0]+i*38: 0;
+    arg1 = arg + 10+i*47;
+    arg1[0] = arg[0] ? arg[0]+i*61: 0;
     arg1[1] = arg[1] ? arg[1]+i*256: 0;
     arg1[2] = arg[2] ? arg[2]+i*256: 0;
     arg1[3] = arg[3] ? arg[3]+i*1: 0;
     arg1[4] = arg[4] ? arg[4]+i*1536: 0;
-    arg1[5] = arg[5] ? arg[5]+i*41: 0;
-    arg1[6] = arg[6] ? arg[6]+i*10: 0;
+    arg1[5] = arg[5] ? arg[5]+i*81: 0;
+    arg1[6] = arg[6] ? arg[6]+i*11: 0;
     arg1[7] = arg[7] ? arg[7]+i*7: 0;
     arg1[8] = arg[8] ? arg[8]+i*77: 0;
     arg1[9] = arg[9] ? arg[9]+i*77: 0;
-    res1 = res + 1+i*5;
-    res1[0] = res[0] ?res[0]+i*9728: 0;
-    cflag = casadi_f10(arg1, res1, iw+i*0, w+i*3045, 0) || cflag;
+    res1 = res + 1+i*7;
+    res1[0] = res[0] ?res[0]+i*15616: 0;
+    cflag = casadi_f14(arg1, res1, iw+i*0, w+i*3604, 0) || cflag;
   }
   if (cflag) return 1;
   return 0;
 }
 
-/* agdi_mbari_batch_map:(z[38x2],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[38x512]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* agdi_mbari_batch_map:(z[61x2],t[1x256],sample[1x256],dt,ref[6x256],gains[81],loop[11],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[61x512]) */
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *w02=w+6090, *w03=w+6602, w04, *w05=w+7114, *w07=w+7116, *w09=w+10188, *w11=w+10270, *w15=w+10290, *w16=w+10444;
+  casadi_real **res1=res+1, *w02=w+7208, *w03=w+7720, w04, *w05=w+8232, *w07=w+8234, *w09=w+11306, *w11=w+11468, *w15=w+11490, *w16=w+11644;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr06, *wr08, *wr10, *wr12, *wr13, *wr14;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -18505,13 +20460,13 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   wr08 = arg[5] ? arg[5] : casadi_zeros;
   /* #10: @9 = repmat(@8, 2) */
   for (i=0;i<2;++i) {
-    casadi_copy(wr08, 41, w09+ i*41);
+    casadi_copy(wr08, 81, w09+ i*81);
   }
   /* #11: @10 = input[6][0] */
   wr10 = arg[6] ? arg[6] : casadi_zeros;
   /* #12: @11 = repmat(@10, 2) */
   for (i=0;i<2;++i) {
-    casadi_copy(wr10, 10, w11+ i*10);
+    casadi_copy(wr10, 11, w11+ i*11);
   }
   /* #13: @12 = input[7][0] */
   wr12 = arg[7] ? arg[7] : casadi_zeros;
@@ -18535,15 +20490,15 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr13;
   arg1[9]=w15;
   res1[0]=w16;
-  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
   /* #18: output[0][0] = @16 */
-  casadi_copy(w16, 19456, res[0]);
+  casadi_copy(w16, 31232, res[0]);
   return 0;
 }
 
-/* agdi_mbari_batch:(z[38x2],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[38x512]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w03, *w10=w+32065;
+/* agdi_mbari_batch:(z[61x2],t[1x256],sample[1x256],dt,ref[6x256],gains[81],loop[11],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[61x512]) */
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w03, *w10=w+45128;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -18577,14 +20532,14 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr08;
   arg1[9]=wr09;
   res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
   /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 19456, res[0]);
+  casadi_copy(w10, 31232, res[0]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_batch_checkout(void) {
@@ -18635,15 +20590,15 @@ CASADI_SYMBOL_EXPORT const char* agdi_mbari_batch_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_batch_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 0: return casadi_s16;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
     case 3: return casadi_s7;
-    case 4: return casadi_s13;
-    case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s16;
-    case 8: return casadi_s17;
+    case 4: return casadi_s14;
+    case 5: return casadi_s10;
+    case 6: return casadi_s11;
+    case 7: return casadi_s17;
+    case 8: return casadi_s18;
     case 9: return casadi_s4;
     default: return 0;
   }
@@ -18651,24 +20606,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_batch_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_mbari_batch_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s18;
+    case 0: return casadi_s19;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_batch_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 102;
-  if (sz_res) *sz_res = 13;
+  if (sz_arg) *sz_arg = 124;
+  if (sz_res) *sz_res = 17;
   if (sz_iw) *sz_iw = 2;
-  if (sz_w) *sz_w = 51521;
+  if (sz_w) *sz_w = 76360;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_mbari_batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 102*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 124*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 17*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 2*sizeof(casadi_int);
-  if (sz_w) *sz_w = 51521*sizeof(casadi_real);
+  if (sz_w) *sz_w = 76360*sizeof(casadi_real);
   return 0;
 }
 

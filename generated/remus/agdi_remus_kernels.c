@@ -4,13 +4,16 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: cd50a8f3c2b2e8498bca5eed91256433ecc262add73a1ec9737483b6065130a8
+ * derivation sources sha256: 775e8349543e163112492ca5bdcba3e7b80d6942aa7f535733511282ecee0e0e
  * agdi_remus_mass_inverse: 576 instructions
  * agdi_remus_plant: 601 instructions
  * agdi_remus_inner: 4177 instructions
  * agdi_remus_outer: 1530 instructions
- * agdi_remus_sample: 2609 instructions
- * agdi_remus_advance: 2433 instructions
+ * agdi_remus_sample_agdi: 1292 instructions
+ * agdi_remus_sample_agdi_printed: 2655 instructions
+ * agdi_remus_sample_pid: 223 instructions
+ * agdi_remus_sample: 8 instructions
+ * agdi_remus_advance: 2479 instructions
  * agdi_remus_step: 13 instructions
  * agdi_remus_chunk: 1290 instructions
  * agdi_remus_batch: 12 instructions
@@ -42,6 +45,10 @@
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
 #define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
+#define casadi_f15 CASADI_PREFIX(f15)
+#define casadi_f16 CASADI_PREFIX(f16)
+#define casadi_f17 CASADI_PREFIX(f17)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -64,6 +71,7 @@
 #define casadi_s16 CASADI_PREFIX(s16)
 #define casadi_s17 CASADI_PREFIX(s17)
 #define casadi_s18 CASADI_PREFIX(s18)
+#define casadi_s19 CASADI_PREFIX(s19)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -122,6 +130,8 @@ casadi_real casadi_fmin(casadi_real x, casadi_real y) {
 
 casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
 
+#define casadi_to_int(x) ((casadi_int) x)
+
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
@@ -132,8 +142,6 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
     }
   }
 }
-
-#define casadi_to_int(x) ((casadi_int) x)
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void agdi_remus_kernels_casadi_version(int* major, int* minor, int* patch) {
@@ -153,16 +161,17 @@ static const casadi_int casadi_s5[3] = {6, 1, 1};
 static const casadi_int casadi_s6[3] = {5, 1, 1};
 static const casadi_int casadi_s7[3] = {1, 1, 1};
 static const casadi_int casadi_s8[3] = {3, 1, 1};
-static const casadi_int casadi_s9[3] = {38, 1, 1};
-static const casadi_int casadi_s10[3] = {10, 1, 1};
-static const casadi_int casadi_s11[3] = {7, 1, 1};
-static const casadi_int casadi_s12[3] = {1, 256, 1};
-static const casadi_int casadi_s13[3] = {6, 256, 1};
-static const casadi_int casadi_s14[3] = {38, 256, 1};
-static const casadi_int casadi_s15[3] = {38, 2, 1};
-static const casadi_int casadi_s16[3] = {7, 2, 1};
-static const casadi_int casadi_s17[3] = {77, 2, 1};
-static const casadi_int casadi_s18[3] = {38, 512, 1};
+static const casadi_int casadi_s9[3] = {61, 1, 1};
+static const casadi_int casadi_s10[3] = {81, 1, 1};
+static const casadi_int casadi_s11[3] = {11, 1, 1};
+static const casadi_int casadi_s12[3] = {7, 1, 1};
+static const casadi_int casadi_s13[3] = {1, 256, 1};
+static const casadi_int casadi_s14[3] = {6, 256, 1};
+static const casadi_int casadi_s15[3] = {61, 256, 1};
+static const casadi_int casadi_s16[3] = {61, 2, 1};
+static const casadi_int casadi_s17[3] = {7, 2, 1};
+static const casadi_int casadi_s18[3] = {77, 2, 1};
+static const casadi_int casadi_s19[3] = {61, 512, 1};
 
 static const casadi_real casadi_zeros[1536] = 
   {0.};
@@ -7456,8 +7465,1397 @@ CASADI_SYMBOL_EXPORT int agdi_remus_outer_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* agdi_remus_sample:(z[38],ref[6],gains[41],loop[10],p[77])->(z_sampled[38]) */
+/* agdi_remus_sample_agdi:(z[61],ref[6],gains[81],loop[11],p[77])->(z_sampled[61]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  casadi_real a108, a109, a110, a111, a112, a113, a114, a115, a116, a117, a118, a119;
+  casadi_real a120, a121, a122, a123, a124, a125, a126, a127, a128, a129, a130, a131;
+  casadi_real a132, a133, a134, a135, a136, a137, a138, a139, a140, a141, a142, a143;
+  casadi_real a144, a145, a146, a147, a148, a149, a150, a151, a152, a153, a154, a155;
+  a000=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a000;
+  a000=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a000;
+  a001=arg[0]? arg[0][2] : 0;
+  if (res[0]!=0) res[0][2]=a001;
+  a002=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][3]=a002;
+  a003=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][4]=a003;
+  a004=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][5]=a004;
+  a005=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a005;
+  a006=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a006;
+  a007=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a007;
+  a008=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a008;
+  a009=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a009;
+  a010=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a010;
+  a011=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a011;
+  a012=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a012;
+  a013=arg[3]? arg[3][1] : 0;
+  a014=5.0000000000000000e-01;
+  a015=arg[4]? arg[4][37] : 0;
+  a016=(a014*a015);
+  a017=arg[4]? arg[4][67] : 0;
+  a018=(a016*a017);
+  a019=arg[4]? arg[4][36] : 0;
+  a018=(a018*a019);
+  a020=arg[4]? arg[4][0] : 0;
+  a018=(a018*a020);
+  a021=arg[0]? arg[0][32] : 0;
+  a022=cos(a003);
+  a023=(a021*a022);
+  a024=sin(a004);
+  a023=(a023*a024);
+  a025=(a005-a023);
+  a026=arg[0]? arg[0][31] : 0;
+  a027=cos(a004);
+  a028=(a026*a027);
+  a028=(a028*a022);
+  a025=(a025-a028);
+  a029=casadi_sq(a025);
+  a018=(a018*a029);
+  a030=-5.0000000000000000e-01;
+  a015=(a030*a015);
+  a031=arg[4]? arg[4][69] : 0;
+  a032=(a015*a031);
+  a032=(a032*a019);
+  a032=(a032*a020);
+  a033=arg[4]? arg[4][35] : 0;
+  a032=(a032*a033);
+  a032=(a032*a029);
+  a018=(a018+a032);
+  a032=cos(a002);
+  a034=(a018*a032);
+  a035=arg[4]? arg[4][73] : 0;
+  a036=(a016*a035);
+  a036=(a036*a019);
+  a036=(a036*a020);
+  a036=(a036*a029);
+  a037=arg[4]? arg[4][75] : 0;
+  a038=(a015*a037);
+  a038=(a038*a019);
+  a038=(a038*a020);
+  a038=(a038*a033);
+  a038=(a038*a029);
+  a036=(a036+a038);
+  a002=sin(a002);
+  a038=(a036*a002);
+  a034=(a034-a038);
+  a038=arg[0]? arg[0][33] : 0;
+  a018=(a018/a022);
+  a018=(a018*a002);
+  a036=(a036/a022);
+  a036=(a036*a032);
+  a018=(a018+a036);
+  a036=casadi_sq(a018);
+  a039=(a038+a036);
+  a040=arg[4]? arg[4][66] : 0;
+  a041=(a016*a040);
+  a041=(a041*a019);
+  a041=(a041*a020);
+  a041=(a041*a029);
+  a042=arg[4]? arg[4][70] : 0;
+  a043=(a016*a042);
+  a043=(a043*a019);
+  a043=(a043*a020);
+  a043=(a043*a033);
+  a043=(a043*a029);
+  a041=(a041+a043);
+  a043=(a041/a022);
+  a043=(a043*a002);
+  a044=arg[4]? arg[4][72] : 0;
+  a045=(a016*a044);
+  a045=(a045*a019);
+  a045=(a045*a020);
+  a045=(a045*a029);
+  a046=arg[4]? arg[4][76] : 0;
+  a047=(a016*a046);
+  a047=(a047*a019);
+  a047=(a047*a020);
+  a047=(a047*a033);
+  a047=(a047*a029);
+  a045=(a045+a047);
+  a047=(a045/a022);
+  a047=(a047*a032);
+  a043=(a043+a047);
+  a047=casadi_sq(a043);
+  a039=(a039+a047);
+  a048=(a034*a039);
+  a049=(a034*a018);
+  a041=(a041*a032);
+  a045=(a045*a002);
+  a041=(a041-a045);
+  a045=(a041*a043);
+  a049=(a049+a045);
+  a045=(a018*a049);
+  a048=(a048-a045);
+  a045=casadi_sq(a038);
+  a050=casadi_sq(a034);
+  a051=(a038*a050);
+  a045=(a045+a051);
+  a051=casadi_sq(a041);
+  a052=(a038*a051);
+  a045=(a045+a052);
+  a052=(a038*a036);
+  a045=(a045+a052);
+  a052=(a038*a047);
+  a045=(a045+a052);
+  a047=(a050*a047);
+  a045=(a045+a047);
+  a036=(a051*a036);
+  a045=(a045+a036);
+  a036=-2.;
+  a036=(a036*a034);
+  a036=(a036*a041);
+  a036=(a036*a018);
+  a036=(a036*a043);
+  a045=(a045+a036);
+  a036=(a048/a045);
+  a047=arg[2]? arg[2][67] : 0;
+  a052=casadi_sq(a047);
+  a053=arg[3]? arg[3][4] : 0;
+  a054=(-a053);
+  a055=arg[3]? arg[3][6] : 0;
+  a056=1.;
+  a057=arg[2]? arg[2][65] : 0;
+  a058=(a056-a057);
+  a059=(a032*a027);
+  a060=(a002*a024);
+  a061=sin(a003);
+  a062=(a060*a061);
+  a062=(a059+a062);
+  a063=(a021*a062);
+  a064=(a006-a063);
+  a065=(a027*a002);
+  a066=(a065*a061);
+  a067=(a032*a024);
+  a066=(a066-a067);
+  a068=(a026*a066);
+  a064=(a064-a068);
+  a069=(a064*a022);
+  a069=(a069*a002);
+  a069=(a069*a024);
+  a070=(a025*a024);
+  a070=(a070*a061);
+  a069=(a069-a070);
+  a067=(a067*a061);
+  a070=(a067-a065);
+  a071=(a021*a070);
+  a072=(a007-a071);
+  a059=(a059*a061);
+  a060=(a060+a059);
+  a059=(a026*a060);
+  a072=(a072-a059);
+  a073=(a072*a032);
+  a074=(a073*a022);
+  a074=(a074*a024);
+  a069=(a069+a074);
+  a069=(a058*a069);
+  a074=(a057*a025);
+  a075=(a074*a024);
+  a075=(a075*a061);
+  a069=(a069-a075);
+  a075=arg[0]? arg[0][36] : 0;
+  a076=(a025*a022);
+  a077=(a064*a002);
+  a077=(a077*a061);
+  a077=(a076+a077);
+  a073=(a073*a061);
+  a077=(a077+a073);
+  a077=(a058*a077);
+  a073=(a074*a022);
+  a077=(a077+a073);
+  a073=casadi_sq(a077);
+  a078=(a075+a073);
+  a079=(a069*a078);
+  a080=(a069*a077);
+  a081=(a077*a080);
+  a079=(a079-a081);
+  a081=casadi_sq(a075);
+  a082=casadi_sq(a069);
+  a083=(a075*a082);
+  a081=(a081+a083);
+  a083=(a060*a072);
+  a084=(a066*a064);
+  a083=(a083+a084);
+  a084=(a025*a027);
+  a084=(a084*a022);
+  a083=(a083+a084);
+  a083=(a058*a083);
+  a084=(a074*a027);
+  a084=(a084*a022);
+  a083=(a083+a084);
+  a084=casadi_sq(a083);
+  a085=(a075*a084);
+  a081=(a081+a085);
+  a085=(a075*a073);
+  a081=(a081+a085);
+  a073=(a084*a073);
+  a081=(a081+a073);
+  a073=(a079/a081);
+  a076=(a076*a024);
+  a076=(a021+a076);
+  a057=(a057*a076);
+  a076=(a021-a057);
+  a085=(a006*a062);
+  a086=(a007*a070);
+  a085=(a085+a086);
+  a086=(a005*a022);
+  a086=(a086*a024);
+  a085=(a085+a086);
+  a085=(a058*a085);
+  a076=(a076-a085);
+  a086=casadi_sq(a064);
+  a086=(a029+a086);
+  a087=casadi_sq(a072);
+  a086=(a086+a087);
+  a087=sqrt(a086);
+  a088=arg[3]? arg[3][5] : 0;
+  a089=sin(a088);
+  a090=(a087*a089);
+  a091=arg[1]? arg[1][2] : 0;
+  a092=(a091-a021);
+  a093=arg[2]? arg[2][55] : 0;
+  a094=arg[1]? arg[1][0] : 0;
+  a000=(a000-a094);
+  a094=(a093*a000);
+  a095=(a092-a094);
+  a096=(-a090);
+  a095=casadi_fmax(a095,a096);
+  a095=casadi_fmin(a090,a095);
+  a076=(a076+a095);
+  a095=arg[2]? arg[2][63] : 0;
+  a096=arg[0]? arg[0][41] : 0;
+  a097=arg[2]? arg[2][58] : 0;
+  a098=(a096+a097);
+  a099=(a095*a098);
+  a100=-1.;
+  a101=arg[2]? arg[2][59] : 0;
+  a102=(a101/a098);
+  a103=arg[0]? arg[0][37] : 0;
+  a104=(a103*a093);
+  a104=(a000+a104);
+  a102=(a102*a104);
+  a102=casadi_fmax(a100,a102);
+  a102=casadi_fmin(a056,a102);
+  a099=(a099*a102);
+  a076=(a076-a099);
+  a099=(a073*a076);
+  a102=(a069*a080);
+  a082=(a075+a082);
+  a082=(a082+a084);
+  a082=(a077*a082);
+  a102=(a102-a082);
+  a082=(a102/a081);
+  a074=(a074*a061);
+  a084=(a006*a022);
+  a084=(a084*a002);
+  a105=(a005*a061);
+  a084=(a084-a105);
+  a105=(a007*a032);
+  a105=(a105*a022);
+  a084=(a084+a105);
+  a058=(a058*a084);
+  a084=(a074-a058);
+  a105=sin(a053);
+  a087=(a087*a105);
+  a105=arg[1]? arg[1][3] : 0;
+  a106=arg[1]? arg[1][1] : 0;
+  a001=(a001-a106);
+  a106=(a093*a001);
+  a107=(a105-a106);
+  a108=(-a087);
+  a107=casadi_fmax(a107,a108);
+  a107=casadi_fmin(a087,a107);
+  a084=(a084+a107);
+  a107=arg[0]? arg[0][42] : 0;
+  a097=(a107+a097);
+  a108=(a095*a097);
+  a109=(a101/a097);
+  a110=arg[0]? arg[0][38] : 0;
+  a111=(a110*a093);
+  a111=(a001+a111);
+  a109=(a109*a111);
+  a109=casadi_fmax(a100,a109);
+  a109=casadi_fmin(a056,a109);
+  a108=(a108*a109);
+  a084=(a084-a108);
+  a108=(a082*a084);
+  a099=(a099+a108);
+  a108=(-a055);
+  a099=casadi_fmax(a099,a108);
+  a055=casadi_fmin(a055,a099);
+  a099=(a003+a055);
+  a054=casadi_fmax(a054,a099);
+  a054=casadi_fmin(a053,a054);
+  a108=arg[0]? arg[0][16] : 0;
+  a109=(a054-a108);
+  a109=(a052*a109);
+  a047=(2.*a047);
+  a112=arg[2]? arg[2][68] : 0;
+  a047=(a047*a112);
+  a099=casadi_fabs(a099);
+  a099=(a099<=a053);
+  a053=arg[2]? arg[2][66] : 0;
+  a112=(a021-a091);
+  a112=(a112+a094);
+  a112=casadi_fabs(a112);
+  a112=(a112<=a090);
+  a090=arg[1]? arg[1][4] : 0;
+  a057=(a057-a091);
+  a057=(a057+a085);
+  a057=(a093*a057);
+  a090=(a090-a057);
+  a073=(a073*a090);
+  a073=(a112?a073:0);
+  a106=(a106-a105);
+  a106=casadi_fabs(a106);
+  a106=(a106<=a087);
+  a087=arg[1]? arg[1][5] : 0;
+  a058=(a058-a105);
+  a058=(a058-a074);
+  a093=(a093*a058);
+  a087=(a087-a093);
+  a082=(a082*a087);
+  a082=(a106?a082:0);
+  a073=(a073+a082);
+  a073=(a053*a073);
+  a099=(a099?a073:0);
+  a073=arg[0]? arg[0][18] : 0;
+  a099=(a099-a073);
+  a099=(a047*a099);
+  a109=(a109+a099);
+  a099=arg[4]? arg[4][71] : 0;
+  a082=arg[4]? arg[4][38] : 0;
+  a093=arg[4]? arg[4][12] : 0;
+  a058=(a093*a061);
+  a082=(a082+a058);
+  a058=arg[4]? arg[4][20] : 0;
+  a074=(a058*a010);
+  a105=arg[4]? arg[4][14] : 0;
+  a057=(a105*a064);
+  a074=(a074+a057);
+  a057=(a010*a074);
+  a082=(a082-a057);
+  a057=arg[4]? arg[4][13] : 0;
+  a085=(a063+a068);
+  a091=(a010*a085);
+  a094=(a071+a059);
+  a113=(a009*a094);
+  a091=(a091-a113);
+  a091=(a057*a091);
+  a082=(a082-a091);
+  a091=arg[4]? arg[4][19] : 0;
+  a113=(a091*a009);
+  a114=arg[4]? arg[4][15] : 0;
+  a115=(a114*a072);
+  a113=(a113+a115);
+  a115=(a009*a113);
+  a082=(a082+a115);
+  a115=arg[4]? arg[4][21] : 0;
+  a115=(a115*a025);
+  a116=(a023-a005);
+  a116=(a116+a028);
+  a116=casadi_fabs(a116);
+  a116=(a115*a116);
+  a116=(a082+a116);
+  a117=arg[4]? arg[4][2] : 0;
+  a118=(a117*a010);
+  a119=(a118*a006);
+  a116=(a116+a119);
+  a120=arg[4]? arg[4][6] : 0;
+  a121=(a117*a120);
+  a122=casadi_sq(a009);
+  a123=(a121*a122);
+  a116=(a116+a123);
+  a124=casadi_sq(a010);
+  a121=(a121*a124);
+  a116=(a116+a121);
+  a125=arg[4]? arg[4][1] : 0;
+  a125=(a125*a117);
+  a126=(a125*a061);
+  a116=(a116-a126);
+  a127=(a117*a009);
+  a128=(a127*a007);
+  a116=(a116-a128);
+  a129=(a117*a008);
+  a130=(a129*a009);
+  a131=arg[4]? arg[4][7] : 0;
+  a132=(a130*a131);
+  a116=(a116-a132);
+  a133=(a129*a010);
+  a134=arg[4]? arg[4][8] : 0;
+  a135=(a133*a134);
+  a116=(a116-a135);
+  a099=(a099*a116);
+  a136=(a057*a010);
+  a136=(a136*a025);
+  a137=(a008*a113);
+  a094=(a008*a094);
+  a023=(a023+a028);
+  a028=(a010*a023);
+  a094=(a094-a028);
+  a105=(a105*a094);
+  a137=(a137+a105);
+  a136=(a136-a137);
+  a137=arg[4]? arg[4][24] : 0;
+  a137=(a137*a010);
+  a105=casadi_fabs(a010);
+  a137=(a137*a105);
+  a136=(a136+a137);
+  a137=arg[4]? arg[4][31] : 0;
+  a137=(a137*a025);
+  a137=(a137*a064);
+  a136=(a136+a137);
+  a137=arg[4]? arg[4][22] : 0;
+  a137=(a137*a064);
+  a028=(a063-a006);
+  a028=(a028+a068);
+  a028=casadi_fabs(a028);
+  a137=(a137*a028);
+  a136=(a136+a137);
+  a137=(a129*a007);
+  a136=(a136+a137);
+  a138=(a117*a131);
+  a139=casadi_sq(a008);
+  a140=(a138*a139);
+  a136=(a136+a140);
+  a138=(a138*a124);
+  a136=(a136+a138);
+  a138=(a093*a022);
+  a138=(a138*a002);
+  a136=(a136-a138);
+  a118=(a118*a005);
+  a136=(a136-a118);
+  a138=(a125*a022);
+  a138=(a138*a002);
+  a136=(a136+a138);
+  a130=(a130*a120);
+  a136=(a136-a130);
+  a130=(a127*a010);
+  a138=(a130*a134);
+  a136=(a136-a138);
+  a015=(a015*a019);
+  a015=(a015*a020);
+  a138=(a015*a025);
+  a140=(a010*a033);
+  a140=(a006+a140);
+  a140=(a140-a063);
+  a140=(a140-a068);
+  a068=(a138*a140);
+  a068=(a136+a068);
+  a044=(a044*a068);
+  a099=(a099+a044);
+  a044=(a008*a074);
+  a023=(a009*a023);
+  a085=(a008*a085);
+  a023=(a023-a085);
+  a114=(a114*a023);
+  a044=(a044-a114);
+  a114=arg[4]? arg[4][25] : 0;
+  a114=(a114*a009);
+  a085=casadi_fabs(a009);
+  a114=(a114*a085);
+  a044=(a044+a114);
+  a114=arg[4]? arg[4][32] : 0;
+  a114=(a114*a025);
+  a114=(a114*a072);
+  a044=(a044+a114);
+  a114=arg[4]? arg[4][23] : 0;
+  a114=(a114*a072);
+  a065=(a065-a067);
+  a065=(a021*a065);
+  a067=(a007+a065);
+  a067=(a067-a059);
+  a067=casadi_fabs(a067);
+  a063=(a114*a067);
+  a063=(a044+a063);
+  a127=(a127*a005);
+  a063=(a063+a127);
+  a117=(a117*a134);
+  a139=(a117*a139);
+  a063=(a063+a139);
+  a117=(a117*a122);
+  a063=(a063+a117);
+  a141=(a093*a032);
+  a141=(a141*a022);
+  a063=(a063-a141);
+  a142=(a057*a009);
+  a142=(a142*a025);
+  a063=(a063-a142);
+  a129=(a129*a006);
+  a063=(a063-a129);
+  a143=(a125*a032);
+  a143=(a143*a022);
+  a063=(a063+a143);
+  a133=(a133*a120);
+  a063=(a063-a133);
+  a130=(a130*a131);
+  a063=(a063-a130);
+  a144=(a009*a033);
+  a145=(a072-a144);
+  a138=(a138*a145);
+  a063=(a063+a138);
+  a035=(a035*a063);
+  a099=(a099+a035);
+  a035=arg[4]? arg[4][74] : 0;
+  a138=arg[4]? arg[4][40] : 0;
+  a146=arg[4]? arg[4][17] : 0;
+  a146=(a146*a009);
+  a147=(a091*a072);
+  a146=(a146+a147);
+  a147=(a010*a146);
+  a138=(a138-a147);
+  a147=(a074*a072);
+  a138=(a138-a147);
+  a147=arg[4]? arg[4][18] : 0;
+  a147=(a147*a010);
+  a148=(a058*a064);
+  a147=(a147+a148);
+  a148=(a009*a147);
+  a138=(a138+a148);
+  a148=(a113*a064);
+  a138=(a138+a148);
+  a148=arg[4]? arg[4][4] : 0;
+  a149=(a148*a009);
+  a149=(a149*a010);
+  a138=(a138+a149);
+  a149=arg[4]? arg[4][30] : 0;
+  a149=(a149*a008);
+  a150=casadi_fabs(a008);
+  a149=(a149*a150);
+  a138=(a138+a149);
+  a149=arg[4]? arg[4][5] : 0;
+  a150=(a149*a009);
+  a150=(a150*a010);
+  a138=(a138-a150);
+  a150=arg[4]? arg[4][11] : 0;
+  a150=(a093*a150);
+  a151=(a150*a022);
+  a151=(a151*a002);
+  a138=(a138+a151);
+  a151=(a127*a131);
+  a138=(a138+a151);
+  a151=(a118*a134);
+  a138=(a138+a151);
+  a151=arg[4]? arg[4][10] : 0;
+  a151=(a093*a151);
+  a152=(a151*a032);
+  a152=(a152*a022);
+  a138=(a138-a152);
+  a152=(a129*a131);
+  a138=(a138-a152);
+  a152=(a137*a134);
+  a138=(a138-a152);
+  a152=(a125*a131);
+  a153=(a152*a032);
+  a153=(a153*a022);
+  a138=(a138+a153);
+  a153=(a125*a134);
+  a154=(a153*a022);
+  a154=(a154*a002);
+  a138=(a138-a154);
+  a035=(a035*a138);
+  a099=(a099+a035);
+  a150=(a150*a061);
+  a147=(a008*a147);
+  a113=(a113*a025);
+  a147=(a147+a113);
+  a091=(a091*a023);
+  a147=(a147+a091);
+  a150=(a150-a147);
+  a149=(a149*a008);
+  a149=(a149*a010);
+  a150=(a150+a149);
+  a149=arg[4]? arg[4][16] : 0;
+  a149=(a149*a008);
+  a147=(a149*a010);
+  a150=(a150+a147);
+  a147=arg[4]? arg[4][28] : 0;
+  a147=(a147*a009);
+  a147=(a147*a085);
+  a150=(a150+a147);
+  a147=arg[4]? arg[4][33] : 0;
+  a147=(a147*a025);
+  a147=(a147*a072);
+  a150=(a150+a147);
+  a147=arg[4]? arg[4][26] : 0;
+  a147=(a147*a072);
+  a067=(a147*a067);
+  a067=(a150+a067);
+  a057=(a057*a025);
+  a072=(a057*a072);
+  a067=(a067+a072);
+  a085=arg[4]? arg[4][3] : 0;
+  a085=(a085*a008);
+  a091=(a085*a010);
+  a067=(a067-a091);
+  a023=arg[4]? arg[4][9] : 0;
+  a093=(a093*a023);
+  a023=(a093*a032);
+  a023=(a023*a022);
+  a067=(a067+a023);
+  a113=(a129*a120);
+  a067=(a067+a113);
+  a035=(a119*a134);
+  a067=(a067+a035);
+  a153=(a153*a061);
+  a067=(a067-a153);
+  a154=(a127*a120);
+  a067=(a067-a154);
+  a134=(a128*a134);
+  a067=(a067-a134);
+  a125=(a125*a120);
+  a155=(a125*a032);
+  a155=(a155*a022);
+  a067=(a067-a155);
+  a016=(a016*a019);
+  a016=(a016*a020);
+  a016=(a016*a033);
+  a020=(a016*a025);
+  a020=(a020*a145);
+  a067=(a067+a020);
+  a037=(a037*a067);
+  a099=(a099+a037);
+  a146=(a008*a146);
+  a058=(a058*a094);
+  a146=(a146-a058);
+  a074=(a074*a025);
+  a146=(a146+a074);
+  a085=(a085*a009);
+  a146=(a146+a085);
+  a085=arg[4]? arg[4][29] : 0;
+  a085=(a085*a010);
+  a085=(a085*a105);
+  a146=(a146+a085);
+  a085=arg[4]? arg[4][34] : 0;
+  a085=(a085*a025);
+  a085=(a085*a064);
+  a146=(a146+a085);
+  a085=arg[4]? arg[4][27] : 0;
+  a085=(a085*a064);
+  a085=(a085*a028);
+  a146=(a146+a085);
+  a151=(a151*a061);
+  a146=(a146-a151);
+  a148=(a148*a008);
+  a148=(a148*a009);
+  a146=(a146-a148);
+  a149=(a149*a009);
+  a146=(a146-a149);
+  a057=(a057*a064);
+  a146=(a146-a057);
+  a152=(a152*a061);
+  a146=(a146+a152);
+  a137=(a137*a120);
+  a146=(a146+a137);
+  a137=(a128*a131);
+  a146=(a146+a137);
+  a093=(a093*a022);
+  a093=(a093*a002);
+  a146=(a146-a093);
+  a118=(a118*a120);
+  a146=(a146-a118);
+  a131=(a119*a131);
+  a146=(a146-a131);
+  a125=(a125*a022);
+  a125=(a125*a002);
+  a146=(a146+a125);
+  a033=(a015*a033);
+  a125=(a033*a025);
+  a125=(a125*a140);
+  a125=(a146+a125);
+  a046=(a046*a125);
+  a099=(a099+a046);
+  a046=(a099*a002);
+  a046=(a109+a046);
+  a131=arg[2]? arg[2][44] : 0;
+  a118=(a131*a073);
+  a046=(a046+a118);
+  a118=arg[2]? arg[2][45] : 0;
+  a120=(a118*a108);
+  a046=(a046+a120);
+  a120=arg[4]? arg[4][65] : 0;
+  a120=(a120*a116);
+  a040=(a040*a068);
+  a120=(a120+a040);
+  a017=(a017*a063);
+  a120=(a120+a017);
+  a017=arg[4]? arg[4][68] : 0;
+  a017=(a017*a138);
+  a120=(a120+a017);
+  a031=(a031*a067);
+  a120=(a120+a031);
+  a042=(a042*a125);
+  a120=(a120+a042);
+  a042=(a120*a032);
+  a046=(a046-a042);
+  a042=(a118*a003);
+  a046=(a046-a042);
+  a042=(a131*a010);
+  a125=(a042*a002);
+  a046=(a046+a125);
+  a125=(a008*a009);
+  a031=(a125*a002);
+  a046=(a046+a031);
+  a008=(a008*a010);
+  a031=(a008*a032);
+  a046=(a046+a031);
+  a031=casadi_sq(a002);
+  a067=(a122*a031);
+  a017=tan(a003);
+  a067=(a067*a017);
+  a046=(a046+a067);
+  a067=casadi_sq(a032);
+  a063=(a124*a067);
+  a063=(a063*a017);
+  a046=(a046+a063);
+  a063=(a131*a009);
+  a040=(a063*a032);
+  a046=(a046-a040);
+  a040=(2.*a009);
+  a040=(a040*a010);
+  a040=(a040*a032);
+  a040=(a040*a002);
+  a040=(a040*a017);
+  a046=(a046+a040);
+  a040=arg[2]? arg[2][53] : 0;
+  a068=arg[0]? arg[0][39] : 0;
+  a116=arg[2]? arg[2][48] : 0;
+  a093=(a068+a116);
+  a137=(a040*a093);
+  a152=arg[2]? arg[2][49] : 0;
+  a057=(a152/a093);
+  a064=(a009*a032);
+  a064=(a064-a073);
+  a149=(a010*a002);
+  a064=(a064-a149);
+  a149=arg[0]? arg[0][34] : 0;
+  a148=(a149*a118);
+  a064=(a064+a148);
+  a003=(a003-a108);
+  a148=(a131*a003);
+  a064=(a064+a148);
+  a057=(a057*a064);
+  a057=casadi_fmax(a100,a057);
+  a057=casadi_fmin(a056,a057);
+  a137=(a137*a057);
+  a046=(a046-a137);
+  a036=(a036*a046);
+  a050=(a038+a050);
+  a050=(a050+a051);
+  a051=(a018*a050);
+  a137=(a034*a049);
+  a051=(a051-a137);
+  a137=(a051/a045);
+  a057=(-a089);
+  a086=pow(a086,a030);
+  a086=(a086*a092);
+  a057=casadi_fmax(a057,a086);
+  a089=casadi_fmin(a089,a057);
+  a089=asin(a089);
+  a057=arg[0]? arg[0][17] : 0;
+  a086=(a089-a057);
+  a092=(-a088);
+  a030=(a004-a089);
+  a148=arg[3]? arg[3][7] : 0;
+  a078=(a083*a078);
+  a151=(a078/a081);
+  a076=(a151*a076);
+  a080=(a083*a080);
+  a080=(a080/a081);
+  a084=(a080*a084);
+  a076=(a076+a084);
+  a084=(-a148);
+  a076=casadi_fmax(a076,a084);
+  a148=casadi_fmin(a148,a076);
+  a030=(a030+a148);
+  a092=casadi_fmax(a092,a030);
+  a092=casadi_fmin(a088,a092);
+  a086=(a086+a092);
+  a052=(a052*a086);
+  a030=casadi_fabs(a030);
+  a030=(a030<=a088);
+  a151=(a151*a090);
+  a112=(a112?a151:0);
+  a080=(a080*a087);
+  a106=(a106?a080:0);
+  a112=(a112+a106);
+  a053=(a053*a112);
+  a030=(a030?a053:0);
+  a053=arg[0]? arg[0][19] : 0;
+  a030=(a030-a053);
+  a047=(a047*a030);
+  a052=(a052+a047);
+  a047=(a131*a053);
+  a047=(a052+a047);
+  a030=(a118*a057);
+  a047=(a047+a030);
+  a030=(a118*a004);
+  a047=(a047-a030);
+  a120=(a120/a022);
+  a120=(a120*a002);
+  a047=(a047-a120);
+  a099=(a099/a022);
+  a099=(a099*a032);
+  a047=(a047-a099);
+  a008=(a008/a022);
+  a008=(a008*a002);
+  a047=(a047+a008);
+  a063=(a063/a022);
+  a063=(a063*a002);
+  a047=(a047-a063);
+  a042=(a042/a022);
+  a042=(a042*a032);
+  a047=(a047-a042);
+  a125=(a125/a022);
+  a125=(a125*a032);
+  a047=(a047-a125);
+  a125=(a009*a010);
+  a042=(a125/a022);
+  a042=(a042*a031);
+  a042=(a042*a017);
+  a047=(a047+a042);
+  a042=casadi_sq(a022);
+  a063=(a125/a042);
+  a063=(a063*a031);
+  a063=(a063*a061);
+  a047=(a047+a063);
+  a063=(a124/a022);
+  a063=(a063*a032);
+  a063=(a063*a002);
+  a063=(a063*a017);
+  a047=(a047+a063);
+  a124=(a124/a042);
+  a124=(a124*a032);
+  a124=(a124*a002);
+  a124=(a124*a061);
+  a047=(a047+a124);
+  a125=(a125*a067);
+  a067=(a125/a022);
+  a067=(a067*a017);
+  a047=(a047-a067);
+  a125=(a125/a042);
+  a125=(a125*a061);
+  a047=(a047-a125);
+  a125=(a122/a022);
+  a125=(a125*a032);
+  a125=(a125*a002);
+  a125=(a125*a017);
+  a047=(a047-a125);
+  a122=(a122/a042);
+  a122=(a122*a032);
+  a122=(a122*a002);
+  a122=(a122*a061);
+  a047=(a047-a122);
+  a122=arg[0]? arg[0][40] : 0;
+  a116=(a122+a116);
+  a061=(a040*a116);
+  a042=(a152/a116);
+  a009=(a009/a022);
+  a009=(a009*a002);
+  a009=(a009-a053);
+  a010=(a010/a022);
+  a010=(a010*a032);
+  a009=(a009+a010);
+  a010=arg[0]? arg[0][35] : 0;
+  a118=(a010*a118);
+  a009=(a009+a118);
+  a004=(a004-a057);
+  a131=(a131*a004);
+  a009=(a009+a131);
+  a042=(a042*a009);
+  a100=casadi_fmax(a100,a042);
+  a056=casadi_fmin(a056,a100);
+  a061=(a061*a056);
+  a047=(a047-a061);
+  a137=(a137*a047);
+  a036=(a036+a137);
+  a137=(-a013);
+  a036=casadi_fmax(a036,a137);
+  a036=casadi_fmin(a013,a036);
+  if (res[0]!=0) res[0][14]=a036;
+  a039=(a041*a039);
+  a036=(a043*a049);
+  a039=(a039-a036);
+  a036=(a039/a045);
+  a036=(a036*a046);
+  a050=(a043*a050);
+  a049=(a041*a049);
+  a050=(a050-a049);
+  a049=(a050/a045);
+  a049=(a049*a047);
+  a036=(a036+a049);
+  a036=casadi_fmax(a036,a137);
+  a013=casadi_fmin(a013,a036);
+  if (res[0]!=0) res[0][15]=a013;
+  a013=arg[3]? arg[3][0] : 0;
+  a036=(a013*a073);
+  a108=(a108+a036);
+  a036=(a014*a109);
+  a137=casadi_sq(a013);
+  a036=(a036*a137);
+  a108=(a108+a036);
+  if (res[0]!=0) res[0][16]=a108;
+  a108=(a013*a053);
+  a057=(a057+a108);
+  a108=(a014*a052);
+  a108=(a108*a137);
+  a057=(a057+a108);
+  if (res[0]!=0) res[0][17]=a057;
+  a109=(a013*a109);
+  a073=(a073+a109);
+  if (res[0]!=0) res[0][18]=a073;
+  a052=(a013*a052);
+  a053=(a053+a052);
+  if (res[0]!=0) res[0][19]=a053;
+  a053=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a053;
+  a053=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a053;
+  a053=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a053;
+  a053=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a053;
+  a053=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a053;
+  a053=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a053;
+  a053=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a053;
+  a053=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a053;
+  a053=arg[0]? arg[0][28] : 0;
+  a052=arg[4]? arg[4][41] : 0;
+  a073=casadi_fabs(a025);
+  a115=(a115*a073);
+  a082=(a082+a115);
+  a082=(a082+a119);
+  a082=(a082+a123);
+  a082=(a082+a121);
+  a082=(a082-a126);
+  a082=(a082-a128);
+  a082=(a082-a132);
+  a082=(a082-a135);
+  a052=(a052*a082);
+  a135=arg[4]? arg[4][42] : 0;
+  a140=(a025*a140);
+  a012=(a012*a029);
+  a140=(a140-a012);
+  a012=(a015*a140);
+  a136=(a136+a012);
+  a135=(a135*a136);
+  a052=(a052+a135);
+  a135=arg[4]? arg[4][43] : 0;
+  a012=(a059-a007);
+  a012=(a012-a065);
+  a012=casadi_fabs(a012);
+  a114=(a114*a012);
+  a044=(a044+a114);
+  a044=(a044+a127);
+  a044=(a044+a139);
+  a044=(a044+a117);
+  a044=(a044-a141);
+  a044=(a044-a142);
+  a044=(a044-a129);
+  a044=(a044+a143);
+  a044=(a044-a133);
+  a044=(a044-a130);
+  a144=(a007-a144);
+  a144=(a144-a071);
+  a144=(a144-a059);
+  a025=(a025*a144);
+  a011=(a011*a029);
+  a025=(a025-a011);
+  a015=(a015*a025);
+  a044=(a044+a015);
+  a135=(a135*a044);
+  a052=(a052+a135);
+  a135=arg[4]? arg[4][44] : 0;
+  a135=(a135*a138);
+  a052=(a052+a135);
+  a135=arg[4]? arg[4][45] : 0;
+  a147=(a147*a012);
+  a150=(a150+a147);
+  a150=(a150+a072);
+  a150=(a150-a091);
+  a150=(a150+a023);
+  a150=(a150+a113);
+  a150=(a150+a035);
+  a150=(a150-a153);
+  a150=(a150-a154);
+  a150=(a150-a134);
+  a016=(a016*a025);
+  a150=(a150+a016);
+  a150=(a150-a155);
+  a135=(a135*a150);
+  a052=(a052+a135);
+  a135=arg[4]? arg[4][46] : 0;
+  a033=(a033*a140);
+  a146=(a146+a033);
+  a135=(a135*a146);
+  a052=(a052+a135);
+  a135=arg[2]? arg[2][41] : 0;
+  a005=(a005-a053);
+  a033=(a135*a005);
+  a052=(a052+a033);
+  a052=(a013*a052);
+  a053=(a053+a052);
+  if (res[0]!=0) res[0][28]=a053;
+  a053=arg[0]? arg[0][29] : 0;
+  a052=arg[4]? arg[4][47] : 0;
+  a052=(a052*a082);
+  a033=arg[4]? arg[4][48] : 0;
+  a033=(a033*a136);
+  a052=(a052+a033);
+  a033=arg[4]? arg[4][49] : 0;
+  a033=(a033*a044);
+  a052=(a052+a033);
+  a033=arg[4]? arg[4][50] : 0;
+  a033=(a033*a138);
+  a052=(a052+a033);
+  a033=arg[4]? arg[4][51] : 0;
+  a033=(a033*a150);
+  a052=(a052+a033);
+  a033=arg[4]? arg[4][52] : 0;
+  a033=(a033*a146);
+  a052=(a052+a033);
+  a006=(a006-a053);
+  a033=(a135*a006);
+  a052=(a052+a033);
+  a052=(a013*a052);
+  a053=(a053+a052);
+  if (res[0]!=0) res[0][29]=a053;
+  a053=arg[0]? arg[0][30] : 0;
+  a052=arg[4]? arg[4][53] : 0;
+  a052=(a052*a082);
+  a082=arg[4]? arg[4][54] : 0;
+  a082=(a082*a136);
+  a052=(a052+a082);
+  a082=arg[4]? arg[4][55] : 0;
+  a082=(a082*a044);
+  a052=(a052+a082);
+  a082=arg[4]? arg[4][56] : 0;
+  a082=(a082*a138);
+  a052=(a052+a082);
+  a082=arg[4]? arg[4][57] : 0;
+  a082=(a082*a150);
+  a052=(a052+a082);
+  a082=arg[4]? arg[4][58] : 0;
+  a082=(a082*a146);
+  a052=(a052+a082);
+  a007=(a007-a053);
+  a135=(a135*a007);
+  a052=(a052+a135);
+  a052=(a013*a052);
+  a053=(a053+a052);
+  if (res[0]!=0) res[0][30]=a053;
+  a053=arg[2]? arg[2][42] : 0;
+  a052=arg[2]? arg[2][43] : 0;
+  a053=(a053*a052);
+  a066=(a006*a066);
+  a060=(a007*a060);
+  a066=(a066+a060);
+  a027=(a005*a027);
+  a027=(a027*a022);
+  a066=(a066+a027);
+  a066=(a053*a066);
+  a066=(a013*a066);
+  a026=(a026+a066);
+  if (res[0]!=0) res[0][31]=a026;
+  a006=(a006*a062);
+  a007=(a007*a070);
+  a006=(a006+a007);
+  a005=(a005*a022);
+  a005=(a005*a024);
+  a006=(a006+a005);
+  a053=(a053*a006);
+  a053=(a013*a053);
+  a021=(a021+a053);
+  if (res[0]!=0) res[0][32]=a021;
+  a021=arg[2]? arg[2][46] : 0;
+  a053=arg[2]? arg[2][47] : 0;
+  a006=casadi_sq(a003);
+  a053=(a053+a006);
+  a006=casadi_sq(a004);
+  a053=(a053+a006);
+  a021=(a021/a053);
+  a021=(a021-a038);
+  a021=(a013*a021);
+  a038=(a038+a021);
+  if (res[0]!=0) res[0][33]=a038;
+  a038=casadi_fabs(a064);
+  a093=(a093/a152);
+  a021=(a038<=a093);
+  a003=(a013*a003);
+  a021=(a021?a003:0);
+  a149=(a149+a021);
+  if (res[0]!=0) res[0][34]=a149;
+  a149=casadi_fabs(a009);
+  a116=(a116/a152);
+  a152=(a149<=a116);
+  a004=(a013*a004);
+  a152=(a152?a004:0);
+  a010=(a010+a152);
+  if (res[0]!=0) res[0][35]=a010;
+  a010=arg[2]? arg[2][56] : 0;
+  a152=arg[2]? arg[2][57] : 0;
+  a004=casadi_sq(a000);
+  a152=(a152+a004);
+  a004=casadi_sq(a001);
+  a152=(a152+a004);
+  a010=(a010/a152);
+  a010=(a010-a075);
+  a010=(a013*a010);
+  a075=(a075+a010);
+  if (res[0]!=0) res[0][36]=a075;
+  a075=casadi_fabs(a104);
+  a098=(a098/a101);
+  a010=(a075<=a098);
+  a000=(a013*a000);
+  a010=(a010?a000:0);
+  a103=(a103+a010);
+  if (res[0]!=0) res[0][37]=a103;
+  a103=casadi_fabs(a111);
+  a097=(a097/a101);
+  a101=(a103<=a097);
+  a001=(a013*a001);
+  a101=(a101?a001:0);
+  a110=(a110+a101);
+  if (res[0]!=0) res[0][38]=a110;
+  a110=arg[2]? arg[2][52] : 0;
+  a101=0.;
+  a001=arg[2]? arg[2][54] : 0;
+  a001=(a001*a040);
+  a093=(a093<a038);
+  a040=arg[2]? arg[2][50] : 0;
+  a010=arg[0]? arg[0][57] : 0;
+  a010=casadi_fabs(a010);
+  a038=(a038-a010);
+  a038=casadi_fmax(a101,a038);
+  a038=(a038/a013);
+  a038=casadi_fmin(a110,a038);
+  a038=(a040*a038);
+  a093=(a093?a038:0);
+  a038=arg[2]? arg[2][51] : 0;
+  a010=(a068*a038);
+  a093=(a093-a010);
+  a093=(a001*a093);
+  a093=(a093*a013);
+  a068=(a068+a093);
+  a068=casadi_fmax(a101,a068);
+  a068=casadi_fmin(a110,a068);
+  if (res[0]!=0) res[0][39]=a068;
+  a116=(a116<a149);
+  a068=arg[0]? arg[0][58] : 0;
+  a068=casadi_fabs(a068);
+  a149=(a149-a068);
+  a149=casadi_fmax(a101,a149);
+  a149=(a149/a013);
+  a149=casadi_fmin(a110,a149);
+  a040=(a040*a149);
+  a116=(a116?a040:0);
+  a038=(a122*a038);
+  a116=(a116-a038);
+  a001=(a001*a116);
+  a001=(a001*a013);
+  a122=(a122+a001);
+  a122=casadi_fmax(a101,a122);
+  a110=casadi_fmin(a110,a122);
+  if (res[0]!=0) res[0][40]=a110;
+  a110=arg[2]? arg[2][62] : 0;
+  a122=arg[2]? arg[2][64] : 0;
+  a122=(a122*a095);
+  a098=(a098<a075);
+  a095=arg[2]? arg[2][60] : 0;
+  a001=arg[0]? arg[0][59] : 0;
+  a001=casadi_fabs(a001);
+  a075=(a075-a001);
+  a075=casadi_fmax(a101,a075);
+  a075=(a075/a013);
+  a075=casadi_fmin(a110,a075);
+  a075=(a095*a075);
+  a098=(a098?a075:0);
+  a075=arg[2]? arg[2][61] : 0;
+  a001=(a096*a075);
+  a098=(a098-a001);
+  a098=(a122*a098);
+  a098=(a098*a013);
+  a096=(a096+a098);
+  a096=casadi_fmax(a101,a096);
+  a096=casadi_fmin(a110,a096);
+  if (res[0]!=0) res[0][41]=a096;
+  a097=(a097<a103);
+  a096=arg[0]? arg[0][60] : 0;
+  a096=casadi_fabs(a096);
+  a103=(a103-a096);
+  a103=casadi_fmax(a101,a103);
+  a103=(a103/a013);
+  a103=casadi_fmin(a110,a103);
+  a095=(a095*a103);
+  a097=(a097?a095:0);
+  a075=(a107*a075);
+  a097=(a097-a075);
+  a122=(a122*a097);
+  a122=(a122*a013);
+  a107=(a107+a122);
+  a101=casadi_fmax(a101,a107);
+  a110=casadi_fmin(a110,a101);
+  if (res[0]!=0) res[0][42]=a110;
+  a110=arg[0]? arg[0][43] : 0;
+  if (res[0]!=0) res[0][43]=a110;
+  a110=arg[0]? arg[0][44] : 0;
+  if (res[0]!=0) res[0][44]=a110;
+  a110=arg[0]? arg[0][45] : 0;
+  if (res[0]!=0) res[0][45]=a110;
+  a110=arg[0]? arg[0][46] : 0;
+  if (res[0]!=0) res[0][46]=a110;
+  if (res[0]!=0) res[0][47]=a055;
+  if (res[0]!=0) res[0][48]=a148;
+  if (res[0]!=0) res[0][49]=a054;
+  a089=(a089+a092);
+  if (res[0]!=0) res[0][50]=a089;
+  a089=arg[0]? arg[0][51] : 0;
+  if (res[0]!=0) res[0][51]=a089;
+  a089=arg[0]? arg[0][52] : 0;
+  if (res[0]!=0) res[0][52]=a089;
+  a089=arg[0]? arg[0][53] : 0;
+  if (res[0]!=0) res[0][53]=a089;
+  a089=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a089;
+  a034=(a014*a034);
+  a034=(a034/a045);
+  a034=(a034*a048);
+  a041=(a014*a041);
+  a041=(a041/a045);
+  a041=(a041*a039);
+  a034=(a034+a041);
+  a018=(a014*a018);
+  a018=(a018/a045);
+  a018=(a018*a051);
+  a034=(a034+a018);
+  a043=(a014*a043);
+  a043=(a043/a045);
+  a043=(a043*a050);
+  a034=(a034+a043);
+  if (res[0]!=0) res[0][55]=a034;
+  a069=(a014*a069);
+  a069=(a069/a081);
+  a069=(a069*a079);
+  a083=(a014*a083);
+  a083=(a083/a081);
+  a083=(a083*a078);
+  a069=(a069+a083);
+  a014=(a014*a077);
+  a014=(a014/a081);
+  a014=(a014*a102);
+  a069=(a069-a014);
+  if (res[0]!=0) res[0][56]=a069;
+  if (res[0]!=0) res[0][57]=a064;
+  if (res[0]!=0) res[0][58]=a009;
+  if (res[0]!=0) res[0][59]=a104;
+  if (res[0]!=0) res[0][60]=a111;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_agdi(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_agdi_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_agdi_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_agdi_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_agdi_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_remus_sample_agdi_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_remus_sample_agdi_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_remus_sample_agdi_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_agdi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "ref";
+    case 2: return "gains";
+    case 3: return "loop";
+    case 4: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_agdi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_sampled";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_agdi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s5;
+    case 2: return casadi_s10;
+    case 3: return casadi_s11;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_agdi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_agdi_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_agdi_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_remus_sample_agdi_printed:(z[61],ref[6],gains[81],loop[11],p[77])->(z_sampled[61]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -10071,27 +11469,514 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a013=(a013*a118);
   a149=(a149+a013);
   if (res[0]!=0) res[0][27]=a149;
-  if (res[0]!=0) res[0][28]=a156;
-  if (res[0]!=0) res[0][29]=a117;
-  if (res[0]!=0) res[0][30]=a157;
-  if (res[0]!=0) res[0][31]=a217;
-  if (res[0]!=0) res[0][32]=a200;
-  if (res[0]!=0) res[0][33]=a231;
-  if (res[0]!=0) res[0][34]=a159;
-  if (res[0]!=0) res[0][35]=a118;
+  a149=arg[0]? arg[0][28] : 0;
+  if (res[0]!=0) res[0][28]=a149;
+  a149=arg[0]? arg[0][29] : 0;
+  if (res[0]!=0) res[0][29]=a149;
+  a149=arg[0]? arg[0][30] : 0;
+  if (res[0]!=0) res[0][30]=a149;
+  a149=arg[0]? arg[0][31] : 0;
+  if (res[0]!=0) res[0][31]=a149;
+  a149=arg[0]? arg[0][32] : 0;
+  if (res[0]!=0) res[0][32]=a149;
+  a149=arg[0]? arg[0][33] : 0;
+  if (res[0]!=0) res[0][33]=a149;
+  a149=arg[0]? arg[0][34] : 0;
+  if (res[0]!=0) res[0][34]=a149;
+  a149=arg[0]? arg[0][35] : 0;
+  if (res[0]!=0) res[0][35]=a149;
+  a149=arg[0]? arg[0][36] : 0;
+  if (res[0]!=0) res[0][36]=a149;
+  a149=arg[0]? arg[0][37] : 0;
+  if (res[0]!=0) res[0][37]=a149;
+  a149=arg[0]? arg[0][38] : 0;
+  if (res[0]!=0) res[0][38]=a149;
+  a149=arg[0]? arg[0][39] : 0;
+  if (res[0]!=0) res[0][39]=a149;
+  a149=arg[0]? arg[0][40] : 0;
+  if (res[0]!=0) res[0][40]=a149;
+  a149=arg[0]? arg[0][41] : 0;
+  if (res[0]!=0) res[0][41]=a149;
+  a149=arg[0]? arg[0][42] : 0;
+  if (res[0]!=0) res[0][42]=a149;
+  a149=arg[0]? arg[0][43] : 0;
+  if (res[0]!=0) res[0][43]=a149;
+  a149=arg[0]? arg[0][44] : 0;
+  if (res[0]!=0) res[0][44]=a149;
+  a149=arg[0]? arg[0][45] : 0;
+  if (res[0]!=0) res[0][45]=a149;
+  a149=arg[0]? arg[0][46] : 0;
+  if (res[0]!=0) res[0][46]=a149;
+  if (res[0]!=0) res[0][47]=a156;
+  if (res[0]!=0) res[0][48]=a117;
+  if (res[0]!=0) res[0][49]=a157;
+  if (res[0]!=0) res[0][50]=a217;
+  if (res[0]!=0) res[0][51]=a200;
+  if (res[0]!=0) res[0][52]=a231;
+  if (res[0]!=0) res[0][53]=a159;
+  if (res[0]!=0) res[0][54]=a118;
   a077=(a077/a115);
   a100=(a100/a115);
   a077=(a077+a100);
-  if (res[0]!=0) res[0][36]=a077;
+  if (res[0]!=0) res[0][55]=a077;
   a179=(a179/a221);
   a226=(a226/a221);
   a179=(a179+a226);
-  if (res[0]!=0) res[0][37]=a179;
+  if (res[0]!=0) res[0][56]=a179;
+  a179=arg[0]? arg[0][57] : 0;
+  if (res[0]!=0) res[0][57]=a179;
+  a179=arg[0]? arg[0][58] : 0;
+  if (res[0]!=0) res[0][58]=a179;
+  a179=arg[0]? arg[0][59] : 0;
+  if (res[0]!=0) res[0][59]=a179;
+  a179=arg[0]? arg[0][60] : 0;
+  if (res[0]!=0) res[0][60]=a179;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_agdi_printed(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_agdi_printed_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_agdi_printed_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_agdi_printed_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_agdi_printed_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_remus_sample_agdi_printed_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_remus_sample_agdi_printed_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_remus_sample_agdi_printed_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_agdi_printed_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "ref";
+    case 2: return "gains";
+    case 3: return "loop";
+    case 4: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_agdi_printed_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_sampled";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_agdi_printed_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s5;
+    case 2: return casadi_s10;
+    case 3: return casadi_s11;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_agdi_printed_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_agdi_printed_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_agdi_printed_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_remus_sample_pid:(z[61],ref[6],gains[81],loop[11],p[77])->(z_sampled[61]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24;
+  a00=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a01=arg[0]? arg[0][2] : 0;
+  if (res[0]!=0) res[0][2]=a01;
+  a02=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][3]=a02;
+  a02=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][4]=a02;
+  a03=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][5]=a03;
+  a04=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a04;
+  a05=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a05;
+  a06=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a06;
+  a07=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a07;
+  a07=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a07;
+  a08=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a08;
+  a09=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a09;
+  a09=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a09;
+  a09=arg[3]? arg[3][1] : 0;
+  a10=(-a09);
+  a11=arg[0]? arg[0][44] : 0;
+  a12=arg[2]? arg[2][71] : 0;
+  a13=arg[3]? arg[3][4] : 0;
+  a14=(-a13);
+  a15=arg[0]? arg[0][43] : 0;
+  a16=arg[2]? arg[2][69] : 0;
+  a17=arg[1]? arg[1][1] : 0;
+  a01=(a01-a17);
+  a16=(a16*a01);
+  a17=(a15+a16);
+  a18=arg[2]? arg[2][80] : 0;
+  a19=sin(a13);
+  a20=(-a19);
+  a21=arg[1]? arg[1][3] : 0;
+  a04=casadi_sq(a04);
+  a05=casadi_sq(a05);
+  a04=(a04+a05);
+  a06=casadi_sq(a06);
+  a04=(a04+a06);
+  a06=-5.0000000000000000e-01;
+  a04=pow(a04,a06);
+  a21=(a21*a04);
+  a20=casadi_fmax(a20,a21);
+  a19=casadi_fmin(a19,a20);
+  a19=asin(a19);
+  a19=(a18*a19);
+  a17=(a17-a19);
+  a14=casadi_fmax(a14,a17);
+  a13=casadi_fmin(a13,a14);
+  a02=(a13-a02);
+  a12=(a12*a02);
+  a14=(a11+a12);
+  a17=arg[2]? arg[2][73] : 0;
+  a17=(a17*a07);
+  a14=(a14-a17);
+  a14=casadi_fmax(a10,a14);
+  a14=casadi_fmin(a09,a14);
+  if (res[0]!=0) res[0][14]=a14;
+  a07=arg[0]? arg[0][46] : 0;
+  a20=arg[2]? arg[2][76] : 0;
+  a21=arg[3]? arg[3][5] : 0;
+  a06=sin(a21);
+  a05=(-a06);
+  a22=arg[1]? arg[1][2] : 0;
+  a22=(a22*a04);
+  a05=casadi_fmax(a05,a22);
+  a06=casadi_fmin(a06,a05);
+  a06=asin(a06);
+  a18=(a18*a06);
+  a06=(a18-a03);
+  a05=(-a21);
+  a22=arg[1]? arg[1][0] : 0;
+  a00=(a00-a22);
+  a22=arg[2]? arg[2][75] : 0;
+  a04=arg[0]? arg[0][45] : 0;
+  a22=(a22*a04);
+  a22=(a00+a22);
+  a23=arg[2]? arg[2][74] : 0;
+  a24=(a22/a23);
+  a24=atan(a24);
+  a24=(-a24);
+  a05=casadi_fmax(a05,a24);
+  a21=casadi_fmin(a21,a05);
+  a06=(a06+a21);
+  a05=sin(a06);
+  a06=cos(a06);
+  a05=atan2(a05,a06);
+  a20=(a20*a05);
+  a06=(a07+a20);
+  a24=arg[2]? arg[2][78] : 0;
+  a24=(a24*a08);
+  a06=(a06-a24);
+  a10=casadi_fmax(a10,a06);
+  a09=casadi_fmin(a09,a10);
+  a10=(-a09);
+  if (res[0]!=0) res[0][15]=a10;
+  if (res[0]!=0) res[0][16]=a13;
+  a18=(a18+a21);
+  if (res[0]!=0) res[0][17]=a18;
+  a21=0.;
+  if (res[0]!=0) res[0][18]=a21;
+  if (res[0]!=0) res[0][19]=a21;
+  a21=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a21;
+  a21=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a21;
+  a21=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a21;
+  a21=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a21;
+  a21=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a21;
+  a21=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a21;
+  a21=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a21;
+  a21=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a21;
+  a21=arg[0]? arg[0][28] : 0;
+  if (res[0]!=0) res[0][28]=a21;
+  a21=arg[0]? arg[0][29] : 0;
+  if (res[0]!=0) res[0][29]=a21;
+  a21=arg[0]? arg[0][30] : 0;
+  if (res[0]!=0) res[0][30]=a21;
+  a21=arg[0]? arg[0][31] : 0;
+  if (res[0]!=0) res[0][31]=a21;
+  a21=arg[0]? arg[0][32] : 0;
+  if (res[0]!=0) res[0][32]=a21;
+  a21=arg[0]? arg[0][33] : 0;
+  if (res[0]!=0) res[0][33]=a21;
+  a21=arg[0]? arg[0][34] : 0;
+  if (res[0]!=0) res[0][34]=a21;
+  a21=arg[0]? arg[0][35] : 0;
+  if (res[0]!=0) res[0][35]=a21;
+  a21=arg[0]? arg[0][36] : 0;
+  if (res[0]!=0) res[0][36]=a21;
+  a21=arg[0]? arg[0][37] : 0;
+  if (res[0]!=0) res[0][37]=a21;
+  a21=arg[0]? arg[0][38] : 0;
+  if (res[0]!=0) res[0][38]=a21;
+  a21=arg[0]? arg[0][39] : 0;
+  if (res[0]!=0) res[0][39]=a21;
+  a21=arg[0]? arg[0][40] : 0;
+  if (res[0]!=0) res[0][40]=a21;
+  a21=arg[0]? arg[0][41] : 0;
+  if (res[0]!=0) res[0][41]=a21;
+  a21=arg[0]? arg[0][42] : 0;
+  if (res[0]!=0) res[0][42]=a21;
+  a21=arg[3]? arg[3][0] : 0;
+  a10=arg[2]? arg[2][70] : 0;
+  a10=(a10*a01);
+  a19=(a19-a15);
+  a19=(a19-a16);
+  a19=(a19+a13);
+  a16=arg[2]? arg[2][79] : 0;
+  a19=(a19/a16);
+  a10=(a10+a19);
+  a10=(a21*a10);
+  a15=(a15+a10);
+  if (res[0]!=0) res[0][43]=a15;
+  a15=arg[2]? arg[2][72] : 0;
+  a15=(a15*a02);
+  a17=(a17-a11);
+  a17=(a17-a12);
+  a17=(a17+a14);
+  a17=(a17/a16);
+  a15=(a15+a17);
+  a15=(a21*a15);
+  a11=(a11+a15);
+  if (res[0]!=0) res[0][44]=a11;
+  a11=casadi_sq(a23);
+  a22=casadi_sq(a22);
+  a11=(a11+a22);
+  a23=(a23/a11);
+  a23=(a23*a00);
+  a23=(a21*a23);
+  a04=(a04+a23);
+  if (res[0]!=0) res[0][45]=a04;
+  a04=arg[2]? arg[2][77] : 0;
+  a04=(a04*a05);
+  a24=(a24-a07);
+  a24=(a24-a20);
+  a24=(a24+a09);
+  a24=(a24/a16);
+  a04=(a04+a24);
+  a21=(a21*a04);
+  a07=(a07+a21);
+  if (res[0]!=0) res[0][46]=a07;
+  if (res[0]!=0) res[0][47]=a02;
+  a03=(a18-a03);
+  if (res[0]!=0) res[0][48]=a03;
+  if (res[0]!=0) res[0][49]=a13;
+  if (res[0]!=0) res[0][50]=a18;
+  a18=arg[0]? arg[0][51] : 0;
+  if (res[0]!=0) res[0][51]=a18;
+  a18=arg[0]? arg[0][52] : 0;
+  if (res[0]!=0) res[0][52]=a18;
+  a18=arg[0]? arg[0][53] : 0;
+  if (res[0]!=0) res[0][53]=a18;
+  a18=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a18;
+  a18=arg[0]? arg[0][55] : 0;
+  if (res[0]!=0) res[0][55]=a18;
+  a18=arg[0]? arg[0][56] : 0;
+  if (res[0]!=0) res[0][56]=a18;
+  a18=arg[0]? arg[0][57] : 0;
+  if (res[0]!=0) res[0][57]=a18;
+  a18=arg[0]? arg[0][58] : 0;
+  if (res[0]!=0) res[0][58]=a18;
+  a18=arg[0]? arg[0][59] : 0;
+  if (res[0]!=0) res[0][59]=a18;
+  a18=arg[0]? arg[0][60] : 0;
+  if (res[0]!=0) res[0][60]=a18;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_pid(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_pid_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_pid_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_pid_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_remus_sample_pid_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_remus_sample_pid_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_remus_sample_pid_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_remus_sample_pid_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_pid_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "z";
+    case 1: return "ref";
+    case 2: return "gains";
+    case 3: return "loop";
+    case 4: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_remus_sample_pid_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "z_sampled";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_pid_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s5;
+    case 2: return casadi_s10;
+    case 3: return casadi_s11;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_pid_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_pid_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_remus_sample_pid_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_remus_sample_law:(i0,i1[61],i2[6],i3[81],i4[11],i5[77])->(o0[61]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
+    case 0:
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 1:
+    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 2:
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 3:
+    if (casadi_f6(arg+1, res, iw, w, 0)) return 1;
+    break;
+    default:
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    break;
+  }
+  return 0;
+}
+
+/* agdi_remus_sample:(z[61],ref[6],gains[81],loop[11],p[77])->(z_sampled[61]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w1, *w3=w+237, *w6=w+243;
+  const casadi_real **arg1=arg+5, *wr0, *wr2, *wr4, *wr5;
+  /* #0: @0 = input[3][0] */
+  wr0 = arg[3] ? arg[3] : casadi_zeros;
+  /* #1: @1 = @0[10] */
+  w1 = wr0[10];
+  /* #2: @2 = input[0][0] */
+  wr2 = arg[0] ? arg[0] : casadi_zeros;
+  /* #3: @3 = input[1][0] */
+  casadi_copy(arg[1], 6, w3);
+  /* #4: @4 = input[2][0] */
+  wr4 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[4][0] */
+  wr5 = arg[4] ? arg[4] : casadi_zeros;
+  /* #6: @6 = agdi_remus_sample_law(@1, @2, @3, @4, @0, @5) */
+  arg1[0]=(&w1);
+  arg1[1]=wr2;
+  arg1[2]=w3;
+  arg1[3]=wr4;
+  arg1[4]=wr0;
+  arg1[5]=wr5;
+  res1[0]=w6;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  /* #7: output[0][0] = @6 */
+  casadi_copy(w6, 61, res[0]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_sample(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_sample_checkout(void) {
@@ -10139,8 +12024,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_sparsity_in(casadi_int 
   switch (i) {
     case 0: return casadi_s9;
     case 1: return casadi_s5;
-    case 2: return casadi_s0;
-    case 3: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s11;
     case 4: return casadi_s4;
     default: return 0;
   }
@@ -10154,23 +12039,23 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_sample_sparsity_out(casadi_int
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_sample_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 5;
-  if (sz_res) *sz_res = 1;
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
+  if (sz_w) *sz_w = 304;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_sample_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  if (sz_w) *sz_w = 304*sizeof(casadi_real);
   return 0;
 }
 
-/* agdi_remus_advance:(z[38],t,dt,loop[10],env[7],p[77])->(z_next[38]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* agdi_remus_advance:(z[61],t,dt,loop[11],env[7],p[77])->(z_next[61]) */
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12622,11 +14507,57 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][36]=a127;
   a127=arg[0]? arg[0][37] : 0;
   if (res[0]!=0) res[0][37]=a127;
+  a127=arg[0]? arg[0][38] : 0;
+  if (res[0]!=0) res[0][38]=a127;
+  a127=arg[0]? arg[0][39] : 0;
+  if (res[0]!=0) res[0][39]=a127;
+  a127=arg[0]? arg[0][40] : 0;
+  if (res[0]!=0) res[0][40]=a127;
+  a127=arg[0]? arg[0][41] : 0;
+  if (res[0]!=0) res[0][41]=a127;
+  a127=arg[0]? arg[0][42] : 0;
+  if (res[0]!=0) res[0][42]=a127;
+  a127=arg[0]? arg[0][43] : 0;
+  if (res[0]!=0) res[0][43]=a127;
+  a127=arg[0]? arg[0][44] : 0;
+  if (res[0]!=0) res[0][44]=a127;
+  a127=arg[0]? arg[0][45] : 0;
+  if (res[0]!=0) res[0][45]=a127;
+  a127=arg[0]? arg[0][46] : 0;
+  if (res[0]!=0) res[0][46]=a127;
+  a127=arg[0]? arg[0][47] : 0;
+  if (res[0]!=0) res[0][47]=a127;
+  a127=arg[0]? arg[0][48] : 0;
+  if (res[0]!=0) res[0][48]=a127;
+  a127=arg[0]? arg[0][49] : 0;
+  if (res[0]!=0) res[0][49]=a127;
+  a127=arg[0]? arg[0][50] : 0;
+  if (res[0]!=0) res[0][50]=a127;
+  a127=arg[0]? arg[0][51] : 0;
+  if (res[0]!=0) res[0][51]=a127;
+  a127=arg[0]? arg[0][52] : 0;
+  if (res[0]!=0) res[0][52]=a127;
+  a127=arg[0]? arg[0][53] : 0;
+  if (res[0]!=0) res[0][53]=a127;
+  a127=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a127;
+  a127=arg[0]? arg[0][55] : 0;
+  if (res[0]!=0) res[0][55]=a127;
+  a127=arg[0]? arg[0][56] : 0;
+  if (res[0]!=0) res[0][56]=a127;
+  a127=arg[0]? arg[0][57] : 0;
+  if (res[0]!=0) res[0][57]=a127;
+  a127=arg[0]? arg[0][58] : 0;
+  if (res[0]!=0) res[0][58]=a127;
+  a127=arg[0]? arg[0][59] : 0;
+  if (res[0]!=0) res[0][59]=a127;
+  a127=arg[0]? arg[0][60] : 0;
+  if (res[0]!=0) res[0][60]=a127;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_advance(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_advance_checkout(void) {
@@ -12676,8 +14607,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_advance_sparsity_in(casadi_int
     case 0: return casadi_s9;
     case 1: return casadi_s7;
     case 2: return casadi_s7;
-    case 3: return casadi_s10;
-    case 4: return casadi_s11;
+    case 3: return casadi_s11;
+    case 4: return casadi_s12;
     case 5: return casadi_s4;
     default: return 0;
   }
@@ -12706,19 +14637,19 @@ CASADI_SYMBOL_EXPORT int agdi_remus_advance_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* f_false:(i0[38],i1[6],i2[41],i3[10],i4[77])->(o0[38]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* f_false:(i0[61],i1[6],i2[81],i3[11],i4[77])->(o0[61]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   const casadi_real *wr0;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: output[0][0] = @0 */
-  casadi_copy(wr0, 38, res[0]);
+  casadi_copy(wr0, 61, res[0]);
   return 0;
 }
 
-/* f_true:(i0[38],i1[6],i2[41],i3[10],i4[77])->(o0[38]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w1=w+237, *w5=w+243;
+/* f_true:(i0[61],i1[6],i2[81],i3[11],i4[77])->(o0[61]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w1=w+535, *w5=w+541;
   const casadi_real **arg1=arg+5, *wr0, *wr2, *wr3, *wr4;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12737,25 +14668,25 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[3]=wr3;
   arg1[4]=wr4;
   res1[0]=w5;
-  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @5 */
-  casadi_copy(w5, 38, res[0]);
+  casadi_copy(w5, 61, res[0]);
   return 0;
 }
 
-/* switch:(i0,i1[38],i2[6],i3[41],i4[10],i5[77])->(o0[38]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* switch:(i0,i1[61],i2[6],i3[81],i4[11],i5[77])->(o0[61]) */
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   if (arg[0] ? casadi_to_int(*arg[0]) : 0) {
-    if (casadi_f9(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f13(arg+1, res, iw, w, 0)) return 1;
   } else {
-    if (casadi_f8(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
   }
   return 0;
 }
 
-/* agdi_remus_step:(z[38],t,sample,dt,ref[6],gains[41],loop[10],env[7],p_plant[77],p_ctrl[77])->(z_next[38]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w0, *w1=w+447, *w2=w+485, *w6=w+491, w7, *w8=w+529;
+/* agdi_remus_step:(z[61],t,sample,dt,ref[6],gains[81],loop[11],env[7],p_plant[77],p_ctrl[77])->(z_next[61]) */
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w0, *w1=w+832, *w2=w+893, *w6=w+899, w7, *w8=w+960;
   const casadi_real **arg1=arg+10, *wr1, *wr3, *wr4, *wr5;
   /* #0: @0 = input[2][0] */
   w0 = arg[2] ? arg[2][0] : 0;
@@ -12777,7 +14708,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[4]=wr4;
   arg1[5]=wr5;
   res1[0]=w6;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
   /* #7: @0 = input[1][0] */
   w0 = arg[1] ? arg[1][0] : 0;
   /* #8: @7 = input[3][0] */
@@ -12794,14 +14725,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[4]=w8;
   arg1[5]=wr5;
   res1[0]=w1;
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #12: output[0][0] = @1 */
-  casadi_copy(w1, 38, res[0]);
+  casadi_copy(w1, 61, res[0]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_step_checkout(void) {
@@ -12857,9 +14788,9 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_step_sparsity_in(casadi_int i)
     case 2: return casadi_s7;
     case 3: return casadi_s7;
     case 4: return casadi_s5;
-    case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s11;
+    case 5: return casadi_s10;
+    case 6: return casadi_s11;
+    case 7: return casadi_s12;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
@@ -12874,24 +14805,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_step_sparsity_out(casadi_int i
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 26;
-  if (sz_res) *sz_res = 4;
+  if (sz_arg) *sz_arg = 37;
+  if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 536;
+  if (sz_w) *sz_w = 967;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 26*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 37*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 536*sizeof(casadi_real);
+  if (sz_w) *sz_w = 967*sizeof(casadi_real);
   return 0;
 }
 
-/* agdi_remus_chunk:(z[38],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7],p_plant[77],p_ctrl[77])->(z_steps[38x256]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w00=w+666, w02, w04, w05, *w10=w+704, *w13=w+711;
+/* agdi_remus_chunk:(z[61],t[1x256],sample[1x256],dt,ref[6x256],gains[81],loop[11],env[7],p_plant[77],p_ctrl[77])->(z_steps[61x256]) */
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w00=w+1138, w02, w04, w05, *w10=w+1199, *w13=w+1206;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr03, *wr06, *wr07, *wr08, *wr09, *wr11, *wr12;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -12931,9 +14862,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #14: output[0][0] = @13 */
-  casadi_copy(w13, 38, res[0]);
+  casadi_copy(w13, 61, res[0]);
   /* #15: @2 = @1[1] */
   w02 = wr01[1];
   /* #16: @4 = @3[1] */
@@ -12952,9 +14883,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #19: output[0][1] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+38);
+  if (res[0]) casadi_copy(w00, 61, res[0]+61);
   /* #20: @2 = @1[2] */
   w02 = wr01[2];
   /* #21: @4 = @3[2] */
@@ -12973,9 +14904,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #24: output[0][2] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+76);
+  if (res[0]) casadi_copy(w13, 61, res[0]+122);
   /* #25: @2 = @1[3] */
   w02 = wr01[3];
   /* #26: @4 = @3[3] */
@@ -12994,9 +14925,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #29: output[0][3] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+114);
+  if (res[0]) casadi_copy(w00, 61, res[0]+183);
   /* #30: @2 = @1[4] */
   w02 = wr01[4];
   /* #31: @4 = @3[4] */
@@ -13015,9 +14946,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][4] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+152);
+  if (res[0]) casadi_copy(w13, 61, res[0]+244);
   /* #35: @2 = @1[5] */
   w02 = wr01[5];
   /* #36: @4 = @3[5] */
@@ -13036,9 +14967,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #39: output[0][5] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+190);
+  if (res[0]) casadi_copy(w00, 61, res[0]+305);
   /* #40: @2 = @1[6] */
   w02 = wr01[6];
   /* #41: @4 = @3[6] */
@@ -13057,9 +14988,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #44: output[0][6] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+228);
+  if (res[0]) casadi_copy(w13, 61, res[0]+366);
   /* #45: @2 = @1[7] */
   w02 = wr01[7];
   /* #46: @4 = @3[7] */
@@ -13078,9 +15009,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #49: output[0][7] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+266);
+  if (res[0]) casadi_copy(w00, 61, res[0]+427);
   /* #50: @2 = @1[8] */
   w02 = wr01[8];
   /* #51: @4 = @3[8] */
@@ -13099,9 +15030,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #54: output[0][8] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+304);
+  if (res[0]) casadi_copy(w13, 61, res[0]+488);
   /* #55: @2 = @1[9] */
   w02 = wr01[9];
   /* #56: @4 = @3[9] */
@@ -13120,9 +15051,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #59: output[0][9] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+342);
+  if (res[0]) casadi_copy(w00, 61, res[0]+549);
   /* #60: @2 = @1[10] */
   w02 = wr01[10];
   /* #61: @4 = @3[10] */
@@ -13141,9 +15072,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][10] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+380);
+  if (res[0]) casadi_copy(w13, 61, res[0]+610);
   /* #65: @2 = @1[11] */
   w02 = wr01[11];
   /* #66: @4 = @3[11] */
@@ -13162,9 +15093,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #69: output[0][11] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+418);
+  if (res[0]) casadi_copy(w00, 61, res[0]+671);
   /* #70: @2 = @1[12] */
   w02 = wr01[12];
   /* #71: @4 = @3[12] */
@@ -13183,9 +15114,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #74: output[0][12] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+456);
+  if (res[0]) casadi_copy(w13, 61, res[0]+732);
   /* #75: @2 = @1[13] */
   w02 = wr01[13];
   /* #76: @4 = @3[13] */
@@ -13204,9 +15135,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #79: output[0][13] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+494);
+  if (res[0]) casadi_copy(w00, 61, res[0]+793);
   /* #80: @2 = @1[14] */
   w02 = wr01[14];
   /* #81: @4 = @3[14] */
@@ -13225,9 +15156,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][14] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+532);
+  if (res[0]) casadi_copy(w13, 61, res[0]+854);
   /* #85: @2 = @1[15] */
   w02 = wr01[15];
   /* #86: @4 = @3[15] */
@@ -13246,9 +15177,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #89: output[0][15] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+570);
+  if (res[0]) casadi_copy(w00, 61, res[0]+915);
   /* #90: @2 = @1[16] */
   w02 = wr01[16];
   /* #91: @4 = @3[16] */
@@ -13267,9 +15198,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #94: output[0][16] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+608);
+  if (res[0]) casadi_copy(w13, 61, res[0]+976);
   /* #95: @2 = @1[17] */
   w02 = wr01[17];
   /* #96: @4 = @3[17] */
@@ -13288,9 +15219,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #99: output[0][17] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+646);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1037);
   /* #100: @2 = @1[18] */
   w02 = wr01[18];
   /* #101: @4 = @3[18] */
@@ -13309,9 +15240,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #104: output[0][18] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+684);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1098);
   /* #105: @2 = @1[19] */
   w02 = wr01[19];
   /* #106: @4 = @3[19] */
@@ -13330,9 +15261,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #109: output[0][19] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+722);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1159);
   /* #110: @2 = @1[20] */
   w02 = wr01[20];
   /* #111: @4 = @3[20] */
@@ -13351,9 +15282,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][20] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+760);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1220);
   /* #115: @2 = @1[21] */
   w02 = wr01[21];
   /* #116: @4 = @3[21] */
@@ -13372,9 +15303,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #119: output[0][21] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+798);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1281);
   /* #120: @2 = @1[22] */
   w02 = wr01[22];
   /* #121: @4 = @3[22] */
@@ -13393,9 +15324,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #124: output[0][22] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+836);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1342);
   /* #125: @2 = @1[23] */
   w02 = wr01[23];
   /* #126: @4 = @3[23] */
@@ -13414,9 +15345,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #129: output[0][23] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+874);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1403);
   /* #130: @2 = @1[24] */
   w02 = wr01[24];
   /* #131: @4 = @3[24] */
@@ -13435,9 +15366,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #134: output[0][24] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+912);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1464);
   /* #135: @2 = @1[25] */
   w02 = wr01[25];
   /* #136: @4 = @3[25] */
@@ -13456,9 +15387,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #139: output[0][25] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+950);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1525);
   /* #140: @2 = @1[26] */
   w02 = wr01[26];
   /* #141: @4 = @3[26] */
@@ -13477,9 +15408,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #144: output[0][26] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+988);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1586);
   /* #145: @2 = @1[27] */
   w02 = wr01[27];
   /* #146: @4 = @3[27] */
@@ -13498,9 +15429,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #149: output[0][27] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1026);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1647);
   /* #150: @2 = @1[28] */
   w02 = wr01[28];
   /* #151: @4 = @3[28] */
@@ -13519,9 +15450,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #154: output[0][28] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1064);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1708);
   /* #155: @2 = @1[29] */
   w02 = wr01[29];
   /* #156: @4 = @3[29] */
@@ -13540,9 +15471,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #159: output[0][29] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1102);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1769);
   /* #160: @2 = @1[30] */
   w02 = wr01[30];
   /* #161: @4 = @3[30] */
@@ -13561,9 +15492,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #164: output[0][30] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1140);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1830);
   /* #165: @2 = @1[31] */
   w02 = wr01[31];
   /* #166: @4 = @3[31] */
@@ -13582,9 +15513,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #169: output[0][31] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1178);
+  if (res[0]) casadi_copy(w00, 61, res[0]+1891);
   /* #170: @2 = @1[32] */
   w02 = wr01[32];
   /* #171: @4 = @3[32] */
@@ -13603,9 +15534,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #174: output[0][32] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1216);
+  if (res[0]) casadi_copy(w13, 61, res[0]+1952);
   /* #175: @2 = @1[33] */
   w02 = wr01[33];
   /* #176: @4 = @3[33] */
@@ -13624,9 +15555,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #179: output[0][33] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1254);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2013);
   /* #180: @2 = @1[34] */
   w02 = wr01[34];
   /* #181: @4 = @3[34] */
@@ -13645,9 +15576,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #184: output[0][34] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1292);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2074);
   /* #185: @2 = @1[35] */
   w02 = wr01[35];
   /* #186: @4 = @3[35] */
@@ -13666,9 +15597,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #189: output[0][35] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1330);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2135);
   /* #190: @2 = @1[36] */
   w02 = wr01[36];
   /* #191: @4 = @3[36] */
@@ -13687,9 +15618,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #194: output[0][36] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1368);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2196);
   /* #195: @2 = @1[37] */
   w02 = wr01[37];
   /* #196: @4 = @3[37] */
@@ -13708,9 +15639,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #199: output[0][37] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1406);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2257);
   /* #200: @2 = @1[38] */
   w02 = wr01[38];
   /* #201: @4 = @3[38] */
@@ -13729,9 +15660,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #204: output[0][38] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1444);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2318);
   /* #205: @2 = @1[39] */
   w02 = wr01[39];
   /* #206: @4 = @3[39] */
@@ -13750,9 +15681,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #209: output[0][39] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1482);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2379);
   /* #210: @2 = @1[40] */
   w02 = wr01[40];
   /* #211: @4 = @3[40] */
@@ -13771,9 +15702,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #214: output[0][40] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1520);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2440);
   /* #215: @2 = @1[41] */
   w02 = wr01[41];
   /* #216: @4 = @3[41] */
@@ -13792,9 +15723,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #219: output[0][41] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1558);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2501);
   /* #220: @2 = @1[42] */
   w02 = wr01[42];
   /* #221: @4 = @3[42] */
@@ -13813,9 +15744,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #224: output[0][42] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1596);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2562);
   /* #225: @2 = @1[43] */
   w02 = wr01[43];
   /* #226: @4 = @3[43] */
@@ -13834,9 +15765,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #229: output[0][43] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1634);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2623);
   /* #230: @2 = @1[44] */
   w02 = wr01[44];
   /* #231: @4 = @3[44] */
@@ -13855,9 +15786,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #234: output[0][44] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1672);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2684);
   /* #235: @2 = @1[45] */
   w02 = wr01[45];
   /* #236: @4 = @3[45] */
@@ -13876,9 +15807,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #239: output[0][45] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1710);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2745);
   /* #240: @2 = @1[46] */
   w02 = wr01[46];
   /* #241: @4 = @3[46] */
@@ -13897,9 +15828,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #244: output[0][46] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1748);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2806);
   /* #245: @2 = @1[47] */
   w02 = wr01[47];
   /* #246: @4 = @3[47] */
@@ -13918,9 +15849,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #249: output[0][47] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1786);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2867);
   /* #250: @2 = @1[48] */
   w02 = wr01[48];
   /* #251: @4 = @3[48] */
@@ -13939,9 +15870,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #254: output[0][48] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1824);
+  if (res[0]) casadi_copy(w13, 61, res[0]+2928);
   /* #255: @2 = @1[49] */
   w02 = wr01[49];
   /* #256: @4 = @3[49] */
@@ -13960,9 +15891,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #259: output[0][49] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1862);
+  if (res[0]) casadi_copy(w00, 61, res[0]+2989);
   /* #260: @2 = @1[50] */
   w02 = wr01[50];
   /* #261: @4 = @3[50] */
@@ -13981,9 +15912,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #264: output[0][50] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1900);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3050);
   /* #265: @2 = @1[51] */
   w02 = wr01[51];
   /* #266: @4 = @3[51] */
@@ -14002,9 +15933,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #269: output[0][51] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+1938);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3111);
   /* #270: @2 = @1[52] */
   w02 = wr01[52];
   /* #271: @4 = @3[52] */
@@ -14023,9 +15954,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #274: output[0][52] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+1976);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3172);
   /* #275: @2 = @1[53] */
   w02 = wr01[53];
   /* #276: @4 = @3[53] */
@@ -14044,9 +15975,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #279: output[0][53] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2014);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3233);
   /* #280: @2 = @1[54] */
   w02 = wr01[54];
   /* #281: @4 = @3[54] */
@@ -14065,9 +15996,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #284: output[0][54] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2052);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3294);
   /* #285: @2 = @1[55] */
   w02 = wr01[55];
   /* #286: @4 = @3[55] */
@@ -14086,9 +16017,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #289: output[0][55] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2090);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3355);
   /* #290: @2 = @1[56] */
   w02 = wr01[56];
   /* #291: @4 = @3[56] */
@@ -14107,9 +16038,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #294: output[0][56] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2128);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3416);
   /* #295: @2 = @1[57] */
   w02 = wr01[57];
   /* #296: @4 = @3[57] */
@@ -14128,9 +16059,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #299: output[0][57] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2166);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3477);
   /* #300: @2 = @1[58] */
   w02 = wr01[58];
   /* #301: @4 = @3[58] */
@@ -14149,9 +16080,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #304: output[0][58] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2204);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3538);
   /* #305: @2 = @1[59] */
   w02 = wr01[59];
   /* #306: @4 = @3[59] */
@@ -14170,9 +16101,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #309: output[0][59] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2242);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3599);
   /* #310: @2 = @1[60] */
   w02 = wr01[60];
   /* #311: @4 = @3[60] */
@@ -14191,9 +16122,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #314: output[0][60] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2280);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3660);
   /* #315: @2 = @1[61] */
   w02 = wr01[61];
   /* #316: @4 = @3[61] */
@@ -14212,9 +16143,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #319: output[0][61] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2318);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3721);
   /* #320: @2 = @1[62] */
   w02 = wr01[62];
   /* #321: @4 = @3[62] */
@@ -14233,9 +16164,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #324: output[0][62] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2356);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3782);
   /* #325: @2 = @1[63] */
   w02 = wr01[63];
   /* #326: @4 = @3[63] */
@@ -14254,9 +16185,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #329: output[0][63] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2394);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3843);
   /* #330: @2 = @1[64] */
   w02 = wr01[64];
   /* #331: @4 = @3[64] */
@@ -14275,9 +16206,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #334: output[0][64] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2432);
+  if (res[0]) casadi_copy(w13, 61, res[0]+3904);
   /* #335: @2 = @1[65] */
   w02 = wr01[65];
   /* #336: @4 = @3[65] */
@@ -14296,9 +16227,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #339: output[0][65] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2470);
+  if (res[0]) casadi_copy(w00, 61, res[0]+3965);
   /* #340: @2 = @1[66] */
   w02 = wr01[66];
   /* #341: @4 = @3[66] */
@@ -14317,9 +16248,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #344: output[0][66] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2508);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4026);
   /* #345: @2 = @1[67] */
   w02 = wr01[67];
   /* #346: @4 = @3[67] */
@@ -14338,9 +16269,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #349: output[0][67] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2546);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4087);
   /* #350: @2 = @1[68] */
   w02 = wr01[68];
   /* #351: @4 = @3[68] */
@@ -14359,9 +16290,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #354: output[0][68] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2584);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4148);
   /* #355: @2 = @1[69] */
   w02 = wr01[69];
   /* #356: @4 = @3[69] */
@@ -14380,9 +16311,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #359: output[0][69] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2622);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4209);
   /* #360: @2 = @1[70] */
   w02 = wr01[70];
   /* #361: @4 = @3[70] */
@@ -14401,9 +16332,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #364: output[0][70] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2660);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4270);
   /* #365: @2 = @1[71] */
   w02 = wr01[71];
   /* #366: @4 = @3[71] */
@@ -14422,9 +16353,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #369: output[0][71] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2698);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4331);
   /* #370: @2 = @1[72] */
   w02 = wr01[72];
   /* #371: @4 = @3[72] */
@@ -14443,9 +16374,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #374: output[0][72] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2736);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4392);
   /* #375: @2 = @1[73] */
   w02 = wr01[73];
   /* #376: @4 = @3[73] */
@@ -14464,9 +16395,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #379: output[0][73] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2774);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4453);
   /* #380: @2 = @1[74] */
   w02 = wr01[74];
   /* #381: @4 = @3[74] */
@@ -14485,9 +16416,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #384: output[0][74] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2812);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4514);
   /* #385: @2 = @1[75] */
   w02 = wr01[75];
   /* #386: @4 = @3[75] */
@@ -14506,9 +16437,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #389: output[0][75] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2850);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4575);
   /* #390: @2 = @1[76] */
   w02 = wr01[76];
   /* #391: @4 = @3[76] */
@@ -14527,9 +16458,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #394: output[0][76] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2888);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4636);
   /* #395: @2 = @1[77] */
   w02 = wr01[77];
   /* #396: @4 = @3[77] */
@@ -14548,9 +16479,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #399: output[0][77] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+2926);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4697);
   /* #400: @2 = @1[78] */
   w02 = wr01[78];
   /* #401: @4 = @3[78] */
@@ -14569,9 +16500,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #404: output[0][78] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+2964);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4758);
   /* #405: @2 = @1[79] */
   w02 = wr01[79];
   /* #406: @4 = @3[79] */
@@ -14590,9 +16521,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #409: output[0][79] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3002);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4819);
   /* #410: @2 = @1[80] */
   w02 = wr01[80];
   /* #411: @4 = @3[80] */
@@ -14611,9 +16542,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #414: output[0][80] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3040);
+  if (res[0]) casadi_copy(w13, 61, res[0]+4880);
   /* #415: @2 = @1[81] */
   w02 = wr01[81];
   /* #416: @4 = @3[81] */
@@ -14632,9 +16563,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #419: output[0][81] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3078);
+  if (res[0]) casadi_copy(w00, 61, res[0]+4941);
   /* #420: @2 = @1[82] */
   w02 = wr01[82];
   /* #421: @4 = @3[82] */
@@ -14653,9 +16584,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #424: output[0][82] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3116);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5002);
   /* #425: @2 = @1[83] */
   w02 = wr01[83];
   /* #426: @4 = @3[83] */
@@ -14674,9 +16605,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #429: output[0][83] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3154);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5063);
   /* #430: @2 = @1[84] */
   w02 = wr01[84];
   /* #431: @4 = @3[84] */
@@ -14695,9 +16626,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #434: output[0][84] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3192);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5124);
   /* #435: @2 = @1[85] */
   w02 = wr01[85];
   /* #436: @4 = @3[85] */
@@ -14716,9 +16647,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #439: output[0][85] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3230);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5185);
   /* #440: @2 = @1[86] */
   w02 = wr01[86];
   /* #441: @4 = @3[86] */
@@ -14737,9 +16668,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #444: output[0][86] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3268);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5246);
   /* #445: @2 = @1[87] */
   w02 = wr01[87];
   /* #446: @4 = @3[87] */
@@ -14758,9 +16689,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #449: output[0][87] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3306);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5307);
   /* #450: @2 = @1[88] */
   w02 = wr01[88];
   /* #451: @4 = @3[88] */
@@ -14779,9 +16710,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #454: output[0][88] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3344);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5368);
   /* #455: @2 = @1[89] */
   w02 = wr01[89];
   /* #456: @4 = @3[89] */
@@ -14800,9 +16731,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #459: output[0][89] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3382);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5429);
   /* #460: @2 = @1[90] */
   w02 = wr01[90];
   /* #461: @4 = @3[90] */
@@ -14821,9 +16752,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #464: output[0][90] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3420);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5490);
   /* #465: @2 = @1[91] */
   w02 = wr01[91];
   /* #466: @4 = @3[91] */
@@ -14842,9 +16773,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #469: output[0][91] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3458);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5551);
   /* #470: @2 = @1[92] */
   w02 = wr01[92];
   /* #471: @4 = @3[92] */
@@ -14863,9 +16794,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #474: output[0][92] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3496);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5612);
   /* #475: @2 = @1[93] */
   w02 = wr01[93];
   /* #476: @4 = @3[93] */
@@ -14884,9 +16815,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #479: output[0][93] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3534);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5673);
   /* #480: @2 = @1[94] */
   w02 = wr01[94];
   /* #481: @4 = @3[94] */
@@ -14905,9 +16836,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #484: output[0][94] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3572);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5734);
   /* #485: @2 = @1[95] */
   w02 = wr01[95];
   /* #486: @4 = @3[95] */
@@ -14926,9 +16857,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #489: output[0][95] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3610);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5795);
   /* #490: @2 = @1[96] */
   w02 = wr01[96];
   /* #491: @4 = @3[96] */
@@ -14947,9 +16878,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #494: output[0][96] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3648);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5856);
   /* #495: @2 = @1[97] */
   w02 = wr01[97];
   /* #496: @4 = @3[97] */
@@ -14968,9 +16899,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #499: output[0][97] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3686);
+  if (res[0]) casadi_copy(w00, 61, res[0]+5917);
   /* #500: @2 = @1[98] */
   w02 = wr01[98];
   /* #501: @4 = @3[98] */
@@ -14989,9 +16920,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #504: output[0][98] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3724);
+  if (res[0]) casadi_copy(w13, 61, res[0]+5978);
   /* #505: @2 = @1[99] */
   w02 = wr01[99];
   /* #506: @4 = @3[99] */
@@ -15010,9 +16941,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #509: output[0][99] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3762);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6039);
   /* #510: @2 = @1[100] */
   w02 = wr01[100];
   /* #511: @4 = @3[100] */
@@ -15031,9 +16962,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #514: output[0][100] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3800);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6100);
   /* #515: @2 = @1[101] */
   w02 = wr01[101];
   /* #516: @4 = @3[101] */
@@ -15052,9 +16983,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #519: output[0][101] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3838);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6161);
   /* #520: @2 = @1[102] */
   w02 = wr01[102];
   /* #521: @4 = @3[102] */
@@ -15073,9 +17004,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #524: output[0][102] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3876);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6222);
   /* #525: @2 = @1[103] */
   w02 = wr01[103];
   /* #526: @4 = @3[103] */
@@ -15094,9 +17025,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #529: output[0][103] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3914);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6283);
   /* #530: @2 = @1[104] */
   w02 = wr01[104];
   /* #531: @4 = @3[104] */
@@ -15115,9 +17046,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #534: output[0][104] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+3952);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6344);
   /* #535: @2 = @1[105] */
   w02 = wr01[105];
   /* #536: @4 = @3[105] */
@@ -15136,9 +17067,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #539: output[0][105] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+3990);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6405);
   /* #540: @2 = @1[106] */
   w02 = wr01[106];
   /* #541: @4 = @3[106] */
@@ -15157,9 +17088,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #544: output[0][106] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4028);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6466);
   /* #545: @2 = @1[107] */
   w02 = wr01[107];
   /* #546: @4 = @3[107] */
@@ -15178,9 +17109,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #549: output[0][107] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4066);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6527);
   /* #550: @2 = @1[108] */
   w02 = wr01[108];
   /* #551: @4 = @3[108] */
@@ -15199,9 +17130,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #554: output[0][108] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4104);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6588);
   /* #555: @2 = @1[109] */
   w02 = wr01[109];
   /* #556: @4 = @3[109] */
@@ -15220,9 +17151,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #559: output[0][109] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4142);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6649);
   /* #560: @2 = @1[110] */
   w02 = wr01[110];
   /* #561: @4 = @3[110] */
@@ -15241,9 +17172,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #564: output[0][110] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4180);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6710);
   /* #565: @2 = @1[111] */
   w02 = wr01[111];
   /* #566: @4 = @3[111] */
@@ -15262,9 +17193,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #569: output[0][111] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4218);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6771);
   /* #570: @2 = @1[112] */
   w02 = wr01[112];
   /* #571: @4 = @3[112] */
@@ -15283,9 +17214,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #574: output[0][112] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4256);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6832);
   /* #575: @2 = @1[113] */
   w02 = wr01[113];
   /* #576: @4 = @3[113] */
@@ -15304,9 +17235,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #579: output[0][113] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4294);
+  if (res[0]) casadi_copy(w00, 61, res[0]+6893);
   /* #580: @2 = @1[114] */
   w02 = wr01[114];
   /* #581: @4 = @3[114] */
@@ -15325,9 +17256,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #584: output[0][114] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4332);
+  if (res[0]) casadi_copy(w13, 61, res[0]+6954);
   /* #585: @2 = @1[115] */
   w02 = wr01[115];
   /* #586: @4 = @3[115] */
@@ -15346,9 +17277,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #589: output[0][115] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4370);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7015);
   /* #590: @2 = @1[116] */
   w02 = wr01[116];
   /* #591: @4 = @3[116] */
@@ -15367,9 +17298,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #594: output[0][116] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4408);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7076);
   /* #595: @2 = @1[117] */
   w02 = wr01[117];
   /* #596: @4 = @3[117] */
@@ -15388,9 +17319,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #599: output[0][117] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4446);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7137);
   /* #600: @2 = @1[118] */
   w02 = wr01[118];
   /* #601: @4 = @3[118] */
@@ -15409,9 +17340,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #604: output[0][118] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4484);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7198);
   /* #605: @2 = @1[119] */
   w02 = wr01[119];
   /* #606: @4 = @3[119] */
@@ -15430,9 +17361,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #609: output[0][119] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4522);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7259);
   /* #610: @2 = @1[120] */
   w02 = wr01[120];
   /* #611: @4 = @3[120] */
@@ -15451,9 +17382,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #614: output[0][120] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4560);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7320);
   /* #615: @2 = @1[121] */
   w02 = wr01[121];
   /* #616: @4 = @3[121] */
@@ -15472,9 +17403,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #619: output[0][121] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4598);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7381);
   /* #620: @2 = @1[122] */
   w02 = wr01[122];
   /* #621: @4 = @3[122] */
@@ -15493,9 +17424,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #624: output[0][122] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4636);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7442);
   /* #625: @2 = @1[123] */
   w02 = wr01[123];
   /* #626: @4 = @3[123] */
@@ -15514,9 +17445,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #629: output[0][123] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4674);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7503);
   /* #630: @2 = @1[124] */
   w02 = wr01[124];
   /* #631: @4 = @3[124] */
@@ -15535,9 +17466,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #634: output[0][124] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4712);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7564);
   /* #635: @2 = @1[125] */
   w02 = wr01[125];
   /* #636: @4 = @3[125] */
@@ -15556,9 +17487,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #639: output[0][125] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4750);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7625);
   /* #640: @2 = @1[126] */
   w02 = wr01[126];
   /* #641: @4 = @3[126] */
@@ -15577,9 +17508,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #644: output[0][126] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4788);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7686);
   /* #645: @2 = @1[127] */
   w02 = wr01[127];
   /* #646: @4 = @3[127] */
@@ -15598,9 +17529,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #649: output[0][127] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4826);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7747);
   /* #650: @2 = @1[128] */
   w02 = wr01[128];
   /* #651: @4 = @3[128] */
@@ -15619,9 +17550,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #654: output[0][128] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4864);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7808);
   /* #655: @2 = @1[129] */
   w02 = wr01[129];
   /* #656: @4 = @3[129] */
@@ -15640,9 +17571,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #659: output[0][129] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4902);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7869);
   /* #660: @2 = @1[130] */
   w02 = wr01[130];
   /* #661: @4 = @3[130] */
@@ -15661,9 +17592,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #664: output[0][130] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+4940);
+  if (res[0]) casadi_copy(w13, 61, res[0]+7930);
   /* #665: @2 = @1[131] */
   w02 = wr01[131];
   /* #666: @4 = @3[131] */
@@ -15682,9 +17613,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #669: output[0][131] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+4978);
+  if (res[0]) casadi_copy(w00, 61, res[0]+7991);
   /* #670: @2 = @1[132] */
   w02 = wr01[132];
   /* #671: @4 = @3[132] */
@@ -15703,9 +17634,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #674: output[0][132] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5016);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8052);
   /* #675: @2 = @1[133] */
   w02 = wr01[133];
   /* #676: @4 = @3[133] */
@@ -15724,9 +17655,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #679: output[0][133] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5054);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8113);
   /* #680: @2 = @1[134] */
   w02 = wr01[134];
   /* #681: @4 = @3[134] */
@@ -15745,9 +17676,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #684: output[0][134] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5092);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8174);
   /* #685: @2 = @1[135] */
   w02 = wr01[135];
   /* #686: @4 = @3[135] */
@@ -15766,9 +17697,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #689: output[0][135] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5130);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8235);
   /* #690: @2 = @1[136] */
   w02 = wr01[136];
   /* #691: @4 = @3[136] */
@@ -15787,9 +17718,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #694: output[0][136] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5168);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8296);
   /* #695: @2 = @1[137] */
   w02 = wr01[137];
   /* #696: @4 = @3[137] */
@@ -15808,9 +17739,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #699: output[0][137] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5206);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8357);
   /* #700: @2 = @1[138] */
   w02 = wr01[138];
   /* #701: @4 = @3[138] */
@@ -15829,9 +17760,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #704: output[0][138] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5244);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8418);
   /* #705: @2 = @1[139] */
   w02 = wr01[139];
   /* #706: @4 = @3[139] */
@@ -15850,9 +17781,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #709: output[0][139] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5282);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8479);
   /* #710: @2 = @1[140] */
   w02 = wr01[140];
   /* #711: @4 = @3[140] */
@@ -15871,9 +17802,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #714: output[0][140] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5320);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8540);
   /* #715: @2 = @1[141] */
   w02 = wr01[141];
   /* #716: @4 = @3[141] */
@@ -15892,9 +17823,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #719: output[0][141] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5358);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8601);
   /* #720: @2 = @1[142] */
   w02 = wr01[142];
   /* #721: @4 = @3[142] */
@@ -15913,9 +17844,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #724: output[0][142] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5396);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8662);
   /* #725: @2 = @1[143] */
   w02 = wr01[143];
   /* #726: @4 = @3[143] */
@@ -15934,9 +17865,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #729: output[0][143] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5434);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8723);
   /* #730: @2 = @1[144] */
   w02 = wr01[144];
   /* #731: @4 = @3[144] */
@@ -15955,9 +17886,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #734: output[0][144] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5472);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8784);
   /* #735: @2 = @1[145] */
   w02 = wr01[145];
   /* #736: @4 = @3[145] */
@@ -15976,9 +17907,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #739: output[0][145] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5510);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8845);
   /* #740: @2 = @1[146] */
   w02 = wr01[146];
   /* #741: @4 = @3[146] */
@@ -15997,9 +17928,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #744: output[0][146] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5548);
+  if (res[0]) casadi_copy(w13, 61, res[0]+8906);
   /* #745: @2 = @1[147] */
   w02 = wr01[147];
   /* #746: @4 = @3[147] */
@@ -16018,9 +17949,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #749: output[0][147] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5586);
+  if (res[0]) casadi_copy(w00, 61, res[0]+8967);
   /* #750: @2 = @1[148] */
   w02 = wr01[148];
   /* #751: @4 = @3[148] */
@@ -16039,9 +17970,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #754: output[0][148] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5624);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9028);
   /* #755: @2 = @1[149] */
   w02 = wr01[149];
   /* #756: @4 = @3[149] */
@@ -16060,9 +17991,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #759: output[0][149] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5662);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9089);
   /* #760: @2 = @1[150] */
   w02 = wr01[150];
   /* #761: @4 = @3[150] */
@@ -16081,9 +18012,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #764: output[0][150] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5700);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9150);
   /* #765: @2 = @1[151] */
   w02 = wr01[151];
   /* #766: @4 = @3[151] */
@@ -16102,9 +18033,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #769: output[0][151] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5738);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9211);
   /* #770: @2 = @1[152] */
   w02 = wr01[152];
   /* #771: @4 = @3[152] */
@@ -16123,9 +18054,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #774: output[0][152] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5776);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9272);
   /* #775: @2 = @1[153] */
   w02 = wr01[153];
   /* #776: @4 = @3[153] */
@@ -16144,9 +18075,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #779: output[0][153] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5814);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9333);
   /* #780: @2 = @1[154] */
   w02 = wr01[154];
   /* #781: @4 = @3[154] */
@@ -16165,9 +18096,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #784: output[0][154] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5852);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9394);
   /* #785: @2 = @1[155] */
   w02 = wr01[155];
   /* #786: @4 = @3[155] */
@@ -16186,9 +18117,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #789: output[0][155] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5890);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9455);
   /* #790: @2 = @1[156] */
   w02 = wr01[156];
   /* #791: @4 = @3[156] */
@@ -16207,9 +18138,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #794: output[0][156] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+5928);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9516);
   /* #795: @2 = @1[157] */
   w02 = wr01[157];
   /* #796: @4 = @3[157] */
@@ -16228,9 +18159,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #799: output[0][157] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+5966);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9577);
   /* #800: @2 = @1[158] */
   w02 = wr01[158];
   /* #801: @4 = @3[158] */
@@ -16249,9 +18180,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #804: output[0][158] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6004);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9638);
   /* #805: @2 = @1[159] */
   w02 = wr01[159];
   /* #806: @4 = @3[159] */
@@ -16270,9 +18201,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #809: output[0][159] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6042);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9699);
   /* #810: @2 = @1[160] */
   w02 = wr01[160];
   /* #811: @4 = @3[160] */
@@ -16291,9 +18222,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #814: output[0][160] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6080);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9760);
   /* #815: @2 = @1[161] */
   w02 = wr01[161];
   /* #816: @4 = @3[161] */
@@ -16312,9 +18243,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #819: output[0][161] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6118);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9821);
   /* #820: @2 = @1[162] */
   w02 = wr01[162];
   /* #821: @4 = @3[162] */
@@ -16333,9 +18264,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #824: output[0][162] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6156);
+  if (res[0]) casadi_copy(w13, 61, res[0]+9882);
   /* #825: @2 = @1[163] */
   w02 = wr01[163];
   /* #826: @4 = @3[163] */
@@ -16354,9 +18285,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #829: output[0][163] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6194);
+  if (res[0]) casadi_copy(w00, 61, res[0]+9943);
   /* #830: @2 = @1[164] */
   w02 = wr01[164];
   /* #831: @4 = @3[164] */
@@ -16375,9 +18306,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #834: output[0][164] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6232);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10004);
   /* #835: @2 = @1[165] */
   w02 = wr01[165];
   /* #836: @4 = @3[165] */
@@ -16396,9 +18327,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #839: output[0][165] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6270);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10065);
   /* #840: @2 = @1[166] */
   w02 = wr01[166];
   /* #841: @4 = @3[166] */
@@ -16417,9 +18348,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #844: output[0][166] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6308);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10126);
   /* #845: @2 = @1[167] */
   w02 = wr01[167];
   /* #846: @4 = @3[167] */
@@ -16438,9 +18369,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #849: output[0][167] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6346);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10187);
   /* #850: @2 = @1[168] */
   w02 = wr01[168];
   /* #851: @4 = @3[168] */
@@ -16459,9 +18390,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #854: output[0][168] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6384);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10248);
   /* #855: @2 = @1[169] */
   w02 = wr01[169];
   /* #856: @4 = @3[169] */
@@ -16480,9 +18411,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #859: output[0][169] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6422);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10309);
   /* #860: @2 = @1[170] */
   w02 = wr01[170];
   /* #861: @4 = @3[170] */
@@ -16501,9 +18432,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #864: output[0][170] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6460);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10370);
   /* #865: @2 = @1[171] */
   w02 = wr01[171];
   /* #866: @4 = @3[171] */
@@ -16522,9 +18453,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #869: output[0][171] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6498);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10431);
   /* #870: @2 = @1[172] */
   w02 = wr01[172];
   /* #871: @4 = @3[172] */
@@ -16543,9 +18474,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #874: output[0][172] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6536);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10492);
   /* #875: @2 = @1[173] */
   w02 = wr01[173];
   /* #876: @4 = @3[173] */
@@ -16564,9 +18495,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #879: output[0][173] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6574);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10553);
   /* #880: @2 = @1[174] */
   w02 = wr01[174];
   /* #881: @4 = @3[174] */
@@ -16585,9 +18516,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #884: output[0][174] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6612);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10614);
   /* #885: @2 = @1[175] */
   w02 = wr01[175];
   /* #886: @4 = @3[175] */
@@ -16606,9 +18537,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #889: output[0][175] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6650);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10675);
   /* #890: @2 = @1[176] */
   w02 = wr01[176];
   /* #891: @4 = @3[176] */
@@ -16627,9 +18558,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #894: output[0][176] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6688);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10736);
   /* #895: @2 = @1[177] */
   w02 = wr01[177];
   /* #896: @4 = @3[177] */
@@ -16648,9 +18579,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #899: output[0][177] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6726);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10797);
   /* #900: @2 = @1[178] */
   w02 = wr01[178];
   /* #901: @4 = @3[178] */
@@ -16669,9 +18600,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #904: output[0][178] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6764);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10858);
   /* #905: @2 = @1[179] */
   w02 = wr01[179];
   /* #906: @4 = @3[179] */
@@ -16690,9 +18621,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #909: output[0][179] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6802);
+  if (res[0]) casadi_copy(w00, 61, res[0]+10919);
   /* #910: @2 = @1[180] */
   w02 = wr01[180];
   /* #911: @4 = @3[180] */
@@ -16711,9 +18642,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #914: output[0][180] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6840);
+  if (res[0]) casadi_copy(w13, 61, res[0]+10980);
   /* #915: @2 = @1[181] */
   w02 = wr01[181];
   /* #916: @4 = @3[181] */
@@ -16732,9 +18663,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #919: output[0][181] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6878);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11041);
   /* #920: @2 = @1[182] */
   w02 = wr01[182];
   /* #921: @4 = @3[182] */
@@ -16753,9 +18684,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #924: output[0][182] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6916);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11102);
   /* #925: @2 = @1[183] */
   w02 = wr01[183];
   /* #926: @4 = @3[183] */
@@ -16774,9 +18705,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #929: output[0][183] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+6954);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11163);
   /* #930: @2 = @1[184] */
   w02 = wr01[184];
   /* #931: @4 = @3[184] */
@@ -16795,9 +18726,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #934: output[0][184] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+6992);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11224);
   /* #935: @2 = @1[185] */
   w02 = wr01[185];
   /* #936: @4 = @3[185] */
@@ -16816,9 +18747,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #939: output[0][185] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7030);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11285);
   /* #940: @2 = @1[186] */
   w02 = wr01[186];
   /* #941: @4 = @3[186] */
@@ -16837,9 +18768,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #944: output[0][186] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7068);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11346);
   /* #945: @2 = @1[187] */
   w02 = wr01[187];
   /* #946: @4 = @3[187] */
@@ -16858,9 +18789,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #949: output[0][187] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7106);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11407);
   /* #950: @2 = @1[188] */
   w02 = wr01[188];
   /* #951: @4 = @3[188] */
@@ -16879,9 +18810,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #954: output[0][188] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7144);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11468);
   /* #955: @2 = @1[189] */
   w02 = wr01[189];
   /* #956: @4 = @3[189] */
@@ -16900,9 +18831,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #959: output[0][189] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7182);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11529);
   /* #960: @2 = @1[190] */
   w02 = wr01[190];
   /* #961: @4 = @3[190] */
@@ -16921,9 +18852,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #964: output[0][190] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7220);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11590);
   /* #965: @2 = @1[191] */
   w02 = wr01[191];
   /* #966: @4 = @3[191] */
@@ -16942,9 +18873,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #969: output[0][191] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7258);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11651);
   /* #970: @2 = @1[192] */
   w02 = wr01[192];
   /* #971: @4 = @3[192] */
@@ -16963,9 +18894,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #974: output[0][192] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7296);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11712);
   /* #975: @2 = @1[193] */
   w02 = wr01[193];
   /* #976: @4 = @3[193] */
@@ -16984,9 +18915,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #979: output[0][193] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7334);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11773);
   /* #980: @2 = @1[194] */
   w02 = wr01[194];
   /* #981: @4 = @3[194] */
@@ -17005,9 +18936,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #984: output[0][194] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7372);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11834);
   /* #985: @2 = @1[195] */
   w02 = wr01[195];
   /* #986: @4 = @3[195] */
@@ -17026,9 +18957,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #989: output[0][195] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7410);
+  if (res[0]) casadi_copy(w00, 61, res[0]+11895);
   /* #990: @2 = @1[196] */
   w02 = wr01[196];
   /* #991: @4 = @3[196] */
@@ -17047,9 +18978,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #994: output[0][196] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7448);
+  if (res[0]) casadi_copy(w13, 61, res[0]+11956);
   /* #995: @2 = @1[197] */
   w02 = wr01[197];
   /* #996: @4 = @3[197] */
@@ -17068,9 +18999,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #999: output[0][197] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7486);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12017);
   /* #1000: @2 = @1[198] */
   w02 = wr01[198];
   /* #1001: @4 = @3[198] */
@@ -17089,9 +19020,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1004: output[0][198] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7524);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12078);
   /* #1005: @2 = @1[199] */
   w02 = wr01[199];
   /* #1006: @4 = @3[199] */
@@ -17110,9 +19041,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1009: output[0][199] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7562);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12139);
   /* #1010: @2 = @1[200] */
   w02 = wr01[200];
   /* #1011: @4 = @3[200] */
@@ -17131,9 +19062,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1014: output[0][200] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7600);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12200);
   /* #1015: @2 = @1[201] */
   w02 = wr01[201];
   /* #1016: @4 = @3[201] */
@@ -17152,9 +19083,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1019: output[0][201] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7638);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12261);
   /* #1020: @2 = @1[202] */
   w02 = wr01[202];
   /* #1021: @4 = @3[202] */
@@ -17173,9 +19104,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1024: output[0][202] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7676);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12322);
   /* #1025: @2 = @1[203] */
   w02 = wr01[203];
   /* #1026: @4 = @3[203] */
@@ -17194,9 +19125,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1029: output[0][203] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7714);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12383);
   /* #1030: @2 = @1[204] */
   w02 = wr01[204];
   /* #1031: @4 = @3[204] */
@@ -17215,9 +19146,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1034: output[0][204] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7752);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12444);
   /* #1035: @2 = @1[205] */
   w02 = wr01[205];
   /* #1036: @4 = @3[205] */
@@ -17236,9 +19167,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1039: output[0][205] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7790);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12505);
   /* #1040: @2 = @1[206] */
   w02 = wr01[206];
   /* #1041: @4 = @3[206] */
@@ -17257,9 +19188,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1044: output[0][206] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7828);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12566);
   /* #1045: @2 = @1[207] */
   w02 = wr01[207];
   /* #1046: @4 = @3[207] */
@@ -17278,9 +19209,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1049: output[0][207] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7866);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12627);
   /* #1050: @2 = @1[208] */
   w02 = wr01[208];
   /* #1051: @4 = @3[208] */
@@ -17299,9 +19230,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1054: output[0][208] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7904);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12688);
   /* #1055: @2 = @1[209] */
   w02 = wr01[209];
   /* #1056: @4 = @3[209] */
@@ -17320,9 +19251,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1059: output[0][209] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+7942);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12749);
   /* #1060: @2 = @1[210] */
   w02 = wr01[210];
   /* #1061: @4 = @3[210] */
@@ -17341,9 +19272,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1064: output[0][210] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+7980);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12810);
   /* #1065: @2 = @1[211] */
   w02 = wr01[211];
   /* #1066: @4 = @3[211] */
@@ -17362,9 +19293,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1069: output[0][211] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8018);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12871);
   /* #1070: @2 = @1[212] */
   w02 = wr01[212];
   /* #1071: @4 = @3[212] */
@@ -17383,9 +19314,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1074: output[0][212] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8056);
+  if (res[0]) casadi_copy(w13, 61, res[0]+12932);
   /* #1075: @2 = @1[213] */
   w02 = wr01[213];
   /* #1076: @4 = @3[213] */
@@ -17404,9 +19335,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1079: output[0][213] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8094);
+  if (res[0]) casadi_copy(w00, 61, res[0]+12993);
   /* #1080: @2 = @1[214] */
   w02 = wr01[214];
   /* #1081: @4 = @3[214] */
@@ -17425,9 +19356,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1084: output[0][214] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8132);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13054);
   /* #1085: @2 = @1[215] */
   w02 = wr01[215];
   /* #1086: @4 = @3[215] */
@@ -17446,9 +19377,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1089: output[0][215] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8170);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13115);
   /* #1090: @2 = @1[216] */
   w02 = wr01[216];
   /* #1091: @4 = @3[216] */
@@ -17467,9 +19398,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1094: output[0][216] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8208);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13176);
   /* #1095: @2 = @1[217] */
   w02 = wr01[217];
   /* #1096: @4 = @3[217] */
@@ -17488,9 +19419,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1099: output[0][217] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8246);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13237);
   /* #1100: @2 = @1[218] */
   w02 = wr01[218];
   /* #1101: @4 = @3[218] */
@@ -17509,9 +19440,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1104: output[0][218] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8284);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13298);
   /* #1105: @2 = @1[219] */
   w02 = wr01[219];
   /* #1106: @4 = @3[219] */
@@ -17530,9 +19461,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1109: output[0][219] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8322);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13359);
   /* #1110: @2 = @1[220] */
   w02 = wr01[220];
   /* #1111: @4 = @3[220] */
@@ -17551,9 +19482,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1114: output[0][220] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8360);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13420);
   /* #1115: @2 = @1[221] */
   w02 = wr01[221];
   /* #1116: @4 = @3[221] */
@@ -17572,9 +19503,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1119: output[0][221] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8398);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13481);
   /* #1120: @2 = @1[222] */
   w02 = wr01[222];
   /* #1121: @4 = @3[222] */
@@ -17593,9 +19524,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1124: output[0][222] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8436);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13542);
   /* #1125: @2 = @1[223] */
   w02 = wr01[223];
   /* #1126: @4 = @3[223] */
@@ -17614,9 +19545,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1129: output[0][223] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8474);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13603);
   /* #1130: @2 = @1[224] */
   w02 = wr01[224];
   /* #1131: @4 = @3[224] */
@@ -17635,9 +19566,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1134: output[0][224] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8512);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13664);
   /* #1135: @2 = @1[225] */
   w02 = wr01[225];
   /* #1136: @4 = @3[225] */
@@ -17656,9 +19587,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1139: output[0][225] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8550);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13725);
   /* #1140: @2 = @1[226] */
   w02 = wr01[226];
   /* #1141: @4 = @3[226] */
@@ -17677,9 +19608,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1144: output[0][226] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8588);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13786);
   /* #1145: @2 = @1[227] */
   w02 = wr01[227];
   /* #1146: @4 = @3[227] */
@@ -17698,9 +19629,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1149: output[0][227] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8626);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13847);
   /* #1150: @2 = @1[228] */
   w02 = wr01[228];
   /* #1151: @4 = @3[228] */
@@ -17719,9 +19650,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1154: output[0][228] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8664);
+  if (res[0]) casadi_copy(w13, 61, res[0]+13908);
   /* #1155: @2 = @1[229] */
   w02 = wr01[229];
   /* #1156: @4 = @3[229] */
@@ -17740,9 +19671,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1159: output[0][229] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8702);
+  if (res[0]) casadi_copy(w00, 61, res[0]+13969);
   /* #1160: @2 = @1[230] */
   w02 = wr01[230];
   /* #1161: @4 = @3[230] */
@@ -17761,9 +19692,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1164: output[0][230] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8740);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14030);
   /* #1165: @2 = @1[231] */
   w02 = wr01[231];
   /* #1166: @4 = @3[231] */
@@ -17782,9 +19713,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1169: output[0][231] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8778);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14091);
   /* #1170: @2 = @1[232] */
   w02 = wr01[232];
   /* #1171: @4 = @3[232] */
@@ -17803,9 +19734,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1174: output[0][232] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8816);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14152);
   /* #1175: @2 = @1[233] */
   w02 = wr01[233];
   /* #1176: @4 = @3[233] */
@@ -17824,9 +19755,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1179: output[0][233] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8854);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14213);
   /* #1180: @2 = @1[234] */
   w02 = wr01[234];
   /* #1181: @4 = @3[234] */
@@ -17845,9 +19776,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1184: output[0][234] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8892);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14274);
   /* #1185: @2 = @1[235] */
   w02 = wr01[235];
   /* #1186: @4 = @3[235] */
@@ -17866,9 +19797,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1189: output[0][235] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+8930);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14335);
   /* #1190: @2 = @1[236] */
   w02 = wr01[236];
   /* #1191: @4 = @3[236] */
@@ -17887,9 +19818,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1194: output[0][236] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+8968);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14396);
   /* #1195: @2 = @1[237] */
   w02 = wr01[237];
   /* #1196: @4 = @3[237] */
@@ -17908,9 +19839,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1199: output[0][237] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9006);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14457);
   /* #1200: @2 = @1[238] */
   w02 = wr01[238];
   /* #1201: @4 = @3[238] */
@@ -17929,9 +19860,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1204: output[0][238] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9044);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14518);
   /* #1205: @2 = @1[239] */
   w02 = wr01[239];
   /* #1206: @4 = @3[239] */
@@ -17950,9 +19881,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1209: output[0][239] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9082);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14579);
   /* #1210: @2 = @1[240] */
   w02 = wr01[240];
   /* #1211: @4 = @3[240] */
@@ -17971,9 +19902,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1214: output[0][240] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9120);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14640);
   /* #1215: @2 = @1[241] */
   w02 = wr01[241];
   /* #1216: @4 = @3[241] */
@@ -17992,9 +19923,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1219: output[0][241] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9158);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14701);
   /* #1220: @2 = @1[242] */
   w02 = wr01[242];
   /* #1221: @4 = @3[242] */
@@ -18013,9 +19944,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1224: output[0][242] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9196);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14762);
   /* #1225: @2 = @1[243] */
   w02 = wr01[243];
   /* #1226: @4 = @3[243] */
@@ -18034,9 +19965,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1229: output[0][243] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9234);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14823);
   /* #1230: @2 = @1[244] */
   w02 = wr01[244];
   /* #1231: @4 = @3[244] */
@@ -18055,9 +19986,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1234: output[0][244] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9272);
+  if (res[0]) casadi_copy(w13, 61, res[0]+14884);
   /* #1235: @2 = @1[245] */
   w02 = wr01[245];
   /* #1236: @4 = @3[245] */
@@ -18076,9 +20007,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1239: output[0][245] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9310);
+  if (res[0]) casadi_copy(w00, 61, res[0]+14945);
   /* #1240: @2 = @1[246] */
   w02 = wr01[246];
   /* #1241: @4 = @3[246] */
@@ -18097,9 +20028,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1244: output[0][246] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9348);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15006);
   /* #1245: @2 = @1[247] */
   w02 = wr01[247];
   /* #1246: @4 = @3[247] */
@@ -18118,9 +20049,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1249: output[0][247] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9386);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15067);
   /* #1250: @2 = @1[248] */
   w02 = wr01[248];
   /* #1251: @4 = @3[248] */
@@ -18139,9 +20070,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1254: output[0][248] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9424);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15128);
   /* #1255: @2 = @1[249] */
   w02 = wr01[249];
   /* #1256: @4 = @3[249] */
@@ -18160,9 +20091,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1259: output[0][249] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9462);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15189);
   /* #1260: @2 = @1[250] */
   w02 = wr01[250];
   /* #1261: @4 = @3[250] */
@@ -18181,9 +20112,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1264: output[0][250] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9500);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15250);
   /* #1265: @2 = @1[251] */
   w02 = wr01[251];
   /* #1266: @4 = @3[251] */
@@ -18202,9 +20133,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1269: output[0][251] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9538);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15311);
   /* #1270: @2 = @1[252] */
   w02 = wr01[252];
   /* #1271: @4 = @3[252] */
@@ -18223,9 +20154,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1274: output[0][252] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9576);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15372);
   /* #1275: @2 = @1[253] */
   w02 = wr01[253];
   /* #1276: @4 = @3[253] */
@@ -18244,9 +20175,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1279: output[0][253] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9614);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15433);
   /* #1280: @2 = @1[254] */
   w02 = wr01[254];
   /* #1281: @4 = @3[254] */
@@ -18265,9 +20196,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1284: output[0][254] = @13 */
-  if (res[0]) casadi_copy(w13, 38, res[0]+9652);
+  if (res[0]) casadi_copy(w13, 61, res[0]+15494);
   /* #1285: @2 = @1[255] */
   w02 = wr01[255];
   /* #1286: @4 = @3[255] */
@@ -18286,14 +20217,14 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1289: output[0][255] = @0 */
-  if (res[0]) casadi_copy(w00, 38, res[0]+9690);
+  if (res[0]) casadi_copy(w00, 61, res[0]+15555);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_chunk(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_chunk_checkout(void) {
@@ -18345,13 +20276,13 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_chunk_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_chunk_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
     case 3: return casadi_s7;
-    case 4: return casadi_s13;
-    case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s11;
+    case 4: return casadi_s14;
+    case 5: return casadi_s10;
+    case 6: return casadi_s11;
+    case 7: return casadi_s12;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
@@ -18360,57 +20291,57 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_chunk_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_chunk_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
+    case 0: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_chunk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 36;
-  if (sz_res) *sz_res = 5;
+  if (sz_arg) *sz_arg = 47;
+  if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 749;
+  if (sz_w) *sz_w = 1267;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_chunk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 36*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 47*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 749*sizeof(casadi_real);
+  if (sz_w) *sz_w = 1267*sizeof(casadi_real);
   return 0;
 }
 
-/* ompmap2_agdi_remus_chunk:(z[38x2],t[1x512],sample[1x512],dt[1x2],ref[6x512],gains[41x2],loop[10x2],env[7x2],p_plant[77x2],p_ctrl[77x2])->(z_steps[38x512]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* ompmap2_agdi_remus_chunk:(z[61x2],t[1x512],sample[1x512],dt[1x2],ref[6x512],gains[81x2],loop[11x2],env[7x2],p_plant[77x2],p_ctrl[77x2])->(z_steps[61x512]) */
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int cflag=0, i;
   const double* *arg1;
   double* *res1;
   #pragma omp parallel for private(i,arg1,res1) reduction(||:cflag)
   for (i=0; i<2; ++i) {
-    arg1 = arg + 10+i*36;
-    arg1[0] = arg[0] ? arg[0]+i*38: 0;
+    arg1 = arg + 10+i*47;
+    arg1[0] = arg[0] ? arg[0]+i*61: 0;
     arg1[1] = arg[1] ? arg[1]+i*256: 0;
     arg1[2] = arg[2] ? arg[2]+i*256: 0;
     arg1[3] = arg[3] ? arg[3]+i*1: 0;
     arg1[4] = arg[4] ? arg[4]+i*1536: 0;
-    arg1[5] = arg[5] ? arg[5]+i*41: 0;
-    arg1[6] = arg[6] ? arg[6]+i*10: 0;
+    arg1[5] = arg[5] ? arg[5]+i*81: 0;
+    arg1[6] = arg[6] ? arg[6]+i*11: 0;
     arg1[7] = arg[7] ? arg[7]+i*7: 0;
     arg1[8] = arg[8] ? arg[8]+i*77: 0;
     arg1[9] = arg[9] ? arg[9]+i*77: 0;
-    res1 = res + 1+i*5;
-    res1[0] = res[0] ?res[0]+i*9728: 0;
-    cflag = casadi_f10(arg1, res1, iw+i*0, w+i*3011, 0) || cflag;
+    res1 = res + 1+i*7;
+    res1[0] = res[0] ?res[0]+i*15616: 0;
+    cflag = casadi_f14(arg1, res1, iw+i*0, w+i*3570, 0) || cflag;
   }
   if (cflag) return 1;
   return 0;
 }
 
-/* agdi_remus_batch_map:(z[38x2],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[38x512]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* agdi_remus_batch_map:(z[61x2],t[1x256],sample[1x256],dt,ref[6x256],gains[81],loop[11],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[61x512]) */
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *w02=w+6022, *w03=w+6534, w04, *w05=w+7046, *w07=w+7048, *w09=w+10120, *w11=w+10202, *w15=w+10222, *w16=w+10376;
+  casadi_real **res1=res+1, *w02=w+7140, *w03=w+7652, w04, *w05=w+8164, *w07=w+8166, *w09=w+11238, *w11=w+11400, *w15=w+11422, *w16=w+11576;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr06, *wr08, *wr10, *wr12, *wr13, *wr14;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -18442,13 +20373,13 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   wr08 = arg[5] ? arg[5] : casadi_zeros;
   /* #10: @9 = repmat(@8, 2) */
   for (i=0;i<2;++i) {
-    casadi_copy(wr08, 41, w09+ i*41);
+    casadi_copy(wr08, 81, w09+ i*81);
   }
   /* #11: @10 = input[6][0] */
   wr10 = arg[6] ? arg[6] : casadi_zeros;
   /* #12: @11 = repmat(@10, 2) */
   for (i=0;i<2;++i) {
-    casadi_copy(wr10, 10, w11+ i*10);
+    casadi_copy(wr10, 11, w11+ i*11);
   }
   /* #13: @12 = input[7][0] */
   wr12 = arg[7] ? arg[7] : casadi_zeros;
@@ -18472,15 +20403,15 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr13;
   arg1[9]=w15;
   res1[0]=w16;
-  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
   /* #18: output[0][0] = @16 */
-  casadi_copy(w16, 19456, res[0]);
+  casadi_copy(w16, 31232, res[0]);
   return 0;
 }
 
-/* agdi_remus_batch:(z[38x2],t[1x256],sample[1x256],dt,ref[6x256],gains[41],loop[10],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[38x512]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w03, *w10=w+31997;
+/* agdi_remus_batch:(z[61x2],t[1x256],sample[1x256],dt,ref[6x256],gains[81],loop[11],env[7x2],p_plant[77x2],p_ctrl[77])->(z_steps[61x512]) */
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w03, *w10=w+45060;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -18514,14 +20445,14 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr08;
   arg1[9]=wr09;
   res1[0]=w10;
-  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
   /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 19456, res[0]);
+  casadi_copy(w10, 31232, res[0]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_batch_checkout(void) {
@@ -18572,15 +20503,15 @@ CASADI_SYMBOL_EXPORT const char* agdi_remus_batch_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_batch_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 0: return casadi_s16;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
     case 3: return casadi_s7;
-    case 4: return casadi_s13;
-    case 5: return casadi_s0;
-    case 6: return casadi_s10;
-    case 7: return casadi_s16;
-    case 8: return casadi_s17;
+    case 4: return casadi_s14;
+    case 5: return casadi_s10;
+    case 6: return casadi_s11;
+    case 7: return casadi_s17;
+    case 8: return casadi_s18;
     case 9: return casadi_s4;
     default: return 0;
   }
@@ -18588,24 +20519,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_batch_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_remus_batch_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s18;
+    case 0: return casadi_s19;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_batch_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 102;
-  if (sz_res) *sz_res = 13;
+  if (sz_arg) *sz_arg = 124;
+  if (sz_res) *sz_res = 17;
   if (sz_iw) *sz_iw = 2;
-  if (sz_w) *sz_w = 51453;
+  if (sz_w) *sz_w = 76292;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_remus_batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 102*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 124*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 17*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 2*sizeof(casadi_int);
-  if (sz_w) *sz_w = 51453*sizeof(casadi_real);
+  if (sz_w) *sz_w = 76292*sizeof(casadi_real);
   return 0;
 }
 

@@ -1,0 +1,128 @@
+"""The corrected outer (position) loop: per-axis guidance in a current, track-centred limits.
+
+Departures from the printed outer loop (34)-(54), each derived here:
+- the linearised kinematics (36) are taken with the velocity through the water:
+  x_o' = [T_1 nu_r + v_c]_(y, z) with nu_r = nu - T_1^T v_c and v_c = [c_N, c_E, 0] the
+  observer's current (derive/current_observer.py); N is the measured rate (the same
+  either way) but M = d[T_1 nu_r]_(y,z) / d[theta, psi] holds nu_r, not the velocity over
+  ground, fixed: turning the vehicle turns its velocity through the water, not the current;
+- the scalar xi_o = e_o^T D e_o >= 0 of (37) is replaced by one constraint per axis on the
+  signed errors, e_o' + c_3 e_o = 0 (the derived first order, docs/derivation.md), so
+  A_o = M (2x2, det M ~ u^2 cos(theta)^2 cos(psi)) and B_o = x_od' - N - c_3 e_o; the signed
+  surface s_o = e_o + c_3 int(e_o) of derive/sliding.py gives the integral action that holds
+  a crab angle in a cross current;
+- the heading command is limited about the track heading psi_t, the heading whose
+  velocity through the water gives the reference's east rate in the estimated current,
+  psi_t = asin((y_d' - c_E) / U_w) (the track runs north, x is free), instead of about north;
+- the command filter gets the rate of the command as a feed-forward,
+  x_f'' = w^2 (cmd - x_f) + 2 zeta w (ff r_ff - x_f'), r_ff = A_o* d' the rate of the
+  command along (36) for the rate d' of the demanded velocity (zero on an axis whose
+  demand or command is limited): a command that moves as a ramp is then
+  followed without the filter's lag 2 zeta / w, so the filter's own w and zeta (gains of
+  this law) can be chosen low enough to keep the wave out of the command.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derive.discrete import FILTER_STATES, LOOP, clip, loop_symbols
+from derive.kinematics import T1
+from derive.layers import Layer, column, vec
+from derive.outer_loop import REF_O, X_OD, X_OD_DDOT, X_OD_DOT
+from derive.symbols import STATE, psi, theta, u, v, w, y, z
+
+CURRENT = column("c_N", "c_E")
+NU_R = column("u_r", "v_r", "w_r")
+
+
+def relative_velocity() -> sp.Matrix:
+    """nu_r = [u, v, w] - T_1^T [c_N, c_E, 0]: the body velocity through the water."""
+    return sp.Matrix([u, v, w]) - T1().T * sp.Matrix([CURRENT[0], CURRENT[1], 0])
+
+
+def water_kinematics(course: bool) -> tuple[sp.Matrix, sp.Matrix]:
+    """M and N of (36) in a current, M the Jacobian of N in [theta, psi] (row-major) with
+    the velocity through the water held.
+
+    course = False: N = [T_1 nu]_(y,z), the measured rate (= [T_1 nu_r + v_c]_(y,z));
+    course = True: N = [T_1 [u_r, 0, 0] + v_c]_(y,z), the rate of travel along the body
+    axis through the water: the sway and heave through the water (fast, and driven by the
+    wave's orbital velocity) are left to the feedback on e_o instead of being inverted at
+    once (a 0.12 m/s orbital velocity at 30 m would otherwise swing the command by 5 deg).
+    """
+    nu_r = relative_velocity()
+    held = sp.Matrix([NU_R[0], 0, 0]) if course else NU_R
+    through_water = (T1() * held)[1:3, 0]
+    M = through_water.jacobian(sp.Matrix([theta, psi])).xreplace(
+        dict(zip(NU_R, nu_r, strict=True)))
+    if not course:
+        return M, (T1() * sp.Matrix([u, v, w]))[1:3, 0]
+    return M, through_water.xreplace({NU_R[0]: nu_r[0]}) + sp.Matrix([CURRENT[1], 0])
+
+
+def guidance_layer() -> Layer:
+    """e_o, the per-axis constraint A_o u_o = B_o, the demand's rate and the track heading.
+
+    The constraint e_o' + c_3 e_o = 0 asks for the velocity d = x_od' - c_3 e_o; d is
+    limited to what the vehicle can fly at its speed through the water U = |nu_r|: the
+    climb rate to U sin(theta_max), the east rate through the water to U sin(psi_max)
+    about the track. Then B_o = d_limited - N. Limited per axis, the demand stays
+    consistent across the coupling of M: a depth error that asks for more than the pitch
+    limit gives no heading increment through M[0, 0] = dy'/dtheta. d' = x_od'' - c_3 e_o'
+    (zero on a limited axis) is what the command filter's feed-forward needs.
+    """
+    c_3, course = sp.symbols("c_3 course", real=True)
+    L = loop_symbols()
+    (M_c, N_c), (M_m, N_m) = water_kinematics(True), water_kinematics(False)
+    M, N = course * M_c + (1 - course) * M_m, course * N_c + (1 - course) * N_m
+    e = sp.Matrix([y, z]) - X_OD
+    e_dot = N - X_OD_DOT
+    nu_r = relative_velocity()
+    speed = sp.sqrt(nu_r[0] ** 2 + nu_r[1] ** 2 + nu_r[2] ** 2)
+    psi_t = sp.asin(clip((X_OD_DOT[0] - CURRENT[1]) / speed, sp.sin(L["psi_max"])))
+    demand = X_OD_DOT - c_3 * e
+    offset = sp.Matrix([CURRENT[1], 0])
+    bound = (speed * sp.sin(L["psi_max"]), speed * sp.sin(L["theta_max"]))
+    limited = sp.Matrix([offset[k] + clip(demand[k] - offset[k], bound[k]) for k in range(2)])
+    demand_rate = sp.Matrix([
+        sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k], sp.Abs(demand[k] - offset[k]) <= bound[k]),
+                     (0, True)) for k in range(2)])
+    return Layer(
+        "guidance",
+        {"x": sp.Matrix(STATE), "ref": REF_O, "current": CURRENT, "loop": LOOP,
+         "gains": sp.Matrix([c_3, course])},
+        {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "demand_rate": demand_rate,
+         "psi_track": sp.Matrix([psi_t])},
+    )
+
+
+def command_layer() -> Layer:
+    """Increments -> limited attitude command -> command filter with rate feed-forward.
+
+    theta_cmd = theta + dtheta (|dtheta| <= dtheta_max), within +-theta_max;
+    psi_cmd = psi + dpsi (|dpsi| <= dpsi_max), within psi_t +- psi_max.
+    """
+    u_o, demand_rate = column("u_dtheta", "u_dpsi"), column("d_dot_y", "d_dot_z")
+    dsgi = sp.Matrix(2, 2, list(column("As00", "As01", "As10", "As11")))
+    flt, psi_t = column(*FILTER_STATES), sp.Symbol("psi_t", real=True)
+    gains = column("ff", "omega", "zeta")
+    ff, w_f, zeta = gains
+    L = loop_symbols()
+    d_theta, d_psi = clip(u_o[0], L["dtheta_max"]), clip(u_o[1], L["dpsi_max"])
+    free = sp.Matrix([theta + d_theta, psi + d_psi - psi_t])
+    bound = (L["theta_max"], L["psi_max"])
+    cmd = sp.Matrix([clip(free[k], bound[k]) for k in range(2)]) + sp.Matrix([0, psi_t])
+    # the rate of the unlimited command along (36), zero on an axis whose command is limited
+    rate_free = dsgi * demand_rate
+    rate_ff = sp.Matrix([sp.Piecewise((rate_free[k], sp.Abs(free[k]) <= bound[k]), (0, True))
+                         for k in range(2)])
+    accel = w_f**2 * (cmd - flt[0:2, 0]) + 2 * zeta * w_f * (ff * rate_ff - flt[2:4, 0])
+    return Layer(
+        "guidance_command",
+        {"x": sp.Matrix(STATE), "u_o": u_o, "demand_rate": demand_rate, "dsgi": vec(dsgi),
+         "filter": flt,
+         "psi_track": sp.Matrix([psi_t]), "loop": LOOP, "gains": gains},
+        {"ref_i": sp.Matrix.vstack(flt, accel), "cmd": cmd,
+         "u_o_limited": sp.Matrix([d_theta, d_psi]), "rate_ff": rate_ff},
+    )

@@ -1,0 +1,113 @@
+"""The cascaded PID autopilot: the baseline every AGDI law is compared with.
+
+Two decoupled cascades, the usual AUV autopilot (Fossen 2011, ch. 12 and 15):
+- depth PI -> pitch PID -> delta_theta: theta_d = theta_ff + k_pz e_z + I_z, with
+  e_z = z - z_d (too deep: nose up) and the flight-path feed-forward
+  theta_ff = -asin(z_d' / U) of the reference's descent rate;
+  delta_theta = k_pt (theta_d - theta) - k_dt q + I_theta;
+- integral line of sight -> heading PID -> delta_psi (Borhaug, Pavlov and Pettersen 2008):
+  psi_d = chi_p - atan((e_y + sigma y_int) / Delta), y_int' = Delta e_y / ((e_y +
+  sigma y_int)^2 + Delta^2), e_y = y - y_d, with the path angle chi_p = asin(y_d' / U) of the
+  reference's lateral rate (the track runs north, x is free); the integral holds the crab
+  angle of a cross current; then the yaw effort k_pp e_psi - k_dp r + I_psi, e_psi =
+  psi_d - psi wrapped to (-pi, pi], turns the nose to starboard, and delta_psi is minus it:
+  in both model structures a positive delta_theta pitches the nose up and a positive
+  delta_psi yaws it to port (docs/derivation.md; tests/test_pid.py checks the signs against
+  the derived B_r of each vehicle).
+Limits: theta_d to +-theta_max, psi_d to chi_p +-psi_max (about the track), the deflections
+to +-delta_max. Anti-windup by back-calculation: each integral contribution I moves with
+k_i e + (limited - unlimited) / t_aw, so it stops growing while its output is limited.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from typing import Any
+
+import sympy as sp
+
+from derive.discrete import (
+    DELTA_CMD_NAMES,
+    LAYER_LOOP_NAMES,
+    X_NAMES,
+    clip,
+    euler_layer,
+)
+from derive.layers import Backend, Layer, column, gather, parts
+from derive.outer_loop import REF_O, X_OD, X_OD_DOT
+from derive.symbols import STATE, psi, q, r, theta, u, v, w, y, z
+
+STATES = ("pid_I_z", "pid_I_theta", "pid_y_int", "pid_I_psi")
+GAIN_NAMES = ("pid_kp_z", "pid_ki_z", "pid_kp_theta", "pid_ki_theta", "pid_kd_theta",
+              "pid_los_delta", "pid_los_sigma", "pid_kp_psi", "pid_ki_psi", "pid_kd_psi",
+              "pid_t_aw", "pid_ff")
+LIMITS = ("theta_max", "psi_max", "delta_max")
+
+
+def feed_forward_angle(rate: sp.Expr, speed: sp.Expr, bound: sp.Expr) -> sp.Expr:
+    """asin(rate / speed), the ratio limited to +-sin(bound): the angle of the velocity
+    vector that gives the reference's rate across the track at the vehicle's speed."""
+    return sp.asin(clip(rate / speed, sp.sin(bound)))
+
+
+def pid_layer() -> Layer:
+    """Attitude commands, deflections and the integrators' rates of the cascaded PID."""
+    g = dict(zip(GAIN_NAMES, column(*GAIN_NAMES), strict=True))
+    s = dict(zip(STATES, column(*STATES), strict=True))
+    lim = dict(zip(LIMITS, column(*LIMITS), strict=True))
+    speed = sp.sqrt(u**2 + v**2 + w**2)
+    e_y, e_z = y - X_OD[0], z - X_OD[1]
+    # depth PI -> theta_d
+    theta_ff = g["pid_ff"] * -feed_forward_angle(X_OD_DOT[1], speed, lim["theta_max"])
+    theta_free = theta_ff + g["pid_kp_z"] * e_z + s["pid_I_z"]
+    theta_d = clip(theta_free, lim["theta_max"])
+    # integral line of sight -> psi_d, limited about the track
+    chi_p = g["pid_ff"] * feed_forward_angle(X_OD_DOT[0], speed, lim["psi_max"])
+    delta_los, sigma = g["pid_los_delta"], g["pid_los_sigma"]
+    shifted = e_y + sigma * s["pid_y_int"]
+    psi_d = chi_p + clip(-sp.atan(shifted / delta_los), lim["psi_max"])
+    y_int_dot = delta_los * e_y / (shifted**2 + delta_los**2)
+    # attitude PIDs -> deflections
+    e_theta = theta_d - theta
+    e_psi = sp.atan2(sp.sin(psi_d - psi), sp.cos(psi_d - psi))
+    pitch_free = g["pid_kp_theta"] * e_theta - g["pid_kd_theta"] * q + s["pid_I_theta"]
+    yaw_free = g["pid_kp_psi"] * e_psi - g["pid_kd_psi"] * r + s["pid_I_psi"]
+    pitch, yaw = clip(pitch_free, lim["delta_max"]), clip(yaw_free, lim["delta_max"])
+    t_aw = g["pid_t_aw"]
+    rates = sp.Matrix([
+        g["pid_ki_z"] * e_z + (theta_d - theta_free) / t_aw,
+        g["pid_ki_theta"] * e_theta + (pitch - pitch_free) / t_aw,
+        y_int_dot,
+        g["pid_ki_psi"] * e_psi + (yaw - yaw_free) / t_aw,
+    ])
+    return Layer(
+        "pid", {"x": sp.Matrix(STATE), "ref": REF_O, "states": column(*STATES),
+                "limits": column(*LIMITS), "gains": column(*GAIN_NAMES)},
+        {"delta_cmd": sp.Matrix([pitch, -yaw]), "states_dot": rates,
+         "attitude_cmd": sp.Matrix([theta_d, psi_d])},
+    )
+
+
+@cache
+def layers() -> dict[str, Layer]:
+    """The PID layer and its integrator update (derived once per process)."""
+    built = [pid_layer(), euler_layer("update_pid", STATES)]
+    return {layer.name: layer for layer in built}
+
+
+def sample(bk: Backend, structure: str, z: dict[str, Any], ref_o: Any, g: dict[str, Any],
+           lp: dict[str, Any], p_ctrl: Any) -> dict[str, Any]:
+    """One PID sample: the held deflections, the integrators after one period (forward
+    Euler) and the attitude command (the command filter states show it: the PID has none).
+    The PID needs no model: `structure` and `p_ctrl` are not used."""
+    L = layers()
+    out = bk.call(L["pid"], x=gather(bk, z, X_NAMES), ref=ref_o, states=gather(bk, z, STATES),
+                  limits=gather(bk, lp, LIMITS), gains=gather(bk, g, GAIN_NAMES))
+    states = bk.call(L["update_pid"], s=gather(bk, z, STATES), s_dot=out["states_dot"],
+                     loop=gather(bk, lp, LAYER_LOOP_NAMES))["s_next"]
+    cmd = parts(bk, out["attitude_cmd"], ("theta_cmd", "psi_cmd"))
+    increments = {"dtheta_d": cmd["theta_cmd"] - z["theta"], "dpsi_d": cmd["psi_cmd"] - z["psi"]}
+    shown = {"theta_f": cmd["theta_cmd"], "psi_f": cmd["psi_cmd"],
+             "theta_f_dot": 0 * z["theta_f_dot"], "psi_f_dot": 0 * z["psi_f_dot"]}
+    return {**parts(bk, out["delta_cmd"], DELTA_CMD_NAMES), **parts(bk, states, STATES),
+            **cmd, **increments, **shown}
