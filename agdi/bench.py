@@ -98,7 +98,8 @@ def _truncated(inputs: simulate.Inputs, steps: int) -> simulate.Inputs:
     return simulate.Inputs(**{**inputs.__dict__, "reference": inputs.reference[:steps + 1]})
 
 
-def lambdify_us(structure: str, inputs: simulate.Inputs, steps: int, repeats: int) -> float:
+def lambdify_us(structure: str, law: str, inputs: simulate.Inputs, steps: int,
+                repeats: int) -> float:
     """The layers lambdified by SymPy, composed and stepped in Python (the same loop)."""
     from derive import closed_loop
     from derive.layers import NumpyBackend
@@ -109,15 +110,15 @@ def lambdify_us(structure: str, inputs: simulate.Inputs, steps: int, repeats: in
         z = inputs.z0.copy()
         for k in range(steps):
             if k % inputs.steps_per_sample == 0:
-                z = closed_loop.sample(bk, structure, z, inputs.reference[k], inputs.gains,
-                                       inputs.loop, inputs.p_ctrl)
+                z = closed_loop.sample(bk, structure, law, z, inputs.reference[k],
+                                       inputs.gains, inputs.loop, inputs.p_ctrl)
             z = closed_loop.advance(bk, structure, z, k * inputs.dt, inputs.dt, inputs.loop,
                                     inputs.env, inputs.p_plant)
 
     closed_loop.advance(bk, structure, inputs.z0, 0.0, inputs.dt, inputs.loop, inputs.env,
                         inputs.p_plant)  # lambdify every layer before timing
-    closed_loop.sample(bk, structure, inputs.z0, inputs.reference[0], inputs.gains, inputs.loop,
-                       inputs.p_ctrl)
+    closed_loop.sample(bk, structure, law, inputs.z0, inputs.reference[0], inputs.gains,
+                       inputs.loop, inputs.p_ctrl)
     return _median_us(loop, steps, repeats)
 
 
@@ -174,24 +175,26 @@ def compile_s(vehicle: str) -> float:
         return seconds
 
 
-def bench(quick: bool) -> dict[str, Any]:
-    """All figures of the bench as a JSON-ready dict."""
-    sc = scenario.load(HELIX)
+def bench(quick: bool, law: str | None = None) -> dict[str, Any]:
+    """All figures of the bench as a JSON-ready dict (the helix under `law`, default the
+    default law)."""
+    sc = scenario.load(HELIX, [f"controller.law={law}"] if law else [])
     compiled, inputs, _ = scenario.build(sc)
     vm = kn.load_kernels(compiled.vehicle, mode="vm")
     repeats = 3 if quick else 5
     steps = {"lambdify": 100 if quick else 1000, "casadi_vm": 2000 if quick else 20000,
              "compiled": 20000 if quick else 60000, "c_loop": 20000 if quick else 60000}
     us = {
-        "lambdify": lambdify_us(compiled.manifest["structure"], inputs, steps["lambdify"],
-                                repeats),
+        "lambdify": lambdify_us(compiled.manifest["structure"], sc.data["controller"]["law"],
+                                inputs, steps["lambdify"], repeats),
         "casadi_vm": runtime_us(vm, inputs, steps["casadi_vm"], repeats),
         "compiled": runtime_us(compiled, inputs, steps["compiled"], repeats),
         "c_loop": c_loop_us(compiled, inputs, steps["c_loop"], repeats),
     }
     helix = [simulate.run(compiled, inputs) for _ in range(repeats)]
     return {
-        "scenario": str(HELIX.name), "quick": quick, "repeats": repeats, "steps": steps,
+        "scenario": str(HELIX.name), "law": sc.data["controller"]["law"], "quick": quick,
+        "repeats": repeats, "steps": steps,
         "us_per_step": us,
         "ratio": {"compiled_over_c_loop": us["compiled"] / us["c_loop"],
                   "lambdify_over_compiled": us["lambdify"] / us["compiled"]},
@@ -207,7 +210,8 @@ def bench(quick: bool) -> dict[str, Any]:
 def report(doc: dict[str, Any]) -> str:
     """The bench as a table."""
     us, ratio = doc["us_per_step"], doc["ratio"]
-    lines = [f"closed-loop step, {doc['scenario']} (median of {doc['repeats']} runs)",
+    lines = [f"closed-loop step, {doc['scenario']}, law {doc['law']} (median of "
+             f"{doc['repeats']} runs)",
              f"{'path':12s} {'us/step':>10s} {'steps':>8s}"]
     lines += [f"{k:12s} {v:10.3f} {doc['steps'][k]:8d}" for k, v in us.items()]
     lines += [
@@ -224,9 +228,9 @@ def report(doc: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def main(quick: bool, json_path: str | None) -> int:
+def main(quick: bool, json_path: str | None, law: str | None = None) -> int:
     """Run the bench, print the table, write the JSON if asked."""
-    doc = bench(quick)
+    doc = bench(quick, law)
     print(report(doc))
     if json_path:
         write_json(Path(json_path), doc)

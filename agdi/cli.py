@@ -1,4 +1,4 @@
-"""The `agdi` command line: generate, vehicle, run, bench."""
+"""The `agdi` command line: generate, vehicle, run, compare, bench."""
 
 from __future__ import annotations
 
@@ -80,10 +80,39 @@ def _runs(args: argparse.Namespace) -> int:
     return 0
 
 
+def _compare(args: argparse.Namespace) -> int:
+    from agdi import compare, kernels
+
+    if not args.scenario and not args.variants:
+        raise UserError("compare needs a SCENARIO file or --variants FILE")
+    if args.runs is not None and args.runs < 1:
+        raise UserError(f"--runs {args.runs}; allowed: an integer >= 1")
+    overrides = args.set or []
+    cases = compare.scenario_cases(args.scenario, overrides, args.runs)
+    if args.variants:
+        cases += compare.variant_cases(Path(args.variants), overrides, args.runs)
+    available = kernels.read_manifest(
+        compare.scenario.load(cases[0].path, list(cases[0].overrides)).data["vehicle"]
+    ).get("laws", []) if cases else []
+    laws = compare.check_laws(args.laws, available)
+    out = Path(args.out) if args.out else Path("results") / "compare"
+
+    def show(row: dict) -> None:
+        m = row["metrics"]
+        rms = "-" if m["rms_m"] is None else f"{m['rms_m']:.3f} m"
+        print(f"  {row['case']} / {row['law']}: RMS {rms}, saturated "
+              f"{100 * m['saturated']:.1f}%, stopped {m['stopped']}/{m['runs']}", flush=True)
+
+    compare.compare(cases, laws, out, seed=args.seed, with_figures=not args.no_figures,
+                    progress=show)
+    print(f"wrote {out / 'compare.md'}, {out / 'compare.json'}")
+    return 0
+
+
 def _bench(args: argparse.Namespace) -> int:
     from agdi import bench
 
-    return bench.main(quick=args.quick, json_path=args.json)
+    return bench.main(quick=args.quick, json_path=args.json, law=args.law)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -106,9 +135,23 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--runs", type=int, help="run N seeded variants, batched")
     run.add_argument("--seed", type=int, help="the (first) seed; overrides the file's")
     run.set_defaults(func=_run)
+    cmp = sub.add_parser("compare", help="run several control laws on the same scenarios")
+    cmp.add_argument("scenario", nargs="*", help="scenario TOML files")
+    cmp.add_argument("--variants", metavar="FILE",
+                     help="a variant-set file of [[row]] tables (name, scenario, set, runs)")
+    cmp.add_argument("--laws", help="comma-separated laws (default: every law), e.g. agdi,pid")
+    cmp.add_argument("--runs", type=int, help="seeded variants per case (default 1)")
+    cmp.add_argument("--seed", type=int, help="the first seed of --runs; overrides the file's")
+    cmp.add_argument("--set", action="append", metavar="KEY=VALUE",
+                     help="override a field of every case, e.g. environment.current_E=0.5")
+    cmp.add_argument("--out", help="results folder (default results/compare)")
+    cmp.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    cmp.set_defaults(func=_compare)
     ben = sub.add_parser("bench", help="time the closed loop on four paths (needs SymPy and cc)")
     ben.add_argument("--quick", action="store_true", help="fewer steps and repeats (< 1 min)")
     ben.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
+    ben.add_argument("--law", help="the control law of the bench's helix (default: the "
+                     "scenario's, agdi)")
     ben.set_defaults(func=_bench)
     return parser
 

@@ -207,3 +207,31 @@ def write_spread_figure(out_dir: pathlib.Path, t: np.ndarray, errors: np.ndarray
     _label(bottom, "RMS 3-D error after the transient, per run", "runs", "RMS error [m]")
     fig.suptitle(title)
     return _save_atomically(fig, out_dir / "spread.png")
+
+
+def write_comparison_figure(path: pathlib.Path, series: Mapping[str, Mapping[str, np.ndarray]],
+                            *, title: str, transient_s: float) -> pathlib.Path:
+    """One scenario under several laws: the cross-track error (log) and the gimbal
+    deflection magnitude sqrt(delta_theta^2 + delta_psi^2) over time, one line per law.
+
+    `series` maps each law to its run's "t", "error" (3-D cross-track error [m]) and
+    "delta" (N x 2 [rad]).
+    """
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig = Figure(figsize=(11, 7.5), dpi=DPI, layout="constrained")
+    top, bottom = fig.subplots(2, 1, sharex=True)
+    for k, (law, s) in enumerate(series.items()):
+        step = max(1, s["t"].size // MAX_POINTS)
+        t = s["t"][::step]
+        top.semilogy(t, np.maximum(s["error"][::step], ERROR_FLOOR), color=f"C{k}", lw=0.8,
+                     label=law)
+        bottom.plot(t, np.degrees(np.hypot(s["delta"][::step, 0], s["delta"][::step, 1])),
+                    color=f"C{k}", lw=0.6, label=law)
+    top.set_ylim(bottom=ERROR_FLOOR)
+    top.axvline(transient_s, color="k", ls="--", lw=1, label="metrics window starts")
+    _label(top, "cross-track error", "error [m] (log)", xlabel=None)
+    _label(bottom, "gimbal deflection magnitude", "deflection [deg]")
+    for ax in (top, bottom):
+        _legend_outside(ax)
+    fig.suptitle(title)
+    return _save_atomically(fig, path)

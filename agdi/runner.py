@@ -86,12 +86,16 @@ def summary_of(sc: scenario.Scenario, run: simulate.Run, arrays: dict[str, np.nd
         **metrics.summarize(arrays["t"], arrays["state"], arrays["delta"], arrays["delta_cmd"],
                             arrays["reference"][:, 1:], sc.data["time"]["transient"],
                             facts["max_deflection_rad"]),
+        **metrics.gimbal_activity(arrays["t"], arrays["delta"], arrays["delta_cmd"],
+                                  facts["servo_tau_s"], facts["gimbal_rate_rad_s"]),
+        "law": sc.data["controller"]["law"],
     }
     ref = sc.data["reference"]
     if ref["kind"] == "staircase":
-        doc["settling_time_s"] = metrics.settling_times(
-            arrays["t"], arrays["state"], arrays["reference"][:, 1:], ref["step_period"],
-            ref["steps"])
+        steps = (arrays["t"], arrays["state"], arrays["reference"][:, 1:], ref["step_period"],
+                 ref["steps"])
+        doc["settling_time_s"] = metrics.settling_times(*steps)
+        doc["overshoot"] = metrics.overshoots(*steps)
     doc["settings"] = {k: sc.data[k] for k in ("time", "initial", "reference", "environment",
                                                "perturbation", "controller", "loop")}
     return doc

@@ -78,12 +78,15 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     """Read a scenario file, apply `--set` overrides, fill defaults and check every value."""
     path = Path(path)
     raw = apply_overrides(read_toml(path, "scenario"), overrides or [])
-    manifest = kn.read_manifest(_vehicle_name(raw))
-    data = check_table(raw, _schema(manifest.get("gains", []), manifest.get("laws", [])))
+    veh = _vehicle_table(raw)
+    manifest = kn.read_manifest(veh["name"])
+    schema = _schema(manifest.get("gains", []), manifest.get("laws", []))
+    data = check_table(raw, schema)
+    own = check_table(veh.get("controller", {}), schema["controller"], "vehicle controller")
     base = defaults()
     data["loop"] = {**base["loop"], **data.get("loop", {})}
-    data["controller"] = controller_settings(base["controller"], data.get("controller", {}),
-                                             manifest.get("laws", []))
+    data["controller"] = controller_settings(
+        [base["controller"], own, data.get("controller", {})], manifest.get("laws", []))
     data.setdefault("environment", {})
     data["environment"] = {**dict.fromkeys(ENV_KEYS, 0.0), "wave_period": 8.0,
                            **data["environment"]}
@@ -96,23 +99,27 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     return Scenario(path, data)
 
 
-def controller_settings(base: dict[str, Any], chosen: dict[str, Any], laws: list[str]
-                        ) -> dict[str, Any]:
-    """The law and its gains: shared defaults < the law's defaults < the scenario's shared
-    gains < the scenario's gains for that law ([controller.<law>] tables)."""
-    law = chosen.get("law", base["law"])
-    _require(law in laws, "controller.law", law, ", ".join(laws))
+def controller_settings(tables: list[dict[str, Any]], laws: list[str]) -> dict[str, Any]:
+    """The law and its gains from the [controller] tables of the defaults
+    (agdi/data/controller.toml), the vehicle file and the scenario, in that order: each
+    table's shared gains, then its [controller.<law>] table, override what came before;
+    last come the scenario's own shared gains again, so that `--set controller.GAIN=...`
+    always wins. The law is the last table's that names one."""
+    law = next(t["law"] for t in reversed(tables) if "law" in t)
+    where = "controller.law"
+    _require(law in laws, where, law, ", ".join(laws))
+    out: dict[str, Any] = {}
+    for table in tables:
+        flat = {k: v for k, v in table.items() if k != "law" and not isinstance(v, dict)}
+        out.update({**flat, **table.get(law, {})})
+    out.update({k: v for k, v in tables[-1].items() if k != "law" and not isinstance(v, dict)})
+    return {"law": law, **out}
 
-    def flat(table: dict[str, Any]) -> dict[str, Any]:
-        return {k: v for k, v in table.items() if k != "law" and not isinstance(v, dict)}
 
-    return {"law": law, **flat(base), **base.get(law, {}), **flat(chosen), **chosen.get(law, {})}
-
-
-def _vehicle_name(raw: dict[str, Any]) -> str:
+def _vehicle_table(raw: dict[str, Any]) -> dict[str, Any]:
     name = raw.get("vehicle")
     _require(isinstance(name, str), "vehicle", name, "a vehicle name such as 'mbari'")
-    return vehicle.read_vehicle_file(name)["name"]
+    return vehicle.read_vehicle_file(name)
 
 
 def _check(data: dict[str, Any]) -> None:
@@ -257,7 +264,9 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
         limits=d["limits"],
     )
     facts = {"vehicle": nominal.name, "plant_parameters": plant.params,
-             "max_deflection_rad": nominal.max_deflection_rad}
+             "max_deflection_rad": nominal.max_deflection_rad,
+             "gimbal_rate_rad_s": nominal.gimbal_rate_limit_rad_s,
+             "servo_tau_s": lp["servo_time_constant_s"]}
     return k, inputs, facts
 
 

@@ -34,6 +34,7 @@ SCHEMA: dict[str, Any] = {
     "propulsion": {"gimbal_s": float, "K_prop": float, "gimbal_rate_limit_deg_s": float},
     "midbody_sections": [{"length": float, "mass": float}],
     "coefficients": {},  # filled with the model's parameter names at load time
+    "controller": dict,  # the vehicle's gains, checked by agdi/scenario.py against the manifest
 }
 REQUIRED = ("name", "structure", "environment", "table1", "hull", "hydrodynamics", "ring_wing",
             "mass_properties", "propulsion")
@@ -54,8 +55,10 @@ FINS_SCHEMA: dict[str, Any] = {
     "propulsion": {"X_prop": float, "K_prop": float},
     "limits": {"max_deflection_deg": float, "fin_rate_limit_deg_s": float},
     "coefficients": {},
+    "controller": dict,
 }
-FINS_REQUIRED = tuple(k for k in FINS_SCHEMA if k not in ("description", "coefficients"))
+FINS_REQUIRED = tuple(k for k in FINS_SCHEMA
+                      if k not in ("description", "coefficients", "controller"))
 
 
 @dataclass(frozen=True)

@@ -20,26 +20,51 @@ import sympy as sp
 
 from derive.eom import generalized_force
 from derive.inner_loop import B_R, REF_I, STATE_COL, X_I, X_ID, X_ID_DDOT, X_ID_DOT, X_R
-from derive.kinematics import H, euler_rates
+from derive.kinematics import T1, H, euler_rates
 from derive.layers import Layer, column, vec
-from derive.symbols import DELTA, FLOW, MINV, RING_WING, d_dt, parameter_vector, phi, psi, q, r
+from derive.symbols import (
+    DELTA,
+    FLOW,
+    MINV,
+    RING_WING,
+    d_dt,
+    parameter_vector,
+    phi,
+    psi,
+    q,
+    r,
+    u,
+    v,
+    w,
+)
 from derive.symbols import theta as theta_
 
-CURRENT = column("c_N", "c_E")
+CURRENT = column("c_N", "c_E", "c_D")
+CROSS = sp.Symbol("cross", real=True)
 A_R = column("A_r0", "A_r1")
 GAINS = column("c_1", "c_2")
+
+
+def through_water() -> dict[sp.Symbol, sp.Expr]:
+    """u, v, w -> the model's velocity through the water in the current [c_N, c_E, 0]:
+    u - c_u, k (v - c_v), k (w - c_w) in body axes, k = `cross` (1: the whole sway and heave
+    through the water; 0: the flight along the body axis only)."""
+    c_body = T1().T * CURRENT
+    k = CROSS
+    return {u: u - c_body[0], v: k * (v - c_body[1]), w: k * (w - c_body[2])}
 
 
 def water_relative_model(structure: str = RING_WING) -> tuple[sp.Matrix, sp.Matrix]:
     """A_r and B_r of (10) in a horizontal current [c_N, c_E] (NED, steady, uniform).
 
-    The q, r rows of M^-1 f with the hydrodynamics on the velocity through the water, at
-    delta = 0 (A_r) and their derivative with respect to delta there (B_r). A steady
-    current exerts no acceleration force, so the flow's acceleration is zero.
+    The q, r rows of M^-1 f with the hydrodynamics on the velocity through the water
+    (through_water), at delta = 0 (A_r) and their derivative with respect to delta there
+    (B_r). The current is steady (no acceleration in NED), but in the turning body axes it
+    moves: its added-mass force M_A (-omega x v_c^b) stays.
     """
-    water = {FLOW[0]: CURRENT[0], FLOW[1]: CURRENT[1], FLOW[2]: 0,
-             FLOW[3]: 0, FLOW[4]: 0, FLOW[5]: 0}
-    force = generalized_force(with_flow=True, structure=structure).xreplace(water)
+    steady = dict(zip(FLOW, [*CURRENT, 0, 0, 0], strict=True))
+    force = generalized_force(structure=structure,
+                              through_water=through_water()).xreplace(steady)
     at_zero = {d: 0 for d in DELTA}
     rows = MINV[4:6, :]
     return rows * force.subs(at_zero), rows * force.jacobian(sp.Matrix(DELTA)).subs(at_zero)
@@ -48,7 +73,8 @@ def water_relative_model(structure: str = RING_WING) -> tuple[sp.Matrix, sp.Matr
 def model_layer(structure: str = RING_WING) -> Layer:
     """The corrected controller's attitude-rate model: A_r, B_r (row-major) in the current."""
     A_r, B_r = water_relative_model(structure)
-    return Layer("attitude_model", {"x": STATE_COL, "current": CURRENT, "p": parameter_vector()},
+    return Layer("attitude_model", {"x": STATE_COL, "current": CURRENT, "p": parameter_vector(),
+                                    "gains": sp.Matrix([CROSS])},
                  {"A_r": A_r, "B_r": vec(B_r)})
 
 

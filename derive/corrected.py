@@ -32,7 +32,7 @@ from derive.discrete import (
 )
 from derive.layers import Backend, Layer, gather, parts
 
-OBSERVER_STATES = ("nu_hat_u", "nu_hat_v", "nu_hat_w", "c_N", "c_E")
+OBSERVER_STATES = ("nu_hat_u", "nu_hat_v", "nu_hat_w", "c_N", "c_E", "c_D")
 ATTITUDE_STATES = ("nu_att", "I_theta", "I_psi")
 POSITION_STATES = ("nu_pos", "I_y", "I_z")
 ADAPTIVE_STATES = ("C_hat_theta", "C_hat_psi", "C_hat_y", "C_hat_z")
@@ -40,7 +40,7 @@ STATES = (*OBSERVER_STATES, *ATTITUDE_STATES, *POSITION_STATES, *ADAPTIVE_STATES
 DIAGNOSTICS = ("s_theta", "s_psi", "s_y", "s_z", "dsgi_i", "dsgi_o")
 OBSERVER_GAINS = ("obs_L_v", "obs_L_c", "obs_on")
 ATTITUDE_GAINS = ("att_c1", "att_c2", "att_gamma", "att_nu_floor", "att_eta", "att_lambda",
-                  "att_k", "att_leak", "att_C_max", "att_sliding", "att_adapt")
+                  "att_k", "att_leak", "att_C_max", "att_sliding", "att_adapt", "att_cross")
 POSITION_GAINS = ("pos_c3", "pos_gamma", "pos_nu_floor", "pos_eta", "pos_lambda", "pos_k",
                   "pos_leak", "pos_C_max", "pos_sliding", "pos_adapt", "pos_course",
                   "pos_ff", "pos_filter_omega", "pos_filter_zeta")
@@ -70,7 +70,7 @@ def sample(bk: Backend, structure: str, z: dict[str, Any], ref_o: Any, g: dict[s
     """One sample of the corrected AGDI: the entries of z it changes."""
     L = layers(structure)
     x, delta = gather(bk, z, X_NAMES), gather(bk, z, DELTA_NAMES)
-    current, flt = gather(bk, z, ("c_N", "c_E")), gather(bk, z, FILTER_STATES)
+    current, flt = gather(bk, z, ("c_N", "c_E", "c_D")), gather(bk, z, FILTER_STATES)
     loop = gather(bk, lp, LAYER_LOOP_NAMES)
 
     def gains(*names: str) -> Any:
@@ -95,7 +95,7 @@ def sample(bk: Backend, structure: str, z: dict[str, Any], ref_o: Any, g: dict[s
                   dsgi=inv_o["dsgi"], filter=flt, psi_track=gd["psi_track"], loop=loop,
                   gains=gains("pos_ff", "pos_filter_omega", "pos_filter_zeta"))
     # inner loop
-    model = bk.call(L["attitude_model"], x=x, current=current, p=p)
+    model = bk.call(L["attitude_model"], x=x, current=current, p=p, gains=gains("att_cross"))
     con = bk.call(L["attitude_constraint"], x=x, ref=cmd["ref_i"], A_r=model["A_r"],
                   B_r=model["B_r"], gains=gains("att_c1", "att_c2"))
     inv_i = bk.call(L["attitude_inverse"], A=con["A"], nu=z["nu_att"], e=con["e"],

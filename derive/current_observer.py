@@ -4,11 +4,11 @@ The vehicle measures its velocity over ground nu = [u, v, w] (a DVL in bottom lo
 plant's state) but not the water's. The model says how that velocity changes in a current
 v_c: nu' = a(x, delta, v_c) (the u, v, w rows of the plant, derive/eom.py, with the
 hydrodynamics on the velocity through the water). The observer runs that model with its
-estimate c = [c_N, c_E] (a horizontal, steady current) and corrects both from the mismatch
+estimate c = [c_N, c_E, c_D] (a uniform current) and corrects both from the mismatch
 of the measured velocity, a Luenberger observer with the current as an unknown constant:
 
     nu_hat' = a(x, delta, c) + L_v (nu - nu_hat)
-    c'      = on L_c [T_1 (nu - nu_hat)]_(N, E)
+    c'      = on L_c T_1 (nu - nu_hat)
 
 The model is evaluated at the measured state, not at nu_hat, so nu_hat' has no stiff
 feedback through the drag; the error eps = nu - nu_hat then obeys
@@ -29,7 +29,7 @@ from derive.layers import Layer, column
 from derive.symbols import STATE, u, v, w
 
 NU_HAT = column("nu_hat_u", "nu_hat_v", "nu_hat_w")
-CURRENT = column("c_N", "c_E")
+CURRENT = column("c_N", "c_E", "c_D")
 GAINS = column("L_v", "L_c", "on")
 
 
@@ -43,13 +43,13 @@ def observer_layer() -> Layer:
         "current_observer",
         {"x": sp.Matrix(STATE), "nu_hat": NU_HAT, "a": accel, "gains": GAINS},
         {"nu_hat_dot": accel + L_v * mismatch,
-         "current_dot": on * L_c * sp.Matrix([ned[0], ned[1]])},
+         "current_dot": on * L_c * ned},
     )
 
 
 def flow_of(current: sp.Matrix) -> sp.Matrix:
     """The plant's flow input (NED velocity, acceleration) of a steady horizontal current."""
-    return sp.Matrix([current[0], current[1], 0, 0, 0, 0])
+    return sp.Matrix([current[0], current[1], current[2], 0, 0, 0])
 
 
 def flow_layer() -> Layer:

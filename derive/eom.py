@@ -32,9 +32,11 @@ def mass_matrix() -> sp.Matrix:
     return rigid_body_mass_matrix() + added_mass_matrix()
 
 
-def generalized_force(with_flow: bool = False, structure: str = RING_WING) -> sp.Matrix:
-    """f = tau - C_RB(nu) nu, so that M nu_dot = f (in moving water with `with_flow`)."""
-    return external_forces(with_flow, structure) - rigid_body_coriolis()
+def generalized_force(with_flow: bool = False, structure: str = RING_WING,
+                      through_water: dict[sp.Symbol, sp.Expr] | None = None) -> sp.Matrix:
+    """f = tau - C_RB(nu) nu, so that M nu_dot = f (in moving water with `with_flow`, or with
+    the hydrodynamics on the velocity map `through_water`: hydrodynamics.external_forces)."""
+    return external_forces(with_flow, structure, through_water) - rigid_body_coriolis()
 
 
 def nu_dot(with_flow: bool = False, structure: str = RING_WING) -> sp.Matrix:

@@ -32,13 +32,13 @@ from derive.layers import Layer, column, vec
 from derive.outer_loop import REF_O, X_OD, X_OD_DDOT, X_OD_DOT
 from derive.symbols import STATE, psi, theta, u, v, w, y, z
 
-CURRENT = column("c_N", "c_E")
+CURRENT = column("c_N", "c_E", "c_D")
 NU_R = column("u_r", "v_r", "w_r")
 
 
 def relative_velocity() -> sp.Matrix:
     """nu_r = [u, v, w] - T_1^T [c_N, c_E, 0]: the body velocity through the water."""
-    return sp.Matrix([u, v, w]) - T1().T * sp.Matrix([CURRENT[0], CURRENT[1], 0])
+    return sp.Matrix([u, v, w]) - T1().T * CURRENT
 
 
 def water_kinematics(course: bool) -> tuple[sp.Matrix, sp.Matrix]:
@@ -58,7 +58,7 @@ def water_kinematics(course: bool) -> tuple[sp.Matrix, sp.Matrix]:
         dict(zip(NU_R, nu_r, strict=True)))
     if not course:
         return M, (T1() * sp.Matrix([u, v, w]))[1:3, 0]
-    return M, through_water.xreplace({NU_R[0]: nu_r[0]}) + sp.Matrix([CURRENT[1], 0])
+    return M, through_water.xreplace({NU_R[0]: nu_r[0]}) + CURRENT[1:3, 0]
 
 
 def guidance_layer() -> Layer:
@@ -82,7 +82,7 @@ def guidance_layer() -> Layer:
     speed = sp.sqrt(nu_r[0] ** 2 + nu_r[1] ** 2 + nu_r[2] ** 2)
     psi_t = sp.asin(clip((X_OD_DOT[0] - CURRENT[1]) / speed, sp.sin(L["psi_max"])))
     demand = X_OD_DOT - c_3 * e
-    offset = sp.Matrix([CURRENT[1], 0])
+    offset = CURRENT[1:3, 0]
     bound = (speed * sp.sin(L["psi_max"]), speed * sp.sin(L["theta_max"]))
     limited = sp.Matrix([offset[k] + clip(demand[k] - offset[k], bound[k]) for k in range(2)])
     demand_rate = sp.Matrix([

@@ -170,14 +170,20 @@ def flow_acceleration_forces() -> sp.Matrix:
     return added_mass_matrix() * nu_c_dot + froude_krylov
 
 
-def external_forces(with_flow: bool = False, structure: str = RING_WING) -> sp.Matrix:
+def external_forces(with_flow: bool = False, structure: str = RING_WING,
+                    through_water: dict[sp.Symbol, sp.Expr] | None = None) -> sp.Matrix:
     """Sum of (2)-(7)'s right-hand sides except the added-mass acceleration terms.
 
     with_flow: the plant in moving water (inputs FLOW); without, still water (the
-    controller's model, and the printed equations).
+    controller's model, and the printed equations). through_water: the hydrodynamic terms
+    on this map of u, v, w instead (a controller's model of the velocity through the
+    water), with the flow's acceleration forces of FLOW (a steady current seen from the
+    turning body still accelerates in body axes); it excludes with_flow.
     """
     hydro = added_mass_coriolis() + viscous_forces() + ring_wing_forces()
     rest = restoring_forces() + thrust_forces(structure)
+    if through_water is not None:
+        return hydro.xreplace(through_water) + rest + flow_acceleration_forces()
     if not with_flow:
         return hydro + rest
     return hydro.xreplace(relative_velocity()) + rest + flow_acceleration_forces()

@@ -7,8 +7,10 @@ Two decoupled cascades, the usual AUV autopilot (Fossen 2011, ch. 12 and 15):
   delta_theta = k_pt (theta_d - theta) - k_dt q + I_theta;
 - integral line of sight -> heading PID -> delta_psi (Borhaug, Pavlov and Pettersen 2008):
   psi_d = chi_p - atan((e_y + sigma y_int) / Delta), y_int' = Delta e_y / ((e_y +
-  sigma y_int)^2 + Delta^2), e_y = y - y_d, with the path angle chi_p = asin(y_d' / U) of the
-  reference's lateral rate (the track runs north, x is free); the integral holds the crab
+  sigma y_int)^2 + Delta^2) while |e_y| <= band (conditional integration: the integral
+  does not wind up across a large step), e_y = y - y_d, with the path angle
+  chi_p = asin(y_d' / U) of the reference's lateral rate (the track runs north, x is
+  free); the integral holds the crab
   angle of a cross current; then the yaw effort k_pp e_psi - k_dp r + I_psi, e_psi =
   psi_d - psi wrapped to (-pi, pi], turns the nose to starboard, and delta_psi is minus it:
   in both model structures a positive delta_theta pitches the nose up and a positive
@@ -39,8 +41,8 @@ from derive.symbols import STATE, psi, q, r, theta, u, v, w, y, z
 
 STATES = ("pid_I_z", "pid_I_theta", "pid_y_int", "pid_I_psi")
 GAIN_NAMES = ("pid_kp_z", "pid_ki_z", "pid_kp_theta", "pid_ki_theta", "pid_kd_theta",
-              "pid_los_delta", "pid_los_sigma", "pid_kp_psi", "pid_ki_psi", "pid_kd_psi",
-              "pid_t_aw", "pid_ff")
+              "pid_los_delta", "pid_los_sigma", "pid_los_band", "pid_kp_psi", "pid_ki_psi",
+              "pid_kd_psi", "pid_t_aw", "pid_ff")
 LIMITS = ("theta_max", "psi_max", "delta_max")
 
 
@@ -66,7 +68,8 @@ def pid_layer() -> Layer:
     delta_los, sigma = g["pid_los_delta"], g["pid_los_sigma"]
     shifted = e_y + sigma * s["pid_y_int"]
     psi_d = chi_p + clip(-sp.atan(shifted / delta_los), lim["psi_max"])
-    y_int_dot = delta_los * e_y / (shifted**2 + delta_los**2)
+    y_int_dot = sp.Piecewise((delta_los * e_y / (shifted**2 + delta_los**2),
+                              sp.Abs(e_y) <= g["pid_los_band"]), (0, True))
     # attitude PIDs -> deflections
     e_theta = theta_d - theta
     e_psi = sp.atan2(sp.sin(psi_d - psi), sp.cos(psi_d - psi))

@@ -75,14 +75,17 @@ def vector_sliding_layer(name: str, order: int) -> Layer:
     (p + lambda)(p^2 + c_a p + c_b) for order 2, (p + lambda)(p + c_a) for order 1, and the
     integral in s takes a constant disturbance d < C_k to e = 0); outside it v = C_k sign(s).
     The adaptive gain grows only where the reaching condition fails: outside the layer
-    (a dead zone inside it) while |s_k| grows, at k times the rate of that growth, measured
-    between samples from the last sample's surface s_prev (T apart):
-      C_hat_k' = sliding_on adapt (k min(max(|s_k| - |s_prev_k|, 0) / T, C_max) - leak C_hat_k)
-    outside the layer, - sliding_on adapt leak C_hat_k inside. Against a disturbance d > C_k,
-    |s| grows at d - C_k, so C_k rises towards d at the rate k; a surface that shrinks (a
-    transient the nominal law is removing) adapts nothing, and a jump of the reference adds
-    at most k T C_max in one sample. The gain is projected onto [0, C_max] by the discrete
-    update (projection_layer): bounded whatever s does. (The printed (63) integrates
+    (a dead zone inside it) the surface must approach it, d|s_k|/dt <= -eta; the gain
+    grows at k times the violation, measured between samples from the last sample's
+    surface s_prev (T apart), and leaks:
+      C_hat_k' = sliding_on adapt (k min(max((|s_k| - |s_prev_k|) / T + eta, 0), C_max)
+                                   - leak C_hat_k)
+    outside the layer, - sliding_on adapt leak C_hat_k inside. Against a disturbance d,
+    |s| grows at d - C_k outside the layer, so C_k rises towards d + eta at the rate k and s
+    returns into the layer; a surface that shrinks faster than eta (a transient the nominal
+    law is removing) adapts nothing, and a jump of the reference adds at most k T C_max in
+    one sample. The gain is projected onto [0, C_max] by the discrete update
+    (projection_layer): bounded whatever s does. (The printed (63) integrates
     ||u_eq|| |s| and grows without bound while s != 0: docs/controller.md.)
     The integral runs inside the layer only, I_k' = e_k if |s_k| <= phi_k else 0, so
     it does not wind up through a large transient.
@@ -105,7 +108,8 @@ def vector_sliding_layer(name: str, order: int) -> Layer:
     on = g["sliding_on"]
     u = dsgi * (B - on * v)
     growth = [sp.Piecewise(
-        (g["k"] * sp.Min(sp.Max(sp.Abs(s[k]) - sp.Abs(s_prev[k]), 0) / T, g["C_max"]),
+        (g["k"] * sp.Min(sp.Max((sp.Abs(s[k]) - sp.Abs(s_prev[k])) / T + g["eta"], 0),
+                         g["C_max"]),
          sp.Abs(s[k]) > phi[k]), (0, True)) for k in range(2)]
     C_hat_dot = sp.Matrix([on * g["adapt"] * (growth[k] - g["leak"] * C_hat[k])
                            for k in range(2)])

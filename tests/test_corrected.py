@@ -1,0 +1,240 @@
+"""The corrected AGDI (docs/derivation.md, section 4): each derived layer against formulas
+typed by hand, and the discrete adaptive law's boundedness."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from agdi import kernels as kn
+from agdi import vehicle
+from derive import attitude, current_observer, guidance, inner_loop, inverse, sliding
+from derive.eom import plant_layer
+from derive.layers import NumpyBackend
+from derive.rigid_body import rigid_body_coriolis
+from derive.symbols import MINV, RING_WING, STRUCTURES, w
+
+RNG = np.random.default_rng(909)
+BK = NumpyBackend()
+
+
+def _p(name: str) -> np.ndarray:
+    k = kn.load_kernels(name)
+    return kn.parameter_vector(k, vehicle.load_vehicle(name, k.manifest["plant_parameters"]).params)
+
+
+@pytest.fixture(scope="module")
+def p_mbari() -> np.ndarray:
+    return _p("mbari")
+
+
+def random_state() -> np.ndarray:
+    x = np.zeros(12)
+    x[:3] = RNG.uniform(-20, 20, 3)
+    x[3:6] = RNG.uniform(-0.3, 0.3, 3)
+    x[6] = RNG.uniform(1.0, 2.0)
+    x[7:12] = RNG.uniform(-0.15, 0.15, 5)
+    return x
+
+
+def test_water_model_in_still_water_is_the_printed_laws_model(p_mbari):
+    """With no current and the whole sway and heave through the water (cross = 1), A_r, B_r
+    of the corrected model are those of the printed law's derived model (10)."""
+    corrected, printed = attitude.model_layer(RING_WING), inner_loop.model_layer(RING_WING)
+    for _ in range(5):
+        x = random_state()
+        a = BK.call(corrected, x=x, current=np.zeros(3), p=p_mbari, gains=[1.0])
+        b = BK.call(printed, x=x, delta=np.zeros(2), x_rd=np.zeros(2), p=p_mbari, gains=[0.0])
+        np.testing.assert_allclose(a["A_r"], b["A_r"], rtol=1e-12, atol=1e-14)
+        np.testing.assert_allclose(a["B_r"], b["B_r_derived"], rtol=1e-12, atol=1e-14)
+
+
+def test_water_model_is_the_plant_in_that_current(p_mbari):
+    """cross = 1: A_r + B_r delta is the plant's [q, r]' in a steady current c, to first
+    order in delta (the ring-wing thrust is exact in sin/cos)."""
+    model, plant = attitude.model_layer(RING_WING), plant_layer(RING_WING)
+    for _ in range(5):
+        x, c = random_state(), RNG.uniform(-0.5, 0.5, 3)
+        delta = RNG.uniform(-1, 1, 2) * 1e-4
+        m = BK.call(model, x=x, current=c, p=p_mbari, gains=[1.0])
+        x_dot = BK.call(plant, x=x, delta=delta, p=p_mbari,
+                        flow=np.concatenate([c, np.zeros(3)]))["x_dot"]
+        predicted = m["A_r"] + m["B_r"].reshape(2, 2) @ delta
+        np.testing.assert_allclose(predicted, x_dot[10:12], rtol=0, atol=1e-10)
+
+
+@pytest.mark.parametrize("structure", STRUCTURES)
+def test_model_along_the_body_axis_ignores_sway_and_heave_through_water(structure):
+    """cross = 0: the heave w enters A_r through the rigid-body (inertial) terms only; the
+    hydrodynamic moments see the flight along the body axis through the water."""
+    A_r, _ = attitude.water_relative_model(structure)
+    A_r0 = A_r.subs(attitude.CROSS, 0)
+    inertial = (MINV[4:6, :] * -rigid_body_coriolis()).diff(w)
+    assert sp.simplify(sp.expand(A_r0.diff(w) - inertial)) == sp.zeros(2, 1)
+
+
+def test_attitude_constraint_is_per_axis(p_mbari):
+    """A = H B_r and B = x_id'' - H' x_r - H A_r - c_1 e' - c_2 e, e = x_i - x_id, with H of
+    (9) and H' typed by hand (tests/test_inner_loop.py)."""
+    from test_inner_loop import hand_H, hand_H_dot
+
+    layer = attitude.constraint_layer()
+    syms = [s for s in (*sp.Matrix(inner_loop.STATE_COL),)]
+    H_f = sp.lambdify(syms, hand_H())
+    Hd_f = sp.lambdify(syms, hand_H_dot())
+    for _ in range(5):
+        x, ref = random_state(), RNG.uniform(-0.3, 0.3, 6)
+        A_r, B_r = RNG.uniform(-0.2, 0.2, 2), RNG.uniform(-1, 1, 4)
+        c = RNG.uniform(0.5, 3, 2)
+        out = BK.call(layer, x=x, ref=ref, A_r=A_r, B_r=B_r, gains=c)
+        H, Hd = np.array(H_f(*x), float), np.array(Hd_f(*x), float)
+        e = x[4:6] - ref[0:2]
+        e_dot = H @ x[10:12] - ref[2:4]
+        B = ref[4:6] - Hd @ x[10:12] - H @ A_r - c[0] * e_dot - c[1] * e
+        np.testing.assert_allclose(out["A"], (H @ B_r.reshape(2, 2)).ravel(), rtol=1e-12)
+        np.testing.assert_allclose(out["e_dot"], e_dot, rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(out["B"], B, rtol=1e-12, atol=1e-14)
+
+
+def test_guidance_along_the_course():
+    """course = 1: N = [U c_theta s_psi + c_E, -U s_theta + c_D] and
+    M = [[-U s_theta s_psi, U c_theta c_psi], [-U c_theta, 0]], U = u - (T_1^T c)_u; the
+    demand limited to U sin(limit) through the water; psi_t = asin((y_d' - c_E) / U)."""
+    layer = guidance.guidance_layer()
+    loop = np.array([0.1, 0.26, 0.35, 0.1, np.radians(30), np.radians(45), np.radians(30),
+                     np.radians(45), 1.0, 1.0])
+    for big in (False, True):
+        x, c = random_state(), RNG.uniform(-0.3, 0.3, 3)
+        ref = np.concatenate([x[1:3] + (RNG.uniform(-50, 50, 2) if big else
+                                        RNG.uniform(-0.5, 0.5, 2)), RNG.uniform(-0.2, 0.2, 4)])
+        c3 = 0.2
+        out = BK.call(layer, x=x, ref=ref, current=c, loop=loop, gains=[c3, 1.0])
+        th, ps = x[4], x[5]
+        T1 = np.array(sp.lambdify([sp.Symbol("phi", real=True), sp.Symbol("theta", real=True),
+                                   sp.Symbol("psi", real=True)],
+                                  guidance.T1())(x[3], th, ps), float)
+        nu_r = x[6:9] - T1.T @ c
+        U = nu_r[0]
+        N = np.array([U * np.cos(th) * np.sin(ps) + c[1], -U * np.sin(th) + c[2]])
+        M = np.array([[-U * np.sin(th) * np.sin(ps), U * np.cos(th) * np.cos(ps)],
+                      [-U * np.cos(th), 0.0]])
+        speed = np.linalg.norm(nu_r)
+        demand = ref[2:4] - c3 * (x[1:3] - ref[0:2])
+        lim = speed * np.sin(loop[[5, 4]])
+        limited = c[1:3] + np.clip(demand - c[1:3], -lim, lim)
+        np.testing.assert_allclose(out["A"], M.ravel(), rtol=1e-12, atol=1e-14)
+        np.testing.assert_allclose(out["B"], limited - N, rtol=1e-12, atol=1e-14)
+        assert np.any(np.abs(demand - c[1:3]) > lim) == big
+        psi_t = np.arcsin(np.clip((ref[2] - c[1]) / speed, -np.sin(loop[5]), np.sin(loop[5])))
+        np.testing.assert_allclose(out["psi_track"], [psi_t], rtol=1e-12)
+
+
+def test_guidance_measured_rate_holds_the_velocity_through_water():
+    """course = 0: N is the measured [y, z]' and M the Jacobian of [T_1 nu_r]_(y,z) in
+    theta, psi with nu_r = nu - T_1^T c held (central differences)."""
+    layer = guidance.guidance_layer()
+    loop = np.array([0.1, 0.26, 0.35, 0.1, 0.5, 0.8, 0.5, 0.8, 1.0, 1.0])
+    angles = [sp.Symbol(n, real=True) for n in ("phi", "theta", "psi")]
+    T1_f = sp.lambdify(angles, guidance.T1())
+    x, c = random_state(), RNG.uniform(-0.3, 0.3, 3)
+    ref = np.concatenate([x[1:3], np.zeros(4)])
+    out = BK.call(layer, x=x, ref=ref, current=c, loop=loop, gains=[0.2, 0.0])
+    nu_r = x[6:9] - np.array(T1_f(*x[3:6]), float).T @ c
+    h = 1e-6
+    M = np.zeros((2, 2))
+    for j, k in enumerate((4, 5)):
+        up, dn = x[3:6].copy(), x[3:6].copy()
+        up[k - 3] += h
+        dn[k - 3] -= h
+        M[:, j] = ((np.array(T1_f(*up), float) @ nu_r)[1:3]
+                   - (np.array(T1_f(*dn), float) @ nu_r)[1:3]) / (2 * h)
+    np.testing.assert_allclose(out["A"], M.ravel(), rtol=1e-7, atol=1e-9)
+    measured = (np.array(T1_f(*x[3:6]), float) @ x[6:9])[1:3]
+    np.testing.assert_allclose(out["e_dot"], measured, rtol=1e-12)
+
+
+def test_matrix_dsgi_is_the_inverse_and_bounded():
+    """A* = A^T (A A^T + nu I)^-1: A^-1 at nu = 0 (delta = 1), bounded as A -> 0, and
+    nu' = -nu + gamma / (|e|^2 + floor) (55)."""
+    layer = inverse.matrix_inverse_layer("test_inverse")
+    A = np.array([[0.7, -0.1], [0.05, -0.74]])
+    out = BK.call(layer, A=A.ravel(), nu=[0.0], e=[0.1, -0.2], gains=[1e-3, 1e-4])
+    np.testing.assert_allclose(out["dsgi"].reshape(2, 2), np.linalg.inv(A), rtol=1e-12)
+    np.testing.assert_allclose(out["delta"], [1.0], rtol=1e-12)
+    np.testing.assert_allclose(out["nu_dot"], [1e-3 / (0.05 + 1e-4)], rtol=1e-12)
+    for scale in (1e-2, 1e-4, 1e-6):
+        small = BK.call(layer, A=(scale * A).ravel(), nu=[1e-4], e=[0, 0], gains=[0, 1])
+        assert np.max(np.abs(small["dsgi"])) < 100.0  # |A*| <= 1 / (2 sqrt(nu)) = 50
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_vector_sliding_term(order):
+    """Per axis: s = e' + c_a e + c_b I (order 2) or e + c_a I (order 1); inside the layer
+    v = lambda s, outside v = C sign(s), C = eta + C_hat; u = A* (B - v); the integral runs
+    inside the layer only; outside it the gain grows at k times the violation of the
+    reaching condition d|s|/dt <= -eta, capped at C_max; it leaks."""
+    layer = sliding.vector_sliding_layer(f"test_sliding_{order}", order=order)
+    c_a, c_b, eta, lam, k, leak, C_max, T = 0.7, 0.2, 0.05, 0.5, 0.4, 0.01, 0.3, 0.1
+    gains = [c_a, c_b, eta, lam, k, leak, C_max, 1.0, 1.0]
+    if order == 1:
+        gains.remove(c_b)
+    dsgi, B = RNG.uniform(-1, 1, (2, 2)), RNG.uniform(-1, 1, 2)
+    e, e_dot, integral = np.array([0.01, -3.0]), np.array([0.02, 0.5]), np.array([0.01, 0.0])
+    C_hat, s_prev = np.array([0.05, 0.1]), np.array([0.0, -1.0])
+    out = BK.call(layer, e=e, e_dot=e_dot, I=integral, dsgi=dsgi.ravel(), B=B, C_hat=C_hat,
+                  s_prev=s_prev, T=[T], gains=gains)
+    s = (e_dot + c_a * e + c_b * integral) if order == 2 else e + c_a * integral
+    C = eta + C_hat
+    inside = np.abs(s) <= C / lam
+    assert inside.tolist() == [True, False]
+    v = np.where(inside, lam * s, C * np.sign(s))
+    np.testing.assert_allclose(out["s"], s, rtol=1e-12)
+    np.testing.assert_allclose(out["u"], dsgi @ (B - v), rtol=1e-12)
+    np.testing.assert_allclose(out["I_dot"], np.where(inside, e, 0.0), rtol=1e-12)
+    violation = np.maximum((np.abs(s) - np.abs(s_prev)) / T + eta, 0)
+    growth = np.where(inside, 0.0, k * np.minimum(violation, C_max))
+    np.testing.assert_allclose(out["C_hat_dot"], growth - leak * C_hat, rtol=1e-12)
+
+
+def test_discrete_adaptive_law_finds_the_disturbance_and_stays_bounded():
+    """The sampled surface s_{n+1} = s_n + T (d - v_n) (A A* = I) under the discrete law
+    (vector_sliding_layer + projection_layer, T = 0.1 s): against d = 0.2 > eta the gain
+    rises to d + eta less the leakage's share, s is held in the layer (|s| <= C / lambda),
+    the gain never exceeds C_max; with the disturbance gone it leaks back towards 0."""
+    layer = sliding.vector_sliding_layer("test_adapt", order=1)
+    project = sliding.projection_layer("test_projection")
+    eta, lam, k, leak, C_max, T = 0.05, 0.5, 0.5, 0.02, 0.3, 0.1
+    gains = [0.0, eta, lam, k, leak, C_max, 1.0, 1.0]
+    s, s_prev, C_hat = np.array([0.0, 0.0]), np.zeros(2), np.zeros(2)
+    history = []
+    for n in range(4000):
+        d = np.array([0.2, -0.2]) if n < 2000 else np.zeros(2)
+        out = BK.call(layer, e=s, e_dot=np.zeros(2), I=np.zeros(2), dsgi=np.eye(2).ravel(),
+                      B=np.zeros(2), C_hat=C_hat, s_prev=s_prev, T=[T], gains=gains)
+        v = -out["u"]  # u = A* (B - v) with A* = I, B = 0
+        C_hat = BK.call(project, C_hat=C_hat, C_hat_dot=out["C_hat_dot"], T=[T],
+                        C_max=[C_max])["C_hat_next"]
+        s_prev, s = out["s"], s + T * (d - v)
+        history.append((C_hat.copy(), s.copy()))
+    C_end = history[1999][0]
+    assert np.all(C_end + eta >= 0.98 * 0.2) and np.all(C_end <= C_max)
+    # held: s stays at the layer's edge d / lambda, it does not drift away
+    assert max(np.max(np.abs(h[1])) for h in history[1000:2000]) <= 1.02 * 0.2 / lam
+    assert max(np.max(h[0]) for h in history) <= C_max
+    assert np.all(history[-1][0] < 0.5 * C_end)
+
+
+def test_observer_layer():
+    """nu_hat' = a + L_v (nu - nu_hat), c' = on L_c T_1 (nu - nu_hat)."""
+    layer = current_observer.observer_layer()
+    angles = [sp.Symbol(n, real=True) for n in ("phi", "theta", "psi")]
+    T1_f = sp.lambdify(angles, guidance.T1())
+    x, nu_hat, a = random_state(), RNG.uniform(1, 2, 3), RNG.uniform(-1, 1, 3)
+    out = BK.call(layer, x=x, nu_hat=nu_hat, a=a, gains=[1.5, 0.2, 1.0])
+    eps = x[6:9] - nu_hat
+    np.testing.assert_allclose(out["nu_hat_dot"], a + 1.5 * eps, rtol=1e-12)
+    np.testing.assert_allclose(out["current_dot"], 0.2 * np.array(T1_f(*x[3:6]), float) @ eps,
+                               rtol=1e-12)
+    off = BK.call(layer, x=x, nu_hat=nu_hat, a=a, gains=[1.5, 0.2, 0.0])
+    assert np.all(off["current_dot"] == 0)

@@ -1,0 +1,118 @@
+"""The control laws in closed loop: law selection, the printed law's failure and what the
+corrected law changes (docs/controller.md), and `agdi compare`."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agdi import scenario, simulate
+from agdi.cli import main
+from agdi.errors import UserError
+
+ROOT = Path(__file__).resolve().parent.parent
+HELIX = ROOT / "scenarios" / "helix.toml"
+STAIRCASE = ROOT / "scenarios" / "staircase.toml"
+
+
+def run(path: Path, overrides: list[str]) -> tuple[simulate.Run, dict[str, int], scenario.Scenario]:
+    sc = scenario.load(path, overrides)
+    kernels, inputs, _ = scenario.build(sc)
+    names = {n: i for i, n in enumerate(kernels.manifest["z"])}
+    return simulate.run(kernels, inputs), names, sc
+
+
+@pytest.fixture(scope="module")
+def helix_runs() -> dict[str, tuple[simulate.Run, dict[str, int], scenario.Scenario]]:
+    return {law: run(HELIX, [f"controller.law={law}"]) for law in ("agdi", "agdi_printed")}
+
+
+def test_default_law_is_the_corrected_agdi_and_gdi_has_no_sliding_term():
+    assert scenario.load(STAIRCASE).data["controller"]["law"] == "agdi"
+    gdi = scenario.load(STAIRCASE, ["controller.law=gdi"]).data["controller"]
+    agdi = scenario.load(STAIRCASE).data["controller"]
+    assert gdi["att_sliding"] == gdi["pos_sliding"] == 0.0
+    assert agdi["att_sliding"] == agdi["pos_sliding"] == agdi["att_adapt"] == 1.0
+
+
+def test_printed_surfaces_never_change_sign_corrected_ones_do(helix_runs):
+    """(64), (70) on xi = e^T D e >= 0: s_i, s_o > 0 in more than 99% of the helix's samples
+    after the transient; the corrected per-axis surfaces take both signs, each sign in at
+    least a fifth of the samples."""
+    r, i, sc = helix_runs["agdi_printed"]
+    after = r.t >= sc.data["time"]["transient"]
+    for name in ("s_i", "s_o"):
+        assert np.mean(r.z[after, i[name]] > 0) > 0.99
+    r, i, sc = helix_runs["agdi"]
+    after = r.t >= sc.data["time"]["transient"]
+    for name in ("s_theta", "s_psi", "s_y", "s_z"):
+        positive = np.mean(r.z[after, i[name]] > 0)
+        assert 0.2 < positive < 0.8, name
+
+
+def test_printed_adaptation_winds_up_corrected_one_is_bounded(helix_runs):
+    """The printed (63) on (64) grows C_hat without bound (eps = 1); the corrected gains
+    stay in [0, C_max] on the perturbed helix."""
+    r, i, _ = run(HELIX, ["controller.law=agdi_printed", "controller.eps_si=1",
+                          "controller.eps_so=1", "time.duration=600"])
+    assert r.z[-1, i["C_hat_i"]] > 1e3 and r.z[-1, i["C_hat_o"]] > 1e3
+    r, i, sc = helix_runs["agdi"]
+    gains = sc.data["controller"]
+    for name, bound in (("C_hat_theta", "att_C_max"), ("C_hat_psi", "att_C_max"),
+                        ("C_hat_y", "pos_C_max"), ("C_hat_z", "pos_C_max")):
+        assert np.all(r.z[:, i[name]] >= 0) and np.all(r.z[:, i[name]] <= gains[bound])
+
+
+def test_observer_estimates_the_current():
+    """A 0.3 m/s cross and 0.2 m/s along-track current on the nominal staircase: the
+    observer's estimate is within 5% of both at the end (900 s)."""
+    r, i, _ = run(STAIRCASE, ["environment.current_E=0.3", "environment.current_N=0.2"])
+    assert r.stopped is None
+    assert abs(r.z[-1, i["c_E"]] - 0.3) < 0.015 and abs(r.z[-1, i["c_N"]] - 0.2) < 0.01
+
+
+def test_unknown_law_is_a_one_line_error(capsys):
+    code = main(["run", str(STAIRCASE), "--no-figures", "--set", "controller.law=lqr"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1
+    assert "controller.law is 'lqr'" in err and "agdi_printed" in err
+
+
+def test_per_law_gain_table_applies_to_its_law_only(tmp_path):
+    """[controller.pid] gains apply to the pid law, not to agdi; an unknown gain there is an
+    error naming it."""
+    text = STAIRCASE.read_text() + "\n[controller.pid]\npid_kp_z = 0.5\n"
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    assert scenario.load(path, ["controller.law=pid"]).data["controller"]["pid_kp_z"] == 0.5
+    assert scenario.load(path).data["controller"]["pid_kp_z"] != 0.5
+    path.write_text(text + "pid_nope = 1.0\n")
+    with pytest.raises(UserError, match=r"controller\.pid\.pid_nope"):
+        scenario.load(path)
+
+
+def test_compare_writes_the_table_json_and_figure(tmp_path, capsys):
+    """Two laws on a short staircase: compare.md has a line per law with every column,
+    compare.json the same numbers, and the figure is written; a second run gives the same
+    bytes; a bad --laws is a one-line error."""
+    out = tmp_path / "c"
+    args = ["compare", str(STAIRCASE), "--laws", "agdi,pid", "--out", str(out),
+            "--set", "time.duration=120", "--set", "reference.step_period=60",
+            "--set", "reference.steps=2"]
+    assert main(args) == 0
+    table = (out / "compare.md").read_text().splitlines()
+    assert len(table) == 4 and table[2].startswith("| staircase") and "| agdi |" in table[2]
+    assert table[0].count("|") == table[2].count("|") == 14
+    doc = json.loads((out / "compare.json").read_text())
+    assert [r["law"] for r in doc["rows"]] == ["agdi", "pid"]
+    m = doc["rows"][1]["metrics"]
+    assert len(m["settling_y_s"]) == 2 and m["stopped"] == 0 and 0 <= m["saturated"] <= 1
+    assert (out / "figures").is_dir() and any((out / "figures").glob("*.png"))
+    first = (out / "compare.json").read_bytes()
+    assert main(args) == 0 and (out / "compare.json").read_bytes() == first
+    capsys.readouterr()
+    assert main(["compare", str(STAIRCASE), "--laws", "agdi,fuzzy", "--out", str(out)]) == 2
+    assert "--laws 'agdi,fuzzy'" in capsys.readouterr().err

@@ -1,0 +1,137 @@
+"""The tuning procedure applied to every control law (docs/comparison.md, "Tuning").
+
+    .venv/bin/python tools/tune.py LAW VEHICLE [--sweeps 4] [--out FILE]
+
+On the shipped nominal scenarios only (never the comparison set): for the MBARI vehicle
+scenarios/staircase.toml and scenarios/helix.toml with its perturbations off; for REMUS
+scenarios/remus-staircase.toml. The cost of a set of gains is
+
+    J = sum over the staircases of (mean settling time in y + in z) / 100 s
+        (a step that never settles counts as its whole period)
+      + max(RMS 3-D error of the nominal helix after its transient, 0.05 m) / 0.1 m  (MBARI)
+      + 20 * sum over the scenarios of max(0, saturated fraction - 0.05)
+      + sum over the scenarios of RMS deflection rate / (5 deg/s)
+
+(an error under 5 cm earns nothing more: below it, the gimbal's activity and the
+settling decide) and a coordinate search lowers it: starting from the designed gains of
+tools/tune_start.toml (the law's defaults where that file has none), each sweep tries, for
+each of the law's gains in TUNED in turn, the gain times 0.5, 0.7, 1.4 and 2 (the others
+held) and keeps the best if it lowers J by more than 0.5%; every gain stays within a
+factor 2 of its designed value (the design sets each law's structure, the time-scale
+separation of its loops; a nominal-only cost cannot see robustness, so the search only
+refines it); `--sweeps` sweeps (4 by default), the same budget per gain for every law.
+Prints each accepted step and writes the tuned gains as a TOML table (to --out, default
+stdout). Deterministic.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tomllib
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from agdi import runner, scenario, simulate  # noqa: E402
+
+# The gains each law tunes: those that set its loops' bandwidths, damping and robust terms.
+TUNED: dict[str, tuple[str, ...]] = {
+    "agdi": ("att_c1", "att_c2", "att_lambda", "att_eta", "pos_c3", "pos_lambda", "pos_eta",
+             "pos_k", "pos_filter_omega", "obs_L_c"),
+    "gdi": ("att_c1", "att_c2", "pos_c3", "pos_filter_omega", "obs_L_c", "obs_L_v"),
+    "pid": ("pid_kp_z", "pid_ki_z", "pid_kp_theta", "pid_ki_theta", "pid_kd_theta",
+            "pid_los_delta", "pid_los_sigma", "pid_los_band", "pid_kp_psi", "pid_ki_psi",
+            "pid_kd_psi"),
+    "agdi_printed": ("c_1", "c_2", "c_3", "gamma_i", "gamma_o", "eta_i", "eta_o"),
+}
+FACTORS = (0.5, 0.7, 1.4, 2.0)
+BOUND = 2.0  # every gain stays within [designed / BOUND, designed * BOUND]
+NOMINAL = ["environment.current_N=0", "environment.current_E=0", "environment.current_D=0",
+           "environment.wave_amplitude=0", "perturbation.table1_variation=0"]
+SCENARIOS = {
+    "mbari": [("staircase.toml", []), ("helix.toml", NOMINAL)],
+    "remus": [("remus-staircase.toml", [])],
+}
+
+
+def evaluate(law: str, vehicle: str, gains: dict[str, float]) -> tuple[float, dict[str, Any]]:
+    """J of a set of gains, and the figures it is made of."""
+    sets = [f"controller.law={law}", *(f"controller.{k}={v!r}" for k, v in gains.items())]
+    cost, parts = 0.0, {}
+    for name, extra in SCENARIOS[vehicle]:
+        sc = scenario.load(ROOT / "scenarios" / name, [*extra, *sets])
+        k, inputs, facts = scenario.build(sc)
+        run = simulate.run(k, inputs)
+        arrays = runner.trajectory_arrays(run, k.manifest["z"])
+        s = runner.summary_of(sc, run, arrays, facts, k.mode)
+        if run.stopped:
+            return float("inf"), {name: "stopped"}
+        period = sc.data["reference"].get("step_period")
+        if "settling_time_s" in s:
+            for axis in ("y", "z"):
+                times = [period if e[axis] is None else e[axis] for e in s["settling_time_s"]]
+                cost += float(np.mean(times)) / 100.0
+                parts[f"{name} settling {axis}"] = float(np.mean(times))
+        else:
+            cost += max(s["rms_error_m"]["3d"], 0.05) / 0.1
+            parts[f"{name} rms"] = s["rms_error_m"]["3d"]
+        cost += 20.0 * max(0.0, s["saturated_fraction"] - 0.05)
+        rate = float(np.hypot(*s["rms_deflection_rate_deg_s"].values()))
+        cost += rate / 5.0
+        parts[f"{name} saturated"] = s["saturated_fraction"]
+        parts[f"{name} rate"] = rate
+    return cost, parts
+
+
+def tune(law: str, vehicle: str, start: dict[str, float], sweeps: int) -> dict[str, float]:
+    """The coordinate search of the module docstring."""
+    gains = dict(start)
+    bounds = {k: (v / BOUND, v * BOUND) for k, v in start.items()}
+    best, parts = evaluate(law, vehicle, gains)
+    print(f"start J = {best:.4f} {parts}", flush=True)
+    for sweep in range(sweeps):
+        for name in TUNED[law]:
+            lo, hi = bounds[name]
+            trials = [(evaluate(law, vehicle, {**gains, name: gains[name] * f})[0], f)
+                      for f in FACTORS if lo * (1 - 1e-9) <= gains[name] * f <= hi * (1 + 1e-9)]
+            if not trials:
+                continue
+            cost, factor = min(trials)
+            if cost < best * 0.995:
+                gains[name] *= factor
+                best = cost
+                print(f"sweep {sweep + 1}: {name} x {factor} -> {gains[name]:.6g}, "
+                      f"J = {best:.4f}", flush=True)
+    print(f"final J = {best:.4f} {evaluate(law, vehicle, gains)[1]}", flush=True)
+    return gains
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("law", choices=sorted(TUNED))
+    parser.add_argument("vehicle", choices=sorted(SCENARIOS))
+    parser.add_argument("--sweeps", type=int, default=4)
+    parser.add_argument("--out", help="write the tuned gains here (TOML table)")
+    args = parser.parse_args()
+    first, extra = SCENARIOS[args.vehicle][0]
+    sc = scenario.load(ROOT / "scenarios" / first, [*extra, f"controller.law={args.law}"])
+    designed = tomllib.loads((ROOT / "tools" / "tune_start.toml").read_text())
+    shared = designed.get("mbari", {}).get(args.law, {})
+    start = {g: float(designed.get(args.vehicle, {}).get(args.law, shared).get(
+        g, shared.get(g, sc.data["controller"][g]))) for g in TUNED[args.law]}
+    gains = tune(args.law, args.vehicle, start, args.sweeps)
+    text = f"[controller.{args.law}]\n" + "".join(f"{k} = {v:.6g}\n" for k, v in gains.items())
+    if args.out:
+        Path(args.out).write_text(text)
+    else:
+        print(text, end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
