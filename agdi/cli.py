@@ -36,6 +36,8 @@ def _vehicle(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from agdi import runner
 
     if args.runs is not None:
@@ -45,14 +47,16 @@ def _run(args: argparse.Namespace) -> int:
     summary = runner.run_scenario(args.scenario, Path(args.out) if args.out else None,
                                   args.set or [], with_figures=not args.no_figures)
     rms, peak = summary["rms_error_m"], summary["max_error_m"]
-    print(f"{summary['scenario']}: {summary['steps']} steps, {summary['sim_time_s']:.0f} s "
+    print(f"{summary['scenario']} ({summary['law']}): {summary['steps']} steps, "
+          f"{summary['sim_time_s']:.0f} s "
           f"simulated in {summary['wall_time_s']:.3f} s ({summary['us_per_step']:.2f} us/step, "
           f"{summary['kernels']})")
     print(f"  after {summary['transient_s']:g} s: RMS error y {rms['y']:.3f} m, z {rms['z']:.3f} m,"
           f" 3-D {rms['3d']:.3f} m; max 3-D {peak['3d']:.3f} m")
     defl = summary["max_abs_deflection_deg"]
     print(f"  max deflection {defl['theta']:.2f} / {defl['psi']:.2f} deg, "
-          f"saturated {100 * summary['saturated_fraction']:.1f}% of steps")
+          f"saturated {100 * summary['saturated_fraction']:.1f}% of steps, RMS deflection "
+          f"rate {np.hypot(*summary['rms_deflection_rate_deg_s'].values()):.2f} deg/s")
     for entry in summary.get("settling_time_s", []):
         print(f"  step {entry['step']}: settles in y {entry['y']} s, z {entry['z']} s")
     return 0
