@@ -11,6 +11,8 @@ runs on every core, or on a cluster, `agdi campaign` runs the same variants on D
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -18,23 +20,49 @@ import numpy as np
 
 from agdi import driver, figures, metrics, results, runner, scenario, trajectory
 from agdi.errors import UserError
+from agdi.kernels import Kernels
 
 # Points of each run's error trace kept for the spread figure (the figure shows at most
 # figures.MAX_POINTS per line anyway).
 TRACE_POINTS = 2000
 
 
+@dataclass(frozen=True)
+class Variant:
+    """One seeded variant of a scenario, run: the kernels it ran on, its scenario (with its
+    seed), the run, its trajectory arrays and its summary."""
+
+    kernels: Kernels
+    scenario: scenario.Scenario
+    run: driver.Run
+    arrays: dict[str, np.ndarray]
+    summary: dict[str, Any]
+
+
+def variant(base: scenario.Scenario, seed: int, kernels: Kernels | None = None,
+            progress: Callable[[int], None] | None = None) -> Variant:
+    """Run the variant of `base` drawn with `seed`: its Table I variations and disturbances
+    (wave phase, current direction) from the seed, stepped by the one driver. Every seeded
+    run takes this path (`agdi run --runs`, `agdi compare --runs`, campaign blocks)."""
+    sc = scenario.with_seed(base, seed)
+    k, inputs, facts = scenario.build(sc, kernels, draw_disturbances=True)
+    run = driver.run(k, inputs, progress=progress)
+    arrays = trajectory.arrays(run, k.contract.layout("z"), k.contract.layout("ref"))
+    return Variant(k, sc, run, arrays, runner.summary_of(sc, run, arrays, facts, k.mode))
+
+
 def aggregate(summaries: list[dict[str, Any]]) -> dict[str, Any]:
     """mean, p95 and max of every numeric metric over the runs that were not stopped."""
     finished = [s for s in summaries if not s["stopped"]]
-    keys = ("rms_error_m", "max_error_m", "max_abs_deflection_deg")
+    keys = ("rms_error_m", "p95_error_m", "max_error_m", "max_abs_deflection_deg",
+            "rms_deflection_deg", "rms_deflection_rate_deg_s")
     out: dict[str, Any] = {}
     if not finished:
         return out
     for key in keys:
         for sub in finished[0][key]:
             out[f"{key}.{sub}"] = _stats([s[key][sub] for s in finished])
-    for key in ("saturated_fraction", "along_track_m"):
+    for key in ("saturated_fraction", "rate_limited_fraction", "along_track_m"):
         out[key] = _stats([s[key] for s in finished])
     return out
 
@@ -58,7 +86,6 @@ def run_batch(path: str, out: Path | None, overrides: list[str], runs: int,
     first = seed if seed is not None else base.data["seed"]
     out = out or Path("results") / f"{base.name}-runs"
     k, _, _ = scenario.build(base)
-    con = k.contract
     bar = runner.progress_bar(runs * base.steps, k.mode)
     summaries: list[dict[str, Any]] = []
     traces: list[np.ndarray] = []
@@ -68,15 +95,11 @@ def run_batch(path: str, out: Path | None, overrides: list[str], runs: int,
     with results.staged(out) as stage:
         try:
             for i in range(runs):
-                sc_i = scenario.with_seed(base, first + i)
-                _, inputs, facts = scenario.build(sc_i, k, draw_disturbances=True)
-                run = driver.run(k, inputs, progress=bar.update if bar else None)
-                arrays = trajectory.arrays(run, con.layout("z"), con.layout("ref"))
-                summary = runner.summary_of(sc_i, run, arrays, facts, k.mode)
-                results.write_json(stage / f"run_{i:03d}" / "summary.json", summary)
-                summaries.append(summary)
-                traces.append(metrics.tracking_errors(arrays)[::every, 2].copy())
-                del run, arrays  # a run's log is not kept past its summary
+                v = variant(base, first + i, k, progress=bar.update if bar else None)
+                results.write_json(stage / f"run_{i:03d}" / "summary.json", v.summary)
+                summaries.append(v.summary)
+                traces.append(metrics.tracking_errors(v.arrays)[::every, 2].copy())
+                del v  # a run's log is not kept past its summary
         except KeyboardInterrupt:
             interrupted = True
         if bar is not None:

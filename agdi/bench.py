@@ -195,9 +195,10 @@ def compile_s(con: Contract) -> float:
         return seconds
 
 
-def bench(quick: bool) -> dict[str, Any]:
-    """All figures of the bench as a JSON-ready dict."""
-    sc = scenario.load(HELIX)
+def bench(quick: bool, law: str | None = None) -> dict[str, Any]:
+    """All figures of the bench as a JSON-ready dict (the helix under `law`, default the
+    default law)."""
+    sc = scenario.load(HELIX, [f"controller.law={law}"] if law else [])
     compiled, inputs, _ = scenario.build(sc)
     vm = kn.load_kernels(compiled.structure, mode="vm")
     repeats = 3 if quick else 5
@@ -212,7 +213,8 @@ def bench(quick: bool) -> dict[str, Any]:
     }
     helix = [driver.run(compiled, inputs) for _ in range(repeats)]
     return {
-        "scenario": str(HELIX.name), "quick": quick, "repeats": repeats, "steps": steps,
+        "scenario": str(HELIX.name), "law": sc.data["controller"]["law"], "quick": quick,
+        "repeats": repeats, "steps": steps,
         "us_per_step": us,
         "ratio": {"compiled_over_c_loop": us["compiled"] / us["c_loop"],
                   "lambdify_over_compiled": us["lambdify"] / us["compiled"]},
@@ -228,7 +230,8 @@ def bench(quick: bool) -> dict[str, Any]:
 def report(doc: dict[str, Any]) -> str:
     """The bench as a table."""
     us, ratio = doc["us_per_step"], doc["ratio"]
-    lines = [f"closed-loop step, {doc['scenario']} (median of {doc['repeats']} runs)",
+    lines = [f"closed-loop step, {doc['scenario']}, law {doc['law']} (median of "
+             f"{doc['repeats']} runs)",
              f"{'path':12s} {'us/step':>10s} {'steps':>8s}"]
     lines += [f"{k:12s} {v:10.3f} {doc['steps'][k]:8d}" for k, v in us.items()]
     lines += [
@@ -243,9 +246,9 @@ def report(doc: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def main(quick: bool, json_path: str | None) -> int:
+def main(quick: bool, json_path: str | None, law: str | None = None) -> int:
     """Run the bench, print the table, write the JSON if asked."""
-    doc = bench(quick)
+    doc = bench(quick, law)
     print(report(doc))
     if json_path:
         write_json(Path(json_path), doc)

@@ -1,4 +1,4 @@
-"""The `agdi` command line: generate, vehicle, linearise, run, campaign, bench."""
+"""The `agdi` command line: generate, vehicle, linearise, run, compare, campaign, bench."""
 
 from __future__ import annotations
 
@@ -75,6 +75,8 @@ def _linearise(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from agdi import runner
 
     if args.runs is not None:
@@ -83,7 +85,8 @@ def _run(args: argparse.Namespace) -> int:
         args.set = [*(args.set or []), f"seed={args.seed}"]
     summary = runner.run_scenario(args.scenario, Path(args.out) if args.out else None,
                                   args.set or [], with_figures=not args.no_figures)
-    print(f"{summary['scenario']}: {summary['steps']} steps, {summary['sim_time_s']:.0f} s "
+    print(f"{summary['scenario']} ({summary['law']}): {summary['steps']} steps, "
+          f"{summary['sim_time_s']:.0f} s "
           f"simulated in {summary['wall_time_s']:.3f} s ({summary['us_per_step']:.2f} us/step, "
           f"{summary['kernels']})")
     if "manoeuvre" in summary:
@@ -94,7 +97,8 @@ def _run(args: argparse.Namespace) -> int:
           f" 3-D {rms['3d']:.3f} m; max 3-D {peak['3d']:.3f} m")
     defl = summary["max_abs_deflection_deg"]
     print(f"  max deflection {defl['theta']:.2f} / {defl['psi']:.2f} deg, "
-          f"saturated {100 * summary['saturated_fraction']:.1f}% of steps")
+          f"saturated {100 * summary['saturated_fraction']:.1f}% of steps, RMS deflection "
+          f"rate {np.hypot(*summary['rms_deflection_rate_deg_s'].values()):.2f} deg/s")
     for entry in summary.get("settling_time_s", []):
         print(f"  step {entry['step']}: settles in y {entry['y']} s, z {entry['z']} s")
     return 0
@@ -171,12 +175,36 @@ def _campaign(args: argparse.Namespace) -> int:
 
     return command.run(args.spec, out=args.out, scheduler=args.scheduler, workers=args.workers,
                        block=args.block, keep_trajectories=args.keep_trajectories)
+def _compare(args: argparse.Namespace) -> int:
+    from agdi import compare
+
+    if not args.scenario and not args.variants:
+        raise UserError("compare needs a SCENARIO file or --variants FILE")
+    if args.runs is not None and args.runs < 1:
+        raise UserError(f"--runs {args.runs}; allowed: an integer >= 1")
+    overrides = args.set or []
+    cases = compare.scenario_cases(args.scenario, overrides, args.runs)
+    if args.variants:
+        cases += compare.variant_cases(Path(args.variants), overrides, args.runs)
+    laws = compare.check_laws(args.laws, compare.available_laws(cases[0]) if cases else [])
+    out = Path(args.out) if args.out else Path("results") / "compare"
+
+    def show(row: dict) -> None:
+        m = row["metrics"]
+        rms = "-" if m["rms_m"] is None else f"{m['rms_m']:.3f} m"
+        print(f"  {row['case']} / {row['law']}: RMS {rms}, saturated "
+              f"{100 * m['saturated']:.1f}%, stopped {m['stopped']}/{m['runs']}", flush=True)
+
+    compare.compare(cases, laws, out, seed=args.seed, with_figures=not args.no_figures,
+                    progress=show)
+    print(f"wrote {out / 'compare.md'}, {out / 'compare.json'}")
+    return 0
 
 
 def _bench(args: argparse.Namespace) -> int:
     from agdi import bench
 
-    return bench.main(quick=args.quick, json_path=args.json)
+    return bench.main(quick=args.quick, json_path=args.json, law=args.law)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -222,9 +250,23 @@ def build_parser() -> argparse.ArgumentParser:
     cam.add_argument("--keep-trajectories", action="store_true",
                      help="also write each run's trajectory, compressed")
     cam.set_defaults(func=_campaign)
+    cmp = sub.add_parser("compare", help="run several control laws on the same scenarios")
+    cmp.add_argument("scenario", nargs="*", help="scenario TOML files")
+    cmp.add_argument("--variants", metavar="FILE",
+                     help="a variant-set file of [[row]] tables (name, scenario, set, runs)")
+    cmp.add_argument("--laws", help="comma-separated laws (default: every law), e.g. agdi,pid")
+    cmp.add_argument("--runs", type=int, help="seeded variants per case (default 1)")
+    cmp.add_argument("--seed", type=int, help="the first seed of --runs; overrides the file's")
+    cmp.add_argument("--set", action="append", metavar="KEY=VALUE",
+                     help="override a field of every case, e.g. environment.current_E=0.5")
+    cmp.add_argument("--out", help="results folder (default results/compare)")
+    cmp.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    cmp.set_defaults(func=_compare)
     ben = sub.add_parser("bench", help="time the closed loop on four paths (needs SymPy and cc)")
     ben.add_argument("--quick", action="store_true", help="fewer steps and repeats (< 1 min)")
     ben.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
+    ben.add_argument("--law", help="the control law of the bench's helix (default: the "
+                     "scenario's, agdi)")
     ben.set_defaults(func=_bench)
     return parser
 

@@ -1,8 +1,9 @@
-"""Run metrics: tracking errors after the transient, deflections, saturation, settling."""
+"""Run metrics: tracking errors after the transient, deflections, saturation, settling,
+overshoot and the gimbal's activity; every column read by name."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from typing import Any
 
 import numpy as np
@@ -30,6 +31,29 @@ def _stats(e: np.ndarray) -> tuple[dict[str, float], dict[str, float]]:
 
 # Settling: within this fraction of the step size, the usual 2% band of control texts.
 SETTLING_BAND = 0.02
+# A command counts as saturated (or the servo at its rate limit) at its limit, to round-off
+# (the kernels clip it exactly).
+SATURATION_TOLERANCE = 1e-9
+
+
+def _steps(data: Mapping[str, np.ndarray], step_period: float, steps: int
+           ) -> Iterator[tuple[dict[str, Any], dict[str, tuple[np.ndarray, np.ndarray, float]]]]:
+    """Per staircase step: its entry (step number and start) and, per axis y and z, the
+    step's times, the error state - reference over the step and the step (new level minus
+    the one before); no axes when the run stopped before the step."""
+    t = data["t"]
+    for j in range(steps):
+        t0, t1 = j * step_period, (j + 1) * step_period
+        window = (t >= t0) & (t < t1) if j < steps - 1 else t >= t0
+        entry: dict[str, Any] = {"step": j + 1, "t_step_s": t0}
+        axes = {}
+        if np.any(window):
+            for axis in ("y", "z"):
+                ref = column(data, "reference", f"{axis}_d")
+                before = ref[np.searchsorted(t, t0) - 1] if j > 0 else 0.0
+                err = column(data, "state", axis)[window] - ref[window]
+                axes[axis] = (t[window], err, float(ref[window][0] - before))
+        yield entry, axes
 
 
 def settling_times(data: Mapping[str, np.ndarray], step_period: float, steps: int,
@@ -37,32 +61,62 @@ def settling_times(data: Mapping[str, np.ndarray], step_period: float, steps: in
     """Per staircase step: the time after the step when y and z enter, and stay in, the band
     of `band` times that axis's step size until the next step; None when they never do."""
     out = []
-    t = data["t"]
-    for j in range(steps):
-        t0, t1 = j * step_period, (j + 1) * step_period
-        window = (t >= t0) & (t < t1) if j < steps - 1 else t >= t0
-        entry: dict[str, Any] = {"step": j + 1, "t_step_s": t0}
-        if not np.any(window):  # the run stopped before this step
-            out.append({**entry, "y": None, "z": None})
-            continue
+    for entry, axes in _steps(data, step_period, steps):
         for axis in ("y", "z"):
-            ref = column(data, "reference", f"{axis}_d")
-            before = ref[np.searchsorted(t, t0) - 1] if j > 0 else 0.0
-            size = abs(ref[window][0] - before)
-            err = np.abs(column(data, "state", axis)[window] - ref[window])
-            outside = np.nonzero(err > band * size)[0]
+            if axis not in axes:  # the run stopped before this step
+                entry[axis] = None
+                continue
+            t, err, size = axes[axis]
+            outside = np.nonzero(np.abs(err) > band * abs(size))[0]
             if outside.size == 0:
                 entry[axis] = 0.0
             elif outside[-1] == err.size - 1:
                 entry[axis] = None
             else:
-                entry[axis] = round(float(t[window][outside[-1] + 1] - t0), 6)
+                entry[axis] = round(float(t[outside[-1] + 1] - entry["t_step_s"]), 6)
         out.append(entry)
     return out
 
 
-# A command counts as saturated at its limit, to round-off (the kernels clip it exactly).
-SATURATION_TOLERANCE = 1e-9
+def overshoots(data: Mapping[str, np.ndarray], step_period: float, steps: int
+               ) -> list[dict[str, Any]]:
+    """Per staircase step and axis: the largest excursion past the new level, in the step's
+    direction, as a fraction of the step size (0 when it never passes it or the step is 0;
+    None when the run stopped before the step)."""
+    out = []
+    for entry, axes in _steps(data, step_period, steps):
+        row: dict[str, Any] = {"step": entry["step"]}
+        for axis in ("y", "z"):
+            if axis not in axes:
+                row[axis] = None
+                continue
+            _, err, size = axes[axis]
+            past = np.sign(size) * err
+            row[axis] = round(float(max(past.max(), 0.0) / abs(size)), 6) if size else 0.0
+        out.append(row)
+    return out
+
+
+def gimbal_activity(data: Mapping[str, np.ndarray], servo_tau: float, rate_limit: float
+                    ) -> dict[str, Any]:
+    """RMS deflection and RMS deflection rate per channel [deg, deg/s] over the run, and the
+    fraction of steps with a channel at the servo's rate limit: the servo moves at
+    clip((cmd - delta) / tau, +-limit) (derive/closed_loop.py actuator_layer), at its limit
+    when |cmd - delta| / tau >= limit at the step's start."""
+    t = data["t"]
+    delta = columns(data, "delta", "delta_theta", "delta_psi")
+    cmd = columns(data, "delta_cmd", "delta_theta_cmd", "delta_psi_cmd")
+    rate = np.diff(delta, axis=0) / np.diff(t)[:, None] if t.size > 1 else np.zeros((0, 2))
+    demanded = np.abs(cmd[:-1] - delta[:-1]) / servo_tau
+    limited = np.any(demanded >= rate_limit * (1 - SATURATION_TOLERANCE), axis=1)
+
+    def per_channel(values: np.ndarray) -> dict[str, float]:
+        rms = np.sqrt(np.mean(values**2, axis=0)) if values.size else np.zeros(2)
+        return {"theta": float(np.degrees(rms[0])), "psi": float(np.degrees(rms[1]))}
+
+    return {"rms_deflection_deg": per_channel(delta),
+            "rms_deflection_rate_deg_s": per_channel(rate),
+            "rate_limited_fraction": float(np.mean(limited)) if limited.size else 0.0}
 
 
 def summarize(data: Mapping[str, np.ndarray], transient: float, max_deflection: float
@@ -72,9 +126,11 @@ def summarize(data: Mapping[str, np.ndarray], transient: float, max_deflection: 
     start = int(np.searchsorted(t, transient))  # t is increasing: a view, not a masked copy
     e = tracking_errors(data)[start:]
     rms, peak = _stats(e) if e.size else ({}, {})
+    p95 = ({k: float(np.percentile(np.abs(e[:, i]), 95)) for i, k in enumerate(("y", "z", "3d"))}
+           if e.size else {})
     saturated = np.any(np.abs(data["delta_cmd"])
                        >= max_deflection * (1 - SATURATION_TOLERANCE), axis=1)
-    return {"rms_error_m": rms, "max_error_m": peak, **motion(data),
+    return {"rms_error_m": rms, "p95_error_m": p95, "max_error_m": peak, **motion(data),
             "saturated_fraction": float(np.mean(saturated))}
 
 

@@ -104,6 +104,7 @@ def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndar
         "dt_s": sc.data["time"]["dt"], "sim_time_s": float(run.t[-1]),
         "wall_time_s": run.wall_s, "us_per_step": run.wall_s / max(steps, 1) * 1e6,
         "stopped": run.stopped,
+        "law": "open_loop" if plan is not None else sc.data["controller"]["law"],
     }
     settings = ["time", "initial", "reference", "environment", "perturbation", "loop",
                 "coefficient_set", "vehicle_coefficients"]
@@ -114,12 +115,15 @@ def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndar
     doc["transient_s"] = sc.data["time"]["transient"]
     doc.update(metrics.summarize(arrays, sc.data["time"]["transient"],
                                  facts["max_deflection_rad"]))
+    doc.update(metrics.gimbal_activity(arrays, facts["servo_tau_s"],
+                                       facts["deflection_rate_limit_rad_s"]))
     ref = sc.data["reference"]
     if ref["kind"] == "staircase":
         # the levels that begin within the scenario's duration (a stopped run reports the
         # ones it did not reach as never settled)
         levels = min(ref["steps"], math.ceil(sc.data["time"]["duration"] / ref["step_period"]))
         doc["settling_time_s"] = metrics.settling_times(arrays, ref["step_period"], levels)
+        doc["overshoot"] = metrics.overshoots(arrays, ref["step_period"], levels)
     doc["settings"] = {k: sc.data[k] for k in [*settings, "controller"] if k in sc.data}
     return doc
 

@@ -21,7 +21,7 @@ import numpy as np
 from agdi import contract as ct
 from agdi import driver, packing, reference, vehicle
 from agdi import kernels as kn
-from agdi.config import apply_overrides, check_table, read_toml
+from agdi.config import apply_overrides, check_table, check_value, read_toml
 from agdi.errors import UserError
 from derive.ports import Layout
 
@@ -69,6 +69,9 @@ def _sources(layout_name: str, prefix: str, con: ct.Contract) -> dict[str, Any]:
 
 
 def _schema(con: ct.Contract) -> dict[str, Any]:
+    """The scenario format; [controller] holds the law, every law's gains and, per law, a
+    [controller.<law>] table of gains that apply under that law only."""
+    gains = _sources("gains", "controller", con)
     return {
         "name": str, "description": str, "vehicle": str, "seed": int,
         "vehicle_sections": [{"length": float, "mass": float}],
@@ -77,8 +80,8 @@ def _schema(con: ct.Contract) -> dict[str, Any]:
         "time": {"duration": float, "dt": float, "transient": float},
         "initial": INITIAL,
         "reference": {k: v for kind in REFERENCE_KINDS.values() for k, v in kind.items()},
-        "controller": {**_sources("gains", "controller", con),
-                       **_sources("loop", "controller", con)},
+        "controller": {**gains, **_sources("loop", "controller", con),
+                       **{law: gains for law in con.laws if law != "open_loop"}},
         "loop": _sources("loop", "loop", con),
         "environment": _sources("env", "environment", con),
         "perturbation": {"table1_variation": float},
@@ -129,11 +132,18 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
         veh = {**veh, "midbody_sections": [*veh.get("midbody_sections", []),
                                            *raw["vehicle_sections"]]}
     con = kn.read_contract(veh["structure"])
-    data = check_table(raw, _schema(con))
+    schema = _schema(con)
+    data = check_table(raw, schema)
+    try:
+        own = check_value("controller", veh.get("controller", {}), schema["controller"])
+    except UserError as exc:  # a gain of the vehicle file's [controller]
+        raise UserError(f"vehicle {veh['name']}: {exc}") from None
     veh = vehicle.with_options(veh, data.get("coefficient_set"), data.get("vehicle_coefficients"))
     base = defaults()
-    for table in ("controller", "loop", "environment"):
+    for table in ("loop", "environment"):
         data[table] = {**base[table], **data.get(table, {})}
+    data["controller"] = controller_settings([base["controller"], own,
+                                              data.get("controller", {})])
     data.setdefault("perturbation", {"table1_variation": 0.0})
     # divergence bounds: several times what a working run reaches (docs: scenarios/README.md)
     data["limits"] = {"speed": 10.0, "rate": 3.0, "error": 500.0, "memory_gib": 4.0,
@@ -141,6 +151,21 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     data.setdefault("seed", 0)
     _check(data, con)
     return Scenario(path, data, veh)
+
+
+def controller_settings(tables: list[dict[str, Any]]) -> dict[str, Any]:
+    """The law and its gains from the [controller] tables of the defaults
+    (agdi/data/controller.toml), the vehicle file and the scenario, in that order: each
+    table's shared gains, then its [controller.<law>] table, override what came before;
+    last come the scenario's own shared gains again, so that `--set controller.GAIN=...`
+    always wins. The law is the last table's that names one (checked with the rest)."""
+    law = next(t["law"] for t in reversed(tables) if "law" in t)
+    out: dict[str, Any] = {}
+    for table in tables:
+        shared = {k: v for k, v in table.items() if k != "law" and not isinstance(v, dict)}
+        out.update({**shared, **table.get(law, {})})
+    out.update({k: v for k, v in tables[-1].items() if k != "law" and not isinstance(v, dict)})
+    return {"law": law, **out}
 
 
 def _check(data: dict[str, Any], con: ct.Contract) -> None:
@@ -411,6 +436,7 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
     facts = {"vehicle": nominal.name, "structure": con.structure,
              "plant_parameters": plant.params, "max_deflection_rad": nominal.max_deflection_rad,
              "deflection_rate_limit_rad_s": nominal.deflection_rate_limit_rad_s,
+             "servo_tau_s": lp["servo_time_constant_s"],
              "coefficient_set": nominal.coefficient_set}
     return k, inputs, facts
 

@@ -17,7 +17,7 @@ from typing import Any
 
 from derive import eom, inner_loop, inverse, outer_loop, sliding
 from derive.layers import Backend, Layer, assemble
-from derive.ports import Block, Entry, Layout, block
+from derive.ports import Layout, block, gain_block
 from derive.symbols import STATE_LAYOUT
 
 # Controller states, advanced at each sample: the reference rates x_rd of (26), the DSGI
@@ -49,11 +49,9 @@ GAIN_NAMES: tuple[str, ...] = tuple(dict.fromkeys(g for port in GAIN_PORTS.value
 # Gains that select a variant: 0 or 1, blended as (1 - flag) a + flag b in the layers.
 FLAGS = ("printed_B_r", "null_on_i", "null_projected_i", "sliding_on_i", "printed_outer",
          "null_on_o", "null_projected_o", "null_printed_o", "sliding_on_o")
-# Gains come from the scenario's [controller] table by name; their units are those of the
-# equation each one enters (agdi/data/controller.toml says which), "flag" for the switches.
-GAIN_LAYOUT = Layout("gains", (Block("gains", tuple(
-    Entry(g, "flag" if g in FLAGS else "", f"controller.{g}", "flag" if g in FLAGS else "")
-    for g in GAIN_NAMES)),))
+# The printed law's block of the gain vector (derive/closed_loop.py GAIN_LAYOUT holds every
+# law's blocks; the inner and outer kernels take this one).
+GAIN_LAYOUT = Layout("gains[printed]", (gain_block("printed", GAIN_NAMES, FLAGS),))
 
 
 @cache

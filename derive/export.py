@@ -35,17 +35,17 @@ LAYOUTS: dict[str, Layout] = {lay.name: lay for lay in (
     Layout("ref_i", (block("inner", (str(s) for s in inner_loop.REF_I),
                            ("rad", "rad", "rad/s", "rad/s", "rad/s^2", "rad/s^2")),)),
     Layout("flow", (block("flow", (str(s) for s in FLOW), ("m/s",) * 3 + ("m/s^2",) * 3),)),
-    controller.INNER_LAYOUT, controller.OUTER_LAYOUT, controller.GAIN_LAYOUT, PARAMETER_LAYOUT,
-    PARAMETER_LAYOUT.sub("plant"),
+    controller.INNER_LAYOUT, controller.OUTER_LAYOUT, closed_loop.GAIN_LAYOUT,
+    controller.GAIN_LAYOUT, PARAMETER_LAYOUT, PARAMETER_LAYOUT.sub("plant"),
 )}
 # The layout of each kernel port (ports not listed are scalars: t, dt, sample flags).
 PORT_LAYOUTS: dict[str, dict[str, str]] = {
     "mass_inverse": {"p_plant": "p[plant]"},
     "plant": {"x": "x", "delta": "z[actuator]", "p": "p", "flow": "flow", "x_dot": "x"},
-    "inner": {"x": "x", "delta": "z[actuator]", "ref": "ref_i", "cs": "cs_i", "gains": "gains",
-              "p": "p", "cs_dot": "cs_i"},
-    "outer": {"x": "x", "delta": "z[actuator]", "ref": "ref_o", "cs": "cs_o", "gains": "gains",
-              "p": "p", "cs_dot": "cs_o"},
+    "inner": {"x": "x", "delta": "z[actuator]", "ref": "ref_i", "cs": "cs_i",
+              "gains": "gains[printed]", "p": "p", "cs_dot": "cs_i"},
+    "outer": {"x": "x", "delta": "z[actuator]", "ref": "ref_o", "cs": "cs_o",
+              "gains": "gains[printed]", "p": "p", "cs_dot": "cs_o"},
     "sample": {"z": "z", "ref": "ref", "gains": "gains", "loop": "loop", "p": "p",
                "z_sampled": "z"},
     "advance": {"z": "z", "loop": "loop", "env": "env", "p": "p", "z_next": "z"},
@@ -95,9 +95,9 @@ def build_kernels(structure: str) -> KernelSet:
     L = controller.layers(structure)
     pre = prefix(structure)
     sym = {name: ca.SX.sym(name, len(LAYOUTS[name])) for name in
-           ("x", "z[actuator]", "p", "gains", "flow", "p[plant]", "ref_i", "ref_o", "cs_i",
-            "cs_o")}
-    x, delta, p, gains, p_plant = (sym[n] for n in ("x", "z[actuator]", "p", "gains",
+           ("x", "z[actuator]", "p", "gains[printed]", "flow", "p[plant]", "ref_i", "ref_o",
+            "cs_i", "cs_o")}
+    x, delta, p, gains, p_plant = (sym[n] for n in ("x", "z[actuator]", "p", "gains[printed]",
                                                      "p[plant]"))
     mass = ca.reshape(bk.call(L["mass_matrix"], p=p_plant)["M"], 6, 6).T  # row-major
     functions: list[ca.Function] = [
@@ -124,18 +124,26 @@ def step_kernels(bk: CasadiBackend, structure: str, pre: str) -> list[ca.Functio
 
     step: at a sample (sample = 1) the law selected by the loop entry `law`, then RK4 over
     dt. The laws are the branches of one switch of the MX graph (index 0 holds z), so the
-    generated C runs only the selected law, and nothing between samples.
+    generated C runs only the selected law, and nothing between samples. One SX sample
+    function per structurally different law (closed_loop.LAW_FUNCTIONS): laws that differ
+    only by gains (gdi) take the same function at their own index.
     """
     sx = {n: ca.SX.sym(n, len(LAYOUTS[n])) for n in ("z", "ref", "gains", "loop", "env", "p")}
     sx |= {"t": ca.SX.sym("t"), "dt": ca.SX.sym("dt")}
     sample_in = {k: sx[k] for k in ("z", "ref", "gains", "loop", "p")}
-    samples = [_function(pre + f"sample_{law}", sample_in,
-                         {"z_sampled": closed_loop.sample(bk, structure, law, sx["z"], sx["ref"],
-                                                          sx["gains"], sx["loop"], sx["p"])})
-               for law in closed_loop.LAWS]
+    samples: dict[str, ca.Function] = {}
+    for law in closed_loop.LAWS:
+        kind = closed_loop.LAW_FUNCTIONS[law]
+        if kind not in samples:
+            samples[kind] = _function(
+                pre + f"sample_{kind}", sample_in,
+                {"z_sampled": closed_loop.sample(bk, structure, law, sx["z"], sx["ref"],
+                                                 sx["gains"], sx["loop"], sx["p"])})
     hold = ca.Function(pre + "hold", list(sample_in.values()), [sx["z"]], list(sample_in),
                        ["z_sampled"])
-    switch = ca.Function.conditional(pre + "sample", [hold, *samples], hold)
+    switch = ca.Function.conditional(
+        pre + "sample",
+        [hold, *(samples[closed_loop.LAW_FUNCTIONS[law]] for law in closed_loop.LAWS)], hold)
     advance = _function(pre + "advance",
                         {k: sx[k] for k in ("z", "t", "dt", "loop", "env", "p")},
                         {"z_next": closed_loop.advance(bk, structure, sx["z"], sx["t"],
@@ -150,7 +158,7 @@ def step_kernels(bk: CasadiBackend, structure: str, pre: str) -> list[ca.Functio
               "gains": mx["gains"], "loop": mx["loop"], "env": mx["env"], "p_plant": mx["p"],
               "p_ctrl": p_ctrl}
     step = ca.Function(pre + "step", list(inputs.values()), [z_next], list(inputs), ["z_next"])
-    return [*samples, advance, step, chunk_kernel(pre, step)]
+    return [*samples.values(), advance, step, chunk_kernel(pre, step)]
 
 
 # Inputs of the chunk kernel with one column per step; the others are held over the chunk.

@@ -54,6 +54,21 @@ def block(name: str, names: Iterable[str], unit: str | Iterable[str]) -> Block:
     return Block(name, tuple(Entry(n, u) for n, u in zip(names, units, strict=True)))
 
 
+def gain_block(name: str, names: Iterable[str], flags: Iterable[str]) -> Block:
+    """A block of controller gains, each from the scenario's [controller] table by name.
+
+    Their units are those of the equation each one enters (agdi/data/controller.toml says
+    which); a switch (one of `flags`) has the unit "flag" and takes 0 or 1.
+    """
+    flags = set(flags)
+    names = tuple(names)
+    if not flags <= set(names):
+        raise ValueError(f"gain block {name}: flags {sorted(flags - set(names))} are no gains")
+    return Block(name, tuple(
+        Entry(g, "flag" if g in flags else "", f"controller.{g}", "flag" if g in flags else "")
+        for g in names))
+
+
 @dataclass(frozen=True)
 class Layout:
     """The blocks of one port, in order; indices by name."""

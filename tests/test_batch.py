@@ -38,11 +38,11 @@ def test_variant_equals_its_single_run(tmp_path):
 def test_variants_stop_where_a_single_run_stops(tmp_path):
     """A diverging variant stops at the same step, for the same cause, as the same run alone;
     when every run stops, --runs exits 1."""
-    bad = ["--set", "controller.c_3=-2", "--set", "limits.error=100"]
+    bad = ["--set", "controller.pos_c3=-2", "--set", "limits.error=100"]
     out = tmp_path / "b"
     assert main(["run", str(HELIX), "--runs", "1", "--seed", "5", "--out", str(out),
                  "--no-figures", *bad]) == 1
-    sc = scenario.load(HELIX, ["controller.c_3=-2", "limits.error=100"])
+    sc = scenario.load(HELIX, ["controller.pos_c3=-2", "limits.error=100"])
     k, inputs, _ = scenario.build(scenario.with_seed(sc, 5), draw_disturbances=True)
     alone = driver.run(k, inputs)
     summary = json.loads((out / "run_000" / "summary.json").read_text())

@@ -82,7 +82,8 @@ def test_constraint_dynamics_is_realised_when_unsaturated(tmp_path):
         "gimbal_rate_limit_deg_s = 20.0", "gimbal_rate_limit_deg_s = 1000.0"))
     r, sc, i = run([f"vehicle={vehicle}", "time.duration=40", "time.dt=0.001",
                     "loop.servo_time_constant_s=0.002", "loop.control_rate_hz=200",
-                    "reference.step_y=2", "reference.step_z=2", "controller.sliding_on_i=0",
+                    "reference.step_y=2", "reference.step_z=2", "controller.law=agdi_printed",
+                    "controller.sliding_on_i=0",
                     "controller.sliding_on_o=0", "controller.gamma_i=1e-10"])
     every, T = 5, 0.005
     xi = r.z[1::every, i["xi_i"]]  # xi at each sample (diagnostics of the sample)
@@ -104,7 +105,7 @@ def test_diverging_run_stops_cleanly(tmp_path, capsys):
     keeps what it computed up to there."""
     out = tmp_path / "out"
     code = main(["run", str(STAIRCASE), "--out", str(out), "--no-figures",
-                 "--set", "controller.c_3=-2", "--set", "limits.error=100"])
+                 "--set", "controller.pos_c3=-2", "--set", "limits.error=100"])
     assert code == 1
     err = capsys.readouterr().err
     assert "stopped at t =" in err and "state:" in err and "beyond" in err
@@ -120,7 +121,8 @@ def test_unprojected_outer_null_control_cancels_position_feedback():
     barely moves, while the projected default has more than halved it."""
     finals = {}
     for projected in (1, 0):
-        r, _, i = run(["time.duration=60", f"controller.null_projected_o={projected}"])
+        r, _, i = run(["time.duration=60", "controller.law=agdi_printed",
+                       f"controller.null_projected_o={projected}"])
         e_z = r.z[:, i["z"]] - r.reference[:, 1]
         finals[projected] = abs(e_z[-1]) / abs(e_z[0])
     assert finals[1] < 0.5 and finals[0] > 0.9

@@ -11,7 +11,7 @@ import pytest
 
 from agdi import kernels as kn
 from agdi import vehicle
-from derive import controller, generate
+from derive import closed_loop, controller, generate
 from derive.layers import NumpyBackend
 from derive.symbols import RING_WING
 
@@ -129,7 +129,8 @@ def test_manifest_describes_the_kernels(compiled):
         for port in (*sig.inputs, *sig.outputs):
             if port.layout is not None:
                 assert len(con.layout(port.layout)) == port.shape[0], (name, port.name)
-    assert con.gains == controller.GAIN_NAMES
+    assert con.gains == closed_loop.GAIN_LAYOUT.names
+    assert con.laws == closed_loop.LAWS
 
 
 def test_generated_files_carry_the_banner():

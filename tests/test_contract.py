@@ -36,14 +36,18 @@ def test_layouts_in_the_manifest_are_those_of_derive():
 
 
 def test_z_blocks_and_units():
-    """z is the plant state, the gimbal, the held command, the filter, the controller states
-    and the diagnostics, in that order; the plant's units are SI."""
+    """z is the plant state, the gimbal, the held command, the filter, every law's controller
+    states (printed, corrected, PID) and the diagnostics, in that order; SI units."""
     z = CON.layout("z")
     assert z.block_names == ("plant", "actuator", "command", "filter", "inner", "outer",
+                             "observer", "attitude", "position", "adaptive", "surfaces", "pid",
                              "diagnostics")
     units = dict(zip(z.names, (e.unit for e in z.entries), strict=True))
     assert [units[n] for n in ("x", "phi", "u", "p", "delta_psi", "psi_f_dot")] == \
         ["m", "rad", "m/s", "rad/s", "rad", "rad/s"]
+    assert [units[n] for n in ("c_E", "I_theta", "I_y", "C_hat_psi", "C_hat_z", "s_theta",
+                               "s_y", "pid_I_z", "pid_y_int")] == \
+        ["m/s", "rad s", "m s", "rad/s^2", "m/s", "rad/s", "m", "rad", "s"]
     assert list(z.block_range("actuator")) == [12, 13]
 
 
@@ -259,9 +263,14 @@ def test_manifest_of_another_structure_is_refused(tmp_path):
 
 
 def test_gain_layout_marks_the_flags():
-    """The variant switches are flags in the contract; the scenario checks them to {0, 1}."""
-    flags = {e.name for e in CON.layout("gains").entries if e.unit == "flag"}
-    assert flags == set(controller.FLAGS)
+    """The variant switches of every law are flags in the contract, a block of gains per law
+    or loop; the scenario checks the flags to {0, 1}."""
+    gains = CON.layout("gains")
+    flags = {e.name for e in gains.entries if e.unit == "flag"}
+    assert flags == set(closed_loop.FLAGS)
+    assert set(controller.FLAGS) < flags and {"att_adapt", "pos_sliding", "pid_ff"} < flags
+    assert gains.block_names == ("printed", "observer", "attitude", "position", "pid")
+    assert gains.block_names_of("printed") == controller.GAIN_NAMES
 
 
 def test_by_name_fills_defaults_and_refuses_unknown_names():

@@ -54,7 +54,8 @@ def test_command_limits_each_increment_and_angle_by_its_own_bound():
 def test_command_filter_is_a_critically_damped_second_order_model():
     """x_f'' = w^2 (cmd - x_f) - 2 zeta w x_f', and over a period the filter moves exactly for
     the held acceleration: x_f + T x_f' + T^2/2 x_f'', x_f' + T x_f''."""
-    command, update = closed_loop.layers()["command"], closed_loop.layers()["update"]
+    L = closed_loop.layers()
+    command, hold, update = L["command"], L["hold"], L["update_printed"]
     w, zeta, T = 0.7, 0.8, 0.2
     loop = loop_values(filter_omega=w, filter_zeta=zeta, T_c=T)
     flt = np.array([0.1, -0.2, 0.03, 0.05])  # theta_f, psi_f, and their rates
@@ -64,13 +65,13 @@ def test_command_filter_is_a_critically_damped_second_order_model():
     np.testing.assert_allclose(out["accel"], accel, rtol=1e-14)
     np.testing.assert_allclose(out["ref_i"], [*flt, *accel], rtol=1e-14)
     n_i, n_o = len(controller.INNER_STATES), len(controller.OUTER_STATES)
-    new = BK.call(update, filter=flt, accel=accel, cs_i=np.ones(n_i), cs_i_dot=np.full(n_i, 2.0),
-                  cs_o=np.ones(n_o), cs_o_dot=np.full(n_o, -1.0), u_i=[0.5, -0.1], loop=loop)
+    new = BK.call(hold, filter=flt, accel=accel, u_i=[0.5, -0.1], loop=loop)
     np.testing.assert_allclose(new["filter_next"], [*(flt[:2] + T * flt[2:] + T**2 / 2 * accel),
                                                     *(flt[2:] + T * accel)], rtol=1e-14)
-    np.testing.assert_allclose(new["cs_i_next"], 1 + T * 2.0)  # forward Euler over T
-    np.testing.assert_allclose(new["cs_o_next"], 1 - T)
     np.testing.assert_allclose(new["delta_cmd"], [0.26, -0.1])  # saturated at delta_max
+    states = BK.call(update, s=np.ones(n_i + n_o), s_dot=[*[2.0] * n_i, *[-1.0] * n_o],
+                     loop=loop)["s_next"]
+    np.testing.assert_allclose(states, [*[1 + T * 2.0] * n_i, *[1 - T] * n_o])  # Euler over T
 
 
 def test_servo_is_a_rate_limited_first_order_lag():

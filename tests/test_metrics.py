@@ -128,3 +128,47 @@ def test_settling_band_edge():
     d = trajectory(t, np.full(10, 0.98 * 25.0), np.full(10, 50.0), np.full(10, 25.0),
                    np.full(10, 50.0))
     assert metrics.settling_times(d, 10.0, 1)[0]["y"] == 0.0
+
+
+def test_p95_error_after_the_transient():
+    """p95 of |e_y|, |e_z| and the 3-D error over t >= transient: 20 samples with errors
+    1..20 m in y, the 95th percentile by linear interpolation is 19.05 m."""
+    t = np.arange(30.0)
+    y = np.where(t < 10, 100.0, t - 9.0)
+    d = trajectory(t, y, np.zeros(30), np.zeros(30), np.zeros(30))
+    doc = metrics.summarize(d, 10.0, 0.2)
+    assert doc["p95_error_m"]["y"] == pytest.approx(19.05)
+    assert doc["p95_error_m"]["z"] == 0.0 and doc["p95_error_m"]["3d"] == pytest.approx(19.05)
+
+
+def test_gimbal_activity_by_hand():
+    """delta_theta ramps at 0.2 rad/s for 1 s then holds; delta_psi is 0.1 rad constant.
+    RMS deflection, RMS rate from the steps, and the steps at the rate limit (the command
+    1 rad ahead while ramping: |cmd - delta| / tau = 10 > 0.35 rad/s)."""
+    t = np.arange(21) * 0.1
+    theta = np.minimum(t, 1.0) * 0.2
+    delta = np.column_stack([theta, np.full_like(t, 0.1)])
+    cmd = delta.copy()
+    cmd[:10, 0] += 1.0
+    d = {"t": t, "delta": delta, "delta_names": np.array(["delta_theta", "delta_psi"]),
+         "delta_cmd": cmd[:, ::-1],  # columns by name, not by position
+         "delta_cmd_names": np.array(["delta_psi_cmd", "delta_theta_cmd"])}
+    out = metrics.gimbal_activity(d, servo_tau=0.1, rate_limit=0.35)
+    assert np.isclose(out["rms_deflection_deg"]["theta"], np.degrees(np.sqrt(np.mean(theta**2))))
+    assert np.isclose(out["rms_deflection_deg"]["psi"], np.degrees(0.1))
+    assert np.isclose(out["rms_deflection_rate_deg_s"]["theta"], np.degrees(0.2 * np.sqrt(0.5)))
+    assert out["rms_deflection_rate_deg_s"]["psi"] == 0.0
+    assert np.isclose(out["rate_limited_fraction"], 10 / 20)
+
+
+def test_overshoot_by_hand():
+    """Two steps of +10 m (y) and +20 m (z): y passes the first level by 1 m, z never passes
+    it; in the second step y passes by 0.5 m and z by 4 m; a step the run did not reach has
+    none."""
+    t = np.arange(0, 200, 1.0)
+    y_d, z_d = np.where(t < 100, 10.0, 20.0), np.where(t < 100, 20.0, 40.0)
+    y = np.where(t < 100, np.where(t == 50, 11.0, 9.0), np.where(t == 150, 20.5, 19.0))
+    z = np.where(t < 100, 19.0, np.where(t == 150, 44.0, 39.0))
+    out = metrics.overshoots(trajectory(t, y, z, y_d, z_d), 100.0, 3)
+    assert out == [{"step": 1, "y": 0.1, "z": 0.0}, {"step": 2, "y": 0.05, "z": 0.2},
+                   {"step": 3, "y": None, "z": None}]

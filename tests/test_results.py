@@ -79,7 +79,7 @@ def test_stopped_run_summary_is_strict_json(tmp_path):
     """A run that stops on a non-finite state writes a summary that is strict JSON."""
     out = tmp_path / "r"
     code = main(["run", str(STAIRCASE), "--out", str(out), "--no-figures",
-                 "--set", "controller.c_3=-2", "--set", "limits.error=100"])
+                 "--set", "controller.pos_c3=-2", "--set", "limits.error=100"])
     assert code == 1
     json.loads((out / "summary.json").read_text(), parse_constant=lambda c: pytest.fail(c))
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agdi import reference
+from agdi import reference, scenario
 from agdi.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -187,7 +187,14 @@ def test_remus_rejects_mbari_only_options(capsys):
     ("loop.psi_max_deg=90", "loop.psi_max_deg is 90.0; allowed: > 0 and < 90"),
     ("controller.sliding_on_i=2", "controller.sliding_on_i is 2.0; allowed: 0 or 1"),
     ("controller.printed_B_r=0.5", "controller.printed_B_r is 0.5; allowed: 0 or 1"),
-    ('controller.law="lqr"', "controller.law is 'lqr'; allowed: agdi"),
+    ('controller.law="lqr"', "controller.law is 'lqr'; allowed: agdi or agdi_printed or gdi or "
+                             "pid"),
+    ('controller.law="open_loop"', "controller.law is 'open_loop'; allowed: agdi or"),
+    ("controller.att_adapt=0.5", "controller.att_adapt is 0.5; allowed: 0 or 1"),
+    ("controller.pid_ff=2", "controller.pid_ff is 2.0; allowed: 0 or 1"),
+    ("controller.pid.pid_nope=1", "unknown key 'controller.pid.pid_nope'"),
+    ("controller.gdi.att_c1=true", "controller.gdi.att_c1 is True; allowed: a number"),
+    ("controller.open_loop.att_c1=1", "unknown key 'controller.open_loop'"),
     ('name="../../x"', "name is '../../x'; allowed: letters, digits"),
     ("initial.speed=-1", "initial.speed is -1.0; allowed: >= 0 and < limits.speed"),
     ("initial.depth=-3", "initial.depth is -3.0; allowed: >= 0"),
@@ -206,6 +213,45 @@ def test_out_of_range_values_exit_2_before_anything_runs(tmp_path, capsys, overr
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and message in err, err
     assert not out.exists()
+
+
+@pytest.mark.parametrize("table, message", [
+    ("[controller.pid]\npid_kp_zz = 1.0\n",
+     "vehicle mbari: unknown key 'controller.pid.pid_kp_zz'"),
+    ("[controller]\natt_c1 = \"fast\"\n", "vehicle mbari: controller.att_c1 is 'fast'"),
+    ("controller = 3\n", "vehicle mbari: controller is 3; allowed: a table"),
+])
+def test_bad_vehicle_controller_table_is_one_line(tmp_path, capsys, table, message):
+    """The vehicle file's [controller] is checked against the same schema as a scenario's:
+    one line naming the vehicle and the field, exit 2."""
+    text = (ROOT / "agdi" / "data" / "mbari.toml").read_text()
+    veh = tmp_path / "veh.toml"
+    veh.write_text(table + text if table.startswith("controller =") else text + "\n" + table)
+    assert main(["run", str(write(tmp_path, STAIRCASE)), "--set", f"vehicle={veh}",
+                 "--no-figures", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err, err
+
+
+def test_controller_tables_in_order_and_set_wins(tmp_path):
+    """Defaults, then the vehicle's [controller] and [controller.<law>], then the scenario's,
+    each table's shared gains before its law table; the scenario's shared gains (--set) last.
+    REMUS's law tables apply to REMUS only, and to their law only."""
+    remus = ROOT / "scenarios" / "remus-staircase.toml"
+    pid = scenario.load(remus, ["controller.law=pid"]).data["controller"]
+    assert pid["pid_kp_theta"] == 1.35  # agdi/data/remus.toml [controller.pid]
+    assert scenario.load(write(tmp_path, STAIRCASE), ["controller.law=pid"]).data[
+        "controller"]["pid_kp_theta"] == 0.675  # the MBARI default
+    assert scenario.load(remus).data["controller"]["pid_kp_theta"] == 0.675  # not agdi's
+    gdi = scenario.load(remus, ["controller.law=gdi", "controller.att_c1=3.5"])
+    assert gdi.data["controller"]["att_c1"] == 3.5
+    assert gdi.data["controller"]["att_sliding"] == 0  # the defaults' [controller.gdi]
+    path = tmp_path / "r.toml"
+    path.write_text(remus.read_text() + "\n[controller]\natt_eta = 0.3\n[controller.agdi]\n"
+                    "att_eta = 0.2\n")
+    assert scenario.load(path).data["controller"]["att_eta"] == 0.3  # shared last
+    assert scenario.load(path, ["controller.att_eta=0.1"]).data["controller"][
+        "att_eta"] == 0.1
 
 
 def test_non_utf8_files_are_one_line(tmp_path, capsys):

@@ -13,13 +13,13 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from agdi import driver, results, runner, scenario, trajectory
+from agdi import batch, results, scenario
 from agdi.kernels import Kernels
 
 # Summary fields that are not metrics of the run: labels, settings and timing.
 NOT_METRICS = frozenset({"scenario", "scenario_file", "vehicle", "structure", "seed", "kernels",
                          "settings", "stopped", "wall_time_s", "us_per_step", "dt_s",
-                         "transient_s"})
+                         "transient_s", "law", "coefficient_set"})
 STEP_LABELS = ("step", "t_step_s")  # a staircase step's number and start time
 
 _KERNELS: dict[str, Kernels] = {}  # by model structure: loaded once per process
@@ -27,7 +27,8 @@ _KERNELS: dict[str, Kernels] = {}  # by model structure: loaded once per process
 
 def flat_metrics(summary: dict[str, Any]) -> dict[str, Any]:
     """Every numeric metric of a summary, nested keys joined with `_`: rms_error_m_3d,
-    saturated_fraction, settling_time_s_2_y (a staircase's step 2; null when unsettled)."""
+    p95_error_m_3d, saturated_fraction, rms_deflection_deg_theta, rate_limited_fraction,
+    settling_time_s_2_y and overshoot_2_y (a staircase's step 2; null when unsettled)."""
     out: dict[str, Any] = {}
 
     def walk(name: str, value: Any) -> None:
@@ -60,14 +61,10 @@ def run_block(sc: scenario.Scenario, seeds: Sequence[int], trajectories: Path | 
     rows = []
     for seed in seeds:
         start = time.perf_counter()
-        run_sc = scenario.with_seed(sc, seed)
-        k, inputs, facts = scenario.build(run_sc, _kernels(sc), draw_disturbances=True)
-        _KERNELS.setdefault(sc.vehicle["structure"], k)
-        run = driver.run(k, inputs)
-        arrays = trajectory.arrays(run, k.contract.layout("z"), k.contract.layout("ref"))
-        summary = runner.summary_of(run_sc, run, arrays, facts, k.mode)
+        v = batch.variant(sc, seed, _kernels(sc))
+        _KERNELS.setdefault(sc.vehicle["structure"], v.kernels)
         if trajectories is not None:
-            results.write_npz(trajectories / f"seed_{seed}.npz", arrays, compressed=True)
-        rows.append({"scenario": sc.name, "seed": seed, **flat_metrics(summary),
-                     "stopped": run.stopped, "wall_time_s": time.perf_counter() - start})
+            results.write_npz(trajectories / f"seed_{seed}.npz", v.arrays, compressed=True)
+        rows.append({"scenario": sc.name, "seed": seed, **flat_metrics(v.summary),
+                     "stopped": v.run.stopped, "wall_time_s": time.perf_counter() - start})
     return rows
