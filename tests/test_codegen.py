@@ -131,6 +131,9 @@ def test_manifest_describes_the_kernels(compiled):
                 assert len(con.layout(port.layout)) == port.shape[0], (name, port.name)
     assert con.gains == closed_loop.GAIN_LAYOUT.names
     assert con.laws == closed_loop.LAWS
+    # one sample function per structurally different law: gdi takes agdi's at its own code
+    assert sorted(n for n in con.kernels if n.startswith("sample_")) == [
+        "sample_agdi", "sample_agdi_printed", "sample_open_loop", "sample_pid"]
 
 
 def test_generated_files_carry_the_banner():
