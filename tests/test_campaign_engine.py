@@ -183,3 +183,22 @@ def test_failing_run_is_a_row_and_an_existing_cluster_by_address(spec_file, refe
     assert failed[0]["rms_error_m_3d"] is None
     good = [r for r in rows if not r["stopped"]]
     assert good == [r for r in reference if (r["scenario"], r["seed"]) != ("helix", 8)]
+
+
+def test_rows_carry_the_comparison_metrics_and_no_labels():
+    """A campaign row flattens every numeric metric of summary.json, the comparison metrics
+    of issue 9 included (p95 error, gimbal activity, overshoot per step); the law and the
+    coefficient set are labels of the settings, not columns."""
+    summary = {"scenario": "s", "seed": 1, "law": "pid", "coefficient_set": None,
+               "rms_error_m": {"3d": 0.2}, "p95_error_m": {"3d": 0.3},
+               "rms_deflection_deg": {"theta": 1.0, "psi": 2.0},
+               "rms_deflection_rate_deg_s": {"theta": 0.5, "psi": 0.25},
+               "rate_limited_fraction": 0.01, "saturated_fraction": 0.02,
+               "overshoot": [{"step": 1, "y": 0.1, "z": None}],
+               "settling_time_s": [{"step": 1, "t_step_s": 0.0, "y": 30.0, "z": None}]}
+    assert block.flat_metrics(summary) == {
+        "rms_error_m_3d": 0.2, "p95_error_m_3d": 0.3, "rms_deflection_deg_theta": 1.0,
+        "rms_deflection_deg_psi": 2.0, "rms_deflection_rate_deg_s_theta": 0.5,
+        "rms_deflection_rate_deg_s_psi": 0.25, "rate_limited_fraction": 0.01,
+        "saturated_fraction": 0.02, "overshoot_1_y": 0.1, "overshoot_1_z": None,
+        "settling_time_s_1_y": 30.0, "settling_time_s_1_z": None}

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agdi import driver, scenario
+from agdi import batch, driver, scenario
 from agdi.cli import main
 from agdi.errors import UserError
 
@@ -116,3 +116,20 @@ def test_compare_writes_the_table_json_and_figure(tmp_path, capsys):
     capsys.readouterr()
     assert main(["compare", str(STAIRCASE), "--laws", "agdi,fuzzy", "--out", str(out)]) == 2
     assert "--laws 'agdi,fuzzy'" in capsys.readouterr().err
+
+
+def test_compare_runs_are_the_seeded_variants_of_agdi_run_runs(tmp_path):
+    """compare --runs 2 --seed 7: the runs are seeds 7 and 8, each the variant batch.variant
+    draws (the path of `agdi run --runs` and of campaign blocks), to the last digit."""
+    out = tmp_path / "c"
+    short = ["--set", "time.duration=120", "--set", "reference.step_period=60",
+             "--set", "reference.steps=2", "--set", "perturbation.table1_variation=0.1"]
+    assert main(["compare", str(STAIRCASE), "--laws", "pid", "--runs", "2", "--seed", "7",
+                 "--out", str(out), "--no-figures", *short]) == 0
+    per_run = json.loads((out / "compare.json").read_text())["rows"][0]["per_run"]
+    assert [r["seed"] for r in per_run] == [7, 8]
+    base = scenario.load(STAIRCASE, [*short[1::2], "controller.law=pid"])
+    for r in per_run:
+        alone = batch.variant(base, r["seed"]).summary
+        assert r["rms_m"] == alone["rms_error_m"]["3d"] and r["stopped"] is None
+    assert per_run[0]["rms_m"] != per_run[1]["rms_m"]  # the seeds draw other plants
