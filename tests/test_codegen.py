@@ -8,6 +8,7 @@ import sys
 
 import numpy as np
 import pytest
+from conftest import same_code_env
 
 from agdi import kernels as kn
 from agdi import vehicle
@@ -159,7 +160,8 @@ def test_runtime_never_imports_sympy():
             "v = vehicle.load_vehicle('mbari', k.contract.plant_parameters); "
             "openloop.simulate(k, v, [0]*6 + [1.5] + [0]*5, [0, 0], 0.1, 1.0); "
             "print('sympy' in sys.modules)")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         env=same_code_env())
     assert out.stdout.strip() == "False"
 
 

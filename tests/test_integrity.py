@@ -3,13 +3,14 @@ its seal, a failing compiler, damaged serialised kernels."""
 
 from __future__ import annotations
 
-import os
+import hashlib
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from conftest import same_code_env
 
 from agdi import kernels as kn
 from agdi.cli import main
@@ -51,7 +52,7 @@ def test_hand_edited_c_is_refused_with_the_fix(generated, tmp_path, capsys):
 def test_damaged_cached_library_is_rebuilt(tmp_path, damage):
     """A truncated, empty or overwritten cached library is rebuilt (one line), never loaded.
     (In fresh processes: a library mapped into this one must not be truncated under it.)"""
-    env = {**os.environ, "AGDI_CACHE": str(tmp_path / "cache")}
+    env = same_code_env(AGDI_CACHE=str(tmp_path / "cache"))
 
     def run(out: str) -> subprocess.CompletedProcess:
         return subprocess.run([sys.executable, "-m", "agdi", "run", STAIRCASE, "--out",
@@ -97,3 +98,37 @@ def test_unknown_structure_is_one_line():
     """A structure without kernels: the allowed ones are named."""
     with pytest.raises(UserError, match="allowed: fixed_thrust_fins, thrust_vector_ring_wing"):
         kn.read_contract("paddle_wheel")
+
+
+def test_compiled_library_is_sealed_and_reused(tmp_path, capsys):
+    """compile_library writes the library and, beside it, its sha256; a second call reuses it
+    (no compile time); a library that no longer matches its seal is compiled again, the same
+    bytes, with one line."""
+    con = kn.read_contract(RING_WING)
+    compiler = kn.find_compiler()
+    lib, seconds = kn.compile_library(con.path("c"), compiler, cache=tmp_path)
+    assert seconds > 0 and lib.parent.parent == tmp_path and lib.suffix == ".so"
+    seal = lib.with_suffix(".sha256")
+    assert seal.read_text() == hashlib.sha256(lib.read_bytes()).hexdigest() + "\n"
+    again, seconds = kn.compile_library(con.path("c"), compiler, cache=tmp_path)
+    assert again == lib and seconds == 0.0
+    data = lib.read_bytes()
+    lib.write_bytes(data[:1000])  # not loaded by this process: safe to damage in place
+    capsys.readouterr()
+    rebuilt, seconds = kn.compile_library(con.path("c"), compiler, cache=tmp_path)
+    assert rebuilt == lib and seconds > 0 and lib.read_bytes() == data
+    err = capsys.readouterr().err
+    assert err == f"agdi: the cached library {lib} is damaged; rebuilding it\n"
+    assert sorted(p.name for p in lib.parent.iterdir()) == [lib.name, seal.name]
+
+
+def test_cache_folder(monkeypatch, tmp_path):
+    """AGDI_CACHE, else XDG_CACHE_HOME/agdi, else ~/.cache/agdi."""
+    monkeypatch.setenv("AGDI_CACHE", str(tmp_path / "a"))
+    assert kn.cache_dir() == tmp_path / "a"
+    monkeypatch.delenv("AGDI_CACHE")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "x"))
+    assert kn.cache_dir() == tmp_path / "x" / "agdi"
+    monkeypatch.delenv("XDG_CACHE_HOME")
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert kn.cache_dir() == tmp_path / "home" / ".cache" / "agdi"

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import same_code_env
 
 from agdi import figures, results
 from agdi.cli import main
@@ -90,7 +91,7 @@ def test_sigterm_is_handled_like_ctrl_c(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "agdi", "run", str(STAIRCASE), "--out",
                              str(out), "--set", "time.duration=100000", "--set", "time.dt=0.1",
                              "--set", "reference.step_period=50000"],
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, env=same_code_env())
     deadline = time.monotonic() + 60
     while not any(tmp_path.iterdir()) and time.monotonic() < deadline:
         time.sleep(0.05)  # the staging folder appears when the run starts stepping

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import same_code_env
 
 from agdi import kernels as kn
 from agdi import openloop, vehicle
@@ -120,7 +121,7 @@ def test_bad_vehicle_file(tmp_path, k, edit, message):
 def test_cli_user_errors_exit_2():
     """`agdi vehicle` on an unknown vehicle: one line on stderr, exit status 2, no traceback."""
     out = subprocess.run([sys.executable, "-m", "agdi", "vehicle", "nautilus"],
-                         capture_output=True, text=True)
+                         capture_output=True, text=True, env=same_code_env())
     assert out.returncode == 2
     assert out.stderr.count("\n") == 1 and "nautilus" in out.stderr
     assert "Traceback" not in out.stderr
