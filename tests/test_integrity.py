@@ -119,7 +119,7 @@ def test_compiled_library_is_sealed_and_reused(tmp_path, capsys):
     assert rebuilt == lib and seconds > 0 and lib.read_bytes() == data
     err = capsys.readouterr().err
     assert err == f"agdi: the cached library {lib} is damaged; rebuilding it\n"
-    assert sorted(p.name for p in lib.parent.iterdir()) == [lib.name, seal.name]
+    assert sorted(p.name for p in lib.parent.iterdir()) == sorted([lib.name, seal.name])
 
 
 def test_cache_folder(monkeypatch, tmp_path):
