@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from agdi import batch, driver, scenario
 from agdi.cli import main
@@ -113,3 +114,24 @@ def test_memory_per_run_is_bounded(tmp_path, monkeypatch):
     runs, points = seen["shape"]
     assert runs == 2 and points <= 51
     assert seen["t"][1] - seen["t"][0] == 600 // 50 * 0.1
+
+
+def test_aggregate_statistics_of_the_finished_runs():
+    """mean, p95 and max of each metric over the runs that were not stopped, with the keys
+    of the first finished run."""
+    def summary(rms: float, stopped: str | None = None) -> dict:
+        return {"stopped": stopped, "rms_error_m": {"3d": rms, "y": rms / 2},
+                "max_error_m": {"3d": 2 * rms}, "max_abs_deflection_deg": {"theta": rms},
+                "saturated_fraction": rms / 10, "along_track_m": 100 * rms}
+
+    runs = [summary(9.0, "stopped at t = 1 s"), *(summary(float(v)) for v in range(1, 21))]
+    doc = batch.aggregate(runs)
+    values = np.arange(1.0, 21.0)
+    assert doc["rms_error_m.3d"] == {"mean": 10.5, "p95": float(np.percentile(values, 95)),
+                                     "max": 20.0}
+    assert doc["rms_error_m.y"]["max"] == 10.0 and doc["max_error_m.3d"]["mean"] == 21.0
+    assert doc["saturated_fraction"]["max"] == 2.0
+    assert doc["along_track_m"]["mean"] == pytest.approx(1050.0)
+    assert set(doc) == {"rms_error_m.3d", "rms_error_m.y", "max_error_m.3d",
+                        "max_abs_deflection_deg.theta", "saturated_fraction", "along_track_m"}
+    assert batch.aggregate([summary(1.0, "stopped")]) == {}
