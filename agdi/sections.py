@@ -47,6 +47,11 @@ def _split(body: hull.MyringHull, s_cut: float) -> tuple[float, float, float, fl
     return parts[0], parts[1], parts[2], parts[3]
 
 
+def insertion_station(body: hull.MyringHull) -> float:
+    """Where sections go: the centre of the cylindrical midbody [m from the nose]."""
+    return body.nose_length + (body.length - body.nose_length - body.tail_length) / 2
+
+
 def insert_sections(data: dict[str, Any], sections: list[Section]) -> dict[str, Any]:
     """The checked vehicle table with `sections` inserted at the midbody centre."""
     if not sections:
@@ -59,12 +64,16 @@ def insert_sections(data: dict[str, Any], sections: list[Section]) -> dict[str, 
     t1, mp, env = out["table1"], out["mass_properties"], out["environment"]
     base = hull.MyringHull(length=t1["length"], diameter=t1["diameter"], **out["hull"])
     radius = t1["diameter"] / 2
-    s_cut = base.nose_length + (base.length - base.nose_length - base.tail_length) / 2
+    s_cut = insertion_station(base)
     v_fore, s_fore, v_aft, s_aft = _split(base, s_cut)
     m0 = t1["mass"]
     m_fore = m0 * v_fore / (v_fore + v_aft)
     m_aft = m0 - m_fore
     s_g0 = hull.buoyancy_centre(base) - mp["x_g"]  # x = origin_s - s
+    # The volume split puts the base's CG at its CB; both parts carry the base's CG offset,
+    # so that before the insertion they sum to the base's CG.
+    offset = s_g0 - hull.buoyancy_centre(base)
+    s_fore, s_aft = s_fore + offset, s_aft + offset
     inserted = sum(sec.length for sec in sections)
     # (mass, station) of every part after the insertion
     parts = [(m_fore, s_fore), (m_aft, s_aft + inserted)]

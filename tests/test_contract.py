@@ -280,3 +280,28 @@ def test_pack_needs_a_source_for_every_entry():
     """A layout entry without a source cannot be packed from user values."""
     with pytest.raises(ValueError, match=r"x\.x has no source to pack from"):
         packing.pack(CON.layout("x"), {})
+
+
+def test_trajectory_arrays_name_their_columns():
+    """trajectory.npz: state and delta are the plant and actuator blocks, controller_states
+    every other block of z, each with the names of its columns."""
+    from agdi import trajectory
+
+    z_layout, ref_layout = CON.layout("z"), CON.layout("ref")
+    rng = np.random.default_rng(0)
+    run = driver.Run(t=np.arange(4.0), z=rng.normal(size=(4, len(z_layout))),
+                     reference=rng.normal(size=(4, len(ref_layout))), stopped=None, wall_s=0.0)
+    d = trajectory.arrays(run, z_layout, ref_layout)
+    others = [n for b in z_layout.block_names if b not in ("plant", "actuator")
+              for n in z_layout.block_names_of(b)]
+    assert list(d["controller_states_names"]) == others
+    np.testing.assert_array_equal(d["controller_states"], run.z[:, z_layout.indices(*others)])
+    assert list(d["state_names"]) == list(z_layout.block_names_of("plant"))
+    assert list(d["delta_names"]) == ["delta_theta", "delta_psi"]
+    np.testing.assert_array_equal(trajectory.column(d, "state", "q"),
+                                  run.z[:, z_layout.index("q")])
+    np.testing.assert_array_equal(trajectory.column(d, "reference", "z_d"),
+                                  run.reference[:, ref_layout.index("z_d")])
+    np.testing.assert_array_equal(trajectory.column(d, "attitude_ref", "psi_f"),
+                                  run.z[:, z_layout.index("psi_f")])
+    assert trajectory.columns(d, "delta_cmd", "delta_psi_cmd").shape == (4, 1)

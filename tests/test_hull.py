@@ -180,3 +180,53 @@ def test_frame_orientation_nose_forward():
     assert c["Y_rr"] > 0
     assert c["M_uwl"] < 0
     assert c["x_cb"] == pytest.approx(-buoyancy_centre(MBARI))
+
+
+MYRING = {"length": 5.0, "diameter": 0.5, "nose_length": 0.6, "tail_length": 1.2,
+          "nose_exponent": 2.0, "tail_half_angle_deg": 20.0}
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("length", 0.0, "length is 0.0; allowed: > 0"),
+    ("diameter", -0.5, "diameter is -0.5; allowed: > 0"),
+    ("nose_length", 0.0, "nose_length is 0.0; allowed: > 0"),
+    ("tail_length", -1.0, "tail_length is -1.0; allowed: > 0"),
+    ("nose_exponent", 0.0, "nose_exponent is 0.0; allowed: > 0"),
+    ("tail_half_angle_deg", 90.0, "tail_half_angle_deg is 90.0; allowed: in [0, 90)"),
+    ("tail_half_angle_deg", -1.0, "tail_half_angle_deg is -1.0; allowed: in [0, 90)"),
+    ("nose_length", 3.9, "nose_length + tail_length is 5.1; allowed: <= length (5.0) so "
+                         "the midbody is >= 0"),
+])
+def test_each_myring_field_is_checked(field, value, message):
+    """Every Myring field has its own check, and the message names it with its value."""
+    with pytest.raises(ValueError) as err:
+        MyringHull(**{**MYRING, field: value})
+    assert message in str(err.value)
+
+
+def test_myring_edges_are_allowed():
+    """A hull without a midbody, and one with a blunt (0 deg) tail, are valid."""
+    MyringHull(**{**MYRING, "nose_length": 3.8})
+    MyringHull(**{**MYRING, "tail_half_angle_deg": 0.0})
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    ({"length": 0.0, "diameter": 0.5}, "length"), ({"length": 5.0, "diameter": 0.0}, "diameter"),
+])
+def test_spheroid_fields_are_checked(kwargs, field):
+    with pytest.raises(ValueError, match=f"{field} is 0.0; allowed: > 0"):
+        SpheroidHull(**kwargs)
+
+
+@pytest.mark.parametrize("field", ["chord", "diameter"])
+def test_ring_wing_fields_are_checked(field):
+    kwargs = {"chord": 0.35, "diameter": 0.6, "lift_slope_per_rad": 4.6, "s_center": 5.29}
+    with pytest.raises(ValueError, match=f"{field} is -1.0; allowed: > 0"):
+        RingWing(**{**kwargs, field: -1.0})
+
+
+def test_spheroid_radius_is_zero_beyond_its_ends():
+    """Outside [0, L] the spheroid has no radius (not a NaN of a negative root)."""
+    body = SpheroidHull(length=4.0, diameter=1.0)
+    np.testing.assert_array_equal(body.radius(np.array([-1.0, 5.0])), [0.0, 0.0])
+    assert body.radius(np.array([2]))[0] == pytest.approx(0.5)

@@ -13,7 +13,7 @@ from agdi import hull, scenario
 from agdi.config import check_table, read_toml
 from agdi.errors import UserError
 from agdi.kernels import read_contract
-from agdi.sections import Section, insert_sections
+from agdi.sections import Section, insert_sections, insertion_station
 from agdi.vehicle import SCHEMA, vehicle_from_table, vehicle_path
 
 NAMES = read_contract("thrust_vector_ring_wing").plant_parameters
@@ -114,3 +114,45 @@ def test_scenario_option_adds_sections():
     _, inputs, facts = scenario.build(sc)
     assert facts["plant_parameters"]["m"] == pytest.approx(1093.1 + 200.0)
     assert np.array_equal(inputs.p_plant, inputs.p_ctrl)
+
+
+def test_sections_go_to_the_midbody_centre():
+    """The insertion station is the middle of the cylinder between nose and tail."""
+    body = hull.MyringHull(length=5.0, diameter=0.5, nose_length=0.6, tail_length=1.4,
+                           nose_exponent=2.0, tail_half_angle_deg=20.0)
+    assert insertion_station(body) == pytest.approx(0.6 + 1.5)
+
+
+def test_two_sections_are_one_of_their_sum():
+    """Two 0.5 m sections of 100 kg in a row make the vehicle one 1 m section of 200 kg does."""
+    data = mbari_table()
+    two = insert_sections(data, [Section(0.5, 100.0), Section(0.5, 100.0)])
+    one = insert_sections(data, [Section(1.0, 200.0)])
+    for table in ("table1", "mass_properties"):
+        for key, value in one[table].items():
+            assert two[table][key] == pytest.approx(value, rel=1e-9, abs=1e-12), key
+
+
+def test_the_base_cg_offset_is_kept():
+    """Moving the base vehicle's CG 0.1 m aft moves the lengthened vehicle's CG by
+    0.1 m0 / (m0 + m_sections): the sections do not carry the base's offset."""
+    data = mbari_table()
+    aft = copy.deepcopy(data)
+    aft["mass_properties"]["x_g"] = -0.1
+    for mass in (0.0, 228.7):
+        a, b = (insert_sections(d, [Section(1.0, mass)]) for d in (data, aft))
+        shift = a["mass_properties"]["x_g"] - b["mass_properties"]["x_g"]
+        assert shift == pytest.approx(0.1 * 1093.1 / (1093.1 + mass), rel=1e-9)
+
+
+@pytest.mark.parametrize("section, ok", [
+    (Section(0.0, 10.0), False), (Section(1.0, -1.0), False), (Section(1.0, 0.0), True),
+    (Section(1e-3, 0.2), True),
+])
+def test_section_bounds(section, ok):
+    """A section has a positive length and a mass of at least zero (a buoyancy module)."""
+    if ok:
+        insert_sections(mbari_table(), [section])
+    else:
+        with pytest.raises(UserError, match="allowed: length > 0 \\[m\\], mass >= 0 \\[kg\\]"):
+            insert_sections(mbari_table(), [section])
