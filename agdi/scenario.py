@@ -115,7 +115,7 @@ class Scenario:
 
 def defaults() -> dict[str, Any]:
     """The shipped controller, loop and water defaults (agdi/data/controller.toml)."""
-    return read_toml(Path(str(resources.files("agdi.data") / "controller.toml")), "defaults")
+    return read_toml(Path(str(resources.files("agdi.data") / vehicle.DEFAULTS_FILE)), "defaults")
 
 
 def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:

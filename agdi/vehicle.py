@@ -88,10 +88,14 @@ class Vehicle:
                 "vehicle.deflection_rate_limit": self.deflection_rate_limit_rad_s}
 
 
+# The shipped data file that is not a vehicle: the controller, loop and water defaults.
+DEFAULTS_FILE = "controller.toml"
+
+
 def builtin_vehicles() -> list[str]:
     """Names of the vehicle files shipped with the package."""
     return sorted(p.name[:-5] for p in resources.files("agdi.data").iterdir()
-                  if p.name.endswith(".toml"))
+                  if p.name.endswith(".toml") and p.name != DEFAULTS_FILE)
 
 
 def vehicle_path(name_or_path: str) -> Path:

@@ -124,4 +124,5 @@ def test_cli_user_errors_exit_2():
                          capture_output=True, text=True, env=same_code_env())
     assert out.returncode == 2
     assert out.stderr.count("\n") == 1 and "nautilus" in out.stderr
+    assert "allowed: mbari, remus or a path" in out.stderr
     assert "Traceback" not in out.stderr
