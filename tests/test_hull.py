@@ -230,3 +230,72 @@ def test_spheroid_radius_is_zero_beyond_its_ends():
     body = SpheroidHull(length=4.0, diameter=1.0)
     np.testing.assert_array_equal(body.radius(np.array([-1.0, 5.0])), [0.0, 0.0])
     assert body.radius(np.array([2]))[0] == pytest.approx(0.5)
+
+
+def test_crossflow_drag_and_body_lift_of_a_spheroid_by_hand():
+    """Prestero 3.4-3.5 on a spheroid (R = b sqrt(1 - (x/a)^2) about its centre) with the
+    origin 0.3 a ahead of the centre, every integral in closed form:
+    Y_vv = Z_ww = -rho c_dc / 2 * int 2R dx = -rho c_dc / 2 * pi a b,
+    M_ww = rho c_dc / 2 * int 2R x dx,
+    Y_rr = -rho c_dc / 2 * int 2R x |x| dx, M_qq = N_rr = -rho c_dc / 2 * int 2R x^2 |x| dx,
+    Z_uwl = -rho d^2 c_yd / 2 acting at x_cp, M_uwl = -x_cp Z_uwl; X_uu = -rho c_d pi d^2 / 8."""
+    a, b, rho, c_dc, c_yd, c_d = 2.0, 0.25, 1025.0, 1.1, 1.2, 0.2
+    body = SpheroidHull(length=2 * a, diameter=2 * b)
+    shift = 0.3 * a
+    c = estimate_coefficients(body, rho=rho, axial_drag_coefficient=c_d,
+                              crossflow_drag_coefficient=c_dc, body_lift_coefficient=c_yd,
+                              body_lift_centre_fraction=0.6, origin_s=a - shift)
+    x = np.linspace(-a, a, 400001)  # station about the centre, aft positive
+    radius = b * np.sqrt(np.clip(1 - (x / a) ** 2, 0, None))
+    bx = -shift - x  # body x: forward positive, from the origin 0.3 a ahead of the centre
+
+    def integral(f: np.ndarray) -> float:
+        return float(np.trapezoid(f, x))
+
+    half = 0.5 * rho * c_dc
+    # rel 1e-5: the model integrates on its own stations (agdi/hull.py _stations)
+    assert c["Y_vv"] == c["Z_ww"] == pytest.approx(-half * math.pi * a * b, rel=1e-5)
+    assert c["M_ww"] == pytest.approx(half * integral(2 * radius * bx), rel=1e-4)
+    assert c["N_vv"] == -c["M_ww"]
+    assert c["Y_rr"] == pytest.approx(-half * integral(2 * radius * bx * np.abs(bx)), rel=1e-4)
+    assert c["Z_qq"] == -c["Y_rr"]
+    m_qq = -half * integral(2 * radius * bx**2 * np.abs(bx))
+    assert c["M_qq"] == c["N_rr"] == pytest.approx(m_qq, rel=1e-4)
+    z_uwl = -0.5 * rho * (2 * b) ** 2 * c_yd
+    x_cp = (a - shift) - 0.6 * 2 * a
+    assert c["Z_uwl"] == c["Y_uvl"] == pytest.approx(z_uwl, rel=1e-12)
+    assert c["M_uwl"] == pytest.approx(-x_cp * z_uwl, rel=1e-12)
+    assert c["N_uvl"] == -c["M_uwl"]
+    assert c["X_uu"] == pytest.approx(-rho * c_d * math.pi * (2 * b) ** 2 / 8, rel=1e-12)
+    assert c["x_cb"] == pytest.approx(-shift, rel=1e-9)
+
+
+@pytest.mark.parametrize("length, diameter, field", [
+    (4.0, 0.0, "diameter is 0.0; allowed: > 0"),
+    (1.0, 1.0, "length is 1.0; allowed: > diameter (1.0), prolate"),
+])
+def test_lamb_needs_a_prolate_spheroid(length, diameter, field):
+    with pytest.raises(ValueError, match=field.replace("(", r"\(").replace(")", r"\)")):
+        lamb_coefficients(length, diameter)
+
+
+def test_estimate_needs_a_positive_density():
+    with pytest.raises(ValueError, match=r"rho is 0\.0; allowed: > 0"):
+        estimate_coefficients(MBARI, **{**MBARI_KW, "rho": 0.0})
+
+
+def test_myring_radius_by_parts():
+    """The Myring profile: elliptic nose to its length, a cylinder to the tail, zero outside
+    [0, L]; at the joints the radius is continuous and the midbody radius is d/2."""
+    body = MyringHull(length=5.0, diameter=0.5, nose_length=0.6, tail_length=1.2,
+                      nose_exponent=2.0, tail_half_angle_deg=20.0)
+    s = np.array([-0.1, 0.0, 0.3, 0.6, 2.0, 3.8, 5.0, 5.1])
+    r = body.radius(s)
+    assert r[0] == 0.0 and r[-1] == 0.0 and r[1] == 0.0
+    assert r[2] == pytest.approx(0.25 * math.sqrt(1 - ((0.3 - 0.6) / 0.6) ** 2), rel=1e-12)
+    assert r[3] == r[4] == r[5] == 0.25
+    assert r[6] == pytest.approx(0.0, abs=1e-12)
+    sharper = MyringHull(length=5.0, diameter=0.5, nose_length=0.6, tail_length=1.2,
+                         nose_exponent=3.0, tail_half_angle_deg=20.0)
+    assert sharper.radius(np.array([0.3]))[0] == pytest.approx(
+        0.25 * (1 - ((0.3 - 0.6) / 0.6) ** 2) ** (1 / 3), rel=1e-12)
