@@ -101,3 +101,24 @@ def test_sigterm_is_handled_like_ctrl_c(tmp_path):
     assert proc.returncode == 143, err
     assert "interrupted" in err and "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_json_layout_is_fixed(tmp_path):
+    """Sorted keys, two-space indent, a final newline, mode 644: the same content gives the
+    same bytes."""
+    path = tmp_path / "d" / "a.json"
+    results.write_json(path, {"b": 1, "a": [1.5, None]})
+    assert path.read_text() == '{\n  "a": [\n    1.5,\n    null\n  ],\n  "b": 1\n}\n'
+    assert path.stat().st_mode & 0o777 == 0o644
+    assert [p.name for p in path.parent.iterdir()] == ["a.json"]
+
+
+def test_a_failed_write_leaves_nothing(tmp_path, monkeypatch):
+    """A write that fails half-way leaves neither the file nor its temporary."""
+    def broken(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(results.os, "replace", broken)
+    with pytest.raises(OSError):
+        results.write_bytes(tmp_path / "x.bin", b"data")
+    assert list(tmp_path.iterdir()) == []
