@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import same_code_env
 
 from agdi import figures, results
 from agdi.cli import main
@@ -90,7 +91,7 @@ def test_sigterm_is_handled_like_ctrl_c(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "agdi", "run", str(STAIRCASE), "--out",
                              str(out), "--set", "time.duration=100000", "--set", "time.dt=0.1",
                              "--set", "reference.step_period=50000"],
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, env=same_code_env())
     deadline = time.monotonic() + 60
     while not any(tmp_path.iterdir()) and time.monotonic() < deadline:
         time.sleep(0.05)  # the staging folder appears when the run starts stepping
@@ -99,4 +100,25 @@ def test_sigterm_is_handled_like_ctrl_c(tmp_path):
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 143, err
     assert "interrupted" in err and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_json_layout_is_fixed(tmp_path):
+    """Sorted keys, two-space indent, a final newline, mode 644: the same content gives the
+    same bytes."""
+    path = tmp_path / "d" / "a.json"
+    results.write_json(path, {"b": 1, "a": [1.5, None]})
+    assert path.read_text() == '{\n  "a": [\n    1.5,\n    null\n  ],\n  "b": 1\n}\n'
+    assert path.stat().st_mode & 0o777 == 0o644
+    assert [p.name for p in path.parent.iterdir()] == ["a.json"]
+
+
+def test_a_failed_write_leaves_nothing(tmp_path, monkeypatch):
+    """A write that fails half-way leaves neither the file nor its temporary."""
+    def broken(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(results.os, "replace", broken)
+    with pytest.raises(OSError):
+        results.write_bytes(tmp_path / "x.bin", b"data")
     assert list(tmp_path.iterdir()) == []
