@@ -51,18 +51,24 @@ def variant(base: scenario.Scenario, seed: int, kernels: Kernels | None = None,
     return Variant(k, sc, run, arrays, runner.summary_of(sc, run, arrays, facts, k.mode))
 
 
-def aggregate(summaries: list[dict[str, Any]]) -> dict[str, Any]:
-    """mean, p95 and max of every numeric metric over the runs that were not stopped."""
-    finished = [s for s in summaries if not s["stopped"]]
-    keys = ("rms_error_m", "p95_error_m", "max_error_m", "max_abs_deflection_deg",
+# The metrics aggregated over the runs: per axis, and scalar.
+PER_AXIS = ("rms_error_m", "p95_error_m", "max_error_m", "max_abs_deflection_deg",
             "rms_deflection_deg", "rms_deflection_rate_deg_s")
+SCALARS = ("saturated_fraction", "rate_limited_fraction", "along_track_m")
+
+
+def aggregate(summaries: list[dict[str, Any]]) -> dict[str, Any]:
+    """mean, p95 and max of every numeric metric over the runs that were not stopped, with
+    the keys of the first finished run."""
+    finished = [s for s in summaries if not s["stopped"]]
     out: dict[str, Any] = {}
     if not finished:
         return out
-    for key in keys:
-        for sub in finished[0][key]:
+    first = finished[0]
+    for key in (k for k in PER_AXIS if k in first):
+        for sub in first[key]:
             out[f"{key}.{sub}"] = _stats([s[key][sub] for s in finished])
-    for key in ("saturated_fraction", "rate_limited_fraction", "along_track_m"):
+    for key in (k for k in SCALARS if k in first):
         out[key] = _stats([s[key] for s in finished])
     return out
 

@@ -135,3 +135,8 @@ def test_aggregate_statistics_of_the_finished_runs():
     assert set(doc) == {"rms_error_m.3d", "rms_error_m.y", "max_error_m.3d",
                         "max_abs_deflection_deg.theta", "saturated_fraction", "along_track_m"}
     assert batch.aggregate([summary(1.0, "stopped")]) == {}
+    gimbal = {"p95_error_m": {"3d": 1.0}, "rms_deflection_deg": {"psi": 2.0},
+              "rms_deflection_rate_deg_s": {"theta": 3.0}, "rate_limited_fraction": 0.5}
+    doc = batch.aggregate([{**summary(1.0), **gimbal}, {**summary(3.0), **gimbal}])
+    assert doc["p95_error_m.3d"]["mean"] == 1.0 and doc["rate_limited_fraction"]["max"] == 0.5
+    assert {"rms_deflection_deg.psi", "rms_deflection_rate_deg_s.theta"} < set(doc)
