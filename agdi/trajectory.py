@@ -25,8 +25,11 @@ def arrays(run: Run, z_layout: Layout, ref_layout: Layout) -> dict[str, np.ndarr
     z = run.z
 
     def named(key: str, *names: str) -> dict[str, np.ndarray]:
-        return {key: z[:, z_layout.indices(*names)],
-                f"{key}_names": np.array(z_layout.names)[z_layout.indices(*names)]}
+        idx = z_layout.indices(*names)
+        consecutive = idx == list(range(idx[0], idx[0] + len(idx)))
+        # a run of consecutive columns is a view of the log, not a copy
+        cols = z[:, idx[0]:idx[0] + len(idx)] if consecutive else z[:, idx]
+        return {key: cols, f"{key}_names": np.array(z_layout.names)[idx]}
 
     ctrl = [b for b in z_layout.block_names if b not in PLANT_BLOCKS]
     reference = np.column_stack([z[:, z_layout.index("x")],

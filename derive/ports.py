@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 
@@ -83,41 +84,55 @@ class Layout:
         if len({b.name for b in self.blocks}) != len(self.blocks):
             raise ValueError(f"layout {self.name}: repeated block names")
 
-    @property
+    # Derived once per layout (the runtime looks entries up on its hot path, once a chunk).
+    @cached_property
     def entries(self) -> tuple[Entry, ...]:
         return tuple(e for b in self.blocks for e in b.entries)
 
-    @property
+    @cached_property
     def names(self) -> tuple[str, ...]:
         return tuple(e.name for e in self.entries)
+
+    @cached_property
+    def _positions(self) -> dict[str, int]:
+        return {n: i for i, n in enumerate(self.names)}
+
+    @cached_property
+    def _ranges(self) -> dict[str, range]:
+        ranges, start = {}, 0
+        for b in self.blocks:
+            ranges[b.name] = range(start, start + len(b.entries))
+            start += len(b.entries)
+        return ranges
 
     def __len__(self) -> int:
         return len(self.entries)
 
     def index(self, name: str) -> int:
         """Position of an entry."""
-        return self.names.index(name)
+        try:
+            return self._positions[name]
+        except KeyError:
+            raise ValueError(f"layout {self.name} has no entry {name!r}") from None
 
     def indices(self, *names: str) -> list[int]:
         """Positions of entries or of whole blocks, in the order given."""
         out: list[int] = []
         for name in names:
-            found = self.block_range(name) if name in self.block_names else [self.index(name)]
-            out.extend(found)
+            found = self._ranges.get(name)
+            out.extend(found if found is not None else [self.index(name)])
         return out
 
-    @property
+    @cached_property
     def block_names(self) -> tuple[str, ...]:
         return tuple(b.name for b in self.blocks)
 
     def block_range(self, name: str) -> range:
         """The positions of one block."""
-        start = 0
-        for b in self.blocks:
-            if b.name == name:
-                return range(start, start + len(b.entries))
-            start += len(b.entries)
-        raise KeyError(f"layout {self.name} has no block {name!r}")
+        try:
+            return self._ranges[name]
+        except KeyError:
+            raise KeyError(f"layout {self.name} has no block {name!r}") from None
 
     def block_names_of(self, name: str) -> tuple[str, ...]:
         """The entry names of one block."""
