@@ -9,6 +9,7 @@ naming the field, the value and what is allowed, raised before anything runs.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from dataclasses import dataclass
@@ -361,6 +362,22 @@ def reference_table(sc: Scenario, t: np.ndarray, layout: Layout, rows: Rows | No
     return np.column_stack([columns.get(n, zero) for n in layout.names])
 
 
+_LAST_REFERENCE: dict[str, np.ndarray] = {}
+
+
+def _shared_reference(sc: Scenario, t: np.ndarray, layout: Layout) -> np.ndarray:
+    """reference_table, computed once for the seeded variants of one scenario (the seed
+    does not move the reference; about a tenth of a helix run's cost outside the kernels).
+    Read-only: the driver copies it into its own padded table."""
+    key = json.dumps([sc.data["reference"], t.size, float(t[-1]), layout.names], sort_keys=True)
+    if key not in _LAST_REFERENCE:
+        _LAST_REFERENCE.clear()
+        table = reference_table(sc, t, layout)
+        table.flags.writeable = False
+        _LAST_REFERENCE[key] = table
+    return _LAST_REFERENCE[key]
+
+
 def perturbed_vehicle_table(raw: dict[str, Any], fraction: float,
                             rng: np.random.Generator) -> dict[str, Any]:
     """The vehicle file with each Table I entry of VARIED scaled by 1 + U(-fraction, fraction).
@@ -428,7 +445,7 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
     t = np.arange(sc.steps + 1) * tm["dt"]
     inputs = driver.Inputs(
         z0=initial_state(con.layout("z"), d["initial"]),
-        reference=reference_table(sc, t, con.layout("ref")),
+        reference=_shared_reference(sc, t, con.layout("ref")),
         gains=packing.pack(con.layout("gains"), sources),
         loop=packing.pack(con.layout("loop"), sources, con.laws),
         env=packing.pack(con.layout("env"), sources),

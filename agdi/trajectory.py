@@ -49,5 +49,11 @@ def column(data: Mapping[str, np.ndarray], key: str, name: str) -> np.ndarray:
 
 
 def columns(data: Mapping[str, np.ndarray], key: str, *names: str) -> np.ndarray:
-    """Several columns of the array `key`, in the order given."""
-    return np.column_stack([column(data, key, n) for n in names])
+    """Several columns of the array `key`, in the order given (a view when they are
+    consecutive)."""
+    known = [str(n) for n in data[f"{key}_names"]]
+    idx = [known.index(n) for n in names]
+    array = np.asarray(data[key])
+    if idx == list(range(idx[0], idx[0] + len(idx))):
+        return array[:, idx[0]:idx[0] + len(idx)]
+    return array[:, idx]
