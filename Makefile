@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: run test generate check lint bench clean
+.PHONY: run test generate check lint bench mutation clean
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "agdi needs Python >= 3.11 (found " + sys.version.split()[0] + "); set PYTHON=python3.11 or newer")'
@@ -28,6 +28,15 @@ check: $(STAMP)           ## fail when generated/ is stale
 
 bench: $(STAMP)           ## time the closed loop (agdi bench)
 	$(BIN)/agdi bench --json results/bench.json
+
+# Mutation testing, about an hour or more on 2 cores: the runtime's mutants against the whole
+# suite; the derivation's layers against the tests of hand-written formulas only (the tests
+# that compare the committed generated code with the derivation would kill every mutant of
+# derive/ without saying anything about the formula).
+mutation: $(STAMP)        ## mutmut over agdi/ and derive/ (see pyproject [tool.mutmut])
+	$(BIN)/mutmut run "agdi.*"
+	$(BIN)/mutmut run "derive.*" || true
+	$(BIN)/mutmut results
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

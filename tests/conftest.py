@@ -5,6 +5,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import pytest
+
 import agdi
 
 
@@ -14,3 +16,22 @@ def same_code_env(**extra: str) -> dict[str, str]:
     root = str(Path(agdi.__file__).resolve().parent.parent)
     path = os.pathsep.join(filter(None, (root, os.environ.get("PYTHONPATH"))))
     return {**os.environ, "PYTHONPATH": path, **extra}
+
+
+# Tests that compare the committed generated code with a fresh derivation. A mutant of
+# derive/ fails them whatever its formula (the committed C is the unmutated derivation, and
+# a developer who changed derive/ would regenerate it), so they are skipped while a mutation
+# tool runs a derive/ mutant: there the hand-written formulas have to catch it.
+COMPARE_WITH_GENERATED = frozenset({
+    "test_compiled_matches_sympy_numerics", "test_mass_inverse_inverts_the_mass_matrix",
+    "test_generate_check_passes_and_fails_on_a_hand_edit",
+    "test_step_kernel_matches_sympy_numerics", "test_pure_sign_sliding_branch_in_c",
+    "test_remus_kernels_match_the_derivation",
+})
+
+
+@pytest.fixture(autouse=True)
+def _skip_generated_comparisons_for_derive_mutants(request: pytest.FixtureRequest) -> None:
+    if (os.environ.get("MUTANT_UNDER_TEST", "").startswith("derive.")
+            and request.node.originalname in COMPARE_WITH_GENERATED):
+        pytest.skip("compares the committed generated code with the derivation")

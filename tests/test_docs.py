@@ -38,3 +38,10 @@ def test_no_reference_outside_the_repository():
     """No document points at ../shared or other paths outside a clone."""
     for doc in [*DOCS, *sorted((ROOT / "agdi" / "data").glob("*.toml"))]:
         assert "../shared" not in doc.read_text(), doc.name
+
+
+def test_skipped_comparisons_exist():
+    """The tests conftest skips for derive/ mutants are test functions of the suite."""
+    from conftest import COMPARE_WITH_GENERATED
+
+    assert defined_tests() >= COMPARE_WITH_GENERATED
