@@ -30,8 +30,17 @@ COMPARE_WITH_GENERATED = frozenset({
 })
 
 
+# A mutation tool's copy of derive/ is rewritten (every function dispatches to its mutants),
+# so the hash of the derivation sources is not the committed one: the staleness check says
+# nothing there.
+SOURCE_HASH_TESTS = frozenset({"test_generate_check_passes_and_fails_on_a_hand_edit"})
+
+
 @pytest.fixture(autouse=True)
 def _skip_generated_comparisons_for_derive_mutants(request: pytest.FixtureRequest) -> None:
-    if (os.environ.get("MUTANT_UNDER_TEST", "").startswith("derive.")
-            and request.node.originalname in COMPARE_WITH_GENERATED):
+    mutant = os.environ.get("MUTANT_UNDER_TEST")
+    name = request.node.originalname
+    if mutant is not None and name in SOURCE_HASH_TESTS:
+        pytest.skip("the derivation sources are a mutation tool's copy")
+    if mutant is not None and mutant.startswith("derive.") and name in COMPARE_WITH_GENERATED:
         pytest.skip("compares the committed generated code with the derivation")
