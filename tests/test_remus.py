@@ -148,15 +148,13 @@ def test_coefficient_sets(chosen, table):
 
 
 def test_both_sets_run_on_the_same_kernels():
-    """The coefficient set is parameters only: one contract, generated/ current."""
-    from agdi import cli
-
+    """The coefficient set is parameters only: both sets run on the one fins contract (that
+    generated/ stays current for every structure is test_codegen's --check test)."""
     for chosen in ("adjusted", "unadjusted"):
         p_vec = kn.parameter_vector(K, _remus(coefficient_set=chosen).params)
         x = np.zeros(12)
         x[6] = 1.54
         assert np.all(np.isfinite(np.asarray(K.functions["plant"](x, [0, 0], p_vec, [0] * 6))))
-    assert cli.main(["generate", "--check", "--structure", FINS]) == 0
 
 
 @pytest.mark.parametrize("raw_edit, options, message", [
