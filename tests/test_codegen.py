@@ -14,7 +14,7 @@ from agdi import kernels as kn
 from agdi import vehicle
 from derive import closed_loop, controller, generate
 from derive.layers import NumpyBackend
-from derive.symbols import RING_WING
+from derive.symbols import RING_WING, STRUCTURES
 
 RNG_SEED = 42
 
@@ -192,17 +192,20 @@ def test_outer_constraint_keeps_its_digits_far_from_the_origin(compiled, p):
 
 
 def test_generated_files_ship_in_the_package():
-    """Every generated file is package data (pyproject maps generated/ to agdi/generated),
-    so a non-editable install has the kernels."""
+    """Every generated file is package data (pyproject maps generated/ to agdi/generated and
+    lists each structure's folder), so a non-editable install has the kernels."""
     import fnmatch
     import tomllib
 
     doc = tomllib.loads((generate.generated_root().parent / "pyproject.toml").read_text())
     setup = doc["tool"]["setuptools"]
     assert setup["package-dir"]["agdi.generated"] == "generated"
-    assert "agdi.generated" in setup["packages"]
-    globs = setup["package-data"]["agdi.generated"]
     root = generate.generated_root()
-    files = [p.relative_to(root).as_posix() for p in root.rglob("*") if p.is_file()
-             and "__pycache__" not in p.parts]
-    assert files and all(any(fnmatch.fnmatch(f, g) for g in globs) for f in files), files
+    folders = sorted(p for p in root.iterdir() if p.is_dir() and p.name != "__pycache__")
+    assert [f.name for f in folders] == sorted(STRUCTURES)
+    for folder in folders:
+        package = f"agdi.generated.{folder.name}"
+        assert package in setup["packages"], package
+        globs = setup["package-data"][package]
+        files = [p.name for p in folder.iterdir() if p.is_file()]
+        assert files and all(any(fnmatch.fnmatch(f, g) for g in globs) for f in files), files
