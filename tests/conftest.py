@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import sys
 from pathlib import Path
 
 import pytest
@@ -44,3 +45,20 @@ def _skip_generated_comparisons_for_derive_mutants(request: pytest.FixtureReques
         pytest.skip("the derivation sources are a mutation tool's copy")
     if mutant is not None and mutant.startswith("derive.") and name in COMPARE_WITH_GENERATED:
         pytest.skip("compares the committed generated code with the derivation")
+
+
+# Names a mutation tool (mutmut) gives MUTANT_UNDER_TEST outside a mutant's session.
+_TOOL_PHASES = frozenset({"", "stats", "fail"})
+
+
+def pytest_sessionstart(session: pytest.Session) -> None:
+    """A mutation tool forks each mutant's session from a process that has already run the
+    suite: the modules it imported hold what they computed then (the derived layers, the
+    layouts' names, the loaded kernels and their contracts, the reference tables), which
+    would hide a mutant of the code that computed them. A mutant's session imports agdi,
+    derive and the test modules afresh."""
+    if os.environ.get("MUTANT_UNDER_TEST", "") in _TOOL_PHASES:
+        return
+    for name in [m for m in sys.modules
+                 if m.split(".")[0] in ("agdi", "derive") or m.startswith("test_")]:
+        del sys.modules[name]
