@@ -3,6 +3,7 @@ any run, a diverging run is a row, the table is never partial."""
 
 from __future__ import annotations
 
+import copy
 import math
 from pathlib import Path
 
@@ -189,6 +190,11 @@ def test_blocks_are_about_a_second_and_several_per_worker():
     assert engine.block_runs(c, helix, runs=480, workers=2) == 5
     assert engine.block_runs(c, stair, runs=480, workers=2) == 20  # 9000 steps: capped by seeds
     assert engine.block_runs(c, helix, runs=24, workers=2) == 3
+    assert engine.block_runs(c, helix, runs=25, workers=2) == 3   # whole runs
+    assert engine.block_runs(c, helix, runs=5, workers=2) == 1
+    long = copy.deepcopy(helix)
+    long.scenario.data["time"]["duration"] = 1e6  # a run of seconds: one run a block
+    assert engine.block_runs(c, long, runs=480, workers=2) == 1
     todo = [(0, 1), (0, 2), (0, 3), (1, 1), (1, 2)]
     assert engine.blocks(todo, {0: 2, 1: 2}) == [
         engine.Block(0, (1, 2)), engine.Block(0, (3,)), engine.Block(1, (1, 2))]

@@ -114,6 +114,11 @@ def test_diverging_run_stops_cleanly(tmp_path, capsys):
     data = np.load(out / "trajectory.npz")
     assert 0 < data["t"][-1] < 900.0
     assert np.all(np.isfinite(data["state"]))
+    # the state printed is the last one kept, every plant entry and the deflections
+    last = dict(zip(data["state_names"], data["state"][-1], strict=True))
+    shown = err.split("state: ")[1].split(" (results")[0]
+    assert shown.split(", ")[:3] == [f"{n}={last[n]:.4g}" for n in ("x", "y", "z")]
+    assert shown.count("=") == 14 and "delta_psi=" in shown
 
 
 def test_unprojected_outer_null_control_cancels_position_feedback():

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -131,3 +132,58 @@ def test_cli_prints_and_writes_json(tmp_path, capsys):
     assert "'X' is not a plant parameter" in capsys.readouterr().err
     assert main(["linearise", "remus", "--speed", "-1"]) == 2
     assert "--speed -1.0; allowed: > 0" in capsys.readouterr().err
+
+
+# `agdi linearise remus` with its numbers replaced by # and runs of spaces by one: every
+# line, label and flag of the report (the numbers are checked above and below); (P) is
+# the polynomials' note.
+REMUS_REPORT = """\
+remus: plant linearised at straight, level flight, u = # m/s (all other states zero, fins centred)
+eigenvalues of the 12-state linearisation [1/s]:
+ surge #
+ sway-yaw # UNSTABLE
+ sway-yaw #
+ heave-pitch # - #i UNSTABLE
+ heave-pitch # + #i UNSTABLE
+ heave-pitch #
+ roll # - #i
+ roll # + #i
+ integrator #
+ integrator #
+ integrator #
+ integrator #
+sway-yaw plane alone: #, #
+heave-pitch plane alone: #, # - #i, # + #i
+depth plane [q, z, theta], w = 0, input delta_s = -delta_theta [rad]:
+ A[0] = [ #, #, #] B[0] = # thesis A[0] = [ #, #, #] B[0] = #
+ A[1] = [ #, #, #] B[1] = # thesis A[1] = [ #, #, #] B[1] = #
+ A[2] = [ #, #, #] B[2] = # thesis A[2] = [ #, #, #] B[2] = #
+ theta/delta_s (w = 0): [#] / [# # #] (P); poles # - #i, # + #i
+ theta/delta_s ([w, q, theta]): [# #] / [# # # #] (P); poles #, # - #i, # + #i
+ thesis G(s): [#] / [# # #] (P); poles # - #i, # + #i
+ thesis A, B give: [#] / [# # #] (P); poles # - #i, # + #i
+""".replace("(P)", "(powers of s, highest first)")
+
+
+def test_cli_report_lines_and_json_keys(tmp_path, capsys):
+    """The printed report has every line and flag; the JSON every key, with the options
+    it was made with; the unadjusted set is another plant."""
+    out = tmp_path / "lin.json"
+    assert main(["linearise", "remus", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    skeleton = re.sub(r" +", " ", re.sub(r"[-+]?\d+\.\d+", "#", text))
+    assert skeleton == REMUS_REPORT
+    doc = json.loads(out.read_text())
+    assert sorted(doc) == ["A", "B", "coefficient_set", "depth_plane", "eigenvalues",
+                           "overrides", "plane_eigenvalues", "speed_m_s", "state", "vehicle"]
+    assert sorted(doc["depth_plane"]) == ["A", "B", "G_full", "G_w0", "thesis"]
+    assert doc["vehicle"] == "remus" and doc["coefficient_set"] == "adjusted"
+    assert doc["state"] == ["x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r"]
+    np.testing.assert_allclose(doc["A"], REMUS[2].A)
+    np.testing.assert_allclose(doc["depth_plane"]["G_full"]["zeros"], [[-3.145 / 1.692, 0.0]],
+                               atol=2e-3)
+    assert main(["linearise", "remus", "--coefficient-set", "unadjusted", "--json",
+                 str(out)]) == 0
+    other = json.loads(out.read_text())
+    assert other["coefficient_set"] == "unadjusted" and other["A"] != doc["A"]
+

@@ -58,6 +58,35 @@ def test_turning_circle_of_a_known_circle(sign, name):
     assert m["t_90_deg_s"] == pytest.approx((math.pi / 2 - b) * r / u1, abs=DT)
 
 
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_turning_circle_from_any_heading_and_place(sign):
+    """The same circle begun at (120, -45) on a 30 deg course and descending at 0.05 m/s:
+    every distance is measured from the execute along and across the original course;
+    the times from the execute; the steady window the last 360 deg of heading."""
+    r, u0, u1, beta, t_e = 9.0, 1.5, 1.2, 4.0, 10.0
+    t, state = turn(sign, r, u0, u1, beta, t_e, t_e + 2.2 * 2 * math.pi * r / u1)
+    psi0, x0, y0, wz = math.radians(30.0), 120.0, -45.0, 0.05
+    x, y = state[:, 0].copy(), state[:, 1].copy()
+    state[:, 0] = x0 + math.cos(psi0) * x - math.sin(psi0) * y
+    state[:, 1] = y0 + math.sin(psi0) * x + math.cos(psi0) * y
+    state[:, 5] += psi0
+    state[:, 2] = 4.0 + wz * t
+    m = mm.turning_circle(traj(t, state), t_e)
+    b = math.radians(beta)
+    turned = math.degrees(u1 * (t[-1] - t_e) / r + b)
+    assert m["execute_s"] == pytest.approx(t_e)
+    assert m["heading_change_deg"] == pytest.approx(turned)
+    assert m["advance_m"] == pytest.approx(r * math.cos(b), rel=1e-4)
+    assert m["transfer_m"] == pytest.approx(r * (1 - math.sin(b)), rel=1e-3)
+    assert m["tactical_diameter_m"] == pytest.approx(r * (1 + math.cos(b)), rel=1e-4)
+    assert m["t_180_deg_s"] == pytest.approx((math.pi - b) * r / u1, abs=DT)
+    assert m["steady_turning_diameter_m"] == pytest.approx(2 * r, rel=1e-6)
+    assert m["drift_angle_deg"] == pytest.approx(beta, abs=1e-3)
+    assert m["steady_depth_rate_m_s"] == pytest.approx(wz)
+    assert m["steady_window_s"] == pytest.approx([t[-1] - 2 * math.pi * r / u1, t[-1]],
+                                                 abs=DT)
+
+
 def test_turning_circle_needs_a_full_steady_turn():
     """Turned 400 deg: advance and tactical diameter, but no steady quantities."""
     r, u = 9.0, 1.5
@@ -65,6 +94,10 @@ def test_turning_circle_needs_a_full_steady_turn():
     m = mm.turning_circle(traj(t, state), 5.0)
     assert m["tactical_diameter_m"] == pytest.approx(2 * r, rel=1e-4)
     assert m["steady_turning_diameter_m"] is None and "540" in m["steady_note"]
+    assert "turned 400 deg" in m["steady_note"]
+    assert {k for k, v in m.items() if v is None} == {
+        "steady_turning_diameter_m", "steady_speed_m_s", "speed_loss", "drift_angle_deg",
+        "steady_yaw_rate_deg_s", "steady_depth_rate_m_s"}
 
 
 def test_turning_circle_that_never_turns():
@@ -96,6 +129,36 @@ def test_zigzag_of_a_sine_heading(first_sign):
     assert m["initial_turning_time_s"] == pytest.approx(s / w)
     assert m["first_time_to_check_yaw_s"] == pytest.approx((math.pi / 2 - s) / w, abs=DT)
     assert m["direction"] == ("starboard" if first_sign > 0 else "port")
+
+
+def test_zigzag_first_and_second_overshoot_are_told_apart():
+    """A decaying heading swing (a - k tau) sin(w tau): the first overshoot is the peak
+    after the second execute, a - k pi/(2w) - c, the second the (smaller) one after the
+    third, a - k 3pi/(2w) - c; a zig-zag with one reversal has no second overshoot."""
+    a, k, c, w, t0 = 25.0, 0.2, 10.0, 0.3, 5.0
+    t = np.arange(0, 60 + DT / 2, DT)
+    tau = np.maximum(t - t0, 0)
+    state = np.zeros((t.size, 12))
+    state[:, 5] = np.radians((a - k * tau) * np.sin(w * tau))
+    s = math.asin(c / a)
+    executes = [t0, t0 + s / w, t0 + (math.pi + s) / w, t0 + (2 * math.pi + s) / w]
+    m = mm.zigzag(traj(t, state), executes, c, 1.0)
+    assert m["first_overshoot_deg"] == pytest.approx(a - k * math.pi / (2 * w) - c, abs=0.05)
+    assert m["second_overshoot_deg"] == pytest.approx(a - 3 * k * math.pi / (2 * w) - c,
+                                                      abs=0.05)
+    one = mm.zigzag(traj(t, state), executes[:2], c, 1.0)
+    assert one["second_overshoot_deg"] is None and one["second_time_to_check_yaw_s"] is None
+    assert one["first_overshoot_deg"] == pytest.approx(m["first_overshoot_deg"])
+    assert mm.zigzag(traj(t, state), executes[:1], c, 1.0)["initial_turning_time_s"] is None
+
+
+def test_first_crossing_interpolates_between_samples():
+    """A ramp 0.7 per second sampled at 1 s reaches 1.0 at 10/7 s; at the first sample
+    when it starts there; None when it never does."""
+    t = np.arange(6.0)
+    assert mm._first_crossing(t, 0.7 * t, 1.0) == pytest.approx(10 / 7)
+    assert mm._first_crossing(t + 2, 0.7 * t + 1.5, 1.0) == pytest.approx(2.0)
+    assert mm._first_crossing(t, 0.1 * t, 1.0) is None
 
 
 def test_zigzag_not_checked_before_the_end():

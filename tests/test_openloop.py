@@ -64,6 +64,29 @@ def test_fins_follow_the_schedule_through_the_rate_limited_servo():
     assert rudder[-1] == pytest.approx(-2.0, abs=1e-3)
 
 
+def test_command_starts_at_the_first_row_and_changes_at_its_own_step():
+    """One sample per step: the servo starts at the first step's command (not the
+    second's) and a row at an odd step (1.01 s) moves the rudder from the step after it."""
+    d = run_rows(remus(), 1.54, [[0.0, 2.0, 3.0], [0.01, 0.0, 0.0], [1.01, 0.0, 4.0]], 1.2)
+    delta = np.degrees(d["delta"])
+    assert delta[0] == pytest.approx([2.0, 3.0], abs=1e-12)
+    rudder = np.degrees(trajectory.column(d, "delta", "delta_psi"))
+    assert rudder[101] == pytest.approx(0.0, abs=1e-3) and rudder[102] > rudder[101] + 0.1
+
+
+def test_simulate_uses_the_parameters_it_is_given():
+    """simulate with a parameter vector of twice the drag runs that plant: the speed after
+    20 s from 1.5 m/s is lower than with the vehicle's own parameters."""
+    veh = remus(B=W)
+    p = kn.parameter_vector(K, {**veh.params, "X_uu": 2 * veh.params["X_uu"]})
+    x0 = packing.by_name(CON.layout("x"), {"u": 1.5})
+    u = CON.layout("x").index("u")
+    t, own = openloop.simulate(K, veh, x0, np.zeros(2), 0.05, 20.0)
+    _, draggy = openloop.simulate(K, veh, x0, np.zeros(2), 0.05, 20.0, p)
+    assert t[-1] == pytest.approx(20.0) and t.size == 401 and own.shape == (401, 12)
+    assert draggy[-1, u] < own[-1, u] - 0.1
+
+
 def test_positive_rudder_turns_remus_to_port():
     """Prestero's convention (Fig. 8-2): positive delta_r, negative yaw."""
     d = run_rows(remus(B=W, K_prop=0.0), 1.54, [[0.0, 0.0, 4.0]], 3.0)
