@@ -49,16 +49,26 @@ def _skip_generated_comparisons_for_derive_mutants(request: pytest.FixtureReques
 
 # Names a mutation tool (mutmut) gives MUTANT_UNDER_TEST outside a mutant's session.
 _TOOL_PHASES = frozenset({"", "stats", "fail"})
+# What the runtime keeps per process: the loaded kernels with their contracts, the
+# reference tables, a campaign worker's kernels.
+_RUNTIME_CACHES = (("agdi.kernels", "_LOADED"), ("agdi.scenario", "_LAST_REFERENCE"),
+                   ("agdi.campaign.block", "_KERNELS"))
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
     """A mutation tool forks each mutant's session from a process that has already run the
-    suite: the modules it imported hold what they computed then (the derived layers, the
-    layouts' names, the loaded kernels and their contracts, the reference tables), which
-    would hide a mutant of the code that computed them. A mutant's session imports agdi,
-    derive and the test modules afresh."""
-    if os.environ.get("MUTANT_UNDER_TEST", "") in _TOOL_PHASES:
+    suite, so what that process computed and kept would hide a mutant of the code that
+    computed it. A mutant of agdi/ starts with the runtime's caches empty; a mutant of
+    derive/ imports agdi, derive and the tests afresh (derive/ computes its layouts at
+    import and caches its derived layers)."""
+    mutant = os.environ.get("MUTANT_UNDER_TEST", "")
+    if mutant in _TOOL_PHASES:
         return
-    for name in [m for m in sys.modules
-                 if m.split(".")[0] in ("agdi", "derive") or m.startswith("test_")]:
-        del sys.modules[name]
+    if mutant.startswith("derive."):
+        for name in [m for m in sys.modules
+                     if m.split(".")[0] in ("agdi", "derive") or m.startswith("test_")]:
+            del sys.modules[name]
+        return
+    for module, name in _RUNTIME_CACHES:
+        if module in sys.modules:
+            getattr(sys.modules[module], name).clear()

@@ -4,12 +4,13 @@ corrected law changes (docs/controller.md), and `agdi compare`."""
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from agdi import batch, driver, scenario
+from agdi import batch, compare, driver, scenario
 from agdi.cli import main
 from agdi.errors import UserError
 
@@ -133,3 +134,30 @@ def test_compare_runs_are_the_seeded_variants_of_agdi_run_runs(tmp_path):
         alone = batch.variant(base, r["seed"]).summary
         assert r["rms_m"] == alone["rms_error_m"]["3d"] and r["stopped"] is None
     assert per_run[0]["rms_m"] != per_run[1]["rms_m"]  # the seeds draw other plants
+
+
+def test_variant_set_rows_become_cases(tmp_path):
+    """scenarios/comparison.toml: 26 rows, paths relative to the file, each row's own sets
+    before the command line's, its runs unless --runs is given; a bad file is one line."""
+    path = ROOT / "scenarios" / "comparison.toml"
+    cases = compare.variant_cases(path, ["loop.servo_time_constant_s=0.1"], None)
+    assert len(cases) == 26
+    assert cases[0].name == "helix (as shipped: current, wave, +-10%)"
+    assert cases[0].path == path.parent / "helix.toml" and cases[0].runs == 1
+    assert cases[1].overrides == ("perturbation.table1_variation=0.3",
+                                  "loop.servo_time_constant_s=0.1")
+    assert cases[1].runs == 20
+    assert {c.runs for c in compare.variant_cases(path, [], 3)} == {3}
+    bad = tmp_path / "v.toml"
+    for text, message in [
+        ('x = 1\n', "must hold [[row]] tables only"),
+        ('[[row]]\nscenario = "a.toml"\n', "row[0].name is missing; it is required"),
+        ('[[row]]\nname = "a"\nscenario = "a.toml"\nset = [1]\n',
+         "row[0].set is [1]; allowed: a list of KEY=VALUE strings"),
+        ('[[row]]\nname = "a"\nscenario = "a.toml"\nruns = 0\n',
+         "row[0].runs is 0; allowed: an integer >= 1"),
+        ('[[row]]\nname = "a"\nscenario = "a.toml"\nruns = "x"\n', "allowed: an integer"),
+    ]:
+        bad.write_text(text)
+        with pytest.raises(UserError, match=re.escape(message)):
+            compare.variant_cases(bad, [], None)

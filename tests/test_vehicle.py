@@ -126,3 +126,22 @@ def test_cli_user_errors_exit_2():
     assert out.stderr.count("\n") == 1 and "nautilus" in out.stderr
     assert "allowed: mbari, remus or a path" in out.stderr
     assert "Traceback" not in out.stderr
+
+
+def test_vehicle_command_prints_parameters_and_cruise_speed(k, mbari, capsys):
+    """`agdi vehicle mbari`: the structure, one line per plant parameter in the kernels'
+    order with its value, the hull estimate and the open-loop cruise speed (the end of a
+    300 s run from rest, deflections centred)."""
+    from agdi.cli import main
+
+    assert main(["vehicle", "mbari"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith("vehicle mbari (structure thrust_vector_ring_wing), kernels: ")
+    names = k.contract.plant_parameters
+    assert [ln.split()[0] for ln in lines[1:1 + len(names)]] == list(names)
+    assert float(lines[1 + names.index("m")].split()[1]) == pytest.approx(
+        mbari.params["m"], rel=1e-5)
+    assert lines[-2].startswith("  hull volume ")
+    speed = openloop.cruise_speed(k, mbari)
+    assert speed == pytest.approx(1.5, abs=0.05)
+    assert lines[-1] == f"  open-loop cruise speed, deflections centred: {speed:.4f} m/s"
