@@ -78,15 +78,21 @@ def scenario_cases(paths: list[str], overrides: list[str], runs: int | None) -> 
     return out
 
 
+def _case_scenario(case: Case, law: str) -> scenario.Scenario:
+    """A case's scenario under a law; an open-loop kind is refused (it runs no law)."""
+    base = scenario.load(case.path, [*case.overrides, f"controller.law={law}"])
+    if base.open_loop:
+        raise UserError(f"{case.name}: reference.kind is {base.data['reference']['kind']!r}; "
+                        "allowed: a closed-loop kind (an open-loop manoeuvre runs no law)")
+    return base
+
+
 def _law_runs(case: Case, law: str, seed: int | None) -> tuple[list[dict[str, Any]],
                                                                   dict[str, np.ndarray]]:
     """The summaries of a case's runs under a law, and the first run's series. One run is
     the scenario as it is; --runs N are the seeded variants of `agdi run --runs`
     (batch.variant)."""
-    base = scenario.load(case.path, [*case.overrides, f"controller.law={law}"])
-    if base.open_loop:
-        raise UserError(f"{case.name}: reference.kind is {base.data['reference']['kind']!r}; "
-                        "allowed: a closed-loop kind (an open-loop manoeuvre runs no law)")
+    base = _case_scenario(case, law)
     first = seed if seed is not None else base.data["seed"]
     k, inputs, facts = scenario.build(base)
     summaries, series = [], {}
@@ -189,6 +195,9 @@ def compare(cases: list[Case], laws: list[str], out: Path, seed: int | None = No
             with_figures: bool = True, progress: Any = None) -> list[dict[str, Any]]:
     """Run every case under every law; write compare.json, compare.md and the figures into
     a staged results folder (the old one stays whole until the new one is complete)."""
+    for case in cases:  # every bad case or law is refused before the first run
+        for law in laws:
+            _case_scenario(case, law)
     rows: list[dict[str, Any]] = []
     with results.staged(out) as stage:
         for case in cases:

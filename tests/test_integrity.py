@@ -4,6 +4,7 @@ its seal, a failing compiler, damaged serialised kernels."""
 from __future__ import annotations
 
 import hashlib
+import json
 import shutil
 import subprocess
 import sys
@@ -92,6 +93,36 @@ def test_damaged_vm_file_is_one_line(generated, monkeypatch, damage):
     with pytest.raises(UserError, match="casadi") as err:
         kn.load_kernels(RING_WING)
     assert "\n" not in str(err.value) and "agdi generate" in str(err.value)
+
+
+def _reseal(generated: Path, file: Path) -> None:
+    """Write the file's new hash into the manifest, as a hand edit of both would."""
+    manifest = generated / RING_WING / "manifest.json"
+    doc = json.loads(manifest.read_text())
+    for entry in doc["files"].values():
+        if entry["name"] == file.name:
+            entry["sha256"] = hashlib.sha256(file.read_bytes()).hexdigest()
+    manifest.write_text(json.dumps(doc))
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda text: text.replace("\nagdi_", "\nagdi_ ", 1), "cannot be read by CasADi ("),
+    (lambda text: "\n".join(ln for ln in text.splitlines()
+                            if not ln.startswith(f"agdi_{RING_WING}_plant ")),
+     "lacks plant; run `agdi generate`"),
+])
+def test_unreadable_vm_file_behind_a_matching_manifest(generated, monkeypatch, edit, message):
+    """A .casadi file edited together with its manifest hash: a blob CasADi cannot read, or
+    a kernel missing, is one line naming the file and the fix."""
+    vm = generated / RING_WING / f"agdi_{RING_WING}_kernels.casadi"
+    vm.write_text(edit(vm.read_text()))
+    _reseal(generated, vm)
+    monkeypatch.setattr(kn, "find_compiler", lambda: None)
+    with pytest.raises(UserError) as err:
+        kn.load_kernels(RING_WING)
+    text = str(err.value)
+    assert text.startswith(f"generated file {str(vm)!r} ") and message in text
+    assert "\n" not in text
 
 
 def test_unknown_structure_is_one_line():

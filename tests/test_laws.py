@@ -161,3 +161,34 @@ def test_variant_set_rows_become_cases(tmp_path):
         bad.write_text(text)
         with pytest.raises(UserError, match=re.escape(message)):
             compare.variant_cases(bad, [], None)
+
+
+def test_compare_of_scenarios_and_variants_into_the_default_folder(tmp_path, monkeypatch,
+                                                                  capsys):
+    """A scenario and a variant file together: both cases, a progress line per case and
+    law (RMS, saturated, stopped), the default folder results/compare, no figures with
+    --no-figures; no case at all or --runs 0 is one line."""
+    (tmp_path / "s.toml").write_text(STAIRCASE.read_text())
+    row = '[[row]]\nname = "short, east 2 m"\nscenario = "s.toml"\nset = ["reference.{}=2.0"]\n'
+    monkeypatch.chdir(tmp_path)
+    short = ["--set", "time.duration=60", "--set", "reference.step_period=60",
+             "--set", "reference.steps=1"]
+    (tmp_path / "v.toml").write_text(row.format("step_east"))
+    assert main(["compare", "s.toml", "--variants", "v.toml", "--laws", "pid", *short]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and "unknown key 'reference.step_east'" in err  # before any run
+    (tmp_path / "v.toml").write_text(row.format("step_y"))
+    assert main(["compare", "s.toml", "--variants", "v.toml", "--laws", "pid",
+                 "--no-figures", *short]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    doc = json.loads((tmp_path / "results" / "compare" / "compare.json").read_text())
+    assert [r["case"] for r in doc["rows"]][1] == "short, east 2 m" and len(doc["rows"]) == 2
+    m = doc["rows"][1]["metrics"]
+    assert f"  short, east 2 m / pid: RMS {m['rms_m']:.3f} m, saturated " \
+           f"{100 * m['saturated']:.1f}%, stopped 0/1" in lines
+    assert lines[-1] == "wrote results/compare/compare.md, results/compare/compare.json"
+    assert not (tmp_path / "results" / "compare" / "figures").exists()
+    assert main(["compare"]) == 2
+    assert "compare needs a SCENARIO file or --variants FILE" in capsys.readouterr().err
+    assert main(["compare", "s.toml", "--runs", "0"]) == 2
+    assert "--runs 0; allowed: an integer >= 1" in capsys.readouterr().err
