@@ -55,6 +55,26 @@ _RUNTIME_CACHES = (("agdi.kernels", "_LOADED"), ("agdi.scenario", "_LAST_REFEREN
                    ("agdi.campaign.block", "_KERNELS"))
 
 
+def _forget_derived_layers() -> None:
+    for name, module in list(sys.modules.items()):
+        if name.split(".")[0] == "derive" and module is not None:
+            for value in vars(module).values():
+                if callable(getattr(value, "cache_clear", None)):
+                    value.cache_clear()
+
+
+@pytest.fixture(autouse=True)
+def _derive_afresh_while_a_mutation_tool_maps_the_tests() -> None:
+    """While the mutation tool records which tests reach which function, every test derives
+    its layers afresh: a layer cached by the first test that derived it would be recorded
+    as reached by that test alone, and its mutants checked by it alone."""
+    if os.environ.get("MUTANT_UNDER_TEST") == "stats":
+        _forget_derived_layers()
+        for module, name in _RUNTIME_CACHES:
+            if module in sys.modules:
+                getattr(sys.modules[module], name).clear()
+
+
 def pytest_sessionstart(session: pytest.Session) -> None:
     """A mutation tool forks each mutant's session from a process that has already run the
     suite, so what that process computed and kept would hide a mutant of the code that

@@ -314,3 +314,39 @@ def test_trajectory_arrays_name_their_columns():
     np.testing.assert_array_equal(trajectory.column(d, "attitude_ref", "psi_f"),
                                   run.z[:, z_layout.index("psi_f")])
     assert trajectory.columns(d, "delta_cmd", "delta_psi_cmd").shape == (4, 1)
+
+
+# The loop and water ports as the derivation declares them: entry, its SI unit in the
+# kernels, the scenario (or vehicle) key it is read from and that key's unit. Typed here
+# once more on purpose: a check of derive/, which writes them into the manifest.
+DERIVED_PORTS = {
+    "env": [
+        ("current_N", "m/s", "environment.current_N", "m/s"),
+        ("current_E", "m/s", "environment.current_E", "m/s"),
+        ("current_D", "m/s", "environment.current_D", "m/s"),
+        ("wave_amplitude", "m", "environment.wave_amplitude", "m"),
+        ("wave_period", "s", "environment.wave_period", "s"),
+        ("wave_direction", "rad", "environment.wave_direction_deg", "deg"),
+        ("wave_phase", "rad", "environment.wave_phase_deg", "deg")],
+    "loop": [
+        ("T_c", "s", "loop.control_rate_hz", "Hz"),
+        ("delta_max", "rad", "vehicle.max_deflection", "rad"),
+        ("gimbal_rate", "rad/s", "vehicle.deflection_rate_limit", "rad/s"),
+        ("servo_tau", "s", "loop.servo_time_constant_s", "s"),
+        ("theta_max", "rad", "loop.theta_max_deg", "deg"),
+        ("psi_max", "rad", "loop.psi_max_deg", "deg"),
+        ("dtheta_max", "rad", "loop.dtheta_max_deg", "deg"),
+        ("dpsi_max", "rad", "loop.dpsi_max_deg", "deg"),
+        ("filter_omega", "rad/s", "loop.filter_omega", "rad/s"),
+        ("filter_zeta", "1", "loop.filter_zeta", "1"),
+        ("law", "code", "controller.law", "law")],
+}
+
+
+def test_derived_loop_and_water_ports_name_their_units_and_sources():
+    """derive/'s layouts of the loop and water ports, entry by entry."""
+    from derive import discrete, environment
+
+    for layout in (environment.ENV_LAYOUT, discrete.LOOP_LAYOUT):
+        got = [(e.name, e.unit, e.source, e.source_unit) for e in layout.entries]
+        assert got == DERIVED_PORTS[layout.name], layout.name
