@@ -109,6 +109,9 @@ def test_compare_writes_the_table_json_and_figure(tmp_path, capsys):
     assert table[0].count("|") == table[2].count("|") == 14
     doc = json.loads((out / "compare.json").read_text())
     assert [r["law"] for r in doc["rows"]] == ["agdi", "pid"]
+    assert doc["rows"][0]["case"] == ("staircase (time.duration=120, reference.step_period=60, "
+                                      "reference.steps=2)")
+    assert doc["rows"][0]["metrics"]["runs"] == 1
     m = doc["rows"][1]["metrics"]
     assert len(m["settling_y_s"]) == 2 and m["stopped"] == 0 and 0 <= m["saturated"] <= 1
     assert (out / "figures").is_dir() and any((out / "figures").glob("*.png"))
@@ -192,3 +195,16 @@ def test_compare_of_scenarios_and_variants_into_the_default_folder(tmp_path, mon
     assert "compare needs a SCENARIO file or --variants FILE" in capsys.readouterr().err
     assert main(["compare", "s.toml", "--runs", "0"]) == 2
     assert "--runs 0; allowed: an integer >= 1" in capsys.readouterr().err
+    rudder = str(ROOT / "scenarios" / "remus-rudder-step.toml")
+    assert main(["compare", rudder, "--laws", "pid"]) == 2
+    assert ("remus-rudder-step: reference.kind is 'open_loop'; allowed: a closed-loop kind "
+            "(an open-loop manoeuvre runs no law)") in capsys.readouterr().err
+
+
+def test_compare_runs_start_at_the_scenario_seed(tmp_path):
+    """Without --seed, --runs 2 are the scenario's seed and the next."""
+    out = tmp_path / "c"
+    assert main(["compare", str(STAIRCASE), "--laws", "pid", "--runs", "2", "--out", str(out),
+                 "--no-figures", "--set", "time.duration=30", "--set", "seed=41"]) == 0
+    per_run = json.loads((out / "compare.json").read_text())["rows"][0]["per_run"]
+    assert [r["seed"] for r in per_run] == [41, 42]

@@ -237,3 +237,14 @@ def test_initial_roll_enters_the_state():
     z = CON.layout("z")
     assert inputs.z0[z.index("phi")] == pytest.approx(math.radians(-5.0))
     assert inputs.z0[z.index("u")] == pytest.approx(1.54)
+
+
+def test_rudder_turn_sign_from_the_compiled_plant():
+    """REMUS at 1.54 m/s: a positive rudder accelerates the yaw rate negative (to port,
+    Fig. 8-2), a negative one positive; the sign is exactly +-1."""
+    from agdi import manoeuvre
+
+    x0 = packing.by_name(CON.layout("x"), {"u": 1.54})
+    inputs = openloop.inputs(K, remus(), x0, np.zeros((2, 2)), 0.01)
+    assert manoeuvre.rudder_turn_sign(K, inputs, 0.0, 10.0) == -1.0
+    assert manoeuvre.rudder_turn_sign(K, inputs, 0.0, -10.0) == 1.0
