@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: run test generate check lint bench mutation clean
+.PHONY: run test generate check lint bench mutation mutation-sample clean
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "agdi needs Python >= 3.11 (found " + sys.version.split()[0] + "); set PYTHON=python3.11 or newer")'
@@ -33,10 +33,18 @@ bench: $(STAMP)           ## time the closed loop (agdi bench)
 # suite; the derivation's layers against the tests of hand-written formulas only (the tests
 # that compare the committed generated code with the derivation would kill every mutant of
 # derive/ without saying anything about the formula).
-mutation: $(STAMP)        ## mutmut over agdi/ and derive/ (see pyproject [tool.mutmut])
+mutation: $(STAMP)        ## every mutant of agdi/ and derive/ (hours; see docs/testing.md)
 	$(BIN)/mutmut run "agdi.*"
 	$(BIN)/mutmut run "derive.*" || true
 	$(BIN)/mutmut results
+
+MUTANTS_N ?= 400
+MUTANTS_SEED ?= 20261214
+mutation-sample: $(STAMP) ## a seeded sample of MUTANTS_N mutants and its score
+	$(BIN)/mutmut run "generate.only.*"
+	$(BIN)/python tools/mutation_sample.py pick $(MUTANTS_N) $(MUTANTS_SEED) > mutants/sample.txt
+	$(BIN)/mutmut run $$(cat mutants/sample.txt) || true
+	$(BIN)/python tools/mutation_sample.py score mutants/sample.txt
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -114,6 +114,9 @@ def test_compare_writes_the_table_json_and_figure(tmp_path, capsys):
     assert doc["rows"][0]["metrics"]["runs"] == 1
     m = doc["rows"][1]["metrics"]
     assert len(m["settling_y_s"]) == 2 and m["stopped"] == 0 and 0 <= m["saturated"] <= 1
+    cells = [c.strip() for c in table[3].split("|")]
+    assert cells[8] == f"{100 * m['overshoot_y']:.1f}/{100 * m['overshoot_z']:.1f}"
+    assert cells[9] == f"{100 * m['saturated']:.1f}"
     assert (out / "figures").is_dir() and any((out / "figures").glob("*.png"))
     first = (out / "compare.json").read_bytes()
     assert main(args) == 0 and (out / "compare.json").read_bytes() == first

@@ -131,11 +131,12 @@ def test_zigzag_of_a_sine_heading(first_sign):
     assert m["direction"] == ("starboard" if first_sign > 0 else "port")
 
 
-def test_zigzag_first_and_second_overshoot_are_told_apart():
-    """A decaying heading swing (a - k tau) sin(w tau): the first overshoot is the peak
-    after the second execute, a - k pi/(2w) - c, the second the (smaller) one after the
-    third, a - k 3pi/(2w) - c; a zig-zag with one reversal has no second overshoot."""
-    a, k, c, w, t0 = 25.0, 0.2, 10.0, 0.3, 5.0
+@pytest.mark.parametrize("k", [0.2, -0.2])
+def test_zigzag_first_and_second_overshoot_are_told_apart(k):
+    """A decaying (growing) heading swing (a - k tau) sin(w tau): the first overshoot is the
+    peak after the second execute, a - k pi/(2w) - c, the second the one after the third
+    (and before the fourth), a - k 3pi/(2w) - c; with one reversal there is no second."""
+    a, c, w, t0 = 25.0, 10.0, 0.3, 5.0
     t = np.arange(0, 60 + DT / 2, DT)
     tau = np.maximum(t - t0, 0)
     state = np.zeros((t.size, 12))
@@ -148,7 +149,8 @@ def test_zigzag_first_and_second_overshoot_are_told_apart():
                                                       abs=0.05)
     one = mm.zigzag(traj(t, state), executes[:2], c, 1.0)
     assert one["second_overshoot_deg"] is None and one["second_time_to_check_yaw_s"] is None
-    assert one["first_overshoot_deg"] == pytest.approx(m["first_overshoot_deg"])
+    if k > 0:  # a decaying swing: the window to the end holds no larger peak
+        assert one["first_overshoot_deg"] == pytest.approx(m["first_overshoot_deg"])
     assert mm.zigzag(traj(t, state), executes[:1], c, 1.0)["initial_turning_time_s"] is None
 
 

@@ -175,3 +175,10 @@ def test_coefficient_set_needs_an_adjustment_table():
     """The MBARI file has no [adjustment]: choosing a set is a one-line error."""
     with pytest.raises(UserError, match="only with a vehicle whose file has"):
         vehicle.with_options(vehicle.read_vehicle_file("mbari"), "unadjusted")
+
+
+def test_a_file_without_coefficient_set_takes_the_adjusted_one():
+    """coefficient_set is optional in a vehicle file: "adjusted" when absent."""
+    raw = vehicle.read_vehicle_file("remus")
+    del raw["coefficient_set"]
+    assert vehicle.coefficient_set(raw) == "adjusted"
