@@ -140,6 +140,45 @@ def test_guidance_along_the_course():
         np.testing.assert_allclose(out["psi_track"], [psi_t], rtol=1e-12)
 
 
+@pytest.mark.parametrize("case", ["free", "limited"])
+def test_guidance_command_is_limited_about_the_track_and_filtered(case):
+    """The increments clipped to dtheta_max, dpsi_max; theta_cmd within +-theta_max and
+    psi_cmd within psi_t +- psi_max; the filter's acceleration
+    w^2 (cmd - angles) + 2 zeta w (ff rate_ff - rates), with rate_ff = A* d' on an axis whose
+    command is not limited and 0 on one that is; ref_i = [angles, rates, accel]."""
+    layer = guidance.command_layer()
+    th_max, ps_max, dth_max, dps_max = np.radians([20.0, 30.0, 5.0, 8.0])
+    loop = by_name(LOOP_LAYOUT, {"T_c": 0.1, "delta_max": 0.26, "gimbal_rate": 0.35,
+                                 "servo_tau": 0.1, "theta_max": th_max, "psi_max": ps_max,
+                                 "dtheta_max": dth_max, "dpsi_max": dps_max,
+                                 "filter_omega": 0.7, "filter_zeta": 0.9})
+    x = random_state()
+    x[4], x[5] = (0.05, 0.4) if case == "free" else (0.33, 1.2)
+    psi_t = 0.3
+    u_o = np.array([0.02, -0.05]) if case == "free" else np.array([0.4, 0.6])
+    dsgi, d_dot = RNG.uniform(-1, 1, 4), RNG.uniform(-0.2, 0.2, 2)
+    flt = RNG.uniform(-0.2, 0.2, 4)  # theta_f, psi_f, theta_f_dot, psi_f_dot
+    ff, w_f, zeta = 1.0, 0.6, 0.8
+    out = BK.call(layer, x=x, u_o=u_o, demand_rate=d_dot, dsgi=dsgi, filter=flt,
+                  psi_track=[psi_t], loop=loop, gains=[ff, w_f, zeta])
+    d = np.array([np.clip(u_o[0], -dth_max, dth_max), np.clip(u_o[1], -dps_max, dps_max)])
+    free = np.array([x[4] + d[0], x[5] + d[1] - psi_t])
+    bound = np.array([th_max, ps_max])
+    cmd = np.clip(free, -bound, bound) + [0.0, psi_t]
+    rate_ff = np.where(np.abs(free) <= bound, dsgi.reshape(2, 2) @ d_dot, 0.0)
+    F = dict(zip(("theta_f", "psi_f", "theta_f_dot", "psi_f_dot"), flt, strict=True))
+    angles = np.array([F["theta_f"], F["psi_f"]])
+    rates = np.array([F["theta_f_dot"], F["psi_f_dot"]])
+    accel = w_f**2 * (cmd - angles) + 2 * zeta * w_f * (ff * rate_ff - rates)
+    np.testing.assert_allclose(out["u_o_limited"], d, rtol=1e-14)
+    np.testing.assert_allclose(out["cmd"], cmd, rtol=1e-14)
+    np.testing.assert_allclose(out["rate_ff"], rate_ff, rtol=1e-14, atol=1e-16)
+    np.testing.assert_allclose(out["accel"], accel, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(out["ref_i"], np.concatenate([angles, rates, accel]),
+                               rtol=1e-12, atol=1e-15)
+    assert np.all(np.abs(free) <= bound) == (case == "free")
+
+
 def test_guidance_measured_rate_holds_the_velocity_through_water():
     """course = 0: N is the measured [y, z]' and M the Jacobian of [T_1 nu_r]_(y,z) in
     theta, psi with nu_r = nu - T_1^T c held (central differences)."""
