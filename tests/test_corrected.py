@@ -164,7 +164,7 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     d = np.array([np.clip(u_o[0], -dth_max, dth_max), np.clip(u_o[1], -dps_max, dps_max)])
     free = np.array([x[4] + d[0], x[5] + d[1] - psi_t])
     bound = np.array([th_max, ps_max])
-    cmd = np.clip(free, -bound, bound) + [0.0, psi_t]
+    cmd = np.clip(free, -bound, bound) + np.array([0.0, psi_t])
     rate_ff = np.where(np.abs(free) <= bound, dsgi.reshape(2, 2) @ d_dot, 0.0)
     F = dict(zip(("theta_f", "psi_f", "theta_f_dot", "psi_f_dot"), flt, strict=True))
     angles = np.array([F["theta_f"], F["psi_f"]])
