@@ -41,10 +41,13 @@ mutation: $(STAMP)        ## every mutant of agdi/ and derive/ (hours; see docs/
 MUTANTS_N ?= 400
 MUTANTS_SEED ?= 20261214
 mutation-sample: $(STAMP) ## a seeded sample of MUTANTS_N mutants and its score
-	$(BIN)/mutmut run "generate.only.*"
+	@# mutmut writes the mutants, then stops: no mutant is named so (it has no generate-only command)
+	-@$(BIN)/mutmut run "generate.only.none" > /dev/null 2>&1
 	$(BIN)/python tools/mutation_sample.py pick $(MUTANTS_N) $(MUTANTS_SEED) > mutants/sample.txt
 	$(BIN)/mutmut run $$(cat mutants/sample.txt) || true
-	$(BIN)/python tools/mutation_sample.py score mutants/sample.txt
+	$(BIN)/python tools/mutation_sample.py survivors mutants/sample.txt derive > mutants/derive.txt
+	tools/mutant_regenerated.sh $$(cat mutants/derive.txt) > mutants/regenerated.txt
+	$(BIN)/python tools/mutation_sample.py score mutants/sample.txt mutants/regenerated.txt
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -30,10 +30,10 @@ if source.count(old) != 1:
 open(f"{w}/{path}", "w").write(source.replace(old, new))
 PY
   then echo "$M | not applied"; rm -rf "$W"; continue; fi
-  gen=$(cd "$W" && PYTHONPATH="$W" "$PY" -c "from derive import generate; generate.main()" \
-        2>&1 | tail -n1)
-  out=$(cd "$W" && PYTHONPATH="$W" AGDI_CACHE="$W/.cache" timeout 1200 "$PY" -m pytest -x -q \
-        -p no:cacheprovider $TESTS 2>&1 | grep -E "^(FAILED|ERROR)|passed|failed" | head -n1)
-  echo "$M | generate: ${gen:0:90} | ${out:0:160}"
+  if gen=$(cd "$W" && PYTHONPATH="$W" "$PY" -c "from derive import generate; generate.main()" \
+           2>&1); then gen="generate: ok"; else gen="generate: FAILED $(tail -n1 <<< "$gen")"; fi
+  out=$(cd "$W" && PYTHONPATH="$W" AGDI_CACHE="$W/.cache" timeout 1200 "$PY" -m pytest -x \
+        -p no:cacheprovider $TESTS 2>&1 | grep -E "^(FAILED|ERROR)| passed| failed" | head -n1)
+  echo "$M | ${gen:0:110} | ${out:0:160}"
   rm -rf "$W"
 done
