@@ -22,12 +22,15 @@ w = sys.argv[1]
 text = open(f"{w}/mutant.diff").read().splitlines()
 path = next(line[4:] for line in text if line.startswith("--- "))
 body = text[next(i for i, line in enumerate(text) if line.startswith("@@")) + 1:]
-old = "\n".join(line[1:] for line in body if line[:1] in (" ", "-"))
-new = "\n".join(line[1:] for line in body if line[:1] in (" ", "+"))
 source = open(f"{w}/{path}").read()
-if source.count(old) != 1:
+for pad in ("", "    ", "        "):  # mutmut shows a method one class level dedented
+    old = "\n".join(pad + line[1:] for line in body if line[:1] in (" ", "-"))
+    new = "\n".join(pad + line[1:] for line in body if line[:1] in (" ", "+"))
+    if source.count(old) == 1:
+        open(f"{w}/{path}", "w").write(source.replace(old, new))
+        break
+else:
     sys.exit(f"{path}: the mutant's hunk is not found once")
-open(f"{w}/{path}", "w").write(source.replace(old, new))
 PY
   then echo "$M | not applied"; rm -rf "$W"; continue; fi
   if gen=$(cd "$W" && PYTHONPATH="$W" "$PY" -c "from derive import generate; generate.main()" \

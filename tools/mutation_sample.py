@@ -48,14 +48,15 @@ def pick(n: int, seed: int) -> list[str]:
 
 def statuses(names: list[str], regenerated: dict[str, str]) -> dict[str, str]:
     """mutmut's status of each mutant; a survivor whose regenerated run (a line of
-    tools/mutant_regenerated.sh) failed is "killed after regeneration"."""
+    tools/mutant_regenerated.sh) failed is "killed after regeneration", one that could not
+    be applied keeps its status."""
     codes = exit_codes()
     out = {n: status_by_exit_code[codes[n]] for n in names}
     for n, line in regenerated.items():
-        if n in out and out[n] in ("survived", "no tests"):
+        if n in out and out[n] in ("survived", "no tests") and "not applied" not in line:
             _, generated, tests = [*line.split(" | "), "", ""][:3]
             failed = (not generated.startswith(("generate: ok", "generate: wrote"))
-                      or "FAILED" in tests or "ERROR" in tests)
+                      or "FAILED" in tests or "ERROR" in tests or " failed" in tests)
             out[n] = "killed after regeneration" if failed else "survived regeneration"
     return out
 
