@@ -399,3 +399,15 @@ def test_layer_refuses_undeclared_symbols():
         from derive.layers import Layer
 
         Layer("bad", {"x": bad[:1, 0]}, {"y": bad})
+
+
+def test_inner_null_control_switches():
+    """w_used = on ((1 - projected) w + projected P w): each flag selects exactly its term."""
+    layer = il.null_control_layer()
+    ins, out = layer.inputs, layer.outputs
+    *_, on, projected = ins["gains"]
+    P = sp.Matrix(2, 2, list(ins["P"]))
+    for flags, expected in [((1, 0), out["w"]), ((1, 1), P * out["w"]),
+                            ((0, 1), sp.zeros(2, 1))]:
+        chosen = out["w_used"].xreplace(dict(zip((on, projected), flags, strict=True)))
+        assert sp.simplify(chosen - expected) == sp.zeros(2, 1), flags

@@ -159,6 +159,20 @@ def test_outer_null_control_derived_from_eq53():
     assert sp.simplify(layer.outputs["w"] - layer.outputs["w_printed"]) != sp.zeros(2, 1)
 
 
+def test_outer_null_control_switches():
+    """w_used = on ((1 - projected) w_chosen + projected P w_chosen), w_chosen the derived w
+    or, with null_printed_o, the printed (54): each flag selects exactly its term."""
+    layer = ol.null_control_layer()
+    ins, out = layer.inputs, layer.outputs
+    *_, on, projected, printed = ins["gains"]
+    P = sp.Matrix(2, 2, list(ins["P"]))
+    for flags, expected in [((1, 0, 0), out["w"]), ((1, 0, 1), out["w_printed"]),
+                            ((1, 1, 0), P * out["w"]), ((1, 1, 1), P * out["w_printed"]),
+                            ((0, 1, 1), sp.zeros(2, 1))]:
+        chosen = out["w_used"].xreplace(dict(zip((on, projected, printed), flags, strict=True)))
+        assert sp.simplify(chosen - expected) == sp.zeros(2, 1), flags
+
+
 def test_unprojected_outer_null_control_cancels_the_particular_part():
     """With A_o* = A_o^+, u_o = A_o^+ B_o + w (54) loses A_o^+ B_o: the position feedback;
     the projected P_o w keeps it (P_o A_o^+ = 0)."""
