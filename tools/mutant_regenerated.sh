@@ -6,8 +6,10 @@
 #
 #   tools/mutant_regenerated.sh MUTANT...     # from the checkout, after a mutmut run
 #   MUTANTS_FROM=DIR tools/mutant_regenerated.sh ...   # mutmut ran in another checkout DIR
+#   ONLY_GENERATE=1 tools/mutant_regenerated.sh ...    # regenerate and compare, no tests
 #
-# One line per mutant: its name, the last line of the regeneration, the first failure.
+# One line per mutant: its name, the regeneration (failed, or ok with generated/ changed or
+# unchanged but for the sources' hash: then the mutant is equivalent), the first failure.
 set -u
 ROOT=$(cd "$(dirname "$0")/.." && pwd); PY=$ROOT/.venv/bin/python; FROM=${MUTANTS_FROM:-$ROOT}
 TESTS="tests/test_contract.py tests/test_loop_layers.py tests/test_closed_loop.py
@@ -34,9 +36,15 @@ else:
 PY
   then echo "$M | not applied"; rm -rf "$W"; continue; fi
   if gen=$(cd "$W" && PYTHONPATH="$W" "$PY" -c "from derive import generate; generate.main()" \
-           2>&1); then gen="generate: ok"; else gen="generate: FAILED $(tail -n1 <<< "$gen")"; fi
-  out=$(cd "$W" && PYTHONPATH="$W" AGDI_CACHE="$W/.cache" timeout 1200 "$PY" -m pytest -x \
-        -p no:cacheprovider $TESTS 2>&1 | grep -E "^(FAILED|ERROR)| passed| failed" | head -n1)
+           2>&1); then
+    # the same code but for the hash of the derivation sources: an equivalent mutant
+    if diff -r -q -I sha256 "$W/generated" "$ROOT/generated" > /dev/null; then
+      gen="generate: ok, generated/ unchanged"; else gen="generate: ok, generated/ changed"; fi
+  else gen="generate: FAILED $(tail -n1 <<< "$gen")"; fi
+  out="tests not run"
+  [ -z "${ONLY_GENERATE:-}" ] && out=$(cd "$W" && PYTHONPATH="$W" AGDI_CACHE="$W/.cache" \
+      timeout 1200 "$PY" -m pytest -x -p no:cacheprovider $TESTS 2>&1 \
+      | grep -E "^(FAILED|ERROR)| passed| failed" | head -n1)
   echo "$M | ${gen:0:110} | ${out:0:160}"
   rm -rf "$W"
 done

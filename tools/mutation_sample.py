@@ -57,13 +57,15 @@ def statuses(names: list[str], regenerated: dict[str, str]) -> dict[str, str]:
             _, generated, tests = [*line.split(" | "), "", ""][:3]
             failed = (not generated.startswith(("generate: ok", "generate: wrote"))
                       or "FAILED" in tests or "ERROR" in tests or " failed" in tests)
-            out[n] = "killed after regeneration" if failed else "survived regeneration"
+            out[n] = ("killed after regeneration" if failed else
+                      "equivalent (generated/ unchanged)" if "generated/ unchanged" in generated
+                      else "survived regeneration")
     return out
 
 
 def score(names: list[str], regenerated: dict[str, str]) -> str:
-    """Counts by status and package, and the caught fraction of the checked mutants with a
-    95% Wilson interval."""
+    """Counts by status and package, and the caught fraction of the checked mutants (the
+    equivalent ones left out) with a 95% Wilson interval."""
     status = statuses(names, regenerated)
     counts = Counter((n.split(".")[0], s) for n, s in status.items())
     lines = [f"{pkg:7s} {s:12s} {c}" for (pkg, s), c in sorted(counts.items())]
