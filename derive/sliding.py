@@ -57,7 +57,7 @@ def sliding_layer(name: str, order: int | None) -> Layer:
         name,
         {"xi": sp.Matrix([xi]), "xi_dot": sp.Matrix([xi_dot]), "xi_int": sp.Matrix([xi_int]),
          "dsgi": dsgi, "B": sp.Matrix([B]), "w": w, "C_hat": sp.Matrix([C_hat]), "gains": gains},
-        {"u": u, "s": sp.Matrix([s]), "u_eq": u_eq, "C_hat_dot": sp.Matrix([C_hat_dot])},
+        {"u": u, "s": sp.Matrix([s]), "C_hat_dot": sp.Matrix([C_hat_dot])},
     )
 
 
@@ -118,7 +118,7 @@ def vector_sliding_layer(name: str, order: int) -> Layer:
     return Layer(
         name, {"e": e, "e_dot": e_dot, "I": integral, "dsgi": vec(dsgi), "B": B,
                "C_hat": C_hat, "s_prev": s_prev, "T": sp.Matrix([T]), "gains": gains},
-        {"u": u, "u_eq": dsgi * B, "s": s, "C_hat_dot": C_hat_dot, "I_dot": I_dot},
+        {"u": u, "s": s, "C_hat_dot": C_hat_dot, "I_dot": I_dot},
     )
 
 

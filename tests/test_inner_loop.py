@@ -14,9 +14,11 @@ from derive.layers import column
 from derive.sliding import sliding_surface
 from derive.symbols import (
     DELTA,
+    FINS,
     MINV,
     NU_DOT,
     PARAM,
+    RING_WING,
     STATE,
     p,
     phi,
@@ -411,3 +413,14 @@ def test_inner_null_control_switches():
                             ((0, 1), sp.zeros(2, 1))]:
         chosen = out["w_used"].xreplace(dict(zip((on, projected), flags, strict=True)))
         assert sp.simplify(chosen - expected) == sp.zeros(2, 1), flags
+
+
+def test_printed_B_r_is_the_form_under_eq10():
+    """B_r as printed under (10), typed from the paper: diag(-T_p x_R / (J_y - M_qdot),
+    T_p x_R / (J_z - N_rdot)); the fins' form has the fin lift k u^2 at x_w as the arm."""
+    arm = P["T_p"] * P["x_R"]
+    expected = sp.diag(-arm / (P["J_y"] - P["M_qdot"]), arm / (P["J_z"] - P["N_rdot"]))
+    assert sp.simplify(il.printed_B_r(RING_WING) - expected) == sp.zeros(2, 2)
+    fin = P["rho"] * P["S_w"] * P["CLa_w"] * u**2 * P["x_w"] / 2
+    expected = sp.diag(-fin / (P["J_y"] - P["M_qdot"]), fin / (P["J_z"] - P["N_rdot"]))
+    assert sp.simplify(il.printed_B_r(FINS) - expected) == sp.zeros(2, 2)

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 185d125d7fabba4e8b88946dc56ae6330e32eddb14f5bf1c61098a982d459dca
+ * derivation sources sha256: db14a9811e5a90226ffe5ef84697ae0410745fd66a86442a6a49f06984ab6daa
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
  * agdi_thrust_vector_ring_wing_inner: 4099 instructions
