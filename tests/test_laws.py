@@ -217,12 +217,12 @@ def test_markdown_row_of_known_metrics():
     """compare.md's line of a row: every column from its metric, in the header's order;
     '-' for a metric that is None, 'never' for a step that did not settle."""
     m = {"rms_m": 0.2094, "p95_m": 0.3456, "max_m": 0.394, "settling_y_s": [36.2, None],
-         "settling_z_s": None, "overshoot_y": 0.015, "overshoot_z": 0.004, "saturated": 0.0021,
+         "settling_z_s": None, "overshoot_y": 0.015, "overshoot_z": 0.25, "saturated": 0.0021,
          "rms_deflection_deg": 1.994, "rms_rate_deg_s": 1.126, "rate_limited": 0.0005,
          "stopped": 1, "runs": 20}
     lines = compare.markdown([{"case": "helix", "law": "agdi", "metrics": m}]).splitlines()
     assert lines[1] == "|" + "---|" * 13
-    assert lines[2] == ("| helix | agdi | 0.209 | 0.346 | 0.39 | 36/never | - | 1.5/0.4 | 0.2 "
+    assert lines[2] == ("| helix | agdi | 0.209 | 0.346 | 0.39 | 36/never | - | 1.5/25.0 | 0.2 "
                         "| 1.99 | 1.13 | 0.1 | 1/20 |")
     m2 = {**m, "rms_m": None, "overshoot_y": None}
     row = compare.markdown([{"case": "c", "law": "pid", "metrics": m2}]).splitlines()[2]
