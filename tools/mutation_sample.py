@@ -76,9 +76,11 @@ def score(names: list[str], regenerated: dict[str, str]) -> str:
         z = 1.96
         centre = (k + z * z / 2) / (m + z * z)
         half = z * math.sqrt(k * (m - k) / m + z * z / 4) / (m + z * z)
+        slow = sum(s == "timeout" for s in checked)
         lines.append(f"score {k}/{m} = {k / m:.1%} (95% {centre - half:.1%} to "
-                     f"{centre + half:.1%}); not counted: "
-                     f"{len(names) - m} without tests or not checked")
+                     f"{centre + half:.1%}); with the {slow} timeouts counted as survivors "
+                     f"{(k - slow) / m:.1%}; not counted: {len(names) - m} equivalent, "
+                     "without tests or not checked")
     lines += [f"{s}: {n}" for n, s in sorted(status.items())
               if s in ("survived", "survived regeneration", "no tests")]
     return "\n".join(lines)
