@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 from pathlib import Path
@@ -284,6 +285,9 @@ def main(argv: list[str] | None = None) -> int:
     except SimulationStoppedError as exc:
         print(f"agdi: {exc}", file=sys.stderr)
         return 1
+    except BrokenPipeError:  # `agdi vehicle mbari | head`: the reader has what it wanted
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141  # 128 + SIGPIPE, as a shell reports a command the pipe closed on
     except OSError as exc:  # an output folder that cannot be written, a full disk
         where = f" {exc.filename!r}" if exc.filename else ""
         print(f"agdi: error: cannot write{where}: {exc.strerror or exc}", file=sys.stderr)

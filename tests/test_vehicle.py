@@ -145,3 +145,14 @@ def test_vehicle_command_prints_parameters_and_cruise_speed(k, mbari, capsys):
     speed = openloop.cruise_speed(k, mbari)
     assert speed == pytest.approx(1.5, abs=0.05)
     assert lines[-1] == f"  open-loop cruise speed, deflections centred: {speed:.4f} m/s"
+
+
+def test_output_cut_short_by_its_reader_is_quiet():
+    """A reader that closes the pipe (`agdi vehicle mbari | head -1`): no error line, and
+    the status a shell gives a command whose pipe closed (141). The pipe is closed before
+    agdi has started, so its first write meets it closed."""
+    proc = subprocess.Popen([sys.executable, "-m", "agdi", "vehicle", "mbari"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=same_code_env())
+    proc.stdout.close()
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) == 141 and err == ""
