@@ -290,3 +290,18 @@ def test_vehicle_file_of_a_known_structure_runs_from_anywhere(tmp_path):
                  "--set", f"vehicle={path}", "--set", "time.duration=30"]) == 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["vehicle"] == "remus" and summary["structure"] == "thrust_vector_ring_wing"
+
+
+def test_schema_errors_name_what_is_allowed():
+    """An unknown key lists the keys allowed there, sorted ("no keys" for an empty table);
+    a list of tables given something else names the tables' keys."""
+    from agdi import config
+    from agdi.errors import UserError
+
+    with pytest.raises(UserError, match=r"^unknown key 'loop.x'; allowed here: a, b$"):
+        config.check_table({"x": 1}, {"b": float, "a": float}, "loop")
+    with pytest.raises(UserError, match=r"^unknown key 'x'; allowed here: no keys$"):
+        config.check_table({"x": 1}, {})
+    with pytest.raises(UserError, match=r"^sections is 5; allowed: a list of tables of "
+                                        r"length, mass$"):
+        config.check_value("sections", 5, [{"length": float, "mass": float}])
