@@ -80,6 +80,7 @@ def test_failing_compiler_falls_back_to_the_vm(generated, tmp_path, monkeypatch,
     assert main(["run", STAIRCASE, "--out", str(tmp_path / "r"), *SHORT]) == 0
     out, err = capsys.readouterr()
     assert "fakecc failed" in err and "out of licences" in err and "virtual machine" in err
+    assert "b'" not in err  # the compiler's words as text
     assert err.count("\n") == 1 and "vm" in out
 
 

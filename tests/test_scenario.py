@@ -81,6 +81,10 @@ def test_run_writes_results_and_overrides_apply(tmp_path):
                 "settling_time_s"):
         assert key in summary
     assert set(summary["rms_error_m"]) == {"y", "z", "3d"}
+    # the settings the run was made with, as read (the staircase sets no coefficient set)
+    assert sorted(summary["settings"]) == ["controller", "environment", "initial", "loop",
+                                           "perturbation", "reference", "time"]
+    assert summary["settings"]["time"]["duration"] == 10.0
     data = np.load(out / "trajectory.npz")
     assert data["state"].shape == (101, 12) and data["delta"].shape == (101, 2)
     assert data["reference"].shape == (101, 3) and data["t"].shape == (101,)
