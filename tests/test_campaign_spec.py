@@ -81,6 +81,7 @@ def test_a_key_only_some_scenarios_have(tmp_path):
     (("seed = 5", 'seed = 5\nheatmap = ["time.duration"]'), "heatmap is ['time.duration']"),
     ((f'"{STAIRCASE}"', f'"{ROOT / "scenarios" / "remus-rudder-step.toml"}"'),
      "reference.kind is 'open_loop'; allowed: a closed-loop scenario"),
+    ((f'"{STAIRCASE}"', f'"{HELIX}"'), "scenarios: two files are named 'helix'"),
 ])
 def test_bad_campaign_is_one_line_before_any_run(tmp_path, monkeypatch, capsys, edit, message):
     """Exit 2, one line naming the key, no cluster started, no folder written."""
