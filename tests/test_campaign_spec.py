@@ -199,3 +199,16 @@ def test_blocks_are_about_a_second_and_several_per_worker():
     todo = [(0, 1), (0, 2), (0, 3), (1, 1), (1, 2)]
     assert engine.blocks(todo, {0: 2, 1: 2}) == [
         engine.Block(0, (1, 2)), engine.Block(0, (3,)), engine.Block(1, (1, 2))]
+
+
+def test_columns_of_nulls_keep_their_types(tmp_path):
+    """No run stopped and a metric no run has reached yet: `stopped` is a text column and the
+    metric a number column, so later blocks append to the same schema."""
+    c = spec.read(write(tmp_path, GOOD))
+    runs = table.RunTable(tmp_path / "runs.parquet", c)
+    runs.add([{"scenario": "helix", "seed": 5, **c.points[0].grid, "rms_error_m_3d": None,
+               "stopped": None, "wall_time_s": 0.1}])
+    runs.write()
+    schema = pq.read_table(tmp_path / "runs.parquet").schema
+    assert str(schema.field("stopped").type) == "string"
+    assert str(schema.field("rms_error_m_3d").type) == "double"

@@ -313,3 +313,11 @@ def test_schema_errors_name_what_is_allowed():
     with pytest.raises(UserError, match=r"^sections is 5; allowed: a list of tables of "
                                         r"length, mass$"):
         config.check_value("sections", 5, [{"length": float, "mass": float}])
+
+
+def test_a_step_period_under_a_second_is_allowed():
+    """reference.step_period only has to be positive (and a whole number of periods)."""
+    sc = scenario.load(str(ROOT / "scenarios" / "staircase.toml"),
+                       ["reference.step_period=0.5", "time.duration=2"])
+    assert sc.data["reference"]["step_period"] == 0.5
+

@@ -156,3 +156,11 @@ def test_output_cut_short_by_its_reader_is_quiet():
     proc.stdout.close()
     err = proc.stderr.read().decode()
     assert proc.wait(timeout=120) == 141 and err == ""
+
+
+def test_vehicle_file_without_the_toml_suffix(tmp_path, k):
+    """A vehicle file is found by its path whatever its name ends with."""
+    path = tmp_path / "my-vehicle"
+    path.write_text(vehicle.vehicle_path("mbari").read_text())
+    veh = vehicle.load_vehicle(str(path), k.contract.plant_parameters)
+    assert veh.name == "mbari" and veh.params["m"] == pytest.approx(1093.1)
