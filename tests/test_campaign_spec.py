@@ -212,3 +212,16 @@ def test_columns_of_nulls_keep_their_types(tmp_path):
     schema = pq.read_table(tmp_path / "runs.parquet").schema
     assert str(schema.field("stopped").type) == "string"
     assert str(schema.field("rms_error_m_3d").type) == "double"
+
+
+def test_report_line_of_a_grid_point(tmp_path, capsys):
+    """The printed table: scenario, the varied factors, runs, the stopped percentage and
+    the RMS statistics; '-' for a statistic no run gave."""
+    from agdi.campaign import command
+
+    c = spec.read(write(tmp_path, GOOD))
+    row = {"scenario": "helix", **c.points[1].grid, "runs": 4, "stopped_fraction": 0.25,
+           "rms_error_m_3d_mean": 0.2134, "rms_error_m_3d_p95": 0.25, "rms_error_m_3d_max": None}
+    command._report(c, [row])
+    line = capsys.readouterr().out.splitlines()[1]
+    assert line.split() == ["helix", "table1_variation=0.2", "4", "25%", "0.213", "0.250", "-"]
