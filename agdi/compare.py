@@ -87,12 +87,11 @@ def _case_scenario(case: Case, law: str) -> scenario.Scenario:
     return base
 
 
-def _law_runs(case: Case, law: str, seed: int | None) -> tuple[list[dict[str, Any]],
-                                                                  dict[str, np.ndarray]]:
-    """The summaries of a case's runs under a law, and the first run's series. One run is
-    the scenario as it is; --runs N are the seeded variants of `agdi run --runs`
-    (batch.variant)."""
-    base = _case_scenario(case, law)
+def _law_runs(case: Case, base: scenario.Scenario, seed: int | None
+              ) -> tuple[list[dict[str, Any]], dict[str, np.ndarray]]:
+    """The summaries of a case's runs under a law (`base`, its scenario under that law), and
+    the first run's series. One run is the scenario as it is; --runs N are the seeded
+    variants of `agdi run --runs` (batch.variant)."""
     first = seed if seed is not None else base.data["seed"]
     k, inputs, facts = scenario.build(base)
     summaries, series = [], {}
@@ -195,15 +194,15 @@ def compare(cases: list[Case], laws: list[str], out: Path, seed: int | None = No
             with_figures: bool = True, progress: Any = None) -> list[dict[str, Any]]:
     """Run every case under every law; write compare.json, compare.md and the figures into
     a staged results folder (the old one stays whole until the new one is complete)."""
-    for case in cases:  # every bad case or law is refused before the first run
-        for law in laws:
-            _case_scenario(case, law)
+    # every bad case or law is refused before the first run
+    bases = {(i, law): _case_scenario(case, law) for i, case in enumerate(cases)
+             for law in laws}
     rows: list[dict[str, Any]] = []
     with results.staged(out) as stage:
-        for case in cases:
+        for i, case in enumerate(cases):
             series: dict[str, dict[str, np.ndarray]] = {}
             for law in laws:
-                summaries, first = _law_runs(case, law, seed)
+                summaries, first = _law_runs(case, bases[i, law], seed)
                 rows.append({
                     "case": case.name, "scenario": str(case.path), "set": list(case.overrides),
                     "law": law, "metrics": row_metrics(summaries),

@@ -55,6 +55,12 @@ _RUNTIME_CACHES = (("agdi.kernels", "_LOADED"), ("agdi.scenario", "_LAST_REFEREN
                    ("agdi.campaign.block", "_KERNELS"))
 
 
+def _forget_runtime_caches() -> None:
+    for module, name in _RUNTIME_CACHES:
+        if module in sys.modules:
+            getattr(sys.modules[module], name).clear()
+
+
 def _forget_derived_layers() -> None:
     for name, module in list(sys.modules.items()):
         if name.split(".")[0] == "derive" and module is not None:
@@ -70,9 +76,7 @@ def _derive_afresh_while_a_mutation_tool_maps_the_tests() -> None:
     as reached by that test alone, and its mutants checked by it alone."""
     if os.environ.get("MUTANT_UNDER_TEST") == "stats":
         _forget_derived_layers()
-        for module, name in _RUNTIME_CACHES:
-            if module in sys.modules:
-                getattr(sys.modules[module], name).clear()
+        _forget_runtime_caches()
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
@@ -89,6 +93,4 @@ def pytest_sessionstart(session: pytest.Session) -> None:
                      if m.split(".")[0] in ("agdi", "derive") or m.startswith("test_")]:
             del sys.modules[name]
         return
-    for module, name in _RUNTIME_CACHES:
-        if module in sys.modules:
-            getattr(sys.modules[module], name).clear()
+    _forget_runtime_caches()
