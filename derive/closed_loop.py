@@ -142,10 +142,12 @@ def _part(bk: Backend, z: Any, *names: str) -> Any:
 
 
 def sample(bk: Backend, structure: str, law: str, z: Any, ref: Any, gains: Any, loop: Any,
-           p_ctrl: Any) -> Any:
-    """One controller sample of `law` (one of LAWS): the new z. The law returns the blocks
-    and entries it changes (held command, its states, diagnostics); every other entry of z
-    (the plant, the gimbal, the other laws' states) is passed through."""
+           p_ctrl: Any, t: Any, env: Any) -> Any:
+    """One controller sample of `law` (one of LAWS) at time t in the water `env`: the new z.
+    The law returns the blocks and entries it changes (held command, its states,
+    diagnostics); every other entry of z (the plant, the gimbal, the other laws' states) is
+    passed through. The water's velocity at the vehicle (current and wave orbital motion)
+    is what a water-track sensor measures; the corrected law may use it (obs_water)."""
     if law not in LAW_FUNCTIONS:
         raise ValueError(f"law {law!r}; allowed: {', '.join(LAWS)}")
     ref_o = bk.take(ref, REF_LAYOUT.indices("outer"))
@@ -153,9 +155,11 @@ def sample(bk: Backend, structure: str, law: str, z: Any, ref: Any, gains: Any, 
     kind = LAW_FUNCTIONS[law]
     if kind == "agdi":
         law_gains = bk.take(gains, GAIN_LAYOUT.indices(*corrected.GAIN_LAYOUT.block_names))
+        g = bk.take(p_ctrl, PARAMETER_LAYOUT.indices("g"))
+        water = bk.take(bk.call(layers()["flow"], t=t, x=x, env=env, g=g)["flow"], [0, 1, 2])
         changed = corrected.sample(
             bk, structure, x, delta, flt, _part(bk, z, *corrected.CS_LAYOUT.block_names),
-            ref_o, law_gains, loop, bk.take(loop, LOOP_LAYOUT.indices("T_c")), p_ctrl)
+            ref_o, law_gains, loop, bk.take(loop, LOOP_LAYOUT.indices("T_c")), p_ctrl, water)
     elif kind == "agdi_printed":
         changed = _sample_printed(bk, structure, z, ref_o, gains, loop, p_ctrl)
     elif kind == "pid":

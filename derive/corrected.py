@@ -21,7 +21,7 @@ from functools import cache
 from typing import Any
 
 from derive import attitude, controller, current_observer, guidance, inverse, sliding
-from derive.discrete import euler_layer, hold_layer
+from derive.discrete import LOOP_LAYOUT, euler_layer, hold_layer
 from derive.layers import Backend, Layer, assemble
 from derive.ports import Layout, block, gain_block
 from derive.symbols import STATE_LAYOUT
@@ -41,19 +41,20 @@ CS_LAYOUT = Layout("cs_agdi", (
 # The states forward Euler moves (the adaptive gains have their projected update).
 EULER_LAYOUT = CS_LAYOUT.sub("observer", "attitude", "position")
 
-OBSERVER_GAINS = ("obs_L_v", "obs_L_c", "obs_on")
+OBSERVER_GAINS = ("obs_L_v", "obs_L_c", "obs_on", "obs_water", "obs_L_m")
 ATTITUDE_GAINS = ("att_c1", "att_c2", "att_gamma", "att_nu_floor", "att_eta", "att_lambda",
                   "att_k", "att_leak", "att_C_max", "att_sliding", "att_adapt", "att_cross")
 POSITION_GAINS = ("pos_c3", "pos_gamma", "pos_nu_floor", "pos_eta", "pos_lambda", "pos_k",
                   "pos_leak", "pos_C_max", "pos_sliding", "pos_adapt", "pos_course",
                   "pos_ff", "pos_filter_omega", "pos_filter_zeta")
+ADAPTATION_GAINS = ("att_freeze", "pos_freeze")
 # Switches of this law: 0 or 1 (att_cross: the model's sway and heave through the water).
-FLAGS = ("obs_on", "att_sliding", "att_adapt", "att_cross", "pos_sliding", "pos_adapt",
-         "pos_course", "pos_ff")
-GAIN_LAYOUT = Layout("gains[observer,attitude,position]", tuple(
+FLAGS = ("obs_on", "obs_water", "att_sliding", "att_adapt", "att_cross", "pos_sliding", "pos_adapt",
+         "pos_course", "pos_ff", "att_freeze", "pos_freeze")
+GAIN_LAYOUT = Layout("gains[observer,attitude,position,adaptation]", tuple(
     gain_block(name, names, [f for f in FLAGS if f in names]) for name, names in (
         ("observer", OBSERVER_GAINS), ("attitude", ATTITUDE_GAINS),
-        ("position", POSITION_GAINS))))
+        ("position", POSITION_GAINS), ("adaptation", ADAPTATION_GAINS))))
 
 
 @cache
@@ -61,25 +62,27 @@ def layers(structure: str) -> dict[str, Layer]:
     """The corrected law's layers of a model structure (derived once per process)."""
     built = [
         controller.layers(structure)["plant"], current_observer.observer_layer(),
+        current_observer.model_water_layer(),
         current_observer.flow_layer(), guidance.guidance_layer(), guidance.command_layer(),
         inverse.matrix_inverse_layer("position_inverse"),
         sliding.vector_sliding_layer("position_sliding", order=1),
         attitude.model_layer(structure), attitude.constraint_layer(),
         inverse.matrix_inverse_layer("attitude_inverse"),
         sliding.vector_sliding_layer("attitude_sliding", order=2),
-        hold_layer(), sliding.projection_layer("adaptive_update"),
+        hold_layer(), sliding.freeze_layer(), sliding.projection_layer("adaptive_update"),
         euler_layer("update_corrected", EULER_LAYOUT.names),
     ]
     return {layer.name: layer for layer in built}
 
 
 def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, ref_o: Any,
-           gains: Any, loop: Any, T: Any, p: Any) -> dict[str, Any]:
+           gains: Any, loop: Any, T: Any, p: Any, water: Any) -> dict[str, Any]:
     """One sample of the corrected AGDI.
 
     x, delta: the plant state and gimbal angles; flt: the command filter (FILTER_LAYOUT);
     cs: this law's states (CS_LAYOUT); gains: this law's gains (GAIN_LAYOUT);
-    loop: the loop settings, T their control period. Returns the new command filter, held
+    loop: the loop settings, T their control period; water: the NED velocity of the water
+    at the vehicle as a water-track sensor measures it. Returns the new command filter, held
     command, states, and the diagnostics it writes, keyed as z's blocks and entries.
     """
     L = layers(structure)
@@ -90,15 +93,19 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
     def gain(*names: str) -> Any:
         return bk.take(gains, GAIN_LAYOUT.indices(*names))
 
-    current = state("c_N", "c_E", "c_D")
-    flow = bk.call(L["observer_flow"], current=current)["flow"]
+    estimate = state("c_N", "c_E", "c_D")
+    flow = bk.call(L["observer_flow"], current=estimate)["flow"]
     x_dot = bk.call(L["plant"], x=x, delta=delta, p=p, flow=flow)["x_dot"]
     obs = bk.call(L["current_observer"], x=x,
                   nu_hat=state("nu_hat_u", "nu_hat_v", "nu_hat_w"),
                   a=bk.take(x_dot, STATE_LAYOUT.indices("u", "v", "w")),
-                  gains=gain(*OBSERVER_GAINS))
+                  gains=gain("obs_L_v", "obs_L_c", "obs_on"))
+    current = estimate
+    seen = bk.call(L["model_water"], estimate=estimate, measured=water,
+                   observed_rate=obs["current_dot"], gains=gain("obs_water", "obs_L_m"))
+    water = seen["water"]
     # outer loop
-    gd = bk.call(L["guidance"], x=x, ref=ref_o, current=current, loop=loop,
+    gd = bk.call(L["guidance"], x=x, ref=ref_o, current=current, water=water, loop=loop,
                  gains=gain("pos_c3", "pos_course"))
     inv_o = bk.call(L["position_inverse"], A=gd["A"], nu=state("nu_pos"), e=gd["e"],
                     gains=gain("pos_gamma", "pos_nu_floor"))
@@ -111,7 +118,7 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                   dsgi=inv_o["dsgi"], filter=flt, psi_track=gd["psi_track"], loop=loop,
                   gains=gain("pos_ff", "pos_filter_omega", "pos_filter_zeta"))
     # inner loop
-    model = bk.call(L["attitude_model"], x=x, current=current, p=p, gains=gain("att_cross"))
+    model = bk.call(L["attitude_model"], x=x, current=water, p=p, gains=gain("att_cross"))
     con = bk.call(L["attitude_constraint"], x=x, ref=cmd["ref_i"], A_r=model["A_r"],
                   B_r=model["B_r"], gains=gain("att_c1", "att_c2"))
     inv_i = bk.call(L["attitude_inverse"], A=con["A"], nu=state("nu_att"), e=con["e"],
@@ -126,15 +133,21 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
     hold = bk.call(L["hold"], filter=flt, accel=cmd["accel"], u_i=slide_i["u"], loop=loop)
     rates = assemble(bk, EULER_LAYOUT, {
         ("nu_hat_u", "nu_hat_v", "nu_hat_w"): obs["nu_hat_dot"],
-        ("c_N", "c_E", "c_D"): obs["current_dot"], "nu_att": inv_i["nu_dot"],
+        ("c_N", "c_E", "c_D"): seen["current_dot"], "nu_att": inv_i["nu_dot"],
         ("I_theta", "I_psi"): slide_i["I_dot"], "nu_pos": inv_o["nu_dot"],
         ("I_y", "I_z"): slide_o["I_dot"]})
     moved = bk.call(L["update_corrected"], s=state(*EULER_LAYOUT.block_names), s_dot=rates,
                     loop=loop)["s_next"]
+    freeze = bk.call(L["adaptation_freeze"],
+                     limited_o=bk.vertcat(gd["limited"], cmd["limited"]), u_i=slide_i["u"],
+                     delta_max=bk.take(loop, LOOP_LAYOUT.indices("delta_max")),
+                     gains=gain(*ADAPTATION_GAINS))
     adapt_i = bk.call(L["adaptive_update"], C_hat=state("C_hat_theta", "C_hat_psi"),
-                      C_hat_dot=slide_i["C_hat_dot"], T=T, C_max=gain("att_C_max"))
+                      growth=slide_i["growth"], leakage=slide_i["leakage"],
+                      free=freeze["free_i"], T=T, C_max=gain("att_C_max"))
     adapt_o = bk.call(L["adaptive_update"], C_hat=state("C_hat_y", "C_hat_z"),
-                      C_hat_dot=slide_o["C_hat_dot"], T=T, C_max=gain("pos_C_max"))
+                      growth=slide_o["growth"], leakage=slide_o["leakage"],
+                      free=freeze["free_o"], T=T, C_max=gain("pos_C_max"))
     return {
         "command": hold["delta_cmd"], "filter": hold["filter_next"],
         **{b: bk.take(moved, EULER_LAYOUT.indices(b)) for b in EULER_LAYOUT.block_names},

@@ -55,3 +55,27 @@ def flow_of(current: sp.Matrix) -> sp.Matrix:
 def flow_layer() -> Layer:
     """The estimated current as the plant layer's flow input."""
     return Layer("observer_flow", {"current": CURRENT}, {"flow": flow_of(CURRENT)})
+
+
+def model_water_layer() -> Layer:
+    """The water the corrected law's model sees, observed or measured (`measured` = 1).
+
+    Observed: the current c of observer_layer, a steady, uniform estimate, is both the
+    water at the vehicle (which sets the speed through it, derive/guidance.py and
+    derive/attitude.py) and the steady current (the guidance's offsets). Measured: a
+    water-track sensor (a DVL's water track) gives the water's velocity w at the vehicle,
+    wave orbital motion included; it sets the speed through the water, and the steady
+    current follows its low-pass, c' = L_m (w - c) (L_m well below the wave's frequency),
+    in place of the observer's. Under waves near the surface the orbital velocity (1.6 m/s
+    at the surface in a 2 m, 8 s wave) is as large as the vehicle's speed, and the
+    velocity over ground less a steady estimate is then no measure of the flow the fins
+    and the hull see; the orbital part is kept out of the offsets, where the inversion
+    would chase it."""
+    estimate, measured = CURRENT, column("w_N", "w_E", "w_D")
+    observed_rate = column("co_N", "co_E", "co_D")
+    k, L_m = sp.symbols("measured L_m", real=True)
+    return Layer("model_water", {"estimate": estimate, "measured": measured,
+                                 "observed_rate": observed_rate,
+                                 "gains": sp.Matrix([k, L_m])},
+                 {"water": (1 - k) * estimate + k * measured,
+                  "current_dot": (1 - k) * observed_rate + k * L_m * (measured - estimate)})

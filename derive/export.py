@@ -130,7 +130,7 @@ def step_kernels(bk: CasadiBackend, structure: str, pre: str) -> list[ca.Functio
     """
     sx = {n: ca.SX.sym(n, len(LAYOUTS[n])) for n in ("z", "ref", "gains", "loop", "env", "p")}
     sx |= {"t": ca.SX.sym("t"), "dt": ca.SX.sym("dt")}
-    sample_in = {k: sx[k] for k in ("z", "ref", "gains", "loop", "p")}
+    sample_in = {k: sx[k] for k in ("z", "ref", "gains", "loop", "p", "t", "env")}
     samples: dict[str, ca.Function] = {}
     for law in closed_loop.LAWS:
         kind = closed_loop.LAW_FUNCTIONS[law]
@@ -138,7 +138,8 @@ def step_kernels(bk: CasadiBackend, structure: str, pre: str) -> list[ca.Functio
             samples[kind] = _function(
                 pre + f"sample_{kind}", sample_in,
                 {"z_sampled": closed_loop.sample(bk, structure, law, sx["z"], sx["ref"],
-                                                 sx["gains"], sx["loop"], sx["p"])})
+                                                 sx["gains"], sx["loop"], sx["p"], sx["t"],
+                                                 sx["env"])})
     hold = ca.Function(pre + "hold", list(sample_in.values()), [sx["z"]], list(sample_in),
                        ["z_sampled"])
     switch = ca.Function.conditional(
@@ -152,7 +153,8 @@ def step_kernels(bk: CasadiBackend, structure: str, pre: str) -> list[ca.Functio
     mx = {k: ca.MX.sym(k, v.shape[0]) for k, v in sx.items()}
     flag, p_ctrl = ca.MX.sym("sample"), ca.MX.sym("p_ctrl", len(LAYOUTS["p"]))
     law = mx["loop"][closed_loop.LOOP_LAYOUT.index("law")]
-    z_held = switch(flag * (law + 1), mx["z"], mx["ref"], mx["gains"], mx["loop"], p_ctrl)
+    z_held = switch(flag * (law + 1), mx["z"], mx["ref"], mx["gains"], mx["loop"], p_ctrl,
+                    mx["t"], mx["env"])
     z_next = advance(z_held, mx["t"], mx["dt"], mx["loop"], mx["env"], mx["p"])
     inputs = {"z": mx["z"], "t": mx["t"], "sample": flag, "dt": mx["dt"], "ref": mx["ref"],
               "gains": mx["gains"], "loop": mx["loop"], "env": mx["env"], "p_plant": mx["p"],

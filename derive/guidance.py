@@ -2,10 +2,13 @@
 
 Departures from the printed outer loop (34)-(54), each derived here:
 - the linearised kinematics (36) are taken with the velocity through the water:
-  x_o' = [T_1 nu_r + v_c]_(y, z) with nu_r = nu - T_1^T v_c and v_c = [c_N, c_E, 0] the
-  observer's current (derive/current_observer.py); N is the measured rate (the same
-  either way) but M = d[T_1 nu_r]_(y,z) / d[theta, psi] holds nu_r, not the velocity over
-  ground, fixed: turning the vehicle turns its velocity through the water, not the current;
+  x_o' = [T_1 nu_r + v_c]_(y, z) with nu_r = nu - T_1^T v_w and v_c = [c_N, c_E, 0] the
+  observer's current (derive/current_observer.py); v_w, the water at the vehicle, is v_c
+  or, with a water-track sensor, its measurement (wave orbital motion included), which
+  sets the speed through the water while the steady offsets keep the estimate v_c; N is
+  the measured rate (the same either way) but M = d[T_1 nu_r]_(y,z) / d[theta, psi]
+  holds nu_r, not the velocity over ground, fixed: turning the vehicle turns its velocity
+  through the water, not the current;
 - the scalar xi_o = e_o^T D e_o >= 0 of (37) is replaced by one constraint per axis on the
   signed errors, e_o' + c_3 e_o = 0 (the derived first order, docs/derivation.md), so
   A_o = M (2x2, det M ~ u^2 cos(theta)^2 cos(psi)) and B_o = x_od' - N - c_3 e_o; the signed
@@ -33,12 +36,15 @@ from derive.outer_loop import REF_O, X_OD, X_OD_DDOT, X_OD_DOT
 from derive.symbols import STATE, psi, theta, u, v, w, y, z
 
 CURRENT = column("c_N", "c_E", "c_D")
+# The water's velocity at the vehicle for the speed through it: the estimated current, or
+# the measured water velocity (derive/current_observer.model_water_layer).
+WATER = column("wc_N", "wc_E", "wc_D")
 NU_R = column("u_r", "v_r", "w_r")
 
 
 def relative_velocity() -> sp.Matrix:
-    """nu_r = [u, v, w] - T_1^T [c_N, c_E, 0]: the body velocity through the water."""
-    return sp.Matrix([u, v, w]) - T1().T * CURRENT
+    """nu_r = [u, v, w] - T_1^T v_w: the body velocity through the water v_w at the vehicle."""
+    return sp.Matrix([u, v, w]) - T1().T * WATER
 
 
 def water_kinematics(course: bool) -> tuple[sp.Matrix, sp.Matrix]:
@@ -67,10 +73,11 @@ def guidance_layer() -> Layer:
     The constraint e_o' + c_3 e_o = 0 asks for the velocity d = x_od' - c_3 e_o; d is
     limited to what the vehicle can fly at its speed through the water U = |nu_r|: the
     climb rate to U sin(theta_max), the east rate through the water to U sin(psi_max)
-    about the track. Then B_o = d_limited - N. Limited per axis, the demand stays
-    consistent across the coupling of M: a depth error that asks for more than the pitch
-    limit gives no heading increment through M[0, 0] = dy'/dtheta. d' = x_od'' - c_3 e_o'
-    (zero on a limited axis) is what the command filter's feed-forward needs.
+    about the track. Then B_o = d_limited - N; `limited` is 1 on a clipped axis. Limited
+    per axis, the demand stays consistent across the coupling of M: a depth error that asks
+    for more than the pitch limit gives no heading increment through M[0, 0] = dy'/dtheta.
+    d' = x_od'' - c_3 e_o' (zero on a limited axis) is what the command filter's
+    feed-forward needs.
     """
     c_3, course = sp.symbols("c_3 course", real=True)
     L = loop_symbols()
@@ -88,12 +95,14 @@ def guidance_layer() -> Layer:
     demand_rate = sp.Matrix([
         sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k], sp.Abs(demand[k] - offset[k]) <= bound[k]),
                      (0, True)) for k in range(2)])
+    clipped = sp.Matrix([sp.Piecewise((1, sp.Abs(demand[k] - offset[k]) > bound[k]), (0, True))
+                         for k in range(2)])
     return Layer(
         "guidance",
-        {"x": sp.Matrix(STATE), "ref": REF_O, "current": CURRENT, "loop": LOOP,
+        {"x": sp.Matrix(STATE), "ref": REF_O, "current": CURRENT, "water": WATER, "loop": LOOP,
          "gains": sp.Matrix([c_3, course])},
         {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "demand_rate": demand_rate,
-         "psi_track": sp.Matrix([psi_t])},
+         "psi_track": sp.Matrix([psi_t]), "limited": clipped},
     )
 
 
@@ -109,13 +118,18 @@ def command_layer() -> Layer:
     gains = column("ff", "omega", "zeta")
     ff, w_f, zeta = gains
     L = loop_symbols()
-    d_theta, d_psi = clip(u_o[0], L["dtheta_max"]), clip(u_o[1], L["dpsi_max"])
+    step_bound = (L["dtheta_max"], L["dpsi_max"])
+    d_theta, d_psi = (clip(u_o[k], step_bound[k]) for k in range(2))
     free = sp.Matrix([theta + d_theta, psi + d_psi - psi_t])
     bound = (L["theta_max"], L["psi_max"])
     cmd = sp.Matrix([clip(free[k], bound[k]) for k in range(2)]) + sp.Matrix([0, psi_t])
     # the rate of the unlimited command along (36), zero on an axis whose command is limited
     rate_free = dsgi * demand_rate
     rate_ff = sp.Matrix([sp.Piecewise((rate_free[k], sp.Abs(free[k]) <= bound[k]), (0, True))
+                         for k in range(2)])
+    # 1 where the increment or the angle of an axis is clipped (derive/sliding.freeze_layer)
+    clipped = sp.Matrix([sp.Max(sp.Piecewise((1, sp.Abs(u_o[k]) > step_bound[k]), (0, True)),
+                                sp.Piecewise((1, sp.Abs(free[k]) > bound[k]), (0, True)))
                          for k in range(2)])
     angles, rates = filter_parts(flt)
     accel = w_f**2 * (cmd - angles) + 2 * zeta * w_f * (ff * rate_ff - rates)
@@ -125,5 +139,5 @@ def command_layer() -> Layer:
          "filter": flt,
          "psi_track": sp.Matrix([psi_t]), "loop": LOOP, "gains": gains},
         {"ref_i": sp.Matrix.vstack(angles, rates, accel), "accel": accel, "cmd": cmd,
-         "u_o_limited": sp.Matrix([d_theta, d_psi]), "rate_ff": rate_ff},
+         "u_o_limited": sp.Matrix([d_theta, d_psi]), "rate_ff": rate_ff, "limited": clipped},
     )

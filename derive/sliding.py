@@ -78,9 +78,12 @@ def vector_sliding_layer(name: str, order: int) -> Layer:
     (a dead zone inside it) the surface must approach it, d|s_k|/dt <= -eta; the gain
     grows at k times the violation, measured between samples from the last sample's
     surface s_prev (T apart), and leaks:
-      C_hat_k' = sliding_on adapt (k min(max((|s_k| - |s_prev_k|) / T + eta, 0), C_max)
+      C_hat_k' = sliding_on adapt (free k min(max((|s_k| - |s_prev_k|) / T + eta, 0), C_max)
                                    - leak C_hat_k)
-    outside the layer, - sliding_on adapt leak C_hat_k inside. Against a disturbance d,
+    outside the layer, - sliding_on adapt leak C_hat_k inside; the layer gives the growth
+    and the leakage, projection_layer applies them with `free` (freeze_layer): 0 while a
+    command of the loop is at its limit, when the reaching condition fails for want of
+    authority, not of gain. Against a disturbance d,
     |s| grows at d - C_k outside the layer, so C_k rises towards d + eta at the rate k and s
     returns into the layer; a surface that shrinks faster than eta (a transient the nominal
     law is removing) adapts nothing, and a jump of the reference adds at most k T C_max in
@@ -111,24 +114,53 @@ def vector_sliding_layer(name: str, order: int) -> Layer:
         (g["k"] * sp.Min(sp.Max((sp.Abs(s[k]) - sp.Abs(s_prev[k])) / T + g["eta"], 0),
                          g["C_max"]),
          sp.Abs(s[k]) > phi[k]), (0, True)) for k in range(2)]
-    C_hat_dot = sp.Matrix([on * g["adapt"] * (growth[k] - g["leak"] * C_hat[k])
-                           for k in range(2)])
+    adapting = on * g["adapt"]
     I_dot = sp.Matrix([sp.Piecewise((e[k], sp.Abs(s[k]) <= phi[k]), (0, True))
                        for k in range(2)])
     return Layer(
         name, {"e": e, "e_dot": e_dot, "I": integral, "dsgi": vec(dsgi), "B": B,
                "C_hat": C_hat, "s_prev": s_prev, "T": sp.Matrix([T]), "gains": gains},
-        {"u": u, "s": s, "C_hat_dot": C_hat_dot, "I_dot": I_dot},
+        {"u": u, "s": s, "growth": adapting * sp.Matrix(growth),
+         "leakage": adapting * g["leak"] * C_hat, "I_dot": I_dot},
     )
 
 
 def projection_layer(name: str) -> Layer:
-    """The discrete adaptive law: C_hat + T C_hat', projected onto [0, C_max] per axis.
+    """The discrete adaptive law: C_hat + T (free growth - leakage), projected onto
+    [0, C_max] per axis.
 
     Forward Euler of the leaky law is stable for T leak < 2; the projection keeps the gain
-    bounded whatever the growth term does."""
-    C_hat, C_hat_dot = column("C_hat0", "C_hat1"), column("Cd0", "Cd1")
-    T, C_max = sp.symbols("T C_max", real=True)
-    nxt = (C_hat + T * C_hat_dot).applyfunc(lambda c: sp.Min(sp.Max(c, 0), C_max))
-    return Layer(name, {"C_hat": C_hat, "C_hat_dot": C_hat_dot, "T": sp.Matrix([T]),
+    bounded whatever the growth term does. `free` = 0 holds the growth (conditional
+    adaptation, freeze_layer); the leakage runs on."""
+    C_hat, growth, leakage = column("C_hat0", "C_hat1"), column("g0", "g1"), column("l0", "l1")
+    T, C_max, free = sp.symbols("T C_max free", real=True)
+    nxt = (C_hat + T * (free * growth - leakage)).applyfunc(
+        lambda c: sp.Min(sp.Max(c, 0), C_max))
+    return Layer(name, {"C_hat": C_hat, "growth": growth, "leakage": leakage,
+                        "free": sp.Matrix([free]), "T": sp.Matrix([T]),
                         "C_max": sp.Matrix([C_max])}, {"C_hat_next": nxt})
+
+
+def freeze_layer() -> Layer:
+    """Conditional adaptation: whether each loop's adaptive gains may grow this sample.
+
+    An adaptive gain is sized against an uncertainty the nominal law does not remove; while
+    a command is at its limit the reaching condition fails for want of authority instead,
+    and a gain grown then (through every large step's transient, where the demand is
+    clipped to the speed's bound) is too large once the loop is back in its linear range:
+    the overshoot and the saturation it causes are the gain's, not the disturbance's. So
+    the inner gains grow only while neither gimbal command is saturated, the outer gains
+    only while, besides, neither axis's demand (guidance_layer) nor attitude command
+    (command_layer: increment or angle) is clipped. `freeze_i`, `freeze_o` = 0 let them
+    grow regardless (the law before this change).
+    limited_o: the outer axes' clip indicators (demand y, z; command theta, psi), 0 or 1;
+    u_i: the unsaturated gimbal command."""
+    limited_o, u_i = column("lim_dy", "lim_dz", "lim_th", "lim_ps"), column("u_theta", "u_psi")
+    delta_max, freeze_i, freeze_o = sp.symbols("delta_max freeze_i freeze_o", real=True)
+    saturated = sp.Max(*[sp.Piecewise((1, sp.Abs(c) > delta_max), (0, True)) for c in u_i])
+    outer = sp.Max(saturated, *limited_o)
+    return Layer("adaptation_freeze",
+                 {"limited_o": limited_o, "u_i": u_i, "delta_max": sp.Matrix([delta_max]),
+                  "gains": sp.Matrix([freeze_i, freeze_o])},
+                 {"free_i": sp.Matrix([1 - freeze_i * saturated]),
+                  "free_o": sp.Matrix([1 - freeze_o * outer])})

@@ -45,7 +45,7 @@ def test_step_kernel_matches_sympy_numerics():
             z[z_layout.indices("actuator", "command")] = rng.uniform(-0.1, 0.1, 4)
             t = 3.0
             want = closed_loop.sample(bk, kernels.structure, law, z, ref, inp.gains, loop,
-                                      inp.p_ctrl) if sample else z
+                                      inp.p_ctrl, t, inp.env) if sample else z
             want = closed_loop.advance(bk, kernels.structure, want, t, inp.dt, loop, inp.env,
                                        inp.p_plant)
             got = np.asarray(f(z, t, sample, inp.dt, ref, inp.gains, loop, inp.env,

@@ -269,7 +269,8 @@ def test_gain_layout_marks_the_flags():
     flags = {e.name for e in gains.entries if e.unit == "flag"}
     assert flags == set(closed_loop.FLAGS)
     assert set(controller.FLAGS) < flags and {"att_adapt", "pos_sliding", "pid_ff"} < flags
-    assert gains.block_names == ("printed", "observer", "attitude", "position", "pid")
+    assert gains.block_names == ("printed", "observer", "attitude", "position", "adaptation",
+                                 "pid")
     assert gains.block_names_of("printed") == controller.GAIN_NAMES
 
 

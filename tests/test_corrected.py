@@ -109,22 +109,24 @@ def test_attitude_constraint_is_per_axis(p_mbari):
 
 def test_guidance_along_the_course():
     """course = 1: N = [U c_theta s_psi + c_E, -U s_theta + c_D] and
-    M = [[-U s_theta s_psi, U c_theta c_psi], [-U c_theta, 0]], U = u - (T_1^T c)_u; the
-    demand limited to U sin(limit) through the water; psi_t = asin((y_d' - c_E) / U)."""
+    M = [[-U s_theta s_psi, U c_theta c_psi], [-U c_theta, 0]], U = u - (T_1^T v_w)_u with
+    v_w the water at the vehicle and c the steady current; the demand limited to
+    |nu_r| sin(limit) about c, `limited` 1 on a clipped axis;
+    psi_t = asin((y_d' - c_E) / |nu_r|)."""
     layer = guidance.guidance_layer()
     loop = loop_settings(np.radians(30), np.radians(45))
     theta_max, psi_max = (loop[LOOP_LAYOUT.index(n)] for n in ("theta_max", "psi_max"))
     for big in (False, True):
-        x, c = random_state(), RNG.uniform(-0.3, 0.3, 3)
+        x, c, water = random_state(), RNG.uniform(-0.3, 0.3, 3), RNG.uniform(-0.6, 0.6, 3)
         ref = np.concatenate([x[1:3] + (RNG.uniform(-50, 50, 2) if big else
                                         RNG.uniform(-0.5, 0.5, 2)), RNG.uniform(-0.2, 0.2, 4)])
         c3 = 0.2
-        out = BK.call(layer, x=x, ref=ref, current=c, loop=loop, gains=[c3, 1.0])
+        out = BK.call(layer, x=x, ref=ref, current=c, water=water, loop=loop, gains=[c3, 1.0])
         th, ps = x[4], x[5]
         T1 = np.array(sp.lambdify([sp.Symbol("phi", real=True), sp.Symbol("theta", real=True),
                                    sp.Symbol("psi", real=True)],
                                   guidance.T1())(x[3], th, ps), float)
-        nu_r = x[6:9] - T1.T @ c
+        nu_r = x[6:9] - T1.T @ water
         U = nu_r[0]
         N = np.array([U * np.cos(th) * np.sin(ps) + c[1], -U * np.sin(th) + c[2]])
         M = np.array([[-U * np.sin(th) * np.sin(ps), U * np.cos(th) * np.cos(ps)],
@@ -136,6 +138,7 @@ def test_guidance_along_the_course():
         np.testing.assert_allclose(out["A"], M.ravel(), rtol=1e-12, atol=1e-14)
         np.testing.assert_allclose(out["B"], limited - N, rtol=1e-12, atol=1e-14)
         assert np.any(np.abs(demand - c[1:3]) > lim) == big
+        np.testing.assert_array_equal(out["limited"], np.abs(demand - c[1:3]) > lim)
         psi_t = np.arcsin(np.clip((ref[2] - c[1]) / speed, -np.sin(psi_max), np.sin(psi_max)))
         np.testing.assert_allclose(out["psi_track"], [psi_t], rtol=1e-12)
 
@@ -177,6 +180,9 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     np.testing.assert_allclose(out["ref_i"], np.concatenate([angles, rates, accel]),
                                rtol=1e-12, atol=1e-15)
     assert np.all(np.abs(free) <= bound) == (case == "free")
+    clipped = (np.abs(u_o) > [dth_max, dps_max]) | (np.abs(free) > bound)
+    np.testing.assert_array_equal(out["limited"], clipped)
+    assert clipped.tolist() == ([False, False] if case == "free" else [True, True])
 
 
 def test_guidance_measured_rate_holds_the_velocity_through_water():
@@ -188,7 +194,8 @@ def test_guidance_measured_rate_holds_the_velocity_through_water():
     T1_f = sp.lambdify(angles, guidance.T1())
     x, c = random_state(), RNG.uniform(-0.3, 0.3, 3)
     ref = np.concatenate([x[1:3], np.zeros(4)])
-    out = BK.call(layer, x=x, ref=ref, current=c, loop=loop, gains=[0.2, 0.0])
+    out = BK.call(layer, x=x, ref=ref, current=np.zeros(3), water=c, loop=loop,
+                  gains=[0.2, 0.0])
     nu_r = x[6:9] - np.array(T1_f(*x[3:6]), float).T @ c
     h = 1e-6
     M = np.zeros((2, 2))
@@ -243,7 +250,56 @@ def test_vector_sliding_term(order):
     np.testing.assert_allclose(out["I_dot"], np.where(inside, e, 0.0), rtol=1e-12)
     violation = np.maximum((np.abs(s) - np.abs(s_prev)) / T + eta, 0)
     growth = np.where(inside, 0.0, k * np.minimum(violation, C_max))
-    np.testing.assert_allclose(out["C_hat_dot"], growth - leak * C_hat, rtol=1e-12)
+    assert growth[1] > 0
+    np.testing.assert_allclose(out["growth"], growth, rtol=1e-12)
+    np.testing.assert_allclose(out["leakage"], leak * C_hat, rtol=1e-12)
+    held = BK.call(layer, e=e, e_dot=e_dot, I=integral, dsgi=dsgi.ravel(), B=B, C_hat=C_hat,
+                   s_prev=s_prev, T=[T], gains=[*gains[:-1], 0.0])
+    assert np.all(held["growth"] == 0) and np.all(held["leakage"] == 0)
+
+
+def test_projection_applies_growth_only_when_free():
+    """C_hat+ = clip(C_hat + T (free growth - leakage), 0, C_max): free = 0 holds the
+    growth and keeps the leakage."""
+    project = sliding.projection_layer("test_projection_free")
+    C_hat, growth, leakage, T = np.array([0.1, 0.25]), np.array([0.3, 1.0]), np.array(
+        [0.01, 0.02]), 0.1
+    for free in (0.0, 1.0):
+        out = BK.call(project, C_hat=C_hat, growth=growth, leakage=leakage, free=[free], T=[T],
+                      C_max=[0.3])["C_hat_next"]
+        np.testing.assert_allclose(out, np.clip(C_hat + T * (free * growth - leakage), 0, 0.3),
+                                   rtol=1e-14)
+    assert out[1] == 0.3  # projected
+
+
+@pytest.mark.parametrize(("limited", "u_i", "free_i", "free_o"), [
+    ([0, 0, 0, 0], [0.1, -0.2], 1, 1),
+    ([1, 0, 0, 0], [0.1, -0.2], 1, 0),
+    ([0, 0, 0, 1], [0.1, -0.2], 1, 0),
+    ([0, 0, 0, 0], [0.1, -0.27], 0, 0),
+    ([0, 0, 0, 0], [0.3, 0.0], 0, 0),
+])
+def test_adaptation_freezes_while_a_command_is_limited(limited, u_i, free_i, free_o):
+    """Inner gains grow only while no gimbal command exceeds delta_max; outer gains only
+    while, besides, no demand or attitude command is clipped; freeze = 0 lets both grow."""
+    layer = sliding.freeze_layer()
+    out = BK.call(layer, limited_o=limited, u_i=u_i, delta_max=[0.26], gains=[1.0, 1.0])
+    assert (out["free_i"][0], out["free_o"][0]) == (free_i, free_o)
+    off = BK.call(layer, limited_o=limited, u_i=u_i, delta_max=[0.26], gains=[0.0, 0.0])
+    assert (off["free_i"][0], off["free_o"][0]) == (1, 1)
+
+
+def test_model_water_observed_or_measured():
+    """measured = 0: the water is the observer's current, which moves at the observer's
+    rate; measured = 1: the water is the measurement and the current its low-pass at L_m."""
+    layer = current_observer.model_water_layer()
+    c, w_m, rate = RNG.uniform(-0.3, 0.3, 3), RNG.uniform(-1, 1, 3), RNG.uniform(-1, 1, 3)
+    obs = BK.call(layer, estimate=c, measured=w_m, observed_rate=rate, gains=[0.0, 0.1])
+    np.testing.assert_allclose(obs["water"], c, rtol=1e-15)
+    np.testing.assert_allclose(obs["current_dot"], rate, rtol=1e-15)
+    meas = BK.call(layer, estimate=c, measured=w_m, observed_rate=rate, gains=[1.0, 0.1])
+    np.testing.assert_allclose(meas["water"], w_m, rtol=1e-15)
+    np.testing.assert_allclose(meas["current_dot"], 0.1 * (w_m - c), rtol=1e-14)
 
 
 def test_discrete_adaptive_law_finds_the_disturbance_and_stays_bounded():
@@ -262,8 +318,8 @@ def test_discrete_adaptive_law_finds_the_disturbance_and_stays_bounded():
         out = BK.call(layer, e=s, e_dot=np.zeros(2), I=np.zeros(2), dsgi=np.eye(2).ravel(),
                       B=np.zeros(2), C_hat=C_hat, s_prev=s_prev, T=[T], gains=gains)
         v = -out["u"]  # u = A* (B - v) with A* = I, B = 0
-        C_hat = BK.call(project, C_hat=C_hat, C_hat_dot=out["C_hat_dot"], T=[T],
-                        C_max=[C_max])["C_hat_next"]
+        C_hat = BK.call(project, C_hat=C_hat, growth=out["growth"], leakage=out["leakage"],
+                        free=[1.0], T=[T], C_max=[C_max])["C_hat_next"]
         s_prev, s = out["s"], s + T * (d - v)
         history.append((C_hat.copy(), s.copy()))
     C_end = history[1999][0]

@@ -67,12 +67,38 @@ def test_printed_adaptation_winds_up_corrected_one_is_bounded(helix_runs):
         assert np.all(r.z[:, i[name]] >= 0) and np.all(r.z[:, i[name]] <= gains[bound])
 
 
-def test_observer_estimates_the_current():
+@pytest.mark.parametrize("measured", [0, 1])
+def test_observer_estimates_the_current(measured):
     """A 0.3 m/s cross and 0.2 m/s along-track current on the nominal staircase: the
-    observer's estimate is within 5% of both at the end (900 s)."""
-    r, i, _ = run(STAIRCASE, ["environment.current_E=0.3", "environment.current_N=0.2"])
+    estimate is within 5% of both at the end (900 s), from the observer (obs_water = 0) or
+    as the low-pass of the water track (1)."""
+    r, i, _ = run(STAIRCASE, ["environment.current_E=0.3", "environment.current_N=0.2",
+                              f"controller.obs_water={measured}"])
     assert r.stopped is None
     assert abs(r.z[-1, i["c_E"]] - 0.3) < 0.015 and abs(r.z[-1, i["c_N"]] - 0.2) < 0.01
+
+
+def test_water_track_estimate_follows_the_measurement_at_its_rate():
+    """obs_water = 1: the current estimate is c' = L_m (w - c) of the measured water; in a
+    steady 0.3 m/s cross current with no wave it is 0.3 (1 - exp(-L_m t)) at the samples,
+    to the Euler step's order (L_m T = 0.01)."""
+    r, i, _ = run(STAIRCASE, ["environment.current_E=0.3", "time.duration=30",
+                              "controller.obs_L_m=0.1"])
+    t = np.arange(r.z.shape[0]) * 0.1
+    want = 0.3 * (1 - np.exp(-0.1 * t))
+    assert np.max(np.abs(r.z[:, i["c_E"]] - want)) < 0.002
+    assert np.max(np.abs(r.z[:, i["c_N"]])) < 1e-9
+
+
+@pytest.mark.parametrize("freeze", [0, 1])
+def test_adaptation_is_frozen_through_a_clipped_step(freeze):
+    """The staircase's first 20 s: the depth and east demands are clipped to the speed's
+    bound; with the conditional adaptation the outer gains stay at 0 there, without it they
+    rise towards C_max (0.24 and 0.29 m/s measured before the change)."""
+    r, i, _ = run(STAIRCASE, ["time.duration=20", f"controller.pos_freeze={freeze}",
+                              f"controller.att_freeze={freeze}"])
+    grown = max(np.max(r.z[:, i["C_hat_y"]]), np.max(r.z[:, i["C_hat_z"]]))
+    assert (grown == 0.0) if freeze else (grown > 0.1)
 
 
 def test_unknown_law_is_a_one_line_error(capsys):

@@ -42,8 +42,8 @@ from agdi import driver, runner, scenario, trajectory  # noqa: E402
 # The gains each law tunes: those that set its loops' bandwidths, damping and robust terms.
 TUNED: dict[str, tuple[str, ...]] = {
     "agdi": ("att_c1", "att_c2", "att_lambda", "att_eta", "pos_c3", "pos_lambda", "pos_eta",
-             "pos_k", "pos_filter_omega", "obs_L_c"),
-    "gdi": ("att_c1", "att_c2", "pos_c3", "pos_filter_omega", "obs_L_c", "obs_L_v"),
+             "pos_k", "pos_filter_omega", "obs_L_m"),
+    "gdi": ("att_c1", "att_c2", "pos_c3", "pos_filter_omega", "obs_L_m"),
     "pid": ("pid_kp_z", "pid_ki_z", "pid_kp_theta", "pid_ki_theta", "pid_kd_theta",
             "pid_los_delta", "pid_los_sigma", "pid_los_band", "pid_kp_psi", "pid_ki_psi",
             "pid_kd_psi"),

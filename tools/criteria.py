@@ -1,0 +1,82 @@
+"""Check a comparison against the "done when" of the controller issue, row by row.
+
+    .venv/bin/python tools/criteria.py results/comparison/compare.json [--law agdi]
+        [--baseline pid] [--baseline-json OTHER/compare.json] [--tolerance 0.05]
+        [--saturation 0.05]
+
+For every case of `agdi compare`'s compare.json: the law's RMS error at most
+(1 + tolerance) times the baseline's, each step's settling time (y and z) at most
+(1 + tolerance) times the baseline's (a step that never settles counts as infinite, so
+"never" against "never" passes and "never" against a time fails), no stopped run, and on
+an MBARI case (a scenario file not named remus-*) at most `saturation` of the steps
+saturated. Prints one line per case, the failing checks named, then the count; exit 1 when
+any case fails. The criteria are the issue's, not a statistic: a tie within the tolerance
+passes. `--baseline-json` takes the baseline's rows from another compare.json of the same
+cases (a variant of the law run with `--laws agdi --set ...` against the full comparison).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def _settling(values: list[Any] | None) -> list[float]:
+    """Settling times per step (none for a helix), a step that never settles as inf."""
+    return [math.inf if v is None else float(v) for v in values or []]
+
+
+def failures(law: dict[str, Any], base: dict[str, Any], mbari: bool, tolerance: float,
+             saturation: float) -> list[str]:
+    """The checks a case fails (empty when it passes)."""
+    out = []
+    if law["rms_m"] > (1 + tolerance) * base["rms_m"]:
+        out.append(f"RMS {law['rms_m']:.3f} > {1 + tolerance:g} x {base['rms_m']:.3f} m")
+    for axis in ("y", "z"):
+        mine, theirs = (_settling(m[f"settling_{axis}_s"]) for m in (law, base))
+        for k, (a, b) in enumerate(zip(mine, theirs, strict=True)):
+            if a > (1 + tolerance) * b:
+                out.append(f"settling {axis} step {k + 1} {a:.0f} > {b:.0f} s")
+    if law["stopped"]:
+        out.append(f"{law['stopped']} stopped")
+    if mbari and law["saturated"] > saturation:
+        out.append(f"saturated {100 * law['saturated']:.1f}% > {100 * saturation:g}%")
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("compare_json", type=Path)
+    parser.add_argument("--law", default="agdi")
+    parser.add_argument("--baseline", default="pid")
+    parser.add_argument("--baseline-json", type=Path)
+    parser.add_argument("--tolerance", type=float, default=0.05)
+    parser.add_argument("--saturation", type=float, default=0.05)
+    args = parser.parse_args(argv)
+    rows = json.loads(args.compare_json.read_text())["rows"]
+    if args.baseline_json:
+        rows += [r for r in json.loads(args.baseline_json.read_text())["rows"]
+                 if r["law"] == args.baseline]
+    by_case: dict[str, dict[str, Any]] = {}
+    for row in rows:
+        by_case.setdefault(row["case"], {"scenario": row["scenario"]})[row["law"]] = row
+    failed = 0
+    for case, laws in by_case.items():
+        if args.law not in laws or args.baseline not in laws:
+            print(f"{case}: needs both {args.law} and {args.baseline}", file=sys.stderr)
+            return 2
+        mbari = not Path(laws["scenario"]).name.startswith("remus")
+        bad = failures(laws[args.law]["metrics"], laws[args.baseline]["metrics"], mbari,
+                       args.tolerance, args.saturation)
+        failed += bool(bad)
+        print(f"{'FAIL' if bad else 'pass'}  {case}" + (f": {'; '.join(bad)}" if bad else ""))
+    print(f"{len(by_case) - failed} of {len(by_case)} cases pass")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
