@@ -136,14 +136,14 @@ def lambdify_us(structure: str, law: str, inputs: driver.Inputs, steps: int, rep
         for k in range(steps):
             if k % inputs.steps_per_sample == 0:
                 z = closed_loop.sample(bk, structure, law, z, inputs.reference[k], inputs.gains,
-                                       inputs.loop, inputs.p_ctrl)
+                                       inputs.loop, inputs.p_ctrl, k * inputs.dt, inputs.env)
             z = closed_loop.advance(bk, structure, z, k * inputs.dt, inputs.dt, inputs.loop,
                                     inputs.env, inputs.p_plant)
 
     closed_loop.advance(bk, structure, inputs.z0, 0.0, inputs.dt, inputs.loop, inputs.env,
                         inputs.p_plant)  # lambdify every layer before timing
     closed_loop.sample(bk, structure, law, inputs.z0, inputs.reference[0], inputs.gains,
-                       inputs.loop, inputs.p_ctrl)
+                       inputs.loop, inputs.p_ctrl, 0.0, inputs.env)
     return _median_us(loop, steps, repeats)
 
 
