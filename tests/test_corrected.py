@@ -139,6 +139,10 @@ def test_guidance_along_the_course():
         np.testing.assert_allclose(out["B"], limited - N, rtol=1e-12, atol=1e-14)
         assert np.any(np.abs(demand - c[1:3]) > lim) == big
         np.testing.assert_array_equal(out["limited"], np.abs(demand - c[1:3]) > lim)
+        e_dot = N - ref[2:4]
+        np.testing.assert_allclose(out["e_dot"], e_dot, rtol=1e-12, atol=1e-14)
+        rate = np.where(np.abs(demand - c[1:3]) <= lim, ref[4:6] - c3 * e_dot, 0.0)
+        np.testing.assert_allclose(out["demand_rate"], rate, rtol=1e-12, atol=1e-14)
         psi_t = np.arcsin(np.clip((ref[2] - c[1]) / speed, -np.sin(psi_max), np.sin(psi_max)))
         np.testing.assert_allclose(out["psi_track"], [psi_t], rtol=1e-12)
 
