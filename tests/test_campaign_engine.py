@@ -57,6 +57,25 @@ def reference(spec_file, tmp_path_factory) -> list[dict]:
     return metrics_of(out / "runs.parquet")
 
 
+def test_default_block_size_is_the_engines(spec_file, reference, tmp_path, capsys,
+                                           monkeypatch):
+    """Without --block each point's block size is engine.block_runs of that point, the runs
+    to do and the cluster's threads (here 2: the seeds cap it), and the table is the same."""
+    calls = []
+
+    def spy(campaign, point, runs, workers):
+        calls.append((point.grid, runs, workers))
+        return real(campaign, point, runs, workers)
+
+    real = engine.block_runs
+    monkeypatch.setattr(engine, "block_runs", spy)
+    assert main(["campaign", str(spec_file), "--workers", "1", "--out", str(tmp_path)]) == 0
+    assert "1 workers, 2 runs per block; " in capsys.readouterr().err
+    campaign = spec.read(spec_file)
+    assert calls == [(p.grid, 16, 1) for p in campaign.points]
+    assert metrics_of(tmp_path / "runs.parquet") == reference
+
+
 def test_reference_table_shape(reference):
     """16 rows in plan order with the issue's columns; seeds differ, stop causes null."""
     assert len(reference) == 16

@@ -72,7 +72,7 @@ def test_a_key_only_some_scenarios_have(tmp_path):
     (('"time.duration" = [30.0]', '"time.duration" = ["long"]'),
      "time.duration is 'long'; allowed: a number"),
     (('"time.duration" = [30.0]', '"environment.current_X" = [0.1]'),
-     "grid key 'environment.current_X': no scenario has it"),
+     "grid key 'environment.current_X': no scenario has it (helix.toml: "),
     (('"time.duration" = [30.0]', '"seed" = [1, 2]'), "grid key 'seed' is not allowed"),
     (("[0.0, 0.2]", "[0.0, 0.6]"),
      "table1_variation = 0.6: perturbation.table1_variation is 0.6; allowed: in [0, 0.5)"),
