@@ -234,9 +234,11 @@ def _check_loop(data: dict[str, Any], con: ct.Contract) -> None:
                          ("controller.pos_filter_omega", ctrl["pos_filter_omega"])):
         _require(omega > 0 and omega * period <= 1.0, where, omega,
                  f"> 0 and <= {rate:g} rad/s (1 / the control period)")
-    # the current observer's forward Euler step is stable for T L_v < 2 (derive/current_observer.py)
-    _require(0 < ctrl["obs_L_v"] * period < 2.0, "controller.obs_L_v", ctrl["obs_L_v"],
-             f"> 0 and < {2.0 / period:g} 1/s (2 / the control period)")
+    # the current observer's and the water track's low-pass forward Euler steps are stable
+    # for T L < 2 (derive/current_observer.py)
+    for gain in ("obs_L_v", "obs_L_m"):
+        _require(0 < ctrl[gain] * period < 2.0, f"controller.{gain}", ctrl[gain],
+                 f"> 0 and < {2.0 / period:g} 1/s (2 / the control period)")
     # the pitch command stays inside the run's stop rule, the heading command short of the
     # singularity of (36) at +-90 deg
     _require(lp["theta_max_deg"] < math.degrees(driver.PITCH_LIMIT_RAD), "loop.theta_max_deg",
