@@ -30,6 +30,16 @@ def _settling(values: list[Any] | None) -> list[float]:
     return [math.inf if v is None else float(v) for v in values or []]
 
 
+def _rows(path: Path) -> list[dict[str, Any]]:
+    """The rows of an `agdi compare` compare.json; ValueError naming the file otherwise."""
+    try:
+        rows = json.loads(path.read_text())["rows"]
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError) as exc:
+        raise ValueError(f"{path}: not a readable compare.json of agdi compare "
+                         f"({type(exc).__name__})") from None
+    return rows
+
+
 def failures(law: dict[str, Any], base: dict[str, Any], mbari: bool, tolerance: float,
              saturation: float) -> list[str]:
     """The checks a case fails (empty when it passes)."""
@@ -57,10 +67,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--tolerance", type=float, default=0.05)
     parser.add_argument("--saturation", type=float, default=0.05)
     args = parser.parse_args(argv)
-    rows = json.loads(args.compare_json.read_text())["rows"]
-    if args.baseline_json:
-        rows += [r for r in json.loads(args.baseline_json.read_text())["rows"]
-                 if r["law"] == args.baseline]
+    try:
+        rows = _rows(args.compare_json)
+        if args.baseline_json:
+            rows += [r for r in _rows(args.baseline_json) if r["law"] == args.baseline]
+    except ValueError as exc:
+        print(f"criteria: {exc}", file=sys.stderr)
+        return 2
     by_case: dict[str, dict[str, Any]] = {}
     for row in rows:
         by_case.setdefault(row["case"], {"scenario": row["scenario"]})[row["law"]] = row

@@ -1,0 +1,55 @@
+"""tools/criteria.py: the "done when" of the controller issue, checked row by row."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tools"))
+
+import criteria  # noqa: E402
+
+BASE = {"rms_m": 1.0, "settling_y_s": [30.0, None], "settling_z_s": [40.0, None],
+        "stopped": 0, "saturated": 0.01}
+
+
+def test_each_check_fails_on_its_own():
+    """Within 5% passes; over it fails, per check; never against never passes, never
+    against a time fails; saturation counts on MBARI cases only."""
+    assert criteria.failures(dict(BASE, rms_m=1.05), BASE, True, 0.05, 0.05) == []
+    assert criteria.failures(dict(BASE, rms_m=1.06), BASE, True, 0.05, 0.05) == [
+        "RMS 1.060 > 1.05 x 1.000 m"]
+    assert criteria.failures(dict(BASE, settling_y_s=[31.5, None]), BASE, True, 0.05,
+                             0.05) == []
+    assert criteria.failures(dict(BASE, settling_y_s=[31.6, None]), BASE, True, 0.05,
+                             0.05) == ["settling y step 1 32 > 30 s"]
+    assert criteria.failures(dict(BASE, settling_z_s=[None, None]), BASE, True, 0.05,
+                             0.05) == ["settling z step 1 inf > 40 s"]
+    assert criteria.failures(dict(BASE, stopped=1), BASE, True, 0.05, 0.05) == ["1 stopped"]
+    assert criteria.failures(dict(BASE, saturated=0.051), BASE, True, 0.05, 0.05) == [
+        "saturated 5.1% > 5%"]
+    assert criteria.failures(dict(BASE, saturated=0.051), BASE, False, 0.05, 0.05) == []
+    helix = dict(BASE, settling_y_s=None, settling_z_s=None)
+    assert criteria.failures(helix, helix, True, 0.05, 0.05) == []
+
+
+def test_command_counts_cases_and_exits_1_on_a_miss(tmp_path, capsys):
+    def row(case, scenario, law, **metrics):
+        return {"case": case, "scenario": scenario, "law": law, "metrics": dict(BASE, **metrics)}
+
+    rows = [row("a", "scenarios/helix.toml", "agdi"), row("a", "scenarios/helix.toml", "pid"),
+            row("b", "scenarios/remus-staircase.toml", "agdi", saturated=0.5),
+            row("b", "scenarios/remus-staircase.toml", "pid")]
+    path = tmp_path / "compare.json"
+    path.write_text(json.dumps({"laws": ["agdi", "pid"], "rows": rows}))
+    assert criteria.main([str(path)]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == "2 of 2 cases pass"
+    rows[0]["metrics"]["rms_m"] = 2.0
+    path.write_text(json.dumps({"laws": ["agdi", "pid"], "rows": rows}))
+    assert criteria.main([str(path)]) == 1
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("FAIL  a: RMS 2.000") and out[-1] == "1 of 2 cases pass"
+    assert criteria.main([str(tmp_path / "missing.json")]) == 2
+    assert "missing.json: not a readable compare.json" in capsys.readouterr().err
