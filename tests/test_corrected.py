@@ -147,7 +147,7 @@ def test_guidance_along_the_course():
         np.testing.assert_allclose(out["psi_track"], [psi_t], rtol=1e-12)
 
 
-@pytest.mark.parametrize("case", ["free", "limited"])
+@pytest.mark.parametrize("case", ["free", "step", "limited"])
 def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     """The increments clipped to dtheta_max, dpsi_max; theta_cmd within +-theta_max and
     psi_cmd within psi_t +- psi_max; the filter's acceleration
@@ -160,9 +160,10 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
                                  "dtheta_max": dth_max, "dpsi_max": dps_max,
                                  "filter_omega": 0.7, "filter_zeta": 0.9})
     x = random_state()
-    x[4], x[5] = (0.05, 0.4) if case == "free" else (0.33, 1.2)
+    x[4], x[5] = (0.33, 1.2) if case == "limited" else (0.05, 0.4)
     psi_t = 0.3
-    u_o = np.array([0.02, -0.05]) if case == "free" else np.array([0.4, 0.6])
+    u_o = {"free": np.array([0.02, -0.05]), "step": np.array([0.2, -0.3]),
+           "limited": np.array([0.4, 0.6])}[case]
     dsgi, d_dot = RNG.uniform(-1, 1, 4), RNG.uniform(-0.2, 0.2, 2)
     flt = RNG.uniform(-0.2, 0.2, 4)  # theta_f, psi_f, theta_f_dot, psi_f_dot
     ff, w_f, zeta = 1.0, 0.6, 0.8
@@ -183,7 +184,7 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     np.testing.assert_allclose(out["accel"], accel, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(out["ref_i"], np.concatenate([angles, rates, accel]),
                                rtol=1e-12, atol=1e-15)
-    assert np.all(np.abs(free) <= bound) == (case == "free")
+    assert np.all(np.abs(free) <= bound) == (case != "limited")
     clipped = (np.abs(u_o) > [dth_max, dps_max]) | (np.abs(free) > bound)
     np.testing.assert_array_equal(out["limited"], clipped)
     assert clipped.tolist() == ([False, False] if case == "free" else [True, True])

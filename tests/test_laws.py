@@ -253,3 +253,77 @@ def test_markdown_row_of_known_metrics():
     m2 = {**m, "rms_m": None, "overshoot_y": None}
     row = compare.markdown([{"case": "c", "law": "pid", "metrics": m2}]).splitlines()[2]
     assert row.startswith("| c | pid | - | 0.346 |") and "| - | - | 0.2 |" in row
+
+
+@pytest.mark.parametrize(("sets", "tilt", "inner", "outer"), [
+    ([], ("theta", 0.05), True, True),
+    (["loop.dtheta_max_deg=0.001", "loop.dpsi_max_deg=0.001"], ("theta", 0.05), True, False),
+    (["loop.theta_max_deg=2"], ("theta", 0.05), True, False),
+    (["reference.step_y=100"], ("theta", 0.05), True, False),
+    ([], ("theta", 0.5), False, False),
+    ([], ("psi", 0.5), False, False),
+    (["controller.att_freeze=0"], ("psi", 0.5), True, False),
+    (["controller.att_freeze=0", "controller.pos_freeze=0"], ("psi", 0.5), True, True),
+])
+def test_one_sample_grows_each_loops_gain_only_while_its_commands_are_free(sets, tilt, inner,
+                                                                           outer):
+    """The composed corrected sample (SymPy layers), 1 m off a 1 m / 1 m staircase with an
+    attitude angle `tilt` off its command: both surfaces outside their layers, so each
+    loop's gain grows unless frozen. Clipped increments, a clipped pitch angle or a clipped
+    demand freeze the outer gains only; a saturated gimbal (0.5 rad off; in heading no
+    outer limit is reached) freezes both, or the outer ones only with att_freeze = 0."""
+    from derive import closed_loop
+    from derive.layers import NumpyBackend
+
+    sc = scenario.load(STAIRCASE, ["reference.step_y=1", "reference.step_z=1", *sets])
+    k, inp, _ = scenario.build(sc)
+    zl = k.contract.layout("z")
+    z0 = inp.z0.copy()
+    z0[zl.index(tilt[0])] += tilt[1]
+    z = closed_loop.sample(NumpyBackend(), k.structure, "agdi", z0, inp.reference[0],
+                           inp.gains, inp.loop, inp.p_ctrl, 0.0, inp.env)
+    grown_inner = z[zl.index("C_hat_theta")] + z[zl.index("C_hat_psi")] > 0
+    assert grown_inner == inner
+    assert (z[zl.index("C_hat_y")] > 0) == (z[zl.index("C_hat_z")] > 0) == outer
+
+
+@pytest.mark.parametrize("measured", [0, 1])
+def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_offsets(
+        measured):
+    """In a 2 m wave near the surface, with the current estimate off the true current: the
+    guidance's speed through the water (`water`) and the attitude model's current are the
+    water at the vehicle (flow layer) with obs_water = 1, the estimate with 0; the
+    guidance's steady current (`current`) is the estimate either way."""
+    from derive import closed_loop
+    from derive.layers import NumpyBackend
+
+    class Spy(NumpyBackend):
+        def __init__(self) -> None:
+            super().__init__()
+            self.seen: dict = {}
+
+        def call(self, layer, **values):
+            self.seen[layer.name] = values
+            return super().call(layer, **values)
+
+    sc = scenario.load(STAIRCASE, ["environment.wave_amplitude=2.0", "environment.current_E=0.3",
+                                   f"controller.obs_water={measured}"])
+    k, inp, _ = scenario.build(sc)
+    zl = k.contract.layout("z")
+    z0 = inp.z0.copy()
+    z0[zl.index("z")] = 2.0
+    z0[zl.index("c_E")] = 0.1  # the estimate, not the truth
+    bk = Spy()
+    t = 3.0
+    closed_loop.sample(bk, k.structure, "agdi", z0, inp.reference[0], inp.gains, inp.loop,
+                       inp.p_ctrl, t, inp.env)
+    estimate = z0[zl.indices("c_N", "c_E", "c_D")]
+    flow = closed_loop.layers()["flow"]
+    g = inp.p_ctrl[k.contract.layout("p").index("g")]
+    water = NumpyBackend().call(flow, t=[t], x=z0[zl.indices("plant")], env=inp.env,
+                                g=[g])["flow"][:3]
+    assert abs(water[1] - 0.3) > 0.1 or abs(water[0]) > 0.1  # the wave moves the water
+    want = water if measured else estimate
+    np.testing.assert_allclose(bk.seen["guidance"]["water"], want, rtol=1e-12)
+    np.testing.assert_allclose(bk.seen["attitude_model"]["current"], want, rtol=1e-12)
+    np.testing.assert_allclose(bk.seen["guidance"]["current"], estimate, rtol=1e-12)
