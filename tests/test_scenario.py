@@ -254,10 +254,10 @@ def test_controller_tables_in_order_and_set_wins(tmp_path):
     REMUS's law tables apply to REMUS only, and to their law only."""
     remus = ROOT / "scenarios" / "remus-staircase.toml"
     pid = scenario.load(remus, ["controller.law=pid"]).data["controller"]
-    assert pid["pid_kp_theta"] == 1.35  # agdi/data/remus.toml [controller.pid]
+    assert pid["pid_ki_theta"] == 0.392  # agdi/data/remus.toml [controller.pid]
     assert scenario.load(write(tmp_path, STAIRCASE), ["controller.law=pid"]).data[
-        "controller"]["pid_kp_theta"] == 0.675  # the MBARI default
-    assert scenario.load(remus).data["controller"]["pid_kp_theta"] == 0.675  # not agdi's
+        "controller"]["pid_ki_theta"] == 0.2  # the MBARI default
+    assert scenario.load(remus).data["controller"]["pid_ki_theta"] == 0.2  # not agdi's
     gdi = scenario.load(remus, ["controller.law=gdi", "controller.att_c1=3.5"])
     assert gdi.data["controller"]["att_c1"] == 3.5
     assert gdi.data["controller"]["att_sliding"] == 0  # the defaults' [controller.gdi]

@@ -2,13 +2,15 @@
 
     .venv/bin/python tools/tune.py LAW VEHICLE [--sweeps 4] [--out FILE]
 
-On the shipped nominal scenarios only (never the comparison set): for the MBARI vehicle
-scenarios/staircase.toml and scenarios/helix.toml with its perturbations off; for REMUS
-scenarios/remus-staircase.toml. The cost of a set of gains is
+On the shipped nominal scenarios only (never the comparison sets), a staircase and a helix
+per vehicle: for the MBARI vehicle scenarios/staircase.toml and scenarios/helix.toml with
+its perturbations off; for REMUS scenarios/remus-staircase.toml and scenarios/remus-helix.toml
+(until the held-out set C had been run REMUS was tuned on its staircase alone:
+docs/comparison.md). The cost of a set of gains is
 
     J = sum over the staircases of (mean settling time in y + in z) / 100 s
         (a step that never settles counts as its whole period)
-      + max(RMS 3-D error of the nominal helix after its transient, 0.05 m) / 0.1 m  (MBARI)
+      + sum over the helices of max(RMS 3-D error after the transient, 0.05 m) / 0.1 m
       + 20 * sum over the scenarios of max(0, saturated fraction - 0.05)
       + sum over the scenarios of RMS deflection rate / (5 deg/s)
 
@@ -55,7 +57,7 @@ NOMINAL = ["environment.current_N=0", "environment.current_E=0", "environment.cu
            "environment.wave_amplitude=0", "perturbation.table1_variation=0"]
 SCENARIOS = {
     "mbari": [("staircase.toml", []), ("helix.toml", NOMINAL)],
-    "remus": [("remus-staircase.toml", [])],
+    "remus": [("remus-staircase.toml", []), ("remus-helix.toml", NOMINAL)],
 }
 
 
