@@ -231,10 +231,11 @@ def write_comparison_figure(path: pathlib.Path, series: Mapping[str, Mapping[str
     for k, (law, s) in enumerate(series.items()):
         step = max(1, s["t"].size // MAX_POINTS)
         t = s["t"][::step]
+        front = 2 + len(series) - k  # the first law (the default) drawn over the others
         top.semilogy(t, np.maximum(s["error"][::step], ERROR_FLOOR), color=f"C{k}", lw=0.8,
-                     label=law)
+                     label=law, zorder=front)
         bottom.plot(t, np.degrees(np.hypot(s["delta"][::step, 0], s["delta"][::step, 1])),
-                    color=f"C{k}", lw=0.6, label=law)
+                    color=f"C{k}", lw=0.6, label=law, zorder=front)
     top.set_ylim(bottom=ERROR_FLOOR)
     top.axvline(transient_s, color="k", ls="--", lw=1, label="metrics window starts")
     _label(top, "cross-track error", "error [m] (log)", xlabel=None)
