@@ -46,6 +46,9 @@ def test_shipped_campaign_plan():
     assert point.scenario.data["perturbation"]["table1_variation"] == 0.1
     big = spec.read(ROOT / "scenarios" / "campaigns" / "helix-1000.toml")
     assert big.runs == 1000 and big.heatmap is None
+    remus = spec.read(ROOT / "scenarios" / "campaigns" / "remus-robustness.toml")
+    assert remus.runs == 360 and {p.scenario.name for p in remus.points} == {
+        "remus-staircase", "remus-helix"}
 
 
 def test_a_key_only_some_scenarios_have(tmp_path):
