@@ -76,12 +76,12 @@ def layers(structure: str) -> dict[str, Layer]:
 
 
 def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, ref_o: Any,
-           gains: Any, loop: Any, T: Any, p: Any, water: Any) -> dict[str, Any]:
+           gains: Any, loop: Any, T: Any, p: Any, measured: Any) -> dict[str, Any]:
     """One sample of the corrected AGDI.
 
     x, delta: the plant state and gimbal angles; flt: the command filter (FILTER_LAYOUT);
     cs: this law's states (CS_LAYOUT); gains: this law's gains (GAIN_LAYOUT);
-    loop: the loop settings, T their control period; water: the NED velocity of the water
+    loop: the loop settings, T their control period; measured: the NED velocity of the water
     at the vehicle as a water-track sensor measures it. Returns the new command filter, held
     command, states, and the diagnostics it writes, keyed as z's blocks and entries.
     """
@@ -100,12 +100,11 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                   nu_hat=state("nu_hat_u", "nu_hat_v", "nu_hat_w"),
                   a=bk.take(x_dot, STATE_LAYOUT.indices("u", "v", "w")),
                   gains=gain("obs_L_v", "obs_L_c", "obs_on"))
-    current = estimate
-    seen = bk.call(L["model_water"], estimate=estimate, measured=water,
+    seen = bk.call(L["model_water"], estimate=estimate, measured=measured,
                    observed_rate=obs["current_dot"], gains=gain("obs_water", "obs_L_m"))
     water = seen["water"]
     # outer loop
-    gd = bk.call(L["guidance"], x=x, ref=ref_o, current=current, water=water, loop=loop,
+    gd = bk.call(L["guidance"], x=x, ref=ref_o, current=estimate, water=water, loop=loop,
                  gains=gain("pos_c3", "pos_course"))
     inv_o = bk.call(L["position_inverse"], A=gd["A"], nu=state("nu_pos"), e=gd["e"],
                     gains=gain("pos_gamma", "pos_nu_floor"))

@@ -92,11 +92,10 @@ def guidance_layer() -> Layer:
     offset = CURRENT[1:3, 0]
     bound = (speed * sp.sin(L["psi_max"]), speed * sp.sin(L["theta_max"]))
     limited = sp.Matrix([offset[k] + clip(demand[k] - offset[k], bound[k]) for k in range(2)])
-    demand_rate = sp.Matrix([
-        sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k], sp.Abs(demand[k] - offset[k]) <= bound[k]),
-                     (0, True)) for k in range(2)])
-    clipped = sp.Matrix([sp.Piecewise((1, sp.Abs(demand[k] - offset[k]) > bound[k]), (0, True))
-                         for k in range(2)])
+    within = [sp.Abs(demand[k] - offset[k]) <= bound[k] for k in range(2)]
+    demand_rate = sp.Matrix([sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k], within[k]), (0, True))
+                             for k in range(2)])
+    clipped = sp.Matrix([sp.Piecewise((0, within[k]), (1, True)) for k in range(2)])
     return Layer(
         "guidance",
         {"x": sp.Matrix(STATE), "ref": REF_O, "current": CURRENT, "water": WATER, "loop": LOOP,
@@ -125,11 +124,11 @@ def command_layer() -> Layer:
     cmd = sp.Matrix([clip(free[k], bound[k]) for k in range(2)]) + sp.Matrix([0, psi_t])
     # the rate of the unlimited command along (36), zero on an axis whose command is limited
     rate_free = dsgi * demand_rate
-    rate_ff = sp.Matrix([sp.Piecewise((rate_free[k], sp.Abs(free[k]) <= bound[k]), (0, True))
-                         for k in range(2)])
+    within = [sp.Abs(free[k]) <= bound[k] for k in range(2)]
+    rate_ff = sp.Matrix([sp.Piecewise((rate_free[k], within[k]), (0, True)) for k in range(2)])
     # 1 where the increment or the angle of an axis is clipped (derive/sliding.freeze_layer)
     clipped = sp.Matrix([sp.Max(sp.Piecewise((1, sp.Abs(u_o[k]) > step_bound[k]), (0, True)),
-                                sp.Piecewise((1, sp.Abs(free[k]) > bound[k]), (0, True)))
+                                sp.Piecewise((0, within[k]), (1, True)))
                          for k in range(2)])
     angles, rates = filter_parts(flt)
     accel = w_f**2 * (cmd - angles) + 2 * zeta * w_f * (ff * rate_ff - rates)
