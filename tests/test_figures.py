@@ -103,3 +103,18 @@ def test_bad_shape_is_named(tmp_path):
     with pytest.raises(ValueError, match="'delta'"):
         write(tmp_path, data)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_comparison_figure_draws_the_first_law_on_top(tmp_path, monkeypatch):
+    """The first law's lines (the default law) lie over the others in both panels."""
+    saved = {}
+    monkeypatch.setattr(figures, "_save_atomically",
+                        lambda fig, path: saved.setdefault("fig", fig) and path)
+    t = np.linspace(0.0, 10.0, 50)
+    run = {"t": t, "error": np.full(t.size, 0.1), "delta": np.zeros((t.size, 2))}
+    figures.write_comparison_figure(tmp_path / "c.png", {"agdi": run, "pid": run, "gdi": run},
+                                    title="c", transient_s=1.0)
+    for ax in saved["fig"].axes[:2]:
+        order = {line.get_label(): line.get_zorder() for line in ax.get_lines()
+                 if line.get_label() in ("agdi", "pid", "gdi")}
+        assert order["agdi"] > order["pid"] > order["gdi"]

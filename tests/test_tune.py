@@ -1,0 +1,29 @@
+"""tools/tune.py's tuning set: the shipped nominal scenarios, a staircase and a helix per
+vehicle, and nothing of the held-out comparison sets (its search is run by hand, not here)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tools"))
+
+import tune  # noqa: E402
+
+from agdi import scenario  # noqa: E402
+
+
+def test_every_vehicle_tunes_on_a_nominal_staircase_and_helix():
+    for vehicle, cases in tune.SCENARIOS.items():
+        kinds = set()
+        for name, extra in cases:
+            assert not name.startswith("comparison"), name
+            sc = scenario.load(ROOT / "scenarios" / name, extra)
+            assert sc.vehicle["name"] == vehicle
+            env = sc.data["environment"]
+            assert env.get("wave_amplitude", 0) == 0 and not any(
+                env.get(f"current_{a}", 0) for a in "NED"), name
+            assert sc.data["perturbation"]["table1_variation"] == 0, name
+            kinds.add(sc.data["reference"]["kind"])
+        assert kinds == {"staircase", "helix"}, vehicle
