@@ -34,6 +34,7 @@ def inputs(kernels: Kernels, veh: Vehicle, x0: np.ndarray, schedule: np.ndarray,
                for key, value in base[table].items()} | veh.sources()
     sources["controller.law"] = "open_loop"
     sources["loop.control_rate_hz"] = 1.0 / dt
+    sources["loop.dive_max_deg"] = base["loop"]["theta_max_deg"]  # no guidance runs here
     z_layout, ref_layout = con.layout("z"), con.layout("ref")
     plant = dict(zip(z_layout.block_names_of("plant"), x0, strict=True))
     first = dict(zip(z_layout.block_names_of("actuator"), schedule[0], strict=True))

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from agdi import contract as ct
-from agdi import driver, packing, reference, vehicle
+from agdi import driver, linearise, packing, reference, trim, vehicle
 from agdi import kernels as kn
 from agdi.config import apply_overrides, check_table, check_value, read_toml
 from agdi.errors import UserError
@@ -244,6 +244,9 @@ def _check_loop(data: dict[str, Any], con: ct.Contract) -> None:
     _require(lp["theta_max_deg"] < math.degrees(driver.PITCH_LIMIT_RAD), "loop.theta_max_deg",
              lp["theta_max_deg"], f"> 0 and < {math.degrees(driver.PITCH_LIMIT_RAD):g} [deg]")
     _require(lp["psi_max_deg"] < 90, "loop.psi_max_deg", lp["psi_max_deg"], "> 0 and < 90 [deg]")
+    if "dive_max_deg" in lp:  # else derived from the vehicle (dive_max_deg below)
+        _require(lp["dive_max_deg"] < 90, "loop.dive_max_deg", lp["dive_max_deg"],
+                 "> 0 and < 90 [deg]")
     laws = [law for law in con.laws if law != "open_loop"]
     _require(ctrl["law"] in laws, "controller.law", ctrl["law"], " or ".join(laws))
     for entry in con.layout("gains").entries:
@@ -436,8 +439,10 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
     if draw_disturbances:
         env["wave_phase_deg"] = rng.uniform(0.0, 360.0)
         env = turned_current(env, rng.uniform(-np.pi / 4, np.pi / 4))
+    p_ctrl = kn.parameter_vector(k, nominal.params)
+    loop = {"dive_max_deg": dive_max_deg(k, p_ctrl, nominal, d["loop"]), **d["loop"]}
     sources = {f"{table}.{key}": value for table, values in
-               (("controller", d["controller"]), ("loop", d["loop"]), ("environment", env))
+               (("controller", d["controller"]), ("loop", loop), ("environment", env))
                for key, value in values.items()} | nominal.sources()
     limits = d["limits"]
     if sc.open_loop:  # no controller, and no reference to track: the error bound is off
@@ -451,17 +456,28 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
         gains=packing.pack(con.layout("gains"), sources),
         loop=packing.pack(con.layout("loop"), sources, con.laws),
         env=packing.pack(con.layout("env"), sources),
-        p_plant=kn.parameter_vector(k, plant.params),
-        p_ctrl=kn.parameter_vector(k, nominal.params), dt=tm["dt"],
+        p_plant=kn.parameter_vector(k, plant.params), p_ctrl=p_ctrl, dt=tm["dt"],
         steps_per_sample=round(1.0 / lp["control_rate_hz"] / tm["dt"]),
         limits=limits,
     )
     facts = {"vehicle": nominal.name, "structure": con.structure,
              "plant_parameters": plant.params, "max_deflection_rad": nominal.max_deflection_rad,
              "deflection_rate_limit_rad_s": nominal.deflection_rate_limit_rad_s,
-             "servo_tau_s": lp["servo_time_constant_s"],
+             "servo_tau_s": lp["servo_time_constant_s"], "dive_max_deg": loop["dive_max_deg"],
              "coefficient_set": nominal.coefficient_set}
     return k, inputs, facts
+
+
+def dive_max_deg(k: kn.Kernels, p_ctrl: np.ndarray, nominal: vehicle.Vehicle,
+                 loop: dict[str, float]) -> float:
+    """The guidance's steepest dive [deg]: the scenario's loop.dive_max_deg, else the
+    nominal vehicle's steepest steady dive within its plane limit and loop.theta_max_deg
+    (agdi/trim.py; the controller's model, not the perturbed plant)."""
+    if "dive_max_deg" in loop:
+        return loop["dive_max_deg"]
+    dive = trim.steepest_dive(k, p_ctrl, linearise.cruise_speed(nominal.params),
+                              nominal.max_deflection_rad, math.radians(loop["theta_max_deg"]))
+    return loop["theta_max_deg"] if dive is None else math.degrees(dive)
 
 
 def initial_state(layout: Layout, init: dict[str, float]) -> np.ndarray:

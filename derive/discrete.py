@@ -26,6 +26,7 @@ LOOP_LAYOUT = Layout("loop", (Block("loop", (
     _loop("gimbal_rate", "rad/s", "vehicle.deflection_rate_limit", "rad/s"),
     _loop("servo_tau", "s", "loop.servo_time_constant_s", "s"),
     _loop("theta_max", "rad", "loop.theta_max_deg", "deg"),
+    _loop("dive_max", "rad", "loop.dive_max_deg", "deg"),
     _loop("psi_max", "rad", "loop.psi_max_deg", "deg"),
     _loop("dtheta_max", "rad", "loop.dtheta_max_deg", "deg"),
     _loop("dpsi_max", "rad", "loop.dpsi_max_deg", "deg"),
@@ -49,7 +50,25 @@ def loop_symbols() -> dict[str, sp.Symbol]:
 
 def clip(value: sp.Expr, bound: sp.Expr) -> sp.Expr:
     """value limited to [-bound, bound]."""
-    return sp.Min(sp.Max(value, -bound), bound)
+    return clip_between(value, -bound, bound)
+
+
+def clip_between(value: sp.Expr, low: sp.Expr, high: sp.Expr) -> sp.Expr:
+    """value limited to [low, high] (low <= high)."""
+    return sp.Min(sp.Max(value, low), high)
+
+
+def between(value: sp.Expr, low: sp.Expr, high: sp.Expr) -> sp.Expr:
+    """low <= value <= high, as one comparison about the middle of the range (the code
+    generator translates single comparisons); |value| <= high when low = -high."""
+    return sp.Abs(value - (high + low) / 2) <= (high - low) / 2
+
+
+def dive_limit() -> sp.Expr:
+    """The steepest pitch down the corrected guidance asks for: min(theta_max, dive_max)
+    (dive_max: agdi/trim.py)."""
+    L = loop_symbols()
+    return sp.Min(L["theta_max"], L["dive_max"])
 
 
 def filter_parts(flt: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:

@@ -29,7 +29,16 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.discrete import FILTER_STATES, LOOP, clip, filter_parts, loop_symbols
+from derive.discrete import (
+    FILTER_STATES,
+    LOOP,
+    between,
+    clip,
+    clip_between,
+    dive_limit,
+    filter_parts,
+    loop_symbols,
+)
 from derive.kinematics import T1
 from derive.layers import Layer, column, vec
 from derive.outer_loop import REF_O, X_OD, X_OD_DDOT, X_OD_DOT
@@ -72,10 +81,14 @@ def guidance_layer() -> Layer:
 
     The constraint e_o' + c_3 e_o = 0 asks for the velocity d = x_od' - c_3 e_o; d is
     limited to what the vehicle can fly at its speed through the water U = |nu_r|: the
-    climb rate to U sin(theta_max), the east rate through the water to U sin(psi_max)
-    about the track. Then B_o = d_limited - N; `limited` is 1 on a clipped axis. Limited
-    per axis, the demand stays consistent across the coupling of M: a depth error that asks
-    for more than the pitch limit gives no heading increment through M[0, 0] = dy'/dtheta.
+    climb rate to U sin(theta_max), the descent rate to U sin(min(theta_max, dive_max)),
+    dive_max the steepest dive the vehicle holds in steady flight (agdi/trim.py: a
+    positively buoyant vehicle slows as it dives, and asked for a steeper descent it holds
+    its planes at their limit while descending no faster), the east rate through the water
+    to U sin(psi_max) about the track. Then B_o = d_limited - N; `limited` is 1 on a
+    clipped axis. Limited per axis, the demand stays consistent across the coupling of M:
+    a depth error that asks for more than the pitch limit gives no heading increment
+    through M[0, 0] = dy'/dtheta.
     d' = x_od'' - c_3 e_o' (zero on a limited axis) is what the command filter's
     feed-forward needs.
     """
@@ -90,9 +103,12 @@ def guidance_layer() -> Layer:
     psi_t = sp.asin(clip((X_OD_DOT[0] - CURRENT[1]) / speed, sp.sin(L["psi_max"])))
     demand = X_OD_DOT - c_3 * e
     offset = CURRENT[1:3, 0]
-    bound = (speed * sp.sin(L["psi_max"]), speed * sp.sin(L["theta_max"]))
-    limited = sp.Matrix([offset[k] + clip(demand[k] - offset[k], bound[k]) for k in range(2)])
-    within = [sp.Abs(demand[k] - offset[k]) <= bound[k] for k in range(2)]
+    # (lower, upper) of each axis's demand through the water; z is positive down
+    east = speed * sp.sin(L["psi_max"])
+    bounds = ((-east, east), (-speed * sp.sin(L["theta_max"]), speed * sp.sin(dive_limit())))
+    free = [demand[k] - offset[k] for k in range(2)]
+    limited = sp.Matrix([offset[k] + clip_between(free[k], *bounds[k]) for k in range(2)])
+    within = [between(free[k], *bounds[k]) for k in range(2)]
     demand_rate = sp.Matrix([sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k], within[k]), (0, True))
                              for k in range(2)])
     clipped = sp.Matrix([sp.Piecewise((0, within[k]), (1, True)) for k in range(2)])
@@ -108,7 +124,8 @@ def guidance_layer() -> Layer:
 def command_layer() -> Layer:
     """Increments -> limited attitude command -> command filter with rate feed-forward.
 
-    theta_cmd = theta + dtheta (|dtheta| <= dtheta_max), within +-theta_max;
+    theta_cmd = theta + dtheta (|dtheta| <= dtheta_max), within [-min(theta_max, dive_max),
+    theta_max] (no steeper dive than the descent's bound of guidance_layer asks for);
     psi_cmd = psi + dpsi (|dpsi| <= dpsi_max), within psi_t +- psi_max.
     """
     u_o, demand_rate = column("u_dtheta", "u_dpsi"), column("d_dot_y", "d_dot_z")
@@ -120,11 +137,11 @@ def command_layer() -> Layer:
     step_bound = (L["dtheta_max"], L["dpsi_max"])
     d_theta, d_psi = (clip(u_o[k], step_bound[k]) for k in range(2))
     free = sp.Matrix([theta + d_theta, psi + d_psi - psi_t])
-    bound = (L["theta_max"], L["psi_max"])
-    cmd = sp.Matrix([clip(free[k], bound[k]) for k in range(2)]) + sp.Matrix([0, psi_t])
+    bounds = ((-dive_limit(), L["theta_max"]), (-L["psi_max"], L["psi_max"]))
+    cmd = sp.Matrix([clip_between(free[k], *bounds[k]) for k in range(2)]) + sp.Matrix([0, psi_t])
     # the rate of the unlimited command along (36), zero on an axis whose command is limited
     rate_free = dsgi * demand_rate
-    within = [sp.Abs(free[k]) <= bound[k] for k in range(2)]
+    within = [between(free[k], *bounds[k]) for k in range(2)]
     rate_ff = sp.Matrix([sp.Piecewise((rate_free[k], within[k]), (0, True)) for k in range(2)])
     # 1 where the increment or the angle of an axis is clipped (derive/sliding.freeze_layer)
     clipped = sp.Matrix([sp.Max(sp.Piecewise((1, sp.Abs(u_o[k]) > step_bound[k]), (0, True)),

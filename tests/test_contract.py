@@ -335,6 +335,7 @@ DERIVED_PORTS = {
         ("gimbal_rate", "rad/s", "vehicle.deflection_rate_limit", "rad/s"),
         ("servo_tau", "s", "loop.servo_time_constant_s", "s"),
         ("theta_max", "rad", "loop.theta_max_deg", "deg"),
+        ("dive_max", "rad", "loop.dive_max_deg", "deg"),
         ("psi_max", "rad", "loop.psi_max_deg", "deg"),
         ("dtheta_max", "rad", "loop.dtheta_max_deg", "deg"),
         ("dpsi_max", "rad", "loop.dpsi_max_deg", "deg"),

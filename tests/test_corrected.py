@@ -31,10 +31,13 @@ def p_mbari() -> np.ndarray:
     return _p("mbari")
 
 
-def loop_settings(theta_max: float, psi_max: float) -> np.ndarray:
-    """The loop vector by name: 10 Hz, +-15 deg, the attitude limits given."""
+def loop_settings(theta_max: float, psi_max: float, dive_max: float | None = None
+                  ) -> np.ndarray:
+    """The loop vector by name: 10 Hz, +-15 deg, the attitude limits given (the dive limit
+    theta_max unless given)."""
     return by_name(LOOP_LAYOUT, {"T_c": 0.1, "delta_max": 0.26, "gimbal_rate": 0.35,
                                  "servo_tau": 0.1, "theta_max": theta_max, "psi_max": psi_max,
+                                 "dive_max": theta_max if dive_max is None else dive_max,
                                  "dtheta_max": theta_max, "dpsi_max": psi_max,
                                  "filter_omega": 1.0, "filter_zeta": 1.0})
 
@@ -147,6 +150,47 @@ def test_guidance_along_the_course():
         np.testing.assert_allclose(out["psi_track"], [psi_t], rtol=1e-12)
 
 
+@pytest.mark.parametrize("dive_max", [np.radians(12.0), np.radians(50.0)])
+def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
+    """The depth demand through the water is limited to [-U sin(theta_max),
+    U sin(min(theta_max, dive_max))] (z down: descending is positive), the east one
+    symmetrically; `limited` and the demand's rate follow the bound that binds."""
+    layer = guidance.guidance_layer()
+    theta_max, psi_max = np.radians(30.0), np.radians(45.0)
+    loop = loop_settings(theta_max, psi_max, dive_max)
+    x, c, water = random_state(), np.zeros(3), np.zeros(3)
+    speed = np.linalg.norm(x[6:9])
+    down = speed * np.sin(min(theta_max, dive_max))
+    c3 = 0.1
+    # demanded depth rates: a slow descent, one that theta_max alone would allow, a steep
+    # descent, a steep climb
+    for rate in (0.5 * down, 0.9 * speed * np.sin(theta_max), 2.0 * speed, -2.0 * speed):
+        ref = np.concatenate([[x[1], x[2] + rate / c3], np.zeros(4)])
+        out = BK.call(layer, x=x, ref=ref, current=c, water=water, loop=loop, gains=[c3, 1.0])
+        N_z = -x[6] * np.sin(x[4])  # course = 1, still water: -u sin(theta)
+        expected = float(np.clip(rate, -speed * np.sin(theta_max), down))
+        np.testing.assert_allclose(out["B"][1], expected - N_z, rtol=1e-12)
+        assert out["limited"][1] == (expected != rate)
+        assert (out["demand_rate"][1] == 0.0) == (expected != rate)
+
+
+def test_guidance_command_dives_no_steeper_than_the_dive_limit():
+    """theta_cmd within [-min(theta_max, dive_max), theta_max]: nose down to the dive limit,
+    nose up to theta_max; a command at the dive limit counts as limited."""
+    layer = guidance.command_layer()
+    theta_max, dive_max = np.radians(30.0), np.radians(18.0)
+    loop = by_name(LOOP_LAYOUT, {"theta_max": theta_max, "dive_max": dive_max,
+                                 "psi_max": 0.8, "dtheta_max": 1.0, "dpsi_max": 1.0})
+    x = np.zeros(12)
+    for u_theta, cmd, limited in ((-0.9, -dive_max, 1.0), (0.9, theta_max, 1.0),
+                                  (-0.25, -0.25, 0.0)):
+        out = BK.call(layer, x=x, u_o=[u_theta, 0.0], demand_rate=np.zeros(2),
+                      dsgi=np.zeros(4), filter=np.zeros(4), psi_track=[0.0], loop=loop,
+                      gains=[1.0, 0.5, 1.0])
+        np.testing.assert_allclose(out["cmd"][0], cmd, rtol=1e-14)
+        assert out["limited"][0] == limited
+
+
 @pytest.mark.parametrize("case", ["free", "step", "limited"])
 def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     """The increments clipped to dtheta_max, dpsi_max; theta_cmd within +-theta_max and
@@ -156,9 +200,10 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     layer = guidance.command_layer()
     th_max, ps_max, dth_max, dps_max = np.radians([20.0, 30.0, 5.0, 8.0])
     loop = by_name(LOOP_LAYOUT, {"T_c": 0.1, "delta_max": 0.26, "gimbal_rate": 0.35,
-                                 "servo_tau": 0.1, "theta_max": th_max, "psi_max": ps_max,
-                                 "dtheta_max": dth_max, "dpsi_max": dps_max,
-                                 "filter_omega": 0.7, "filter_zeta": 0.9})
+                                 "servo_tau": 0.1, "theta_max": th_max, "dive_max": th_max,
+                                 "psi_max": ps_max, "dtheta_max": dth_max,
+                                 "dpsi_max": dps_max, "filter_omega": 0.7,
+                                 "filter_zeta": 0.9})
     x = random_state()
     x[4], x[5] = (0.33, 1.2) if case == "limited" else (0.05, 0.4)
     psi_t = 0.3

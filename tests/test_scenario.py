@@ -189,6 +189,8 @@ def test_remus_rejects_mbari_only_options(capsys):
     ("loop.filter_omega=20", "loop.filter_omega is 20.0; allowed: > 0 and <= 10 rad/s"),
     ("loop.theta_max_deg=89", "loop.theta_max_deg is 89.0; allowed: > 0 and < 85"),
     ("loop.psi_max_deg=90", "loop.psi_max_deg is 90.0; allowed: > 0 and < 90"),
+    ("loop.dive_max_deg=90", "loop.dive_max_deg is 90.0; allowed: > 0 and < 90 [deg]"),
+    ("loop.dive_max_deg=0", "loop.dive_max_deg is 0.0; allowed: > 0"),
     ("controller.sliding_on_i=2", "controller.sliding_on_i is 2.0; allowed: 0 or 1"),
     ("controller.printed_B_r=0.5", "controller.printed_B_r is 0.5; allowed: 0 or 1"),
     ('controller.law="lqr"', "controller.law is 'lqr'; allowed: agdi or agdi_printed or gdi or "

@@ -1,0 +1,80 @@
+"""Steady flight and the steepest dive (agdi/trim.py) against the force balance by hand."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agdi import kernels as kn
+from agdi import linearise, scenario, trim, vehicle
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _vehicle(name: str) -> tuple[kn.Kernels, vehicle.Vehicle, np.ndarray]:
+    k = kn.load_kernels(vehicle.read_vehicle_file(name)["structure"])
+    v = vehicle.load_vehicle(name, k.contract.plant_parameters)
+    return k, v, kn.parameter_vector(k, v.params)
+
+
+@pytest.fixture(scope="module")
+def remus() -> tuple[kn.Kernels, vehicle.Vehicle, np.ndarray]:
+    return _vehicle("remus")
+
+
+@pytest.mark.parametrize("pitch_deg", [0.0, -10.0, -20.0, 15.0])
+def test_steady_speed_is_the_thrust_against_drag_and_net_weight(remus, pitch_deg):
+    """Along the body axis T_p + X_uu u^2 - (W - B) sin(theta) = 0 once the heave's small
+    terms are left out (w is -0.04 to -0.07 m/s here): u = sqrt((T_p - (W - B) sin theta)
+    / -X_uu), to 1%; the plant's surge, heave and pitch rates vanish at the solution."""
+    k, v, p = remus
+    P = v.params
+    theta = math.radians(pitch_deg)
+    flight = trim.steady_flight(k, p, theta, np.array([1.5, 0.0, 0.0]))
+    assert flight is not None
+    net_weight = P["m"] * P["g"] - P["B"]
+    by_hand = math.sqrt((P["T_p"] - net_weight * math.sin(theta)) / -P["X_uu"])
+    assert flight[0] == pytest.approx(by_hand, rel=0.01)
+    assert np.max(np.abs(trim._residual(k, p, theta, flight))) < 1e-9
+
+
+def test_remus_steepest_dive_is_its_fastest_steady_descent(remus):
+    """REMUS (7 N buoyant against 3.86 N of thrust) slows as it dives: the search's pitch
+    descends faster than 0.5 deg either side of it, within the 13.6 deg planes."""
+    k, v, p = remus
+    speed = linearise.cruise_speed(v.params)
+    dive = trim.steepest_dive(k, p, speed, v.max_deflection_rad, math.radians(30.0))
+    assert dive is not None and math.radians(15.0) < dive < math.radians(25.0)
+    best = trim.steady_flight(k, p, -dive, np.array([speed, 0.0, 0.0]))
+    assert abs(best[2]) <= v.max_deflection_rad
+    rate = trim.descent_rate(-dive, best)
+    for other in (dive - math.radians(0.5), dive + math.radians(0.5)):
+        flight = trim.steady_flight(k, p, -other, best)
+        assert trim.descent_rate(-other, flight) < rate or abs(flight[2]) > v.max_deflection_rad
+    # with a command limit short of it, there is no dive limit
+    assert trim.steepest_dive(k, p, speed, v.max_deflection_rad, dive * 0.5) is None
+
+
+def test_neutrally_buoyant_mbari_descends_faster_the_steeper_it_dives():
+    k, v, p = _vehicle("mbari")
+    assert trim.steepest_dive(k, p, linearise.cruise_speed(v.params), v.max_deflection_rad,
+                              math.radians(30.0)) is None
+
+
+@pytest.mark.parametrize("sets, expected", [
+    ([], None), (["loop.dive_max_deg=15"], 15.0), (["loop.theta_max_deg=12"], 12.0)])
+def test_scenario_takes_the_dive_limit_given_else_the_vehicles(remus, sets, expected):
+    """build packs loop.dive_max_deg as given, else the vehicle's steepest dive within
+    theta_max (theta_max itself when the vehicle dives steeper than that)."""
+    k, v, p = remus
+    sc = scenario.load(ROOT / "scenarios" / "remus-staircase.toml", sets)
+    _, inputs, facts = scenario.build(sc, k)
+    if expected is None:
+        expected = math.degrees(trim.steepest_dive(k, p, linearise.cruise_speed(v.params),
+                                                   v.max_deflection_rad, math.radians(30.0)))
+    assert facts["dive_max_deg"] == pytest.approx(expected, rel=1e-12)
+    index = k.contract.layout("loop").index("dive_max")
+    assert inputs.loop[index] == pytest.approx(math.radians(expected), rel=1e-12)
