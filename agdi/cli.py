@@ -30,7 +30,11 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _vehicle(args: argparse.Namespace) -> int:
-    from agdi import kernels, openloop, vehicle
+    import math
+
+    import numpy as np
+
+    from agdi import kernels, linearise, openloop, scenario, trim, vehicle
 
     raw = vehicle.read_vehicle_file(args.name)
     k = kernels.load_kernels(raw["structure"])
@@ -44,6 +48,18 @@ def _vehicle(args: argparse.Namespace) -> int:
               f"{veh.estimated['origin_s']:.4f} m from the nose")
     print(f"  open-loop cruise speed, deflections centred: {openloop.cruise_speed(k, veh):.4f} "
           "m/s")
+    theta_max = scenario.defaults()["loop"]["theta_max_deg"]
+    p, speed = kernels.parameter_vector(k, veh.params), linearise.cruise_speed(veh.params)
+    dive = trim.steepest_dive(k, p, speed, veh.max_deflection_rad, math.radians(theta_max))
+    if dive is None:
+        print(f"  steady dive: descends faster the steeper it dives, up to the {theta_max:g} deg "
+              "pitch limit (no dive limit)")
+    else:
+        flight = trim.steady_flight(k, p, -dive, np.array([speed, 0.0, 0.0]))
+        print(f"  steepest steady dive (the corrected guidance's dive limit): "
+              f"{math.degrees(dive):.1f} deg at {flight[0]:.3f} m/s, descending "
+              f"{trim.descent_rate(-dive, flight):.3f} m/s, planes "
+              f"{math.degrees(flight[2]):.1f} deg")
     return 0
 
 

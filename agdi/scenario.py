@@ -440,7 +440,7 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
         env["wave_phase_deg"] = rng.uniform(0.0, 360.0)
         env = turned_current(env, rng.uniform(-np.pi / 4, np.pi / 4))
     p_ctrl = kn.parameter_vector(k, nominal.params)
-    loop = {"dive_max_deg": dive_max_deg(k, p_ctrl, nominal, d["loop"]), **d["loop"]}
+    loop = {**d["loop"], "dive_max_deg": dive_max_deg(k, p_ctrl, nominal, d["loop"])}
     sources = {f"{table}.{key}": value for table, values in
                (("controller", d["controller"]), ("loop", loop), ("environment", env))
                for key, value in values.items()} | nominal.sources()

@@ -74,9 +74,9 @@ def steepest_dive(kernels: Kernels, p: np.ndarray, speed: float, delta_max: floa
     speeding up at theta_max (no dive limit short of the command's).
 
     p: the kernels' parameter vector of the nominal vehicle; speed: the cruise speed, where
-    the search starts (level flight). None too when level flight needs more than the
-    limit (there is no steady dive to measure). Searched once
-    per process for each vehicle and limits (a campaign builds many runs of one vehicle).
+    the search starts (level flight). None too when the dive's first step already needs
+    more plane than the limit (no steady dive to measure). Searched once per process for
+    each vehicle and limits (a campaign builds many runs of one vehicle).
     """
     key = (kernels.structure, p.tobytes(), speed, delta_max, theta_max)
     if key not in _SEARCHED:
@@ -92,7 +92,7 @@ def _search(kernels: Kernels, p: np.ndarray, speed: float, delta_max: float,
     """A scan in steps of 1 deg, then one of STEP_DEG from the coarse scan's last point
     before its best (the steady descent rate has one peak in pitch)."""
     level = steady_flight(kernels, p, 0.0, np.array([speed, 0.0, 0.0]))
-    if level is None or abs(level[2]) > delta_max:
+    if level is None:
         return None
     coarse = _scan(kernels, p, [(0.0, level)], math.radians(1.0), delta_max, theta_max)
     stop = min(theta_max, coarse[-1][0] + math.radians(1.0))

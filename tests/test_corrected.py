@@ -163,8 +163,9 @@ def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
     down = speed * np.sin(min(theta_max, dive_max))
     c3 = 0.1
     # demanded depth rates: a slow descent, one that theta_max alone would allow, a steep
-    # descent, a steep climb
-    for rate in (0.5 * down, 0.9 * speed * np.sin(theta_max), 2.0 * speed, -2.0 * speed):
+    # descent, a climb steeper than the dive limit but within theta_max, a steep climb
+    for rate in (0.5 * down, 0.9 * speed * np.sin(theta_max), 2.0 * speed,
+                 -0.9 * speed * np.sin(theta_max), -2.0 * speed):
         ref = np.concatenate([[x[1], x[2] + rate / c3], np.zeros(4)])
         out = BK.call(layer, x=x, ref=ref, current=c, water=water, loop=loop, gains=[c3, 1.0])
         N_z = -x[6] * np.sin(x[4])  # course = 1, still water: -u sin(theta)
@@ -182,8 +183,8 @@ def test_guidance_command_dives_no_steeper_than_the_dive_limit():
     loop = by_name(LOOP_LAYOUT, {"theta_max": theta_max, "dive_max": dive_max,
                                  "psi_max": 0.8, "dtheta_max": 1.0, "dpsi_max": 1.0})
     x = np.zeros(12)
-    for u_theta, cmd, limited in ((-0.9, -dive_max, 1.0), (0.9, theta_max, 1.0),
-                                  (-0.25, -0.25, 0.0)):
+    for u_theta, cmd, limited in ((-0.9, -dive_max, 1.0), (-0.4, -dive_max, 1.0),
+                                  (0.9, theta_max, 1.0), (0.4, 0.4, 0.0), (-0.25, -0.25, 0.0)):
         out = BK.call(layer, x=x, u_o=[u_theta, 0.0], demand_rate=np.zeros(2),
                       dsgi=np.zeros(4), filter=np.zeros(4), psi_track=[0.0], loop=loop,
                       gains=[1.0, 0.5, 1.0])

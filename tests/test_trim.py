@@ -20,6 +20,12 @@ def _vehicle(name: str) -> tuple[kn.Kernels, vehicle.Vehicle, np.ndarray]:
     return k, v, kn.parameter_vector(k, v.params)
 
 
+@pytest.fixture(autouse=True)
+def fresh_search():
+    """Each test searches anew (agdi/trim.py keeps each vehicle's search for the process)."""
+    trim._SEARCHED.clear()
+
+
 @pytest.fixture(scope="module")
 def remus() -> tuple[kn.Kernels, vehicle.Vehicle, np.ndarray]:
     return _vehicle("remus")
@@ -58,6 +64,21 @@ def test_remus_steepest_dive_is_its_fastest_steady_descent(remus):
     assert trim.steepest_dive(k, p, speed, v.max_deflection_rad, dive * 0.5) is None
 
 
+def test_plane_limit_ends_the_dive_before_the_descent_peaks(remus):
+    """With planes of 6.5 deg (level flight needs 5.9 deg) the dive ends where the steady
+    plane angle reaches the limit, short of the 21 deg peak; with 5 deg not even level
+    flight is held, and there is no dive to limit."""
+    k, v, p = remus
+    speed, limit = linearise.cruise_speed(v.params), math.radians(6.5)
+    dive = trim.steepest_dive(k, p, speed, limit, math.radians(30.0))
+    assert dive is not None and math.radians(19.0) < dive < math.radians(21.0)
+    at = trim.steady_flight(k, p, -dive, np.array([speed, 0.0, 0.0]))
+    deeper = trim.steady_flight(k, p, -dive - math.radians(0.1), at)
+    assert abs(at[2]) <= limit < abs(deeper[2])
+    assert trim.descent_rate(-dive - math.radians(0.1), deeper) > trim.descent_rate(-dive, at)
+    assert trim.steepest_dive(k, p, speed, math.radians(5.0), math.radians(30.0)) is None
+
+
 def test_neutrally_buoyant_mbari_descends_faster_the_steeper_it_dives():
     k, v, p = _vehicle("mbari")
     assert trim.steepest_dive(k, p, linearise.cruise_speed(v.params), v.max_deflection_rad,
@@ -78,3 +99,20 @@ def test_scenario_takes_the_dive_limit_given_else_the_vehicles(remus, sets, expe
     assert facts["dive_max_deg"] == pytest.approx(expected, rel=1e-12)
     index = k.contract.layout("loop").index("dive_max")
     assert inputs.loop[index] == pytest.approx(math.radians(expected), rel=1e-12)
+
+
+def test_mbari_dive_limit_is_its_pitch_limit_and_summary_records_it(tmp_path):
+    """No dive limit short of theta_max: the MBARI staircase packs theta_max itself; a
+    run's summary.json records the limit it ran with (REMUS: the derived 21.2 deg)."""
+    import json
+
+    from agdi.cli import main
+
+    sc = scenario.load(ROOT / "scenarios" / "staircase.toml", ["loop.theta_max_deg=27"])
+    assert scenario.build(sc)[2]["dive_max_deg"] == 27.0
+    out = tmp_path / "r"
+    assert main(["run", str(ROOT / "scenarios" / "remus-staircase.toml"), "--no-figures",
+                 "--set", "time.duration=2", "--out", str(out)]) == 0
+    loop = json.loads((out / "summary.json").read_text())["settings"]["loop"]
+    assert loop["dive_max_deg"] == pytest.approx(21.2, abs=1e-9)
+    assert loop["theta_max_deg"] == 30.0

@@ -141,10 +141,22 @@ def test_vehicle_command_prints_parameters_and_cruise_speed(k, mbari, capsys):
     assert [ln.split()[0] for ln in lines[1:1 + len(names)]] == list(names)
     assert float(lines[1 + names.index("m")].split()[1]) == pytest.approx(
         mbari.params["m"], rel=1e-5)
-    assert lines[-2].startswith("  hull volume ")
+    assert lines[-3].startswith("  hull volume ")
     speed = openloop.cruise_speed(k, mbari)
     assert speed == pytest.approx(1.5, abs=0.05)
-    assert lines[-1] == f"  open-loop cruise speed, deflections centred: {speed:.4f} m/s"
+    assert lines[-2] == f"  open-loop cruise speed, deflections centred: {speed:.4f} m/s"
+    assert lines[-1] == ("  steady dive: descends faster the steeper it dives, up to the 30 deg "
+                         "pitch limit (no dive limit)")
+
+
+def test_vehicle_command_prints_the_steepest_steady_dive(capsys):
+    """`agdi vehicle remus` ends with its steady dive at the limit (agdi/trim.py)."""
+    from agdi.cli import main
+
+    assert main(["vehicle", "remus"]) == 0
+    last = capsys.readouterr().out.splitlines()[-1]
+    assert last == ("  steepest steady dive (the corrected guidance's dive limit): 21.2 deg at "
+                    "0.907 m/s, descending 0.268 m/s, planes -8.1 deg")
 
 
 def test_output_cut_short_by_its_reader_is_quiet():
