@@ -79,6 +79,52 @@ def test_plane_limit_ends_the_dive_before_the_descent_peaks(remus):
     assert trim.steepest_dive(k, p, speed, math.radians(5.0), math.radians(30.0)) is None
 
 
+def _brute_force_dive(k, p, speed, delta_max, theta_max_deg):
+    """The fastest steady descent on a plain 0.1 deg grid, walked from level flight."""
+    flight, best, best_rate = np.array([speed, 0.0, 0.0]), 0.0, -math.inf
+    for i in range(1, round(theta_max_deg * 10) + 1):
+        theta = math.radians(i / 10)
+        flight = trim.steady_flight(k, p, -theta, flight)
+        if flight is None or abs(flight[2]) > delta_max:
+            break
+        rate = trim.descent_rate(-theta, flight)
+        if rate <= best_rate:
+            break
+        best, best_rate = theta, rate
+    return best
+
+
+@pytest.mark.parametrize("thrust, planes_deg", [(0.7, 13.6), (1.0, 13.6), (1.3, 13.6),
+                                                 (1.0, 8.0), (0.85, 10.0)])
+def test_search_finds_the_peak_a_plain_scan_finds(remus, thrust, planes_deg):
+    """The coarse-then-fine search gives the pitch of a plain 0.1 deg scan, for peaks set
+    by the thrust (14-28 deg) and by the plane limit."""
+    k, v, _ = remus
+    params = {**v.params, "T_p": v.params["T_p"] * thrust}
+    p, speed = kn.parameter_vector(k, params), linearise.cruise_speed(params)
+    limit = math.radians(planes_deg)
+    dive = trim.steepest_dive(k, p, speed, limit, math.radians(30.0))
+    assert dive == pytest.approx(_brute_force_dive(k, p, speed, limit, 30.0), abs=1e-9)
+
+
+def test_scan_takes_every_step_to_its_stop(remus):
+    """_scan's path holds each grid pitch from its start, the last one the stop itself."""
+    k, v, p = remus
+    level = trim.steady_flight(k, p, 0.0, np.array([1.5, 0.0, 0.0]))
+    path = trim._scan(k, p, [(0.0, level)], math.radians(1.0), v.max_deflection_rad,
+                      math.radians(2.5))
+    np.testing.assert_allclose([math.degrees(t) for t, _ in path], [0.0, 1.0, 2.0, 2.5],
+                               atol=1e-12)
+
+
+def test_no_steady_dive_past_where_the_thrust_gives_out(remus):
+    """At 40 deg and steeper the 7 N of net buoyancy beats the 3.86 N of thrust along the
+    axis: no steady flight ahead (Newton's iterate would reach u <= 0)."""
+    k, _, p = remus
+    for pitch_deg in (-40.0, -60.0):
+        assert trim.steady_flight(k, p, math.radians(pitch_deg), np.array([1.5, 0.0, 0.0])) is None
+
+
 def test_neutrally_buoyant_mbari_descends_faster_the_steeper_it_dives():
     k, v, p = _vehicle("mbari")
     assert trim.steepest_dive(k, p, linearise.cruise_speed(v.params), v.max_deflection_rad,
