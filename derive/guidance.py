@@ -14,6 +14,9 @@ Departures from the printed outer loop (34)-(54), each derived here:
   A_o = M (2x2, det M ~ u^2 cos(theta)^2 cos(psi)) and B_o = x_od' - N - c_3 e_o; the signed
   surface s_o = e_o + c_3 int(e_o) of derive/sliding.py gives the integral action that holds
   a crab angle in a cross current;
+- the descent (the demand's depth rate and the pitch command nose down) is limited at
+  the vehicle's steepest steady dive min(theta_max, dive_max) (agdi/trim.py), the climb
+  at theta_max, instead of +-theta_max both ways;
 - the heading command is limited about the track heading psi_t, the heading whose
   velocity through the water gives the reference's east rate in the estimated current,
   psi_t = asin((y_d' - c_E) / U_w) (the track runs north, x is free), instead of about north;

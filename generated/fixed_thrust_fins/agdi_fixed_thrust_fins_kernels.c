@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 4a865f553d1ed926da4b05bd971e387b7d1b353f524482adcca7ec8d30d6bc9a
+ * derivation sources sha256: 8e14eae5833af5a72ed293ed4aea0567961ae843eae70c8cc92f4d08de5d00b9
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
