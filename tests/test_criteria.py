@@ -45,11 +45,12 @@ def test_command_counts_cases_and_exits_1_on_a_miss(tmp_path, capsys):
     path = tmp_path / "compare.json"
     path.write_text(json.dumps({"laws": ["agdi", "pid"], "rows": rows}))
     assert criteria.main([str(path)]) == 0
-    assert capsys.readouterr().out.splitlines()[-1] == "2 of 2 cases pass"
+    assert capsys.readouterr().out.splitlines()[-1] == "2 of 2 cases pass (MBARI 1/1, REMUS 1/1)"
     rows[0]["metrics"]["rms_m"] = 2.0
     path.write_text(json.dumps({"laws": ["agdi", "pid"], "rows": rows}))
     assert criteria.main([str(path)]) == 1
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith("FAIL  a: RMS 2.000") and out[-1] == "1 of 2 cases pass"
+    assert out[0].startswith("FAIL  a: RMS 2.000")
+    assert out[-1] == "1 of 2 cases pass (MBARI 0/1, REMUS 1/1)"
     assert criteria.main([str(tmp_path / "missing.json")]) == 2
     assert "missing.json: not a readable compare.json" in capsys.readouterr().err

@@ -9,10 +9,11 @@ For every case of `agdi compare`'s compare.json: the law's RMS error at most
 (1 + tolerance) times the baseline's (a step that never settles counts as infinite, so
 "never" against "never" passes and "never" against a time fails), no stopped run, and on
 an MBARI case (a scenario file not named remus-*) at most `saturation` of the steps
-saturated. Prints one line per case, the failing checks named, then the count; exit 1 when
-any case fails. The criteria are the issue's, not a statistic: a tie within the tolerance
-passes. `--baseline-json` takes the baseline's rows from another compare.json of the same
-cases (a variant of the law run with `--laws agdi --set ...` against the full comparison).
+saturated. Prints one line per case, the failing checks named, then the count, in all and
+per vehicle (docs/comparison.md's summary table); exit 1 when any case fails. The
+criteria are the issue's, not a statistic: a tie within the tolerance passes.
+`--baseline-json` takes the baseline's rows from another compare.json of the same cases (a
+variant of the law run with `--laws agdi --set ...` against the full comparison).
 """
 
 from __future__ import annotations
@@ -77,7 +78,7 @@ def main(argv: list[str] | None = None) -> int:
     by_case: dict[str, dict[str, Any]] = {}
     for row in rows:
         by_case.setdefault(row["case"], {"scenario": row["scenario"]})[row["law"]] = row
-    failed = 0
+    passed = {"MBARI": [0, 0], "REMUS": [0, 0]}  # per vehicle: cases passed, cases
     for case, laws in by_case.items():
         if args.law not in laws or args.baseline not in laws:
             print(f"{case}: needs both {args.law} and {args.baseline}", file=sys.stderr)
@@ -85,10 +86,14 @@ def main(argv: list[str] | None = None) -> int:
         mbari = not Path(laws["scenario"]).name.startswith("remus")
         bad = failures(laws[args.law]["metrics"], laws[args.baseline]["metrics"], mbari,
                        args.tolerance, args.saturation)
-        failed += bool(bad)
+        count = passed["MBARI" if mbari else "REMUS"]
+        count[0] += not bad
+        count[1] += 1
         print(f"{'FAIL' if bad else 'pass'}  {case}" + (f": {'; '.join(bad)}" if bad else ""))
-    print(f"{len(by_case) - failed} of {len(by_case)} cases pass")
-    return 1 if failed else 0
+    total = sum(c[0] for c in passed.values())
+    per_vehicle = ", ".join(f"{v} {c[0]}/{c[1]}" for v, c in passed.items() if c[1])
+    print(f"{total} of {len(by_case)} cases pass ({per_vehicle})")
+    return 0 if total == len(by_case) else 1
 
 
 if __name__ == "__main__":
