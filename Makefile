@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: run test generate check lint bench mutation mutation-sample clean
+.PHONY: run test generate check lint bench comparison mutation mutation-sample clean
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "agdi needs Python >= 3.11 (found " + sys.version.split()[0] + "); set PYTHON=python3.11 or newer")'
@@ -28,6 +28,16 @@ check: $(STAMP)           ## fail when generated/ is stale
 
 bench: $(STAMP)           ## time the closed loop (agdi bench)
 	$(BIN)/agdi bench --json results/bench.json
+
+# The held-out comparison of docs/comparison.md (sets A to G, every law; about 3 minutes on
+# 2 cores): each set's tables into results/<set>/, then its "done when" count.
+SETS := comparison comparison-fresh comparison-final comparison-d comparison-e comparison-f \
+        comparison-g
+comparison: $(STAMP)      ## every held-out set, every law, and its "done when" count
+	@for s in $(SETS); do \
+	  $(BIN)/agdi compare --variants scenarios/$$s.toml --out results/$$s > /dev/null || exit 1; \
+	  printf '%-18s ' $$s; $(BIN)/python tools/criteria.py results/$$s/compare.json | tail -n 1; \
+	done
 
 # Mutation testing, about an hour or more on 2 cores: the runtime's mutants against the whole
 # suite; the derivation's layers against the tests of hand-written formulas only (the tests
