@@ -49,13 +49,14 @@ def _vehicle(args: argparse.Namespace) -> int:
     print(f"  open-loop cruise speed, deflections centred: {openloop.cruise_speed(k, veh):.4f} "
           "m/s")
     theta_max = scenario.defaults()["loop"]["theta_max_deg"]
-    p, speed = kernels.parameter_vector(k, veh.params), linearise.cruise_speed(veh.params)
-    dive = trim.steepest_dive(k, p, speed, veh.max_deflection_rad, math.radians(theta_max))
+    p = kernels.parameter_vector(k, veh.params)
+    dive = trim.vehicle_dive(k, p, veh, math.radians(theta_max))
     if dive is None:
         print(f"  steady dive: descends faster the steeper it dives, up to the {theta_max:g} deg "
               "pitch limit (no dive limit)")
     else:
-        flight = trim.steady_flight(k, p, -dive, np.array([speed, 0.0, 0.0]))
+        level = np.array([linearise.cruise_speed(veh.params), 0.0, 0.0])
+        flight = trim.steady_flight(k, p, -dive, level)
         print(f"  steepest steady dive (the corrected guidance's dive limit): "
               f"{math.degrees(dive):.1f} deg at {flight[0]:.3f} m/s, descending "
               f"{trim.descent_rate(-dive, flight):.3f} m/s, planes "

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from agdi import contract as ct
-from agdi import driver, linearise, packing, reference, trim, vehicle
+from agdi import driver, packing, reference, trim, vehicle
 from agdi import kernels as kn
 from agdi.config import apply_overrides, check_table, check_value, read_toml
 from agdi.errors import UserError
@@ -475,8 +475,7 @@ def dive_max_deg(k: kn.Kernels, p_ctrl: np.ndarray, nominal: vehicle.Vehicle,
     (agdi/trim.py; the controller's model, not the perturbed plant)."""
     if "dive_max_deg" in loop:
         return loop["dive_max_deg"]
-    dive = trim.steepest_dive(k, p_ctrl, linearise.cruise_speed(nominal.params),
-                              nominal.max_deflection_rad, math.radians(loop["theta_max_deg"]))
+    dive = trim.vehicle_dive(k, p_ctrl, nominal, math.radians(loop["theta_max_deg"]))
     return loop["theta_max_deg"] if dive is None else math.degrees(dive)
 
 

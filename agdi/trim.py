@@ -22,6 +22,8 @@ import numpy as np
 
 from agdi import packing
 from agdi.kernels import Kernels
+from agdi.linearise import cruise_speed
+from agdi.vehicle import Vehicle
 
 STEP_DEG = 0.1  # the pitch grid of the search
 TOLERANCE = 1e-10  # on the residual [m/s^2, rad/s^2]
@@ -65,6 +67,14 @@ def steady_flight(kernels: Kernels, p: np.ndarray, theta: float, guess: np.ndarr
 def descent_rate(theta: float, flight: np.ndarray) -> float:
     """z' [m/s, positive down] of steady flight (u, w, .) at pitch theta, no roll."""
     return -flight[0] * math.sin(theta) + flight[1] * math.cos(theta)
+
+
+def vehicle_dive(kernels: Kernels, p: np.ndarray, veh: Vehicle, theta_max: float
+                 ) -> float | None:
+    """steepest_dive of a vehicle from its cruise speed, within its plane limit; p: the
+    kernels' parameter vector of `veh`."""
+    return steepest_dive(kernels, p, cruise_speed(veh.params), veh.max_deflection_rad,
+                         theta_max)
 
 
 def steepest_dive(kernels: Kernels, p: np.ndarray, speed: float, delta_max: float,
