@@ -97,16 +97,22 @@ def overshoots(data: Mapping[str, np.ndarray], step_period: float, steps: int
     return out
 
 
+def deflection_rates(data: Mapping[str, np.ndarray]) -> np.ndarray:
+    """The deflections' rates between samples [rad/s], one row per step (theta, psi)."""
+    t = data["t"]
+    delta = columns(data, "delta", "delta_theta", "delta_psi")
+    return np.diff(delta, axis=0) / np.diff(t)[:, None] if t.size > 1 else np.zeros((0, 2))
+
+
 def gimbal_activity(data: Mapping[str, np.ndarray], servo_tau: float, rate_limit: float
                     ) -> dict[str, Any]:
     """RMS deflection and RMS deflection rate per channel [deg, deg/s] over the run, and the
     fraction of steps with a channel at the servo's rate limit: the servo moves at
     clip((cmd - delta) / tau, +-limit) (derive/closed_loop.py actuator_layer), at its limit
     when |cmd - delta| / tau >= limit at the step's start."""
-    t = data["t"]
     delta = columns(data, "delta", "delta_theta", "delta_psi")
     cmd = columns(data, "delta_cmd", "delta_theta_cmd", "delta_psi_cmd")
-    rate = np.diff(delta, axis=0) / np.diff(t)[:, None] if t.size > 1 else np.zeros((0, 2))
+    rate = deflection_rates(data)
     demanded = np.abs(cmd[:-1] - delta[:-1]) / servo_tau
     limited = np.any(demanded >= rate_limit * (1 - SATURATION_TOLERANCE), axis=1)
 

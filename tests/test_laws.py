@@ -94,11 +94,12 @@ def test_water_track_estimate_follows_the_measurement_at_its_rate():
 def test_adaptation_is_frozen_through_a_clipped_step(freeze):
     """The staircase's first 20 s: the depth and east demands are clipped to the speed's
     bound; with the conditional adaptation the outer gains stay at 0 there, without it they
-    rise towards C_max (0.24 and 0.29 m/s measured before the change)."""
+    rise (0.065 m/s both at the shipped gains; 0.24 and 0.29 m/s before the change, at the
+    gains of then)."""
     r, i, _ = run(STAIRCASE, ["time.duration=20", f"controller.pos_freeze={freeze}",
                               f"controller.att_freeze={freeze}"])
     grown = max(np.max(r.z[:, i["C_hat_y"]]), np.max(r.z[:, i["C_hat_z"]]))
-    assert (grown == 0.0) if freeze else (grown > 0.1)
+    assert (grown == 0.0) if freeze else (grown > 0.03)
 
 
 def test_unknown_law_is_a_one_line_error(capsys):

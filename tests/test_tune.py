@@ -6,6 +6,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+import numpy as np
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tools"))
 
@@ -45,3 +48,19 @@ def test_every_vehicles_shipped_gains_follow_the_rules():
                                   [*extra, f"controller.law={law}"]).data["controller"]
             for gain, rule in rules.items():
                 assert gains[gain] == gains[rule], (vehicle, law, gain)
+
+
+def test_the_staircases_gimbal_term_is_taken_while_the_level_is_held():
+    """A slew of 10 deg in the first half of each 100 s level (the step's answer) costs
+    nothing; a 0.5 deg, 0.1 Hz oscillation of delta_psi in the second half (chatter while
+    holding) costs its RMS rate, 0.5 deg x 2 pi 0.1 Hz / sqrt(2) = 0.222 deg/s."""
+    t = np.arange(0.0, 200.0, 0.01)
+    phase = t % 100.0
+    slew = np.radians(10.0 * (t // 100.0) + np.where(phase < 50.0, 0.2 * phase, 10.0))
+    chatter = np.where(phase >= 50.0, np.radians(0.5) * np.sin(2 * np.pi * 0.1 * phase), 0.0)
+    arrays = {"t": t, "delta": np.column_stack([slew, chatter]),
+              "delta_names": np.array(["delta_theta", "delta_psi"])}
+    expected = 0.5 * 2 * np.pi * 0.1 / np.sqrt(2)
+    assert tune.hold_rate(arrays, 100.0) == pytest.approx(expected, rel=2e-3)
+    arrays["delta"] = np.column_stack([slew, 0 * chatter])
+    assert tune.hold_rate(arrays, 100.0) == pytest.approx(0.0, abs=1e-9)

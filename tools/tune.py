@@ -12,10 +12,14 @@ docs/comparison.md). The cost of a set of gains is
         (a step that never settles counts as its whole period)
       + sum over the helices of max(RMS 3-D error after the transient, 0.05 m) / 0.1 m
       + 20 * sum over the scenarios of max(0, saturated fraction - 0.05)
-      + sum over the scenarios of RMS deflection rate / (5 deg/s)
+      + sum over the scenarios of RMS deflection rate / (5 deg/s), on a staircase over the
+        second half of each level only (the hold)
 
-(an error under 5 cm earns nothing more: below it, the gimbal's activity and the
-settling decide) and a coordinate search lowers it: starting from the designed gains of
+(an error under 5 cm earns nothing more: below it, the gimbal's activity and the settling
+decide; the deflection rate is there against chatter, so on a staircase it is taken while
+the level is held, not while a step is answered: over the whole run it counted the slew a
+step asks for and kept REMUS's outer loop slow on small steps, docs/comparison.md
+"Tuning") and a coordinate search lowers it: starting from the designed gains of
 tools/tune_start.toml (the law's defaults where that file has none), each sweep tries, for
 each of the law's gains in TUNED in turn, the gain times 0.5, 0.7, 1.4 and 2 (the others
 held) and keeps the best if it lowers J by more than 0.5%; every gain stays within a
@@ -40,7 +44,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from agdi import driver, runner, scenario, trajectory  # noqa: E402
+from agdi import driver, metrics, runner, scenario, trajectory  # noqa: E402
 
 # The gains each law tunes: those that set its loops' bandwidths, damping and robust terms.
 TUNED: dict[str, tuple[str, ...]] = {
@@ -75,6 +79,14 @@ def with_rules(law: str, gains: dict[str, float]) -> dict[str, float]:
     return {**gains, **{name: gains[rule] for name, rule in RULES.get(law, {}).items()}}
 
 
+def hold_rate(arrays: dict[str, np.ndarray], period: float) -> float:
+    """The RMS deflection rate [deg/s, both channels' in quadrature] over the second half
+    of each of a staircase's levels (the cost's gimbal term, module docstring)."""
+    rate = metrics.deflection_rates(arrays)
+    hold = (arrays["t"][:-1] % period) >= period / 2
+    return float(np.hypot(*np.degrees(np.sqrt(np.mean(rate[hold] ** 2, axis=0)))))
+
+
 def evaluate(law: str, vehicle: str, gains: dict[str, float]) -> tuple[float, dict[str, Any]]:
     """J of a set of gains, and the figures it is made of."""
     sets = [f"controller.law={law}", *(f"controller.{k}={v!r}" for k, v in gains.items())]
@@ -93,11 +105,12 @@ def evaluate(law: str, vehicle: str, gains: dict[str, float]) -> tuple[float, di
                 times = [period if e[axis] is None else e[axis] for e in s["settling_time_s"]]
                 cost += float(np.mean(times)) / 100.0
                 parts[f"{name} settling {axis}"] = float(np.mean(times))
+            rate = hold_rate(arrays, period)
         else:
             cost += max(s["rms_error_m"]["3d"], 0.05) / 0.1
             parts[f"{name} rms"] = s["rms_error_m"]["3d"]
+            rate = float(np.hypot(*s["rms_deflection_rate_deg_s"].values()))
         cost += 20.0 * max(0.0, s["saturated_fraction"] - 0.05)
-        rate = float(np.hypot(*s["rms_deflection_rate_deg_s"].values()))
         cost += rate / 5.0
         parts[f"{name} saturated"] = s["saturated_fraction"]
         parts[f"{name} rate"] = rate
