@@ -1,5 +1,6 @@
 """tools/tune.py's tuning set: the shipped nominal scenarios, a staircase and a helix per
-vehicle, and nothing of the held-out comparison sets (its search is run by hand, not here)."""
+vehicle, and nothing of the held-out comparison sets; its cost and the gimbal term of a
+staircase (its search is run by hand, not here)."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 import tune  # noqa: E402
 
-from agdi import scenario  # noqa: E402
+from agdi import driver, metrics, scenario, trajectory  # noqa: E402
 
 
 def test_every_vehicle_tunes_on_a_nominal_staircase_and_helix():
@@ -52,15 +53,38 @@ def test_every_vehicles_shipped_gains_follow_the_rules():
 
 def test_the_staircases_gimbal_term_is_taken_while_the_level_is_held():
     """A slew of 10 deg in the first half of each 100 s level (the step's answer) costs
-    nothing; a 0.5 deg, 0.1 Hz oscillation of delta_psi in the second half (chatter while
-    holding) costs its RMS rate, 0.5 deg x 2 pi 0.1 Hz / sqrt(2) = 0.222 deg/s."""
+    nothing; a 0.1 Hz oscillation in the second half (chatter while holding), 0.3 deg of
+    delta_theta and 0.5 deg of delta_psi, costs the two channels' RMS rates in quadrature,
+    hypot(0.3, 0.5) deg x 2 pi 0.1 Hz / sqrt(2) = 0.259 deg/s."""
     t = np.arange(0.0, 200.0, 0.01)
     phase = t % 100.0
     slew = np.radians(10.0 * (t // 100.0) + np.where(phase < 50.0, 0.2 * phase, 10.0))
     chatter = np.where(phase >= 50.0, np.radians(0.5) * np.sin(2 * np.pi * 0.1 * phase), 0.0)
-    arrays = {"t": t, "delta": np.column_stack([slew, chatter]),
+    arrays = {"t": t, "delta": np.column_stack([slew + 0.6 * chatter, chatter]),
               "delta_names": np.array(["delta_theta", "delta_psi"])}
-    expected = 0.5 * 2 * np.pi * 0.1 / np.sqrt(2)
+    expected = np.hypot(0.3, 0.5) * 2 * np.pi * 0.1 / np.sqrt(2)
     assert tune.hold_rate(arrays, 100.0) == pytest.approx(expected, rel=2e-3)
     arrays["delta"] = np.column_stack([slew, 0 * chatter])
     assert tune.hold_rate(arrays, 100.0) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_the_cost_is_the_documented_sum_of_its_parts():
+    """J of REMUS's shipped agdi gains against the module docstring's formula, typed here
+    from the parts evaluate() reports; the staircase's rate part is the hold's
+    (hold_rate of the same run), not the whole run's."""
+    gains = {g: scenario.load(ROOT / "scenarios" / "remus-staircase.toml").data["controller"][g]
+             for g in tune.TUNED["agdi"]}
+    cost, parts = tune.evaluate("agdi", "remus", gains)
+    stair, helix = "remus-staircase.toml", "remus-helix.toml"
+    expected = ((parts[f"{stair} settling y"] + parts[f"{stair} settling z"]) / 100.0
+                + max(parts[f"{helix} rms"], 0.05) / 0.1
+                + 20.0 * sum(max(0.0, parts[f"{n} saturated"] - 0.05) for n in (stair, helix))
+                + (parts[f"{stair} rate"] + parts[f"{helix} rate"]) / 5.0)
+    assert cost == pytest.approx(expected, rel=1e-12)
+    sc = scenario.load(ROOT / "scenarios" / stair, ["controller.law=agdi"])
+    k, inputs, _ = scenario.build(sc)
+    arrays = trajectory.arrays(driver.run(k, inputs), k.contract.layout("z"),
+                               k.contract.layout("ref"))
+    assert parts[f"{stair} rate"] == pytest.approx(tune.hold_rate(arrays, 150.0), rel=1e-12)
+    whole = np.hypot(*np.degrees(np.sqrt(np.mean(metrics.deflection_rates(arrays) ** 2, axis=0))))
+    assert parts[f"{stair} rate"] < 0.5 * whole
