@@ -119,7 +119,8 @@ def _median_us(fn: Any, steps: int, repeats: int) -> float:
     return statistics.median(times)
 
 
-def _truncated(inputs: driver.Inputs, steps: int) -> driver.Inputs:
+def truncated(inputs: driver.Inputs, steps: int) -> driver.Inputs:
+    """The inputs of a run cut to its first `steps` steps."""
     return driver.Inputs(**{**inputs.__dict__, "reference": inputs.reference[:steps + 1]})
 
 
@@ -154,22 +155,28 @@ def law_of(con: Contract, inputs: driver.Inputs) -> str:
 
 def runtime_us(k: kn.Kernels, inputs: driver.Inputs, steps: int, repeats: int) -> float:
     """agdi/driver.py's path on the given kernels (compiled or VM)."""
-    short = _truncated(inputs, steps)
+    short = truncated(inputs, steps)
     return _median_us(lambda: driver.run(k, short), steps, repeats)
+
+
+def compile_c_driver(con: Contract, source: str, folder: Path) -> Path:
+    """The C driver's executable, built in `folder` with the generated kernels' source."""
+    compiler = kn.find_compiler()
+    if compiler is None:
+        raise RuntimeError("no C compiler: the c_loop figure needs one")
+    main_c, exe = folder / "driver.c", folder / "driver"
+    main_c.write_text(source)
+    subprocess.run([compiler, *kn.CFLAGS[:1], str(main_c), str(con.path("c")), "-o", str(exe),
+                    "-lm"], check=True, capture_output=True)
+    return exe
 
 
 def c_loop_us(k: kn.Kernels, inputs: driver.Inputs, steps: int, repeats: int) -> float:
     """A C driver calling the generated step `steps` times; the median of `repeats`."""
-    compiler = kn.find_compiler()
-    if compiler is None:
-        raise RuntimeError("no C compiler: the c_loop figure needs one")
     source, data = c_driver(k.contract, inputs, steps, repeats)
     with tempfile.TemporaryDirectory() as tmp:
-        main_c, exe, data_file = Path(tmp) / "driver.c", Path(tmp) / "driver", Path(tmp) / "in"
-        main_c.write_text(source)
+        exe, data_file = compile_c_driver(k.contract, source, Path(tmp)), Path(tmp) / "in"
         data_file.write_bytes(data)
-        subprocess.run([compiler, *kn.CFLAGS[:1], str(main_c), str(k.contract.path("c")),
-                        "-o", str(exe), "-lm"], check=True, capture_output=True)
         out = subprocess.run([str(exe), str(data_file)], check=True, capture_output=True,
                              text=True)
     return statistics.median(float(line.split()[0]) for line in out.stdout.splitlines())
@@ -246,10 +253,18 @@ def report(doc: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def main(quick: bool, json_path: str | None, law: str | None = None) -> int:
-    """Run the bench, print the table, write the JSON if asked."""
-    doc = bench(quick, law)
-    print(report(doc))
+def main(quick: bool, json_path: str | None, law: str | None = None,
+         instructions: bool = False) -> int:
+    """Run the bench (or, with `instructions`, count instructions per step:
+    agdi/instructions.py), print the table, write the JSON if asked."""
+    if instructions:
+        from agdi import instructions as ins
+
+        doc = ins.instructions_per_step(law)
+        print(ins.report(doc))
+    else:
+        doc = bench(quick, law)
+        print(report(doc))
     if json_path:
         write_json(Path(json_path), doc)
     return 0

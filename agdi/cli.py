@@ -222,7 +222,8 @@ def _compare(args: argparse.Namespace) -> int:
 def _bench(args: argparse.Namespace) -> int:
     from agdi import bench
 
-    return bench.main(quick=args.quick, json_path=args.json, law=args.law)
+    return bench.main(quick=args.quick, json_path=args.json, law=args.law,
+                      instructions=args.instructions)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -285,6 +286,9 @@ def build_parser() -> argparse.ArgumentParser:
     ben.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
     ben.add_argument("--law", help="the control law of the bench's helix (default: the "
                      "scenario's, agdi)")
+    ben.add_argument("--instructions", action="store_true",
+                     help="count instructions per step with valgrind instead of timing "
+                     "(the compiled and C-loop paths; a few minutes)")
     ben.set_defaults(func=_bench)
     return parser
 
