@@ -288,7 +288,7 @@ def build_parser() -> argparse.ArgumentParser:
                      "scenario's, agdi)")
     ben.add_argument("--instructions", action="store_true",
                      help="count instructions per step with valgrind instead of timing "
-                     "(the compiled and C-loop paths; a few minutes)")
+                     "(the compiled and C-loop paths; about a minute)")
     ben.set_defaults(func=_bench)
     return parser
 
