@@ -63,12 +63,12 @@ def instructions_per_step(law: str | None = None) -> dict[str, Any]:
     if shutil.which(CALLGRIND[0]) is None:
         raise UserError("agdi bench --instructions needs valgrind on the PATH "
                         "(apt-get install valgrind); the timings of agdi bench do not")
+    sc = scenario.load(bench.HELIX, [f"controller.law={law}"] if law else [])  # checks law
+    k, inputs, _ = scenario.build(sc)
     code = "import sys; from agdi import instructions; instructions.runtime_steps(" \
         "int(sys.argv[1]), sys.argv[2] or None)"
     runtime = tuple(counted([sys.executable, "-c", code, str(n), law or ""])
                     for n in (SMALL, LARGE))
-    sc = scenario.load(bench.HELIX, [f"controller.law={law}"] if law else [])
-    k, inputs, _ = scenario.build(sc)
     with tempfile.TemporaryDirectory() as tmp:
         exe = bench.compile_c_driver(k.contract, bench.c_driver(k.contract, inputs, 1, 1)[0],
                                      Path(tmp))

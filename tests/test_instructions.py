@@ -38,3 +38,11 @@ def test_without_valgrind_the_option_is_one_line_and_exit_2(monkeypatch, capsys)
 @pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind not installed")
 def test_callgrind_counts_a_small_program():
     assert instructions.counted(["true"]) > 1000
+
+
+def test_a_bad_law_is_one_line_and_exit_2_before_anything_is_counted(monkeypatch, capsys):
+    monkeypatch.setattr(instructions.shutil, "which", lambda name: "/usr/bin/valgrind")
+    monkeypatch.setattr(instructions, "counted", lambda command: pytest.fail("counted"))
+    assert cli.main(["bench", "--instructions", "--law", "notalaw"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "notalaw" in err
