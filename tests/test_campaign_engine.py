@@ -138,9 +138,12 @@ def test_killed_worker_is_replaced_and_its_block_rerun(tmp_path):
         hit.write()
         client.wait_for_workers(2, timeout=60)
         after = client.run(os.getpid)
-    assert killed and killed["held"] >= 1
-    assert killed["pid"] not in after.values() and len(after) == 2
-    assert len(hit.rows) == c.runs == 24
+    # Each condition apart, with what was seen: this test failed twice in a full run under
+    # load (2026-12-14 and -15) and passed alone each time; the message says which part.
+    assert killed, "no worker was busy when a block's rows arrived: nothing was killed"
+    assert killed["held"] >= 1, killed
+    assert killed["pid"] not in after.values() and len(after) == 2, (killed, after)
+    assert len(hit.rows) == c.runs == 24, len(hit.rows)
     assert metrics_of(tmp_path / "runs.parquet") == metrics_of(tmp_path / "plain.parquet")
 
 
