@@ -202,10 +202,15 @@ def compile_s(con: Contract) -> float:
         return seconds
 
 
+def helix_scenario(law: str | None = None) -> scenario.Scenario:
+    """The bench's scenario, under `law` (default: the scenario's, the default law)."""
+    return scenario.load(HELIX, [f"controller.law={law}"] if law else [])
+
+
 def bench(quick: bool, law: str | None = None) -> dict[str, Any]:
     """All figures of the bench as a JSON-ready dict (the helix under `law`, default the
     default law)."""
-    sc = scenario.load(HELIX, [f"controller.law={law}"] if law else [])
+    sc = helix_scenario(law)
     compiled, inputs, _ = scenario.build(sc)
     vm = kn.load_kernels(compiled.structure, mode="vm")
     repeats = 3 if quick else 5

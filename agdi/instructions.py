@@ -26,7 +26,8 @@ from agdi import bench, driver, scenario
 from agdi.errors import UserError
 
 SMALL, LARGE = 2560, 65536  # steps, multiples of the driver's 256-step chunk; the start-up
-# varies by about 5e6 instructions between runs: about 80 per step over the 63000
+# varies by about 5e6 instructions between runs: about 80 per step over the 63000 extra
+# steps
 CALLGRIND = ("valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null")
 
 
@@ -48,8 +49,7 @@ def counted(command: list[str]) -> int:
 
 def runtime_steps(steps: int, law: str | None = None) -> None:
     """The runtime's path on the bench's helix for `steps` steps (what is counted)."""
-    sc = scenario.load(bench.HELIX, [f"controller.law={law}"] if law else [])
-    k, inputs, _ = scenario.build(sc)
+    k, inputs, _ = scenario.build(bench.helix_scenario(law))
     driver.run(k, bench.truncated(inputs, steps))
 
 
@@ -63,7 +63,7 @@ def instructions_per_step(law: str | None = None) -> dict[str, Any]:
     if shutil.which(CALLGRIND[0]) is None:
         raise UserError("agdi bench --instructions needs valgrind on the PATH "
                         "(apt-get install valgrind); the timings of agdi bench do not")
-    sc = scenario.load(bench.HELIX, [f"controller.law={law}"] if law else [])  # checks law
+    sc = bench.helix_scenario(law)  # checks the law before anything is counted
     k, inputs, _ = scenario.build(sc)
     code = "import sys; from agdi import instructions; instructions.runtime_steps(" \
         "int(sys.argv[1]), sys.argv[2] or None)"

@@ -59,9 +59,8 @@ NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*")
 BYTES_PER_STEP = 1200
 # The wave filter's stability check (loop.wave_filter): a bound on the speed over ground
 # through the wave field [m/s] (the vehicles here cruise at 1.5 m/s in currents up to
-# 0.5 m/s) and the gravity of the dispersion relation [m/s^2] (both vehicles' g).
+# 0.5 m/s).
 WAVE_FILTER_SPEED = 5.0
-STANDARD_GRAVITY = 9.81
 
 
 def _sources(layout_name: str, prefix: str, con: ct.Contract) -> dict[str, Any]:
@@ -155,7 +154,7 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     data["limits"] = {"speed": 10.0, "rate": 3.0, "error": 500.0, "memory_gib": 4.0,
                       **data.get("limits", {})}
     data.setdefault("seed", 0)
-    _check(data, con)
+    _check(data, con, veh["environment"]["g"])
     return Scenario(path, data, veh)
 
 
@@ -174,7 +173,8 @@ def controller_settings(tables: list[dict[str, Any]]) -> dict[str, Any]:
     return {"law": law, **out}
 
 
-def _check(data: dict[str, Any], con: ct.Contract) -> None:
+def _check(data: dict[str, Any], con: ct.Contract, g: float) -> None:
+    """Every field of a scenario against what is allowed; g: the vehicle's gravity."""
     for key in ("name", "vehicle", "time", "initial", "reference"):
         if key not in data:
             raise UserError(f"scenario misses {key!r}")
@@ -185,7 +185,7 @@ def _check(data: dict[str, Any], con: ct.Contract) -> None:
     for key, value in data["limits"].items():
         _require(value > 0, f"limits.{key}", value, "> 0")
     _check_time(data)
-    _check_loop(data, con)
+    _check_loop(data, con, g)
     _check_reference(data)
     _check_initial(data)
     env = data["environment"]
@@ -214,7 +214,7 @@ def _check_time(data: dict[str, Any]) -> None:
              f"about {memory:.3g} GiB of memory, above limits.memory_gib = {limit:g}")
 
 
-def _check_loop(data: dict[str, Any], con: ct.Contract) -> None:
+def _check_loop(data: dict[str, Any], con: ct.Contract, g: float) -> None:
     tm, lp, ctrl = data["time"], data["loop"], data["controller"]
     rate = lp["control_rate_hz"]
     _require(rate > 0, "loop.control_rate_hz", rate, "> 0 [Hz]")
@@ -240,8 +240,9 @@ def _check_loop(data: dict[str, Any], con: ct.Contract) -> None:
     if lp["wave_filter"] and data["environment"]["wave_amplitude"] > 0:
         # forward Euler of the notch is stable for T w_e < 2 (derive/wave_filter.py); w_e is
         # below w (1 + w U / g) for speeds U through the wave field up to WAVE_FILTER_SPEED
+        # (g of the dispersion relation: the vehicle file's, as derive/wave_filter.py's)
         omega = 2 * math.pi / data["environment"]["wave_period"]
-        highest = omega * (1 + omega * WAVE_FILTER_SPEED / STANDARD_GRAVITY)
+        highest = omega * (1 + omega * WAVE_FILTER_SPEED / g)
         _require(period * highest < 2, "loop.control_rate_hz", rate,
                  f"> {highest / 2:g} Hz with loop.wave_filter = 1 (the notch's Euler step "
                  f"at the encounter frequency of the {data['environment']['wave_period']:g} s "

@@ -122,6 +122,20 @@ def test_a_control_rate_too_slow_for_the_notch_is_refused():
     scenario.load(ROOT / "scenarios" / "staircase.toml", [*sets[:2], "loop.wave_filter=0"])
 
 
+def test_the_rate_check_takes_the_vehicles_gravity(tmp_path):
+    """The encounter frequency's bound w (1 + w U / g) with the vehicle file's g: at half
+    the g (a made-up vehicle) the 1 s wave needs 6.28 (1 + 6.28 x 5 / 4.905) / 2 = 23.3 Hz."""
+    text = (ROOT / "agdi" / "data" / "mbari.toml").read_text()
+    assert "\ng = 9.81 " in text
+    (tmp_path / "light.toml").write_text(text.replace("\ng = 9.81 ", "\ng = 4.905 ", 1))
+    sets = [f"vehicle={tmp_path / 'light.toml'}", "environment.wave_amplitude=0.5",
+            "environment.wave_period=1.0", "loop.wave_filter=1"]
+    fast = ["loop.control_rate_hz=20", "time.dt=0.05"]  # above the 13.2 Hz of g = 9.81
+    with pytest.raises(UserError, match=r"allowed: > 23.2\d* Hz with loop.wave_filter = 1"):
+        scenario.load(ROOT / "scenarios" / "staircase.toml", [*sets, *fast])
+    scenario.load(ROOT / "scenarios" / "staircase.toml", [*sets[1:], *fast])
+
+
 def test_the_filter_is_on_by_default_for_every_vehicle():
     """The default judged on held-out set J (docs/comparison.md, "The wave filter")."""
     for name in ("helix.toml", "remus-helix.toml"):
