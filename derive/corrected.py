@@ -46,11 +46,11 @@ ATTITUDE_GAINS = ("att_c1", "att_c2", "att_gamma", "att_nu_floor", "att_eta", "a
                   "att_k", "att_leak", "att_C_max", "att_sliding", "att_adapt", "att_cross")
 POSITION_GAINS = ("pos_c3", "pos_gamma", "pos_nu_floor", "pos_eta", "pos_lambda", "pos_k",
                   "pos_leak", "pos_C_max", "pos_sliding", "pos_adapt", "pos_course",
-                  "pos_ff", "pos_filter_omega", "pos_filter_zeta")
+                  "pos_ff", "pos_ff_accel", "pos_filter_omega", "pos_filter_zeta")
 ADAPTATION_GAINS = ("att_freeze", "pos_freeze")
 # Switches of this law: 0 or 1 (att_cross: the model's sway and heave through the water).
 FLAGS = ("obs_on", "obs_water", "att_sliding", "att_adapt", "att_cross", "pos_sliding", "pos_adapt",
-         "pos_course", "pos_ff", "att_freeze", "pos_freeze")
+         "pos_course", "pos_ff", "pos_ff_accel", "att_freeze", "pos_freeze")
 GAIN_LAYOUT = Layout("gains[observer,attitude,position,adaptation]", tuple(
     gain_block(name, names, [f for f in FLAGS if f in names]) for name, names in (
         ("observer", OBSERVER_GAINS), ("attitude", ATTITUDE_GAINS),
@@ -103,9 +103,13 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
     seen = bk.call(L["model_water"], estimate=estimate, measured=measured,
                    observed_rate=obs["current_dot"], gains=gain("obs_water", "obs_L_m"))
     water = seen["water"]
-    # outer loop
-    gd = bk.call(L["guidance"], x=x, ref=ref_o, current=estimate, water=water, loop=loop,
-                 gains=gain("pos_c3", "pos_course"))
+    # outer loop; the feed-forward's acceleration through the water: the model in the water
+    # the law sees (measured, orbital motion included), whose own acceleration is unknown (0)
+    through = bk.call(L["plant"], x=x, delta=delta, p=p,
+                      flow=bk.call(L["observer_flow"], current=water)["flow"])["x_dot"]
+    accel = bk.take(through, STATE_LAYOUT.indices("u", "v", "w"))
+    gd = bk.call(L["guidance"], x=x, nu_dot=accel, ref=ref_o, current=estimate, water=water,
+                 loop=loop, gains=gain("pos_c3", "pos_course", "pos_ff_accel"))
     inv_o = bk.call(L["position_inverse"], A=gd["A"], nu=state("nu_pos"), e=gd["e"],
                     gains=gain("pos_gamma", "pos_nu_floor"))
     slide_o = bk.call(L["position_sliding"], e=gd["e"], e_dot=gd["e_dot"],
@@ -113,7 +117,7 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                       C_hat=state("C_hat_y", "C_hat_z"), s_prev=state("s_y", "s_z"), T=T,
                       gains=gain("pos_c3", "pos_eta", "pos_lambda", "pos_k", "pos_leak",
                                  "pos_C_max", "pos_sliding", "pos_adapt"))
-    cmd = bk.call(L["guidance_command"], x=x, u_o=slide_o["u"], demand_rate=gd["demand_rate"],
+    cmd = bk.call(L["guidance_command"], x=x, u_o=slide_o["u"], B_rate=gd["B_rate"],
                   dsgi=inv_o["dsgi"], filter=flt, psi_track=gd["psi_track"], loop=loop,
                   gains=gain("pos_ff", "pos_filter_omega", "pos_filter_zeta"))
     # inner loop

@@ -21,11 +21,15 @@ Departures from the printed outer loop (34)-(54), each derived here:
   velocity through the water gives the reference's east rate in the estimated current,
   psi_t = asin((y_d' - c_E) / U_w) (the track runs north, x is free), instead of about north;
 - the command filter gets the rate of the command as a feed-forward,
-  x_f'' = w^2 (cmd - x_f) + 2 zeta w (ff r_ff - x_f'), r_ff = A_o* d' the rate of the
-  command along (36) for the rate d' of the demanded velocity (zero on an axis whose
-  demand or command is limited): a command that moves as a ramp is then
-  followed without the filter's lag 2 zeta / w, so the filter's own w and zeta (gains of
-  this law) can be chosen low enough to keep the wave out of the command.
+  x_f'' = w^2 (cmd - x_f) + 2 zeta w (ff r_ff - x_f'), r_ff = A_o* B_o' the rate of the
+  command along (36) for the rate at fixed attitude of B_o = d - N: the rate d' of the
+  demanded velocity less the rate a (dN/dnu) nu' at which the vehicle's own acceleration
+  through the water moves N (nu' the model's, in the estimated current; a the switch
+  ff_accel), zero on an axis whose demand or command is limited: a command that moves as
+  a ramp is then followed without the filter's lag 2 zeta / w, so the filter's own w and
+  zeta (gains of this law) can be chosen low enough to keep the wave out of the command;
+  and when the vehicle speeds up or slows down (a dive's end), the crab angle that holds
+  it against a cross current, psi_t = asin((y_d' - c_E) / U_w), is followed as it moves.
 """
 
 from __future__ import annotations
@@ -48,6 +52,7 @@ from derive.outer_loop import REF_O, X_OD, X_OD_DDOT, X_OD_DOT
 from derive.symbols import STATE, psi, theta, u, v, w, y, z
 
 CURRENT = column("c_N", "c_E", "c_D")
+NU_DOT = column("u_dot", "v_dot", "w_dot")
 # The water's velocity at the vehicle for the speed through it: the estimated current, or
 # the measured water velocity (derive/current_observer.model_water_layer).
 WATER = column("wc_N", "wc_E", "wc_D")
@@ -92,10 +97,11 @@ def guidance_layer() -> Layer:
     clipped axis. Limited per axis, the demand stays consistent across the coupling of M:
     a depth error that asks for more than the pitch limit gives no heading increment
     through M[0, 0] = dy'/dtheta.
-    d' = x_od'' - c_3 e_o' (zero on a limited axis) is what the command filter's
-    feed-forward needs.
+    B_o' = x_od'' - c_3 e_o' - a (dN/dnu) nu' (zero on a limited axis), the rate of B_o at
+    fixed attitude and current for the body acceleration nu' (the model's), is what the
+    command filter's feed-forward needs; a = ff_accel switches the acceleration's part.
     """
-    c_3, course = sp.symbols("c_3 course", real=True)
+    c_3, course, ff_accel = sp.symbols("c_3 course ff_accel", real=True)
     L = loop_symbols()
     (M_c, N_c), (M_m, N_m) = water_kinematics(True), water_kinematics(False)
     M, N = course * M_c + (1 - course) * M_m, course * N_c + (1 - course) * N_m
@@ -112,14 +118,16 @@ def guidance_layer() -> Layer:
     free = [demand[k] - offset[k] for k in range(2)]
     limited = sp.Matrix([offset[k] + clip_between(free[k], *bounds[k]) for k in range(2)])
     within = [between(free[k], *bounds[k]) for k in range(2)]
-    demand_rate = sp.Matrix([sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k], within[k]), (0, True))
-                             for k in range(2)])
+    # the rate of N at fixed attitude and water: the vehicle's acceleration through the water
+    N_rate = N.jacobian(sp.Matrix([u, v, w])) * NU_DOT
+    B_rate = sp.Matrix([sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k] - ff_accel * N_rate[k],
+                                      within[k]), (0, True)) for k in range(2)])
     clipped = sp.Matrix([sp.Piecewise((0, within[k]), (1, True)) for k in range(2)])
     return Layer(
         "guidance",
-        {"x": sp.Matrix(STATE), "ref": REF_O, "current": CURRENT, "water": WATER, "loop": LOOP,
-         "gains": sp.Matrix([c_3, course])},
-        {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "demand_rate": demand_rate,
+        {"x": sp.Matrix(STATE), "nu_dot": NU_DOT, "ref": REF_O, "current": CURRENT,
+         "water": WATER, "loop": LOOP, "gains": sp.Matrix([c_3, course, ff_accel])},
+        {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "B_rate": B_rate,
          "psi_track": sp.Matrix([psi_t]), "limited": clipped},
     )
 
@@ -131,7 +139,7 @@ def command_layer() -> Layer:
     theta_max] (no steeper dive than the descent's bound of guidance_layer asks for);
     psi_cmd = psi + dpsi (|dpsi| <= dpsi_max), within psi_t +- psi_max.
     """
-    u_o, demand_rate = column("u_dtheta", "u_dpsi"), column("d_dot_y", "d_dot_z")
+    u_o, B_rate = column("u_dtheta", "u_dpsi"), column("B_dot_y", "B_dot_z")
     dsgi = sp.Matrix(2, 2, list(column("As00", "As01", "As10", "As11")))
     flt, psi_t = column(*FILTER_STATES), sp.Symbol("psi_t", real=True)
     gains = column("ff", "omega", "zeta")
@@ -143,7 +151,7 @@ def command_layer() -> Layer:
     bounds = ((-dive_limit(), L["theta_max"]), (-L["psi_max"], L["psi_max"]))
     cmd = sp.Matrix([clip_between(free[k], *bounds[k]) for k in range(2)]) + sp.Matrix([0, psi_t])
     # the rate of the unlimited command along (36), zero on an axis whose command is limited
-    rate_free = dsgi * demand_rate
+    rate_free = dsgi * B_rate
     within = [between(free[k], *bounds[k]) for k in range(2)]
     rate_ff = sp.Matrix([sp.Piecewise((rate_free[k], within[k]), (0, True)) for k in range(2)])
     # 1 where the increment or the angle of an axis is clipped (derive/sliding.freeze_layer)
@@ -154,7 +162,7 @@ def command_layer() -> Layer:
     accel = w_f**2 * (cmd - angles) + 2 * zeta * w_f * (ff * rate_ff - rates)
     return Layer(
         "guidance_command",
-        {"x": sp.Matrix(STATE), "u_o": u_o, "demand_rate": demand_rate, "dsgi": vec(dsgi),
+        {"x": sp.Matrix(STATE), "u_o": u_o, "B_rate": B_rate, "dsgi": vec(dsgi),
          "filter": flt,
          "psi_track": sp.Matrix([psi_t]), "loop": LOOP, "gains": gains},
         {"ref_i": sp.Matrix.vstack(angles, rates, accel), "accel": accel, "cmd": cmd,

@@ -115,7 +115,9 @@ def test_guidance_along_the_course():
     M = [[-U s_theta s_psi, U c_theta c_psi], [-U c_theta, 0]], U = u - (T_1^T v_w)_u with
     v_w the water at the vehicle and c the steady current; the demand limited to
     |nu_r| sin(limit) about c, `limited` 1 on a clipped axis;
-    psi_t = asin((y_d' - c_E) / |nu_r|)."""
+    psi_t = asin((y_d' - c_E) / |nu_r|); B_o' = x_od'' - c_3 e_o' - a [c_theta s_psi, -s_theta] u'
+    on an axis within its bound (the rate of N at fixed attitude for the acceleration
+    nu' = [u', v', w']: only u' moves the travel along the body axis), 0 on a clipped one."""
     layer = guidance.guidance_layer()
     loop = loop_settings(np.radians(30), np.radians(45))
     theta_max, psi_max = (loop[LOOP_LAYOUT.index(n)] for n in ("theta_max", "psi_max"))
@@ -123,8 +125,9 @@ def test_guidance_along_the_course():
         x, c, water = random_state(), RNG.uniform(-0.3, 0.3, 3), RNG.uniform(-0.6, 0.6, 3)
         ref = np.concatenate([x[1:3] + (RNG.uniform(-50, 50, 2) if big else
                                         RNG.uniform(-0.5, 0.5, 2)), RNG.uniform(-0.2, 0.2, 4)])
-        c3 = 0.2
-        out = BK.call(layer, x=x, ref=ref, current=c, water=water, loop=loop, gains=[c3, 1.0])
+        c3, a, nu_dot = 0.2, RNG.uniform(0.5, 1.5), RNG.uniform(-0.1, 0.1, 3)
+        out = BK.call(layer, x=x, nu_dot=nu_dot, ref=ref, current=c, water=water, loop=loop,
+                      gains=[c3, 1.0, a])
         th, ps = x[4], x[5]
         T1 = np.array(sp.lambdify([sp.Symbol("phi", real=True), sp.Symbol("theta", real=True),
                                    sp.Symbol("psi", real=True)],
@@ -144,8 +147,9 @@ def test_guidance_along_the_course():
         np.testing.assert_array_equal(out["limited"], np.abs(demand - c[1:3]) > lim)
         e_dot = N - ref[2:4]
         np.testing.assert_allclose(out["e_dot"], e_dot, rtol=1e-12, atol=1e-14)
-        rate = np.where(np.abs(demand - c[1:3]) <= lim, ref[4:6] - c3 * e_dot, 0.0)
-        np.testing.assert_allclose(out["demand_rate"], rate, rtol=1e-12, atol=1e-14)
+        N_rate = np.array([np.cos(th) * np.sin(ps), -np.sin(th)]) * nu_dot[0]
+        rate = np.where(np.abs(demand - c[1:3]) <= lim, ref[4:6] - c3 * e_dot - a * N_rate, 0.0)
+        np.testing.assert_allclose(out["B_rate"], rate, rtol=1e-12, atol=1e-14)
         psi_t = np.arcsin(np.clip((ref[2] - c[1]) / speed, -np.sin(psi_max), np.sin(psi_max)))
         np.testing.assert_allclose(out["psi_track"], [psi_t], rtol=1e-12)
 
@@ -154,7 +158,7 @@ def test_guidance_along_the_course():
 def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
     """The depth demand through the water is limited to [-U sin(theta_max),
     U sin(min(theta_max, dive_max))] (z down: descending is positive), the east one
-    symmetrically; `limited` and the demand's rate follow the bound that binds."""
+    symmetrically; `limited` and the rate of B_o follow the bound that binds."""
     layer = guidance.guidance_layer()
     theta_max, psi_max = np.radians(30.0), np.radians(45.0)
     loop = loop_settings(theta_max, psi_max, dive_max)
@@ -167,12 +171,13 @@ def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
     for rate in (0.5 * down, 0.9 * speed * np.sin(theta_max), 2.0 * speed,
                  -0.9 * speed * np.sin(theta_max), -2.0 * speed):
         ref = np.concatenate([[x[1], x[2] + rate / c3], np.zeros(4)])
-        out = BK.call(layer, x=x, ref=ref, current=c, water=water, loop=loop, gains=[c3, 1.0])
+        out = BK.call(layer, x=x, nu_dot=np.zeros(3), ref=ref, current=c, water=water, loop=loop,
+                      gains=[c3, 1.0, 1.0])
         N_z = -x[6] * np.sin(x[4])  # course = 1, still water: -u sin(theta)
         expected = float(np.clip(rate, -speed * np.sin(theta_max), down))
         np.testing.assert_allclose(out["B"][1], expected - N_z, rtol=1e-12)
         assert out["limited"][1] == (expected != rate)
-        assert (out["demand_rate"][1] == 0.0) == (expected != rate)
+        assert (out["B_rate"][1] == 0.0) == (expected != rate)
 
 
 def test_guidance_command_dives_no_steeper_than_the_dive_limit():
@@ -185,7 +190,7 @@ def test_guidance_command_dives_no_steeper_than_the_dive_limit():
     x = np.zeros(12)
     for u_theta, cmd, limited in ((-0.9, -dive_max, 1.0), (-0.4, -dive_max, 1.0),
                                   (0.9, theta_max, 1.0), (0.4, 0.4, 0.0), (-0.25, -0.25, 0.0)):
-        out = BK.call(layer, x=x, u_o=[u_theta, 0.0], demand_rate=np.zeros(2),
+        out = BK.call(layer, x=x, u_o=[u_theta, 0.0], B_rate=np.zeros(2),
                       dsgi=np.zeros(4), filter=np.zeros(4), psi_track=[0.0], loop=loop,
                       gains=[1.0, 0.5, 1.0])
         np.testing.assert_allclose(out["cmd"][0], cmd, rtol=1e-14)
@@ -196,7 +201,7 @@ def test_guidance_command_dives_no_steeper_than_the_dive_limit():
 def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     """The increments clipped to dtheta_max, dpsi_max; theta_cmd within +-theta_max and
     psi_cmd within psi_t +- psi_max; the filter's acceleration
-    w^2 (cmd - angles) + 2 zeta w (ff rate_ff - rates), with rate_ff = A* d' on an axis whose
+    w^2 (cmd - angles) + 2 zeta w (ff rate_ff - rates), with rate_ff = A* B_o' on an axis whose
     command is not limited and 0 on one that is; ref_i = [angles, rates, accel]."""
     layer = guidance.command_layer()
     th_max, ps_max, dth_max, dps_max = np.radians([20.0, 30.0, 5.0, 8.0])
@@ -213,7 +218,7 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     dsgi, d_dot = RNG.uniform(-1, 1, 4), RNG.uniform(-0.2, 0.2, 2)
     flt = RNG.uniform(-0.2, 0.2, 4)  # theta_f, psi_f, theta_f_dot, psi_f_dot
     ff, w_f, zeta = 1.0, 0.6, 0.8
-    out = BK.call(layer, x=x, u_o=u_o, demand_rate=d_dot, dsgi=dsgi, filter=flt,
+    out = BK.call(layer, x=x, u_o=u_o, B_rate=d_dot, dsgi=dsgi, filter=flt,
                   psi_track=[psi_t], loop=loop, gains=[ff, w_f, zeta])
     d = np.array([np.clip(u_o[0], -dth_max, dth_max), np.clip(u_o[1], -dps_max, dps_max)])
     free = np.array([x[4] + d[0], x[5] + d[1] - psi_t])
@@ -238,15 +243,17 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
 
 def test_guidance_measured_rate_holds_the_velocity_through_water():
     """course = 0: N is the measured [y, z]' and M the Jacobian of [T_1 nu_r]_(y,z) in
-    theta, psi with nu_r = nu - T_1^T c held (central differences)."""
+    theta, psi with nu_r = nu - T_1^T c held (central differences); the rate of N at fixed
+    attitude is [T_1 nu']_(y,z), every component of the acceleration nu' counted."""
     layer = guidance.guidance_layer()
     loop = loop_settings(0.5, 0.8)
     angles = [sp.Symbol(n, real=True) for n in ("phi", "theta", "psi")]
     T1_f = sp.lambdify(angles, guidance.T1())
     x, c = random_state(), RNG.uniform(-0.3, 0.3, 3)
     ref = np.concatenate([x[1:3], np.zeros(4)])
-    out = BK.call(layer, x=x, ref=ref, current=np.zeros(3), water=c, loop=loop,
-                  gains=[0.2, 0.0])
+    nu_dot = RNG.uniform(-0.1, 0.1, 3)
+    out = BK.call(layer, x=x, nu_dot=nu_dot, ref=ref, current=np.zeros(3), water=c, loop=loop,
+                  gains=[0.2, 0.0, 1.0])
     nu_r = x[6:9] - np.array(T1_f(*x[3:6]), float).T @ c
     h = 1e-6
     M = np.zeros((2, 2))
@@ -259,6 +266,8 @@ def test_guidance_measured_rate_holds_the_velocity_through_water():
     np.testing.assert_allclose(out["A"], M.ravel(), rtol=1e-7, atol=1e-9)
     measured = (np.array(T1_f(*x[3:6]), float) @ x[6:9])[1:3]
     np.testing.assert_allclose(out["e_dot"], measured, rtol=1e-12)
+    N_rate = (np.array(T1_f(*x[3:6]), float) @ nu_dot)[1:3]
+    np.testing.assert_allclose(out["B_rate"], -0.2 * measured - N_rate, rtol=1e-12)
 
 
 def test_matrix_dsgi_is_the_inverse_and_bounded():

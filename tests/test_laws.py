@@ -294,9 +294,12 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     """In a 2 m wave near the surface, with the current estimate off the true current: the
     guidance's speed through the water (`water`) and the attitude model's current are the
     water at the vehicle (flow layer) with obs_water = 1, the estimate with 0; the
-    guidance's steady current (`current`) is the estimate either way."""
+    guidance's steady current (`current`) is the estimate either way; the feed-forward's
+    acceleration (`nu_dot`) is the model's in the same water as the speed, whose own
+    acceleration is taken as 0."""
     from derive import closed_loop
     from derive.layers import NumpyBackend
+    from derive.symbols import STATE_LAYOUT
 
     class Spy(NumpyBackend):
         def __init__(self) -> None:
@@ -328,3 +331,8 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     np.testing.assert_allclose(bk.seen["guidance"]["water"], want, rtol=1e-12)
     np.testing.assert_allclose(bk.seen["attitude_model"]["current"], want, rtol=1e-12)
     np.testing.assert_allclose(bk.seen["guidance"]["current"], estimate, rtol=1e-12)
+    plant = closed_loop.controller.layers(k.structure)["plant"]
+    x_dot = NumpyBackend().call(plant, x=z0[zl.indices("plant")], delta=z0[zl.indices("actuator")],
+                                p=inp.p_ctrl, flow=np.concatenate([want, np.zeros(3)]))["x_dot"]
+    np.testing.assert_allclose(bk.seen["guidance"]["nu_dot"],
+                               x_dot[STATE_LAYOUT.indices("u", "v", "w")], rtol=1e-12)

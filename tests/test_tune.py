@@ -88,3 +88,20 @@ def test_the_cost_is_the_documented_sum_of_its_parts():
     assert parts[f"{stair} rate"] == pytest.approx(tune.hold_rate(arrays, 150.0), rel=1e-12)
     whole = np.hypot(*np.degrees(np.sqrt(np.mean(metrics.deflection_rates(arrays) ** 2, axis=0))))
     assert parts[f"{stair} rate"] < 0.5 * whole
+
+
+def test_the_search_keeps_a_step_only_past_its_threshold_and_within_the_bound(monkeypatch):
+    """On a made-up cost: a factor that lowers J by 1.5% is kept, one that lowers it by 0.8%
+    is not (THRESHOLD 1%); the best of the four factors is the one kept; no gain leaves a
+    factor 2 of its start; the other gains stay where they started."""
+    def cost(law: str, vehicle: str, gains: dict[str, float]) -> tuple[float, dict]:
+        j = 1.0
+        j -= 0.015 * (gains["att_c1"] == 4.0) + 0.008 * (gains["att_c2"] == 2.0)
+        j -= 0.03 * (gains["pos_c3"] == 0.3) + 0.05 * (gains["pos_c3"] == 0.6)  # 0.6: bound
+        return j, {}
+    monkeypatch.setattr(tune, "evaluate", cost)
+    start = {"att_c1": 2.0, "att_c2": 1.0, "pos_c3": 0.15, "pos_filter_omega": 0.5,
+             "obs_L_m": 0.1}
+    assert tune.THRESHOLD == 0.01
+    tuned = tune.tune("gdi", "mbari", start, sweeps=2)
+    assert tuned == {**start, "att_c1": 4.0, "pos_c3": 0.3}

@@ -22,7 +22,7 @@ step asks for and kept REMUS's outer loop slow on small steps, docs/comparison.m
 "Tuning") and a coordinate search lowers it: starting from the designed gains of
 tools/tune_start.toml (the law's defaults where that file has none), each sweep tries, for
 each of the law's gains in TUNED in turn, the gain times 0.5, 0.7, 1.4 and 2 (the others
-held) and keeps the best if it lowers J by more than 0.5%; every gain stays within a
+held) and keeps the best if it lowers J by more than THRESHOLD (1%); every gain stays within a
 factor 2 of its designed value (the design sets each law's structure, the time-scale
 separation of its loops; a nominal-only cost cannot see robustness, so the search only
 refines it); `--sweeps` sweeps (4 by default), the same budget per gain for every law;
@@ -65,6 +65,12 @@ TUNED: dict[str, tuple[str, ...]] = {
 # during the search instead, the search moves the command filter to 0.35 rad/s: tried.)
 RULES: dict[str, dict[str, str]] = {"agdi": {"pos_lambda": "pos_c3"}}
 FACTORS = (0.5, 0.7, 1.4, 2.0)
+# A step is kept only if it lowers J by more than this fraction. At 0.5% (until the
+# acceleration feed-forward, docs/comparison.md "Tuning") the steps kept between 0.5% and
+# 1% were, two re-tunings running, the ones the held-out rows rejected: MBARI's command
+# filter 0.5 -> 0.35 rad/s (a 0.5% step), then MBARI's pos_eta 0.05 -> 0.1 (0.86%, 9 held-out
+# rows lost); a nominal-only cost that close is no evidence for a gain.
+THRESHOLD = 0.01
 BOUND = 2.0  # every gain stays within [designed / BOUND, designed * BOUND]
 NOMINAL = ["environment.current_N=0", "environment.current_E=0", "environment.current_D=0",
            "environment.wave_amplitude=0", "perturbation.table1_variation=0"]
@@ -131,7 +137,7 @@ def tune(law: str, vehicle: str, start: dict[str, float], sweeps: int) -> dict[s
             if not trials:
                 continue
             cost, factor = min(trials)
-            if cost < best * 0.995:
+            if cost < best * (1.0 - THRESHOLD):
                 gains[name] *= factor
                 best = cost
                 print(f"sweep {sweep + 1}: {name} x {factor} -> {gains[name]:.6g}, "
