@@ -296,7 +296,8 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     water at the vehicle (flow layer) with obs_water = 1, the estimate with 0; the
     guidance's steady current (`current`) is the estimate either way; the feed-forward's
     acceleration (`nu_dot`) is the model's in the same water as the speed, whose own
-    acceleration is taken as 0."""
+    acceleration is taken as 0; the guidance gets its gains by name (pos_ff_accel set
+    against pos_course)."""
     from derive import closed_loop
     from derive.layers import NumpyBackend
     from derive.symbols import STATE_LAYOUT
@@ -311,7 +312,8 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
             return super().call(layer, **values)
 
     sc = scenario.load(STAIRCASE, ["environment.wave_amplitude=2.0", "environment.current_E=0.3",
-                                   f"controller.obs_water={measured}"])
+                                   f"controller.obs_water={measured}",
+                                   f"controller.pos_ff_accel={1 - measured}"])
     k, inp, _ = scenario.build(sc)
     zl = k.contract.layout("z")
     z0 = inp.z0.copy()
@@ -336,3 +338,7 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
                                 p=inp.p_ctrl, flow=np.concatenate([want, np.zeros(3)]))["x_dot"]
     np.testing.assert_allclose(bk.seen["guidance"]["nu_dot"],
                                x_dot[STATE_LAYOUT.indices("u", "v", "w")], rtol=1e-12)
+    gl = k.contract.layout("gains")
+    np.testing.assert_array_equal(bk.seen["guidance"]["gains"],
+                                  inp.gains[gl.indices("pos_c3", "pos_course", "pos_ff_accel")])
+    assert bk.seen["guidance"]["gains"][2] == 1 - measured
