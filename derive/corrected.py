@@ -63,7 +63,8 @@ def layers(structure: str) -> dict[str, Layer]:
     built = [
         controller.layers(structure)["plant"], current_observer.observer_layer(),
         current_observer.model_water_layer(),
-        current_observer.flow_layer(), guidance.guidance_layer(), guidance.command_layer(),
+        current_observer.flow_layer(), guidance.straight_flight_layer(), guidance.guidance_layer(),
+        guidance.command_layer(),
         inverse.matrix_inverse_layer("position_inverse"),
         sliding.vector_sliding_layer("position_sliding", order=1),
         attitude.model_layer(structure), attitude.constraint_layer(),
@@ -103,13 +104,14 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
     seen = bk.call(L["model_water"], estimate=estimate, measured=measured,
                    observed_rate=obs["current_dot"], gains=gain("obs_water", "obs_L_m"))
     water = seen["water"]
-    # outer loop; the feed-forward's acceleration through the water: the model in the water
-    # the law sees (measured, orbital motion included), whose own acceleration is unknown (0)
-    through = bk.call(L["plant"], x=x, delta=delta, p=p,
+    # outer loop; the feed-forward's change of speed: the model in straight flight through
+    # the water the law sees (measured, orbital motion included; its own acceleration 0)
+    straight = bk.call(L["straight_flight"], x=x, water=water)
+    through = bk.call(L["plant"], x=straight["x_straight"], delta=straight["delta"], p=p,
                       flow=bk.call(L["observer_flow"], current=water)["flow"])["x_dot"]
-    accel = bk.take(through, STATE_LAYOUT.indices("u", "v", "w"))
-    gd = bk.call(L["guidance"], x=x, nu_dot=accel, ref=ref_o, current=estimate, water=water,
-                 loop=loop, gains=gain("pos_c3", "pos_course", "pos_ff_accel"))
+    gd = bk.call(L["guidance"], x=x, u_dot=bk.take(through, STATE_LAYOUT.indices("u")),
+                 ref=ref_o, current=estimate, water=water, loop=loop,
+                 gains=gain("pos_c3", "pos_course", "pos_ff_accel"))
     inv_o = bk.call(L["position_inverse"], A=gd["A"], nu=state("nu_pos"), e=gd["e"],
                     gains=gain("pos_gamma", "pos_nu_floor"))
     slide_o = bk.call(L["position_sliding"], e=gd["e"], e_dot=gd["e_dot"],

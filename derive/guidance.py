@@ -23,13 +23,16 @@ Departures from the printed outer loop (34)-(54), each derived here:
 - the command filter gets the rate of the command as a feed-forward,
   x_f'' = w^2 (cmd - x_f) + 2 zeta w (ff r_ff - x_f'), r_ff = A_o* B_o' the rate of the
   command along (36) for the rate at fixed attitude of B_o = d - N: the rate d' of the
-  demanded velocity less the rate a (dN/dnu) nu' at which the vehicle's own acceleration
-  through the water moves N (nu' the model's, in the estimated current; a the switch
-  ff_accel), zero on an axis whose demand or command is limited: a command that moves as
-  a ramp is then followed without the filter's lag 2 zeta / w, so the filter's own w and
-  zeta (gains of this law) can be chosen low enough to keep the wave out of the command;
-  and when the vehicle speeds up or slows down (a dive's end), the crab angle that holds
-  it against a cross current, psi_t = asin((y_d' - c_E) / U_w), is followed as it moves.
+  demanded velocity less the rate a (dN/du) u' at which the vehicle's change of speed
+  moves N (a the switch ff_accel), zero on an axis whose demand or command is limited: a
+  command that moves as a ramp is then followed without the filter's lag 2 zeta / w, so
+  the filter's own w and zeta (gains of this law) can be chosen low enough to keep the
+  wave out of the command; and when the vehicle speeds up or slows down (a dive's end),
+  the crab angle that holds it against a cross current, psi_t = asin((y_d' - c_E) / U_w),
+  is followed as it moves. u' is the model's in straight flight through the water at the
+  present speed and attitude (straight_flight_layer): the speed's own dynamics (thrust,
+  drag, the buoyancy's component), not the fast couplings of a turn or a deflected gimbal,
+  which would close a loop gimbal -> u' -> command -> gimbal through the model's errors.
 """
 
 from __future__ import annotations
@@ -52,7 +55,6 @@ from derive.outer_loop import REF_O, X_OD, X_OD_DDOT, X_OD_DOT
 from derive.symbols import STATE, psi, theta, u, v, w, y, z
 
 CURRENT = column("c_N", "c_E", "c_D")
-NU_DOT = column("u_dot", "v_dot", "w_dot")
 # The water's velocity at the vehicle for the speed through it: the estimated current, or
 # the measured water velocity (derive/current_observer.model_water_layer).
 WATER = column("wc_N", "wc_E", "wc_D")
@@ -84,6 +86,20 @@ def water_kinematics(course: bool) -> tuple[sp.Matrix, sp.Matrix]:
     return M, through_water.xreplace({NU_R[0]: nu_r[0]}) + CURRENT[1:3, 0]
 
 
+def straight_flight_layer() -> Layer:
+    """The state and gimbal of straight flight through the water at the vehicle's present
+    position, attitude and speed u: sway and heave those of the water v_w at the vehicle
+    ([v, w] = [T_1^T v_w]_(v,w), so that v_r = w_r = 0), no rotation (p = q = r = 0), the
+    gimbal centred. The model's u' there is the speed's own rate, which the guidance's
+    feed-forward takes (module docstring)."""
+    x = sp.Matrix(STATE)
+    water_body = T1().T * WATER
+    held = {v: water_body[1], w: water_body[2],
+            **{s: 0 for s in STATE[9:12]}}
+    return Layer("straight_flight", {"x": x, "water": WATER},
+                 {"x_straight": x.xreplace(held), "delta": sp.zeros(2, 1)})
+
+
 def guidance_layer() -> Layer:
     """e_o, the per-axis constraint A_o u_o = B_o, the demand's rate and the track heading.
 
@@ -97,9 +113,9 @@ def guidance_layer() -> Layer:
     clipped axis. Limited per axis, the demand stays consistent across the coupling of M:
     a depth error that asks for more than the pitch limit gives no heading increment
     through M[0, 0] = dy'/dtheta.
-    B_o' = x_od'' - c_3 e_o' - a (dN/dnu) nu' (zero on a limited axis), the rate of B_o at
-    fixed attitude and current for the body acceleration nu' (the model's), is what the
-    command filter's feed-forward needs; a = ff_accel switches the acceleration's part.
+    B_o' = x_od'' - c_3 e_o' - a (dN/du) u' (zero on a limited axis), the rate of B_o at
+    fixed attitude and current for the change of speed u' (straight_flight_layer), is what
+    the command filter's feed-forward needs; a = ff_accel switches the speed's part.
     """
     c_3, course, ff_accel = sp.symbols("c_3 course ff_accel", real=True)
     L = loop_symbols()
@@ -118,14 +134,15 @@ def guidance_layer() -> Layer:
     free = [demand[k] - offset[k] for k in range(2)]
     limited = sp.Matrix([offset[k] + clip_between(free[k], *bounds[k]) for k in range(2)])
     within = [between(free[k], *bounds[k]) for k in range(2)]
-    # the rate of N at fixed attitude and water: the vehicle's acceleration through the water
-    N_rate = N.jacobian(sp.Matrix([u, v, w])) * NU_DOT
+    # the rate of N at fixed attitude and water for the change of speed along the body axis
+    u_dot = sp.Symbol("u_dot", real=True)
+    N_rate = N.jacobian(sp.Matrix([u])) * u_dot
     B_rate = sp.Matrix([sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k] - ff_accel * N_rate[k],
                                       within[k]), (0, True)) for k in range(2)])
     clipped = sp.Matrix([sp.Piecewise((0, within[k]), (1, True)) for k in range(2)])
     return Layer(
         "guidance",
-        {"x": sp.Matrix(STATE), "nu_dot": NU_DOT, "ref": REF_O, "current": CURRENT,
+        {"x": sp.Matrix(STATE), "u_dot": sp.Matrix([u_dot]), "ref": REF_O, "current": CURRENT,
          "water": WATER, "loop": LOOP, "gains": sp.Matrix([c_3, course, ff_accel])},
         {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "B_rate": B_rate,
          "psi_track": sp.Matrix([psi_t]), "limited": clipped},

@@ -116,8 +116,8 @@ def test_guidance_along_the_course():
     v_w the water at the vehicle and c the steady current; the demand limited to
     |nu_r| sin(limit) about c, `limited` 1 on a clipped axis;
     psi_t = asin((y_d' - c_E) / |nu_r|); B_o' = x_od'' - c_3 e_o' - a [c_theta s_psi, -s_theta] u'
-    on an axis within its bound (the rate of N at fixed attitude for the acceleration
-    nu' = [u', v', w']: only u' moves the travel along the body axis), 0 on a clipped one."""
+    on an axis within its bound (the rate of N at fixed attitude for the change of speed
+    u'), 0 on a clipped one."""
     layer = guidance.guidance_layer()
     loop = loop_settings(np.radians(30), np.radians(45))
     theta_max, psi_max = (loop[LOOP_LAYOUT.index(n)] for n in ("theta_max", "psi_max"))
@@ -125,8 +125,8 @@ def test_guidance_along_the_course():
         x, c, water = random_state(), RNG.uniform(-0.3, 0.3, 3), RNG.uniform(-0.6, 0.6, 3)
         ref = np.concatenate([x[1:3] + (RNG.uniform(-50, 50, 2) if big else
                                         RNG.uniform(-0.5, 0.5, 2)), RNG.uniform(-0.2, 0.2, 4)])
-        c3, a, nu_dot = 0.2, RNG.uniform(0.5, 1.5), RNG.uniform(-0.1, 0.1, 3)
-        out = BK.call(layer, x=x, nu_dot=nu_dot, ref=ref, current=c, water=water, loop=loop,
+        c3, a, u_dot = 0.2, RNG.uniform(0.5, 1.5), RNG.uniform(-0.1, 0.1)
+        out = BK.call(layer, x=x, u_dot=[u_dot], ref=ref, current=c, water=water, loop=loop,
                       gains=[c3, 1.0, a])
         th, ps = x[4], x[5]
         T1 = np.array(sp.lambdify([sp.Symbol("phi", real=True), sp.Symbol("theta", real=True),
@@ -147,7 +147,7 @@ def test_guidance_along_the_course():
         np.testing.assert_array_equal(out["limited"], np.abs(demand - c[1:3]) > lim)
         e_dot = N - ref[2:4]
         np.testing.assert_allclose(out["e_dot"], e_dot, rtol=1e-12, atol=1e-14)
-        N_rate = np.array([np.cos(th) * np.sin(ps), -np.sin(th)]) * nu_dot[0]
+        N_rate = np.array([np.cos(th) * np.sin(ps), -np.sin(th)]) * u_dot
         rate = np.where(np.abs(demand - c[1:3]) <= lim, ref[4:6] - c3 * e_dot - a * N_rate, 0.0)
         np.testing.assert_allclose(out["B_rate"], rate, rtol=1e-12, atol=1e-14)
         psi_t = np.arcsin(np.clip((ref[2] - c[1]) / speed, -np.sin(psi_max), np.sin(psi_max)))
@@ -171,7 +171,7 @@ def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
     for rate in (0.5 * down, 0.9 * speed * np.sin(theta_max), 2.0 * speed,
                  -0.9 * speed * np.sin(theta_max), -2.0 * speed):
         ref = np.concatenate([[x[1], x[2] + rate / c3], np.zeros(4)])
-        out = BK.call(layer, x=x, nu_dot=np.zeros(3), ref=ref, current=c, water=water, loop=loop,
+        out = BK.call(layer, x=x, u_dot=[0.0], ref=ref, current=c, water=water, loop=loop,
                       gains=[c3, 1.0, 1.0])
         N_z = -x[6] * np.sin(x[4])  # course = 1, still water: -u sin(theta)
         expected = float(np.clip(rate, -speed * np.sin(theta_max), down))
@@ -244,15 +244,15 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
 def test_guidance_measured_rate_holds_the_velocity_through_water():
     """course = 0: N is the measured [y, z]' and M the Jacobian of [T_1 nu_r]_(y,z) in
     theta, psi with nu_r = nu - T_1^T c held (central differences); the rate of N at fixed
-    attitude is [T_1 nu']_(y,z), every component of the acceleration nu' counted."""
+    attitude for the change of speed u' is [T_1 [u', 0, 0]]_(y,z), as along the course."""
     layer = guidance.guidance_layer()
     loop = loop_settings(0.5, 0.8)
     angles = [sp.Symbol(n, real=True) for n in ("phi", "theta", "psi")]
     T1_f = sp.lambdify(angles, guidance.T1())
     x, c = random_state(), RNG.uniform(-0.3, 0.3, 3)
     ref = np.concatenate([x[1:3], np.zeros(4)])
-    nu_dot = RNG.uniform(-0.1, 0.1, 3)
-    out = BK.call(layer, x=x, nu_dot=nu_dot, ref=ref, current=np.zeros(3), water=c, loop=loop,
+    u_dot = RNG.uniform(-0.1, 0.1)
+    out = BK.call(layer, x=x, u_dot=[u_dot], ref=ref, current=np.zeros(3), water=c, loop=loop,
                   gains=[0.2, 0.0, 1.0])
     nu_r = x[6:9] - np.array(T1_f(*x[3:6]), float).T @ c
     h = 1e-6
@@ -266,8 +266,25 @@ def test_guidance_measured_rate_holds_the_velocity_through_water():
     np.testing.assert_allclose(out["A"], M.ravel(), rtol=1e-7, atol=1e-9)
     measured = (np.array(T1_f(*x[3:6]), float) @ x[6:9])[1:3]
     np.testing.assert_allclose(out["e_dot"], measured, rtol=1e-12)
-    N_rate = (np.array(T1_f(*x[3:6]), float) @ nu_dot)[1:3]
+    N_rate = (np.array(T1_f(*x[3:6]), float) @ [u_dot, 0.0, 0.0])[1:3]
     np.testing.assert_allclose(out["B_rate"], -0.2 * measured - N_rate, rtol=1e-12)
+
+
+def test_straight_flight_is_through_the_water_without_rotation_or_gimbal():
+    """The feed-forward's model state: x, y, z, the attitude and u as they are; sway and
+    heave those of the water at the vehicle (v_r = w_r = 0); p = q = r = 0; gimbal 0."""
+    layer = guidance.straight_flight_layer()
+    angles = [sp.Symbol(n, real=True) for n in ("phi", "theta", "psi")]
+    T1_f = sp.lambdify(angles, guidance.T1())
+    for _ in range(3):
+        x, water = random_state(), RNG.uniform(-0.5, 0.5, 3)
+        out = BK.call(layer, x=x, water=water)
+        body = np.array(T1_f(*x[3:6]), float).T @ water
+        want = np.concatenate([x[:7], body[1:3], np.zeros(3)])
+        np.testing.assert_allclose(out["x_straight"], want, rtol=1e-12, atol=1e-15)
+        nu_r = out["x_straight"][6:9] - body
+        np.testing.assert_allclose(nu_r[1:], 0.0, atol=1e-14)
+        np.testing.assert_array_equal(out["delta"], [0.0, 0.0])
 
 
 def test_matrix_dsgi_is_the_inverse_and_bounded():

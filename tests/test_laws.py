@@ -295,10 +295,12 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     guidance's speed through the water (`water`) and the attitude model's current are the
     water at the vehicle (flow layer) with obs_water = 1, the estimate with 0; the
     guidance's steady current (`current`) is the estimate either way; the feed-forward's
-    acceleration (`nu_dot`) is the model's in the same water as the speed, whose own
-    acceleration is taken as 0; the guidance gets its gains by name (pos_ff_accel set
-    against pos_course)."""
-    from derive import closed_loop
+    change of speed (`u_dot`) is the model's in straight flight through the same water
+    (v_r = w_r = 0, no rotation, gimbal centred; the water's own acceleration taken as 0);
+    the guidance gets its gains by name (pos_ff_accel set against pos_course)."""
+    import sympy as sp
+
+    from derive import closed_loop, guidance
     from derive.layers import NumpyBackend
     from derive.symbols import STATE_LAYOUT
 
@@ -319,6 +321,7 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     z0 = inp.z0.copy()
     z0[zl.index("z")] = 2.0
     z0[zl.index("c_E")] = 0.1  # the estimate, not the truth
+    z0[zl.indices("delta_theta", "delta_psi")] = [0.1, -0.05]  # the gimbal off centre
     bk = Spy()
     t = 3.0
     closed_loop.sample(bk, k.structure, "agdi", z0, inp.reference[0], inp.gains, inp.loop,
@@ -334,10 +337,14 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     np.testing.assert_allclose(bk.seen["attitude_model"]["current"], want, rtol=1e-12)
     np.testing.assert_allclose(bk.seen["guidance"]["current"], estimate, rtol=1e-12)
     plant = closed_loop.controller.layers(k.structure)["plant"]
-    x_dot = NumpyBackend().call(plant, x=z0[zl.indices("plant")], delta=z0[zl.indices("actuator")],
-                                p=inp.p_ctrl, flow=np.concatenate([want, np.zeros(3)]))["x_dot"]
-    np.testing.assert_allclose(bk.seen["guidance"]["nu_dot"],
-                               x_dot[STATE_LAYOUT.indices("u", "v", "w")], rtol=1e-12)
+    x = z0[zl.indices("plant")]
+    body = guidance.T1().subs(dict(zip(sp.symbols("phi theta psi", real=True), x[3:6],
+                                       strict=True))).T * sp.Matrix(want)
+    straight = np.concatenate([x[:7], np.array(body[1:3], float).ravel(), np.zeros(3)])
+    x_dot = NumpyBackend().call(plant, x=straight, delta=np.zeros(2), p=inp.p_ctrl,
+                                flow=np.concatenate([want, np.zeros(3)]))["x_dot"]
+    np.testing.assert_allclose(bk.seen["guidance"]["u_dot"],
+                               x_dot[STATE_LAYOUT.indices("u")], rtol=1e-12)
     gl = k.contract.layout("gains")
     np.testing.assert_array_equal(bk.seen["guidance"]["gains"],
                                   inp.gains[gl.indices("pos_c3", "pos_course", "pos_ff_accel")])
