@@ -101,7 +101,7 @@ def straight_flight_layer() -> Layer:
 
 
 def guidance_layer() -> Layer:
-    """e_o, the per-axis constraint A_o u_o = B_o, the demand's rate and the track heading.
+    """e_o, the per-axis constraint A_o u_o = B_o, the rate of B_o and the track heading.
 
     The constraint e_o' + c_3 e_o = 0 asks for the velocity d = x_od' - c_3 e_o; d is
     limited to what the vehicle can fly at its speed through the water U = |nu_r|: the

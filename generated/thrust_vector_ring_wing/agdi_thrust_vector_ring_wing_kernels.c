@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 6b622ebf485c3979583496daa104150705b923fdc495c7c45d00c70df804f60d
+ * derivation sources sha256: 815b03315335447c011b924304067e242041e93ab36743c3a5eea2d336863c29
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
  * agdi_thrust_vector_ring_wing_inner: 4099 instructions
