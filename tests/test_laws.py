@@ -349,3 +349,26 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     np.testing.assert_array_equal(bk.seen["guidance"]["gains"],
                                   inp.gains[gl.indices("pos_c3", "pos_course", "pos_ff_accel")])
     assert bk.seen["guidance"]["gains"][2] == 1 - measured
+
+
+def test_the_default_feed_forward_follows_the_speed_in_a_cross_current():
+    """REMUS staircase in a 0.3 m wave and a 0.35 m/s cross current (held-out set K): each
+    10 m dive slows REMUS and the crab angle changes with the speed. With the change of
+    speed in the feed-forward (the default) the later east steps settle in under 30 s (19 s
+    measured); with pos_ff_accel = 0 the heading follows through the filter's lag, over 40 s
+    (52 s measured)."""
+    from agdi import runner, trajectory
+
+    def east_settling(sets: list[str]) -> list[float]:
+        sc = scenario.load(ROOT / "scenarios" / "remus-staircase.toml",
+                           ["environment.wave_amplitude=0.3", "environment.current_E=0.35",
+                            *sets])
+        k, inputs, facts = scenario.build(sc)
+        r = driver.run(k, inputs)
+        arrays = trajectory.arrays(r, k.contract.layout("z"), k.contract.layout("ref"))
+        s = runner.summary_of(sc, r, arrays, facts, k.mode)
+        return [step["y"] for step in s["settling_time_s"][1:]]
+
+    default, without = east_settling([]), east_settling(["controller.pos_ff_accel=0"])
+    assert all(y is not None and y < 30.0 for y in default), default
+    assert all(y is None or y > 40.0 for y in without), without
