@@ -53,7 +53,8 @@ def flow_of(current: sp.Matrix) -> sp.Matrix:
 
 
 def flow_layer() -> Layer:
-    """The estimated current as the plant layer's flow input."""
+    """A steady water velocity as the plant layer's flow input: the estimated current (the
+    observer's model), or the water the corrected law sees (its straight-flight model)."""
     return Layer("observer_flow", {"current": CURRENT}, {"flow": flow_of(CURRENT)})
 
 

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 815b03315335447c011b924304067e242041e93ab36743c3a5eea2d336863c29
+ * derivation sources sha256: 3d1a2d5a3078ed7206680f2c5586d0172059bcec1c898414ccc69807fc5c8025
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
