@@ -262,6 +262,9 @@ def _check_loop(data: dict[str, Any], con: ct.Contract, g: float) -> None:
     for gain in ("obs_L_v", "obs_L_m"):
         _require(0 < ctrl[gain] * period < 2.0, f"controller.{gain}", ctrl[gain],
                  f"> 0 and < {2.0 / period:g} 1/s (2 / the control period)")
+    # the planned surge of the corrected guidance stays on the positive side of the
+    # singularity of (36) at u_r = 0 (derive/guidance.py planned_velocity)
+    _require(ctrl["pos_u_min"] > 0, "controller.pos_u_min", ctrl["pos_u_min"], "> 0 [m/s]")
     # the pitch command stays inside the run's stop rule, the heading command short of the
     # singularity of (36) at +-90 deg
     _require(lp["theta_max_deg"] < math.degrees(driver.PITCH_LIMIT_RAD), "loop.theta_max_deg",

@@ -46,7 +46,7 @@ ATTITUDE_GAINS = ("att_c1", "att_c2", "att_gamma", "att_nu_floor", "att_eta", "a
                   "att_k", "att_leak", "att_C_max", "att_sliding", "att_adapt", "att_cross")
 POSITION_GAINS = ("pos_c3", "pos_gamma", "pos_nu_floor", "pos_eta", "pos_lambda", "pos_k",
                   "pos_leak", "pos_C_max", "pos_sliding", "pos_adapt", "pos_course",
-                  "pos_ff", "pos_ff_accel", "pos_filter_omega", "pos_filter_zeta")
+                  "pos_ff", "pos_ff_accel", "pos_u_min", "pos_filter_omega", "pos_filter_zeta")
 ADAPTATION_GAINS = ("att_freeze", "pos_freeze")
 # Switches of this law: 0 or 1 (att_cross: the model's sway and heave through the water).
 FLAGS = ("obs_on", "obs_water", "att_sliding", "att_adapt", "att_cross", "pos_sliding", "pos_adapt",
@@ -111,7 +111,7 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                       flow=bk.call(L["observer_flow"], current=water)["flow"])["x_dot"]
     gd = bk.call(L["guidance"], x=x, u_dot=bk.take(through, STATE_LAYOUT.indices("u")),
                  ref=ref_o, current=estimate, water=water, loop=loop,
-                 gains=gain("pos_c3", "pos_course", "pos_ff_accel"))
+                 gains=gain("pos_c3", "pos_course", "pos_ff_accel", "pos_u_min"))
     inv_o = bk.call(L["position_inverse"], A=gd["A"], nu=state("nu_pos"), e=gd["e"],
                     gains=gain("pos_gamma", "pos_nu_floor"))
     slide_o = bk.call(L["position_sliding"], e=gd["e"], e_dot=gd["e_dot"],

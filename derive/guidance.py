@@ -66,9 +66,21 @@ def relative_velocity() -> sp.Matrix:
     return sp.Matrix([u, v, w]) - T1().T * WATER
 
 
-def water_kinematics(course: bool) -> tuple[sp.Matrix, sp.Matrix]:
+def planned_velocity(u_min: sp.Expr) -> sp.Matrix:
+    """nu_r with its surge no slower than u_min: the velocity through the water the
+    guidance inverts (36) with. Near u_r = 0 M of (36) is singular and, past it, changes
+    sign; but the thrust holds u_r near cruise speed, so a u_r near 0 is momentary (at the
+    surface in a 2 m wave the orbital surge matches the 1.5 m/s cruise speed for the first
+    seconds): inverted at the speed it sees, the command points the wrong way until u_r
+    has recovered. N keeps the true u_r (it is the rate the vehicle moves at)."""
+    nu_r = relative_velocity()
+    return sp.Matrix([sp.Max(nu_r[0], u_min), nu_r[1], nu_r[2]])
+
+
+def water_kinematics(course: bool, u_min: sp.Expr) -> tuple[sp.Matrix, sp.Matrix]:
     """M and N of (36) in a current, M the Jacobian of N in [theta, psi] (row-major) with
-    the velocity through the water held.
+    the velocity through the water held, at its surge no slower than u_min
+    (planned_velocity).
 
     course = False: N = [T_1 nu]_(y,z), the measured rate (= [T_1 nu_r + v_c]_(y,z));
     course = True: N = [T_1 [u_r, 0, 0] + v_c]_(y,z), the rate of travel along the body
@@ -76,14 +88,13 @@ def water_kinematics(course: bool) -> tuple[sp.Matrix, sp.Matrix]:
     wave's orbital velocity) are left to the feedback on e_o instead of being inverted at
     once (a 0.12 m/s orbital velocity at 30 m would otherwise swing the command by 5 deg).
     """
-    nu_r = relative_velocity()
     held = sp.Matrix([NU_R[0], 0, 0]) if course else NU_R
     through_water = (T1() * held)[1:3, 0]
     M = through_water.jacobian(sp.Matrix([theta, psi])).xreplace(
-        dict(zip(NU_R, nu_r, strict=True)))
+        dict(zip(NU_R, planned_velocity(u_min), strict=True)))
     if not course:
         return M, (T1() * sp.Matrix([u, v, w]))[1:3, 0]
-    return M, through_water.xreplace({NU_R[0]: nu_r[0]}) + CURRENT[1:3, 0]
+    return M, through_water.xreplace({NU_R[0]: relative_velocity()[0]}) + CURRENT[1:3, 0]
 
 
 def straight_flight_layer() -> Layer:
@@ -117,13 +128,13 @@ def guidance_layer() -> Layer:
     fixed attitude and current for the change of speed u' (straight_flight_layer), is what
     the command filter's feed-forward needs; a = ff_accel switches the speed's part.
     """
-    c_3, course, ff_accel = sp.symbols("c_3 course ff_accel", real=True)
+    c_3, course, ff_accel, u_min = sp.symbols("c_3 course ff_accel u_min", real=True)
     L = loop_symbols()
-    (M_c, N_c), (M_m, N_m) = water_kinematics(True), water_kinematics(False)
+    (M_c, N_c), (M_m, N_m) = water_kinematics(True, u_min), water_kinematics(False, u_min)
     M, N = course * M_c + (1 - course) * M_m, course * N_c + (1 - course) * N_m
     e = sp.Matrix([y, z]) - X_OD
     e_dot = N - X_OD_DOT
-    nu_r = relative_velocity()
+    nu_r = planned_velocity(u_min)
     speed = sp.sqrt(nu_r[0] ** 2 + nu_r[1] ** 2 + nu_r[2] ** 2)
     psi_t = sp.asin(clip((X_OD_DOT[0] - CURRENT[1]) / speed, sp.sin(L["psi_max"])))
     demand = X_OD_DOT - c_3 * e
@@ -143,7 +154,7 @@ def guidance_layer() -> Layer:
     return Layer(
         "guidance",
         {"x": sp.Matrix(STATE), "u_dot": sp.Matrix([u_dot]), "ref": REF_O, "current": CURRENT,
-         "water": WATER, "loop": LOOP, "gains": sp.Matrix([c_3, course, ff_accel])},
+         "water": WATER, "loop": LOOP, "gains": sp.Matrix([c_3, course, ff_accel, u_min])},
         {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "B_rate": B_rate,
          "psi_track": sp.Matrix([psi_t]), "limited": clipped},
     )

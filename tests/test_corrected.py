@@ -112,32 +112,35 @@ def test_attitude_constraint_is_per_axis(p_mbari):
 
 def test_guidance_along_the_course():
     """course = 1: N = [U c_theta s_psi + c_E, -U s_theta + c_D] and
-    M = [[-U s_theta s_psi, U c_theta c_psi], [-U c_theta, 0]], U = u - (T_1^T v_w)_u with
-    v_w the water at the vehicle and c the steady current; the demand limited to
-    |nu_r| sin(limit) about c, `limited` 1 on a clipped axis;
-    psi_t = asin((y_d' - c_E) / |nu_r|); B_o' = x_od'' - c_3 e_o' - a [c_theta s_psi, -s_theta] u'
-    on an axis within its bound (the rate of N at fixed attitude for the change of speed
-    u'), 0 on a clipped one."""
+    M = [[-P s_theta s_psi, P c_theta c_psi], [-P c_theta, 0]], U = u - (T_1^T v_w)_u with
+    v_w the water at the vehicle and c the steady current, P = max(U, u_min) the planned
+    surge; the demand limited to |[P, v_r, w_r]| sin(limit) about c, `limited` 1 on a
+    clipped axis; psi_t = asin((y_d' - c_E) / |[P, v_r, w_r]|);
+    B_o' = x_od'' - c_3 e_o' - a [c_theta s_psi, -s_theta] u' on an axis within its bound
+    (the rate of N at fixed attitude for the change of speed u'), 0 on a clipped one."""
     layer = guidance.guidance_layer()
     loop = loop_settings(np.radians(30), np.radians(45))
     theta_max, psi_max = (loop[LOOP_LAYOUT.index(n)] for n in ("theta_max", "psi_max"))
-    for big in (False, True):
+    for big, slow in ((False, False), (True, False), (False, True), (True, True)):
         x, c, water = random_state(), RNG.uniform(-0.3, 0.3, 3), RNG.uniform(-0.6, 0.6, 3)
         ref = np.concatenate([x[1:3] + (RNG.uniform(-50, 50, 2) if big else
                                         RNG.uniform(-0.5, 0.5, 2)), RNG.uniform(-0.2, 0.2, 4)])
         c3, a, u_dot = 0.2, RNG.uniform(0.5, 1.5), RNG.uniform(-0.1, 0.1)
-        out = BK.call(layer, x=x, u_dot=[u_dot], ref=ref, current=c, water=water, loop=loop,
-                      gains=[c3, 1.0, a])
         th, ps = x[4], x[5]
         T1 = np.array(sp.lambdify([sp.Symbol("phi", real=True), sp.Symbol("theta", real=True),
                                    sp.Symbol("psi", real=True)],
                                   guidance.T1())(x[3], th, ps), float)
         nu_r = x[6:9] - T1.T @ water
         U = nu_r[0]
+        # the floor above the surge through the water (slow) or below it
+        u_min = U + (0.4 if slow else -0.4)
+        out = BK.call(layer, x=x, u_dot=[u_dot], ref=ref, current=c, water=water, loop=loop,
+                      gains=[c3, 1.0, a, u_min])
+        P = max(U, u_min)
         N = np.array([U * np.cos(th) * np.sin(ps) + c[1], -U * np.sin(th) + c[2]])
-        M = np.array([[-U * np.sin(th) * np.sin(ps), U * np.cos(th) * np.cos(ps)],
-                      [-U * np.cos(th), 0.0]])
-        speed = np.linalg.norm(nu_r)
+        M = np.array([[-P * np.sin(th) * np.sin(ps), P * np.cos(th) * np.cos(ps)],
+                      [-P * np.cos(th), 0.0]])
+        speed = np.linalg.norm([P, nu_r[1], nu_r[2]])
         demand = ref[2:4] - c3 * (x[1:3] - ref[0:2])
         lim = speed * np.sin([psi_max, theta_max])
         limited = c[1:3] + np.clip(demand - c[1:3], -lim, lim)
@@ -172,7 +175,7 @@ def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
                  -0.9 * speed * np.sin(theta_max), -2.0 * speed):
         ref = np.concatenate([[x[1], x[2] + rate / c3], np.zeros(4)])
         out = BK.call(layer, x=x, u_dot=[0.0], ref=ref, current=c, water=water, loop=loop,
-                      gains=[c3, 1.0, 1.0])
+                      gains=[c3, 1.0, 1.0, 0.0])
         N_z = -x[6] * np.sin(x[4])  # course = 1, still water: -u sin(theta)
         expected = float(np.clip(rate, -speed * np.sin(theta_max), down))
         np.testing.assert_allclose(out["B"][1], expected - N_z, rtol=1e-12)
@@ -241,10 +244,12 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     assert clipped.tolist() == ([False, False] if case == "free" else [True, True])
 
 
-def test_guidance_measured_rate_holds_the_velocity_through_water():
+@pytest.mark.parametrize("floor", [-0.4, 0.4])
+def test_guidance_measured_rate_holds_the_velocity_through_water(floor):
     """course = 0: N is the measured [y, z]' and M the Jacobian of [T_1 nu_r]_(y,z) in
-    theta, psi with nu_r = nu - T_1^T c held (central differences); the rate of N at fixed
-    attitude for the change of speed u' is [T_1 [u', 0, 0]]_(y,z), as along the course."""
+    theta, psi with nu_r = nu - T_1^T c held (central differences), its surge no slower
+    than u_min (here u_r + floor); the rate of N at fixed attitude for the change of speed
+    u' is [T_1 [u', 0, 0]]_(y,z), as along the course."""
     layer = guidance.guidance_layer()
     loop = loop_settings(0.5, 0.8)
     angles = [sp.Symbol(n, real=True) for n in ("phi", "theta", "psi")]
@@ -252,9 +257,10 @@ def test_guidance_measured_rate_holds_the_velocity_through_water():
     x, c = random_state(), RNG.uniform(-0.3, 0.3, 3)
     ref = np.concatenate([x[1:3], np.zeros(4)])
     u_dot = RNG.uniform(-0.1, 0.1)
-    out = BK.call(layer, x=x, u_dot=[u_dot], ref=ref, current=np.zeros(3), water=c, loop=loop,
-                  gains=[0.2, 0.0, 1.0])
     nu_r = x[6:9] - np.array(T1_f(*x[3:6]), float).T @ c
+    out = BK.call(layer, x=x, u_dot=[u_dot], ref=ref, current=np.zeros(3), water=c, loop=loop,
+                  gains=[0.2, 0.0, 1.0, nu_r[0] + floor])
+    nu_r[0] = max(nu_r[0], nu_r[0] + floor)
     h = 1e-6
     M = np.zeros((2, 2))
     for j, k in enumerate((4, 5)):

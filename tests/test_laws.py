@@ -297,7 +297,8 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     guidance's steady current (`current`) is the estimate either way; the feed-forward's
     change of speed (`u_dot`) is the model's in straight flight through the same water
     (v_r = w_r = 0, no rotation, gimbal centred; the water's own acceleration taken as 0);
-    the guidance gets its gains by name (pos_ff_accel set against pos_course)."""
+    the guidance gets its gains by name (pos_ff_accel set against pos_course, pos_u_min
+    apart from every other gain)."""
     import sympy as sp
 
     from derive import closed_loop, guidance
@@ -315,7 +316,8 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
 
     sc = scenario.load(STAIRCASE, ["environment.wave_amplitude=2.0", "environment.current_E=0.3",
                                    f"controller.obs_water={measured}",
-                                   f"controller.pos_ff_accel={1 - measured}"])
+                                   f"controller.pos_ff_accel={1 - measured}",
+                                   "controller.pos_u_min=0.37"])
     k, inp, _ = scenario.build(sc)
     zl = k.contract.layout("z")
     z0 = inp.z0.copy()
@@ -347,8 +349,10 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
                                x_dot[STATE_LAYOUT.indices("u")], rtol=1e-12)
     gl = k.contract.layout("gains")
     np.testing.assert_array_equal(bk.seen["guidance"]["gains"],
-                                  inp.gains[gl.indices("pos_c3", "pos_course", "pos_ff_accel")])
+                                  inp.gains[gl.indices("pos_c3", "pos_course", "pos_ff_accel",
+                                                       "pos_u_min")])
     assert bk.seen["guidance"]["gains"][2] == 1 - measured
+    assert bk.seen["guidance"]["gains"][3] == 0.37
 
 
 def test_the_default_feed_forward_follows_the_speed_in_a_cross_current():
@@ -372,3 +376,18 @@ def test_the_default_feed_forward_follows_the_speed_in_a_cross_current():
     default, without = east_settling([]), east_settling(["controller.pos_ff_accel=0"])
     assert all(y is not None and y < 30.0 for y in default), default
     assert all(y is None or y > 40.0 for y in without), without
+
+
+def test_at_the_surface_in_a_2_m_wave_the_commands_point_towards_the_step():
+    """The staircase starts at the surface in a 2 m wave (held-out set A): the orbital surge
+    matches the 1.5 m/s cruise speed, so u_r is near 0 (-0.07 m/s at 0 s) and (36) is
+    inverted near its singularity. With the planned surge floored at pos_u_min (the
+    default 0.5 m/s) every command of the first 2 s points towards the 25 m east and 50 m
+    depth step: heading right, nose down. Inverted at the u_r it saw (commit c82c29a),
+    both pointed away for the first second (-45 deg heading, +30 deg pitch at 1 s)."""
+    sc = scenario.load(STAIRCASE, ["environment.wave_amplitude=2.0", "time.duration=2.0"])
+    k, inputs, _ = scenario.build(sc)
+    r = driver.run(k, inputs)
+    cmd = r.z[1:, k.contract.layout("z").indices("theta_cmd", "psi_cmd")]
+    assert r.stopped is None and len(cmd) == 20
+    assert np.all(cmd[:, 0] < 0) and np.all(cmd[:, 1] > 0)
