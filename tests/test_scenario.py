@@ -204,6 +204,8 @@ def test_remus_rejects_mbari_only_options(capsys):
      "controller.pos_filter_omega is 11.0; allowed: > 0 and <= 10"),
     ("controller.obs_L_v=20", "controller.obs_L_v is 20.0; allowed: > 0 and < 20 1/s"),
     ("controller.obs_L_m=0", "controller.obs_L_m is 0.0; allowed: > 0 and < 20 1/s"),
+    ("controller.pos_u_min=0", "controller.pos_u_min is 0.0; allowed: > 0 [m/s]"),
+    ("controller.pos_u_min=-0.5", "controller.pos_u_min is -0.5; allowed: > 0 [m/s]"),
     ("controller.obs_L_m=25", "controller.obs_L_m is 25.0; allowed: > 0 and < 20 1/s"),
     ("controller.pos_freeze=0.5", "controller.pos_freeze is 0.5; allowed: 0 or 1"),
     ("controller.obs_water=2", "controller.obs_water is 2.0; allowed: 0 or 1"),
@@ -330,3 +332,21 @@ def test_a_step_period_under_a_second_is_allowed():
                        ["reference.step_period=0.5", "time.duration=2"])
     assert sc.data["reference"]["step_period"] == 0.5
 
+
+
+def test_every_held_out_set_loads_and_repeats_no_row():
+    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to O) loads,
+    every row's scenario with its overrides is valid, and no row (scenario and overrides)
+    appears in two sets or twice in one: a set that repeats another's row does not hold it
+    out."""
+    from agdi import compare
+
+    seen: dict[tuple[str, frozenset[str]], str] = {}
+    paths = sorted((ROOT / "scenarios").glob("comparison*.toml"))
+    assert len(paths) == 15
+    for path in paths:
+        for case in compare.variant_cases(path, [], None):
+            scenario.load(case.path, list(case.overrides))
+            key = (case.path.name, frozenset(case.overrides))
+            assert key not in seen, f"{path.name}: {case.name!r} repeats {seen[key]}"
+            seen[key] = f"{path.name}: {case.name!r}"
