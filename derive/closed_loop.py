@@ -69,6 +69,7 @@ Z_LAYOUT = Layout("z", (
     *corrected.CS_LAYOUT.blocks,
     *pid.CS_LAYOUT.blocks,
     wave_filter.WAVE_FILTER_BLOCK,
+    wave_filter.WATER_NOTCH_BLOCK,
     block("diagnostics", DIAGNOSTICS, ("rad", "rad", "rad", "rad", "rad^2/s", "m^2", "rad^2",
                                        "m^2", "1", "1")),
 ))
@@ -132,6 +133,7 @@ def layers() -> dict[str, Layer]:
     """The layers of the loop around the laws (derived once per process)."""
     built = [command_layer(), hold_layer(), actuator_layer(), open_loop_layer(),
              environment.flow_layer(), wave_filter.wave_filter_layer(),
+             wave_filter.water_notch_layer(),
              euler_layer("update_printed", (*controller.INNER_STATES,
                                             *controller.OUTER_STATES))]
     return {layer.name: layer for layer in built}
@@ -148,7 +150,8 @@ def sample(bk: Backend, structure: str, law: str, z: Any, ref: Any, gains: Any, 
     The law returns the blocks and entries it changes (held command, its states,
     diagnostics); every other entry of z (the plant, the gimbal, the other laws' states) is
     passed through. The water's velocity at the vehicle (current and wave orbital motion)
-    is what a water-track sensor measures; the corrected law may use it (obs_water).
+    is what a water-track sensor measures; the corrected law may use it (obs_water), its
+    steady current from the measurement through the same notch (water_notch_layer).
     Every closed-loop law is given the outer reference through the wave filter
     (derive/wave_filter.py, loop.wave_filter: the depth feedback with the wave's
     encounter frequency notched out; with the filter off, the reference as it is)."""
@@ -167,9 +170,12 @@ def sample(bk: Backend, structure: str, law: str, z: Any, ref: Any, gains: Any, 
     if kind == "agdi":
         law_gains = bk.take(gains, GAIN_LAYOUT.indices(*corrected.GAIN_LAYOUT.block_names))
         water = bk.take(bk.call(layers()["flow"], t=t, x=x, env=env, g=g)["flow"], [0, 1, 2])
-        changed = corrected.sample(
+        track = bk.call(layers()["water_notch"], x=x, w=water, q=_part(bk, z, "water_notch"),
+                        env=env, g=g, loop=loop)
+        changed = {**corrected.sample(
             bk, structure, x, delta, flt, _part(bk, z, *corrected.CS_LAYOUT.block_names),
-            ref_o, law_gains, loop, bk.take(loop, LOOP_LAYOUT.indices("T_c")), p_ctrl, water)
+            ref_o, law_gains, loop, bk.take(loop, LOOP_LAYOUT.indices("T_c")), p_ctrl, water,
+            track["steady"]), "water_notch": track["q_next"]}
     elif kind == "agdi_printed":
         changed = _sample_printed(bk, structure, z, ref_o, gains, loop, p_ctrl)
     else:

@@ -77,14 +77,17 @@ def layers(structure: str) -> dict[str, Layer]:
 
 
 def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, ref_o: Any,
-           gains: Any, loop: Any, T: Any, p: Any, measured: Any) -> dict[str, Any]:
+           gains: Any, loop: Any, T: Any, p: Any, measured: Any, steady: Any
+           ) -> dict[str, Any]:
     """One sample of the corrected AGDI.
 
     x, delta: the plant state and gimbal angles; flt: the command filter (FILTER_LAYOUT);
     cs: this law's states (CS_LAYOUT); gains: this law's gains (GAIN_LAYOUT);
     loop: the loop settings, T their control period; measured: the NED velocity of the water
-    at the vehicle as a water-track sensor measures it. Returns the new command filter, held
-    command, states, and the diagnostics it writes, keyed as z's blocks and entries.
+    at the vehicle as a water-track sensor measures it, steady: that measurement with the
+    wave's encounter frequency notched out (derive/wave_filter.water_notch_layer). Returns
+    the new command filter, held command, states, and the diagnostics it writes, keyed as
+    z's blocks and entries.
     """
     L = layers(structure)
 
@@ -101,7 +104,7 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                   nu_hat=state("nu_hat_u", "nu_hat_v", "nu_hat_w"),
                   a=bk.take(x_dot, STATE_LAYOUT.indices("u", "v", "w")),
                   gains=gain("obs_L_v", "obs_L_c", "obs_on"))
-    seen = bk.call(L["model_water"], estimate=estimate, measured=measured,
+    seen = bk.call(L["model_water"], estimate=estimate, measured=measured, steady=steady,
                    observed_rate=obs["current_dot"], gains=gain("obs_water", "obs_L_m"))
     water = seen["water"]
     # outer loop; the feed-forward's change of speed: the model in straight flight through

@@ -71,12 +71,15 @@ def model_water_layer() -> Layer:
     at the surface in a 2 m, 8 s wave) is as large as the vehicle's speed, and the
     velocity over ground less a steady estimate is then no measure of the flow the fins
     and the hull see; the orbital part is kept out of the offsets, where the inversion
-    would chase it."""
+    would chase it: the low-pass takes `steady`, the measurement with the wave's encounter
+    frequency notched out (derive/wave_filter.water_notch_layer; the measurement itself
+    with the wave filter off or in still water)."""
     estimate, measured = CURRENT, column("w_N", "w_E", "w_D")
+    steady = column("ws_N", "ws_E", "ws_D")
     observed_rate = column("co_N", "co_E", "co_D")
     k, L_m = sp.symbols("measured L_m", real=True)
-    return Layer("model_water", {"estimate": estimate, "measured": measured,
+    return Layer("model_water", {"estimate": estimate, "measured": measured, "steady": steady,
                                  "observed_rate": observed_rate,
                                  "gains": sp.Matrix([k, L_m])},
                  {"water": (1 - k) * estimate + k * measured,
-                  "current_dot": (1 - k) * observed_rate + k * L_m * (measured - estimate)})
+                  "current_dot": (1 - k) * observed_rate + k * L_m * (steady - estimate)})

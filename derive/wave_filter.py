@@ -1,4 +1,6 @@
-"""A wave filter on the depth feedback of every closed-loop law (on by default).
+"""A wave filter on the depth feedback of every closed-loop law (on by default), and the
+same notch on the water track's measurement before the corrected law's steady current is
+taken from it (water_notch_layer).
 
 A vehicle under a wave is carried round the wave's orbit: its depth swings at the wave's
 encounter frequency, and a depth loop that feeds this swing back chases a motion it cannot
@@ -45,6 +47,10 @@ from derive.symbols import PARAM, STATE, u, v, w, z
 # The notch's states per axis, q1 and q2 of the module docstring.
 WAVE_FILTER_NAMES = ("wf_q1", "wf_q2")
 WAVE_FILTER_BLOCK = block("wave_filter", WAVE_FILTER_NAMES, ("m s^2", "m s"))
+# The same notch on each axis of the water track's measurement (water_notch_layer): q1 of
+# N, E, D, then q2 of N, E, D.
+WATER_NOTCH_NAMES = (*(f"wn_q1_{a}" for a in "NED"), *(f"wn_q2_{a}" for a in "NED"))
+WATER_NOTCH_BLOCK = block("water_notch", WATER_NOTCH_NAMES, ("m s",) * 3 + ("m",) * 3)
 
 
 def encounter_frequency() -> sp.Expr:
@@ -68,15 +74,21 @@ def notch_correction(q2: sp.Expr, omega: sp.Expr, zeta_z: sp.Expr, zeta_p: sp.Ex
     return 2 * (zeta_z - zeta_p) * omega * q2
 
 
+def notch_settings() -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
+    """(on, w_e, zeta_z, zeta_p) of the loop's notch: on is 1 with loop.wave_filter set and
+    a wave in the water, else 0."""
+    L = loop_symbols()
+    on = L["wave_filter"] * sp.Piecewise((1, E["wave_amplitude"] > 0), (0, True))
+    zeta_p = L["wave_filter_width"]
+    return on, encounter_frequency(), L["wave_filter_depth"] * zeta_p, zeta_p
+
+
 def wave_filter_layer() -> Layer:
     """The reference a law is given (z_d shifted by the notch's correction, the rest as it
     is) and the notch's states after one control period."""
     L = loop_symbols()
     q1, q2 = column(*WAVE_FILTER_NAMES)
-    on = L["wave_filter"] * sp.Piecewise((1, E["wave_amplitude"] > 0), (0, True))
-    omega = encounter_frequency()
-    zeta_p = L["wave_filter_width"]
-    zeta_z = L["wave_filter_depth"] * zeta_p
+    on, omega, zeta_z, zeta_p = notch_settings()
     seen = sp.Matrix(REF_O)
     seen[1] = REF_O[1] - on * notch_correction(q2, omega, zeta_z, zeta_p)
     rates = notch_rates(z - X_OD[1], q1, q2, omega, zeta_p)
@@ -85,3 +97,33 @@ def wave_filter_layer() -> Layer:
                                  "q": sp.Matrix([q1, q2]), "env": ENV,
                                  "g": sp.Matrix([PARAM["g"]]), "loop": LOOP},
                  {"ref_seen": seen, "q_next": moved})
+
+
+def water_notch_layer() -> Layer:
+    """The water track's measurement w through the same notch, per NED axis, and the
+    notch's states after one control period.
+
+    The corrected law's steady current is the measurement's low-pass c' = L_m (w - c)
+    (derive/current_observer.model_water_layer). The low-pass alone lets L_m / w_e of the
+    orbital motion through (a seventh at L_m = 0.1 /s under the shipped 8 s wave seen at
+    0.69 rad/s), and in the guidance's offsets that part is inverted at once: on the REMUS
+    staircase in a 0.35 m wave the estimated vertical current swung by 0.042 m/s peak to
+    peak at 10 m, the pitch command by 1.9 deg, and the vehicle's heave was 1.13 times the
+    water's (the PID's 1.03). The notch takes the wave's encounter frequency out before
+    the low-pass, as the depth feedback's does (same settings); a steady current passes
+    at unit gain. The speed through the water keeps the measurement itself.
+    """
+    L = loop_symbols()
+    w = column("w_N", "w_E", "w_D")
+    q = column(*WATER_NOTCH_NAMES)
+    on, omega, zeta_z, zeta_p = notch_settings()
+    steady, q1_next, q2_next = [], [], []
+    for k in range(3):
+        q1, q2 = q[k], q[3 + k]
+        steady.append(w[k] + on * notch_correction(q2, omega, zeta_z, zeta_p))
+        rates = notch_rates(w[k], q1, q2, omega, zeta_p)
+        q1_next.append(q1 + L["T_c"] * on * rates[0])
+        q2_next.append(q2 + L["T_c"] * on * rates[1])
+    return Layer("water_notch", {"x": sp.Matrix(STATE), "w": w, "q": q, "env": ENV,
+                                 "g": sp.Matrix([PARAM["g"]]), "loop": LOOP},
+                 {"steady": sp.Matrix(steady), "q_next": sp.Matrix(q1_next + q2_next)})

@@ -374,15 +374,19 @@ def test_adaptation_freezes_while_a_command_is_limited(limited, u_i, free_i, fre
 
 def test_model_water_observed_or_measured():
     """measured = 0: the water is the observer's current, which moves at the observer's
-    rate; measured = 1: the water is the measurement and the current its low-pass at L_m."""
+    rate; measured = 1: the water is the measurement and the current the low-pass at L_m
+    of the measurement with the wave notched out (`steady`), not of the measurement."""
     layer = current_observer.model_water_layer()
     c, w_m, rate = RNG.uniform(-0.3, 0.3, 3), RNG.uniform(-1, 1, 3), RNG.uniform(-1, 1, 3)
-    obs = BK.call(layer, estimate=c, measured=w_m, observed_rate=rate, gains=[0.0, 0.1])
+    w_s = RNG.uniform(-0.3, 0.3, 3)
+    obs = BK.call(layer, estimate=c, measured=w_m, steady=w_s, observed_rate=rate,
+                  gains=[0.0, 0.1])
     np.testing.assert_allclose(obs["water"], c, rtol=1e-15)
     np.testing.assert_allclose(obs["current_dot"], rate, rtol=1e-15)
-    meas = BK.call(layer, estimate=c, measured=w_m, observed_rate=rate, gains=[1.0, 0.1])
+    meas = BK.call(layer, estimate=c, measured=w_m, steady=w_s, observed_rate=rate,
+                   gains=[1.0, 0.1])
     np.testing.assert_allclose(meas["water"], w_m, rtol=1e-15)
-    np.testing.assert_allclose(meas["current_dot"], 0.1 * (w_m - c), rtol=1e-14)
+    np.testing.assert_allclose(meas["current_dot"], 0.1 * (w_s - c), rtol=1e-14)
 
 
 def test_discrete_adaptive_law_finds_the_disturbance_and_stays_bounded():

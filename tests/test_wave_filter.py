@@ -91,6 +91,75 @@ def test_filter_on_shifts_the_depth_reference_and_steps_its_states_by_euler():
         q1 + 0.1 * q2, q2 + 0.1 * (error - w_e**2 * q1 - 2 * zeta_p * w_e * q2)], rtol=1e-12)
 
 
+def _call_water(on: float, amplitude: float, w: np.ndarray, q: np.ndarray
+                ) -> dict[str, np.ndarray]:
+    layer = closed_loop.layers()["water_notch"]
+    loop = {n: 0.0 for n in closed_loop.LOOP_NAMES} | {
+        "T_c": 0.1, "wave_filter": on, "wave_filter_width": 0.3, "wave_filter_depth": 0.1}
+    return BK.call(layer, x=_state(1.5, 0.0), w=w, q=q, env=_flow_env(8.0, 0.0, amplitude),
+                   g=np.array([G]), loop=np.array([loop[n] for n in closed_loop.LOOP_NAMES]))
+
+
+def test_water_notch_is_the_depth_notch_on_each_axis_of_the_measurement():
+    """steady_k = w_k + 2 (zeta_z - zeta_p) w_e q2_k and q_k + T q_k' per NED axis, q1 of
+    N, E, D first; off (the switch or still water) the measurement as it is, the states
+    held."""
+    w, q = np.array([0.4, -0.3, 0.12]), np.array([0.3, -0.2, 0.1, -0.05, 0.07, 0.02])
+    for on, amplitude in ((0.0, 0.5), (1.0, 0.0)):
+        out = _call_water(on, amplitude, w, q)
+        np.testing.assert_array_equal(out["steady"], w)
+        np.testing.assert_array_equal(out["q_next"], q)
+    out = _call_water(1.0, 0.5, w, q)
+    omega = 2 * math.pi / 8.0
+    w_e = omega - omega**2 * 1.5 / G
+    zeta_p, zeta_z = 0.3, 0.03
+    q1, q2 = q[:3], q[3:]
+    np.testing.assert_allclose(out["steady"], w + 2 * (zeta_z - zeta_p) * w_e * q2, rtol=1e-12)
+    np.testing.assert_allclose(out["q_next"], np.concatenate([
+        q1 + 0.1 * q2, q2 + 0.1 * (w - w_e**2 * q1 - 2 * zeta_p * w_e * q2)]), rtol=1e-12)
+
+
+def test_water_notch_passes_a_steady_current_and_cuts_the_wave():
+    """Driven at the control rate by a steady 0.3 m/s plus a 0.15 m/s swing at the
+    encounter frequency on one axis, the notch's output keeps the 0.3 m/s and passes at
+    most a tenth of the swing (its designed depth, 0.1; the forward Euler step at the
+    control rate makes it deeper: 0.017 of the swing measured), and all of a swing at a
+    tenth of that frequency (a current that changes slowly)."""
+    omega = 2 * math.pi / 8.0
+    w_e = omega - omega**2 * 1.5 / G
+    q, out = np.zeros(6), []
+    for n in range(3000):
+        w = np.array([0.0, 0.0, 0.3 + 0.15 * math.sin(w_e * 0.1 * n)])
+        step = _call_water(1.0, 0.5, w, q)
+        q = step["q_next"]
+        out.append(step["steady"][2])
+    tail = np.array(out[-1000:])
+    assert tail.mean() == pytest.approx(0.3, abs=2e-3)
+    assert 0.5 * np.ptp(tail) < 0.1 * 0.15
+    q, slow = np.zeros(6), []
+    for n in range(6000):
+        step = _call_water(1.0, 0.5, np.array([0.15 * math.sin(0.1 * w_e * 0.1 * n), 0, 0]), q)
+        q = step["q_next"]
+        slow.append(step["steady"][0])
+    assert 0.5 * np.ptp(slow[-3000:]) == pytest.approx(0.15, rel=0.05)
+
+
+def test_the_steady_current_keeps_the_wave_out_with_the_filter():
+    """REMUS staircase in a 0.35 m wave, the law's vertical current over 100-150 s at 10 m:
+    the low-pass alone (loop.wave_filter = 0) lets the orbital heave through (0.042 m/s
+    peak to peak measured); through the notch under 0.005 m/s (0.0019 measured)."""
+    def swing(sets: list[str]) -> float:
+        sc = scenario.load(ROOT / "scenarios" / "remus-staircase.toml",
+                           ["environment.wave_amplitude=0.35", "time.duration=150", *sets])
+        k, inputs, _ = scenario.build(sc)
+        run = driver.run(k, inputs)
+        c_D = run.z[:, k.contract.layout("z").index("c_D")]
+        return float(np.ptp(c_D[run.t >= 100.0]))
+
+    assert swing(["loop.wave_filter=1"]) < 0.005
+    assert swing(["loop.wave_filter=0"]) > 0.02
+
+
 def _run(sets: list[str]) -> tuple[dict, np.ndarray]:
     sc = scenario.load(ROOT / "scenarios" / "remus-helix.toml", sets)
     k, inputs, facts = scenario.build(sc)
