@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: run test generate check lint bench comparison mutation mutation-sample clean
+.PHONY: run test generate check lint bench comparison ablations mutation mutation-sample clean
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "agdi needs Python >= 3.11 (found " + sys.version.split()[0] + "); set PYTHON=python3.11 or newer")'
@@ -39,6 +39,11 @@ comparison: $(STAMP)      ## every held-out set, every law, and its "done when" 
 	  $(BIN)/agdi compare --variants scenarios/$$s.toml --out results/$$s > /dev/null || exit 1; \
 	  printf '%-18s ' $$s; $(BIN)/python tools/criteria.py results/$$s/compare.json | tail -n 2 | tac | paste -sd " " -; \
 	done
+
+# docs/comparison.md's summary table: every set's count per law and per ablation of the
+# default law (about 5 minutes an ablation; after make comparison)
+ablations: $(STAMP)       ## the summary table's ablations run, then the table
+	$(BIN)/python tools/ablations.py --run
 
 # Mutation testing, about an hour or more on 2 cores: the runtime's mutants against the whole
 # suite; the derivation's layers against the tests of hand-written formulas only (the tests

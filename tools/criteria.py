@@ -24,7 +24,7 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 
 def _settling(values: list[Any] | None) -> list[float]:
@@ -104,29 +104,57 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         print(f"criteria: {exc}", file=sys.stderr)
         return 2
+    try:
+        verdicts = judge(rows, args.law, args.baseline, args.tolerance, args.saturation)
+    except ValueError as exc:
+        print(f"criteria: {exc}", file=sys.stderr)
+        return 2
+    for v in verdicts:
+        print(f"{'FAIL' if v.failed else 'pass'}  {v.case}"
+              + (f": {'; '.join(v.failed)}" if v.failed else ""))
+    print(margins([(v.law, v.base) for v in verdicts]))
+    print(count_line(verdicts))
+    return 0 if all(not v.failed for v in verdicts) else 1
+
+
+class Verdict(NamedTuple):
+    """One case judged: its name, its vehicle, the checks it fails, both laws' metrics."""
+
+    case: str
+    mbari: bool
+    failed: list[str]
+    law: dict[str, Any]
+    base: dict[str, Any]
+
+
+def judge(rows: list[dict[str, Any]], law: str, baseline: str, tolerance: float,
+          saturation: float) -> list[Verdict]:
+    """The verdict on each case of compare.json rows, in their order; ValueError naming a
+    case that lacks either law. An MBARI case is one whose scenario file is not REMUS's
+    (remus-*)."""
     by_case: dict[str, dict[str, Any]] = {}
     for row in rows:
         by_case.setdefault(row["case"], {"scenario": row["scenario"]})[row["law"]] = row
-    passed = {"MBARI": [0, 0], "REMUS": [0, 0]}  # per vehicle: cases passed, cases
-    pairs = []
+    out = []
     for case, laws in by_case.items():
-        if args.law not in laws or args.baseline not in laws:
-            print(f"{case}: needs both {args.law} and {args.baseline}", file=sys.stderr)
-            return 2
+        if law not in laws or baseline not in laws:
+            raise ValueError(f"{case}: needs both {law} and {baseline}")
         mbari = not Path(laws["scenario"]).name.startswith("remus")
-        bad = failures(laws[args.law]["metrics"], laws[args.baseline]["metrics"], mbari,
-                       args.tolerance, args.saturation)
-        pairs.append((laws[args.law]["metrics"], laws[args.baseline]["metrics"]))
-        count = passed["MBARI" if mbari else "REMUS"]
-        count[0] += not bad
-        count[1] += 1
-        print(f"{'FAIL' if bad else 'pass'}  {case}" + (f": {'; '.join(bad)}" if bad else ""))
-    print(margins(pairs))
-    total = sum(c[0] for c in passed.values())
-    per_vehicle = ", ".join(f"{v} {c[0]}/{c[1]}" for v, c in passed.items() if c[1])
-    print(f"{total} of {len(by_case)} cases pass ({per_vehicle})")
-    return 0 if total == len(by_case) else 1
+        mine, theirs = laws[law]["metrics"], laws[baseline]["metrics"]
+        out.append(Verdict(case, mbari, failures(mine, theirs, mbari, tolerance, saturation),
+                           mine, theirs))
+    return out
 
+
+def count_line(verdicts: list[Verdict]) -> str:
+    """'N of M cases pass (MBARI a/b, REMUS c/d)', a vehicle left out when it has no case."""
+    per_vehicle = []
+    for name, mbari in (("MBARI", True), ("REMUS", False)):
+        mine = [v for v in verdicts if v.mbari == mbari]
+        if mine:
+            per_vehicle.append(f"{name} {sum(not v.failed for v in mine)}/{len(mine)}")
+    total = sum(not v.failed for v in verdicts)
+    return f"{total} of {len(verdicts)} cases pass ({', '.join(per_vehicle)})"
 
 if __name__ == "__main__":
     sys.exit(main())

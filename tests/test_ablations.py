@@ -1,0 +1,54 @@
+"""tools/ablations.py: the summary table's counts, from compare.json files."""
+
+from __future__ import annotations
+
+import json
+import re
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tools"))
+
+import ablations  # noqa: E402
+
+METRICS = {"rms_m": 1.0, "settling_y_s": [30.0], "settling_z_s": [40.0], "stopped": 0,
+           "saturated": 0.01}
+
+
+def test_the_sets_are_the_variant_files_and_make_runs_them_in_order():
+    stems = [stem for _, stem in ablations.SETS]
+    assert sorted(stems) == sorted(p.stem for p in (ROOT / "scenarios").glob("comparison*.toml"))
+    made = re.search(r"^SETS := (.*?)\ncomparison:", (ROOT / "Makefile").read_text(),
+                     re.S | re.M).group(1).replace("\\", " ").split()
+    assert made == stems[:len(made)]
+
+
+def _write(path: Path, rows: list[tuple[str, str, str, dict]]) -> None:
+    path.mkdir(parents=True)
+    (path / "compare.json").write_text(json.dumps({"rows": [
+        {"case": c, "scenario": s, "law": law, "metrics": dict(METRICS, **m)}
+        for c, s, law, m in rows]}))
+
+
+def test_table_counts_each_law_and_ablation_against_the_full_runs_pid(tmp_path):
+    """Set A: an MBARI case every law passes but agdi_printed (RMS 2x), and a REMUS case
+    gdi misses (settling 50 > 1.05 x 40 s); the ablation 'freeze off' misses the MBARI
+    case. The other sets have no results: "-"."""
+    full = []
+    for law, m in (("agdi", {}), ("gdi", {}), ("agdi_printed", {"rms_m": 2.0}), ("pid", {})):
+        full.append(("a", "scenarios/staircase.toml", law, m))
+    for law, m in (("agdi", {}), ("gdi", {"settling_z_s": [50.0]}), ("agdi_printed", {}),
+                   ("pid", {})):
+        full.append(("b", "scenarios/remus-staircase.toml", law, m))
+    _write(tmp_path / "comparison", full)
+    _write(tmp_path / "ablations" / "freeze0" / "comparison",
+           [("a", "scenarios/staircase.toml", "agdi", {"settling_y_s": [40.0]}),
+            ("b", "scenarios/remus-staircase.toml", "agdi", {})])
+    rows = {line.split(" | ")[0][2:]: line.split(" | ")[1:] for line in ablations.table(tmp_path)}
+    assert rows["shipped agdi"][0] == "2/2 (MBARI 1/1, REMUS 1/1)"
+    assert rows["gdi"][0] == "1/2 (MBARI 1/1, REMUS 0/1)"
+    assert rows["agdi_printed"][0] == "1/2 (MBARI 0/1, REMUS 1/1)"
+    assert rows["freeze off"][0] == "1/2 (MBARI 0/1, REMUS 1/1)"
+    assert rows["obs_water=0"][0] == "-"
+    assert all(c.strip(" |") == "-" for c in rows["shipped agdi"][1:])

@@ -1,0 +1,101 @@
+"""The summary table of docs/comparison.md: each held-out set's "done when" count for every
+law, and for the default law with one of its choices switched off (an ablation).
+
+    .venv/bin/python tools/ablations.py [--run] [--results results]
+
+The sets' full runs (`make comparison`) must be in RESULTS/<set>/: they hold every law's
+rows and the PID's, the baseline of every count. With --run, each ablation is first run
+on each set found there, `agdi` only (`agdi compare --variants SET --laws agdi --set ...`,
+into RESULTS/ablations/<name>/<set>/, about 5 minutes an ablation here). Prints one
+markdown row per law and ablation, a cell per set, "passed/cases (MBARI a/b, REMUS c/d)"
+as tools/criteria.py counts them (an ablation against the PID rows of the full run), and
+"-" for a set without results.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tools"))
+
+import criteria  # noqa: E402
+
+# The held-out sets in docs/comparison.md's order: the letter and the variant file's stem.
+SETS = (("A", "comparison"), ("B", "comparison-fresh"), ("C", "comparison-final"),
+        *((c.upper(), f"comparison-{c}") for c in "defghijklmnop"))
+# (label in docs/comparison.md, results folder, the --set that switches the choice off)
+ABLATIONS = (
+    ("no change of speed in the feed-forward (pos_ff_accel=0)", "ffaccel0",
+     ("controller.pos_ff_accel=0",)),
+    ("no dive limit (loop.dive_max_deg=30)", "dive30", ("loop.dive_max_deg=30",)),
+    ("obs_water=0", "water0", ("controller.obs_water=0",)),
+    ("freeze off", "freeze0", ("controller.att_freeze=0", "controller.pos_freeze=0")),
+    ("adaptation held at 0", "adapt0", ("controller.att_adapt=0", "controller.pos_adapt=0")),
+    ("no wave filter (loop.wave_filter=0), against the PID with it", "wf0",
+     ("loop.wave_filter=0",)),
+)
+
+
+def _rows(path: Path) -> list[dict]:
+    return json.loads(path.read_text())["rows"]
+
+
+def cell(rows: list[dict] | None, law: str = "agdi") -> str:
+    """A set's count for `law` against the PID (rows holding both), or "-" without rows."""
+    if rows is None:
+        return "-"
+    verdicts = criteria.judge(rows, law, "pid", 0.05, 0.05)
+    return criteria.count_line(verdicts).replace(" of ", "/", 1).replace(" cases pass", "")
+
+
+def table(results: Path) -> list[str]:
+    """The markdown rows: shipped agdi, gdi, agdi_printed, then each ablation."""
+    full = {stem: _rows(results / stem / "compare.json") for _, stem in SETS
+            if (results / stem / "compare.json").exists()}
+    lines = [f"| {label} | " + " | ".join(cell(full.get(stem), law) for _, stem in SETS) + " |"
+             for label, law in (("shipped agdi", "agdi"), ("gdi", "gdi"),
+                                ("agdi_printed", "agdi_printed"))]
+    for label, name, _ in ABLATIONS:
+        cells = []
+        for _, stem in SETS:
+            path = results / "ablations" / name / stem / "compare.json"
+            base = [r for r in full.get(stem, []) if r["law"] == "pid"]
+            cells.append(cell(_rows(path) + base) if path.exists() and base else "-")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def run(results: Path) -> None:
+    """Each ablation on each set with full results, agdi only."""
+    agdi = Path(sys.executable).parent / "agdi"
+    for _, name, sets in ABLATIONS:
+        for _, stem in SETS:
+            if not (results / stem / "compare.json").exists():
+                continue
+            overrides = [a for s in sets for a in ("--set", s)]
+            subprocess.run([str(agdi), "compare", "--variants", f"scenarios/{stem}.toml",
+                            "--laws", "agdi", *overrides,
+                            "--out", str(results / "ablations" / name / stem)],
+                           cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", action="store_true", help="run the ablations first")
+    parser.add_argument("--results", type=Path, default=ROOT / "results")
+    args = parser.parse_args(argv)
+    if args.run:
+        run(args.results)
+    print("| law or variant | " + " | ".join(f"set {letter}" for letter, _ in SETS) + " |")
+    print("|---|" + "---|" * len(SETS))
+    print("\n".join(table(args.results)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
