@@ -74,25 +74,27 @@ def notch_correction(q2: sp.Expr, omega: sp.Expr, zeta_z: sp.Expr, zeta_p: sp.Ex
     return 2 * (zeta_z - zeta_p) * omega * q2
 
 
-def notch_settings() -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
-    """(on, w_e, zeta_z, zeta_p) of the loop's notch: on is 1 with loop.wave_filter set and
-    a wave in the water, else 0."""
+def notch_step(e: sp.Expr, q1: sp.Expr, q2: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """One axis of the loop's notch driven by e: (e_f - e, q1 and q2 after one control
+    period by forward Euler). Off (loop.wave_filter = 0, or no wave in the water) the
+    correction is 0 and the states are held."""
     L = loop_symbols()
     on = L["wave_filter"] * sp.Piecewise((1, E["wave_amplitude"] > 0), (0, True))
-    zeta_p = L["wave_filter_width"]
-    return on, encounter_frequency(), L["wave_filter_depth"] * zeta_p, zeta_p
+    omega, zeta_p = encounter_frequency(), L["wave_filter_width"]
+    zeta_z = L["wave_filter_depth"] * zeta_p
+    rates = notch_rates(e, q1, q2, omega, zeta_p)
+    return (on * notch_correction(q2, omega, zeta_z, zeta_p),
+            q1 + L["T_c"] * on * rates[0], q2 + L["T_c"] * on * rates[1])
 
 
 def wave_filter_layer() -> Layer:
     """The reference a law is given (z_d shifted by the notch's correction, the rest as it
     is) and the notch's states after one control period."""
-    L = loop_symbols()
     q1, q2 = column(*WAVE_FILTER_NAMES)
-    on, omega, zeta_z, zeta_p = notch_settings()
+    correction, q1_next, q2_next = notch_step(z - X_OD[1], q1, q2)
     seen = sp.Matrix(REF_O)
-    seen[1] = REF_O[1] - on * notch_correction(q2, omega, zeta_z, zeta_p)
-    rates = notch_rates(z - X_OD[1], q1, q2, omega, zeta_p)
-    moved = sp.Matrix([q1 + L["T_c"] * on * rates[0], q2 + L["T_c"] * on * rates[1]])
+    seen[1] = REF_O[1] - correction
+    moved = sp.Matrix([q1_next, q2_next])
     return Layer("wave_filter", {"x": sp.Matrix(STATE), "ref": REF_O,
                                  "q": sp.Matrix([q1, q2]), "env": ENV,
                                  "g": sp.Matrix([PARAM["g"]]), "loop": LOOP},
@@ -113,17 +115,11 @@ def water_notch_layer() -> Layer:
     the low-pass, as the depth feedback's does (same settings); a steady current passes
     at unit gain. The speed through the water keeps the measurement itself.
     """
-    L = loop_symbols()
     w = column("w_N", "w_E", "w_D")
     q = column(*WATER_NOTCH_NAMES)
-    on, omega, zeta_z, zeta_p = notch_settings()
-    steady, q1_next, q2_next = [], [], []
-    for k in range(3):
-        q1, q2 = q[k], q[3 + k]
-        steady.append(w[k] + on * notch_correction(q2, omega, zeta_z, zeta_p))
-        rates = notch_rates(w[k], q1, q2, omega, zeta_p)
-        q1_next.append(q1 + L["T_c"] * on * rates[0])
-        q2_next.append(q2 + L["T_c"] * on * rates[1])
+    axes = [notch_step(w[k], q[k], q[3 + k]) for k in range(3)]
+    steady = [w[k] + axes[k][0] for k in range(3)]
+    q1_next, q2_next = [a[1] for a in axes], [a[2] for a in axes]
     return Layer("water_notch", {"x": sp.Matrix(STATE), "w": w, "q": q, "env": ENV,
                                  "g": sp.Matrix([PARAM["g"]]), "loop": LOOP},
                  {"steady": sp.Matrix(steady), "q_next": sp.Matrix(q1_next + q2_next)})

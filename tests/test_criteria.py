@@ -68,3 +68,14 @@ def test_margins_are_geometric_means_and_leave_out_unsettled_cases():
                     "step left unsettled not counted)")
     assert criteria.margins([(helix, helix)]) == (
         "geometric mean of RMS / the baseline's over 1 cases: 1.000")
+
+
+def test_tally_leaves_out_a_vehicle_without_cases():
+    """Counts per vehicle only for the vehicles a set has: a set of MBARI cases alone is
+    'passed/cases (MBARI passed/cases)', with no 'REMUS 0/0'."""
+    ok = criteria.Verdict("a", True, [], BASE, BASE)
+    bad = criteria.Verdict("b", True, ["RMS"], BASE, BASE)
+    assert criteria.tally([ok, bad]) == "1/2 (MBARI 1/2)"
+    assert criteria.count_line([ok, bad]) == "1 of 2 cases pass (MBARI 1/2)"
+    remus = criteria.Verdict("c", False, [], BASE, BASE)
+    assert criteria.tally([remus, bad]) == "1/2 (MBARI 0/1, REMUS 1/1)"

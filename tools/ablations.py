@@ -49,8 +49,7 @@ def cell(rows: list[dict] | None, law: str = "agdi") -> str:
     """A set's count for `law` against the PID (rows holding both), or "-" without rows."""
     if rows is None:
         return "-"
-    verdicts = criteria.judge(rows, law, "pid", 0.05, 0.05)
-    return criteria.count_line(verdicts).replace(" of ", "/", 1).replace(" cases pass", "")
+    return criteria.tally(criteria.judge(rows, law, "pid", 0.05, 0.05))
 
 
 def table(results: Path) -> list[str]:

@@ -37,36 +37,39 @@ check 2 $A run $T/notime.toml $O
 check 2 $A run $T/negseed.toml $O
 check 2 $A run $T/badname.toml $O
 check 2 $A run $T/unknownkey.toml $O
-check 2 $A run $S $O --set nonsense
-check 2 $A run $S $O --set controller.law=lqr
-check 2 $A run $S $O --set controller.nope=1
-check 2 $A run $S $O --set controller.pos_c3=abc
-check 2 $A run $S $O --set controller.pos_u_min=0
-check 2 $A run $S $O --set controller.pos_u_min=-1
-check 2 $A run $S $O --set controller.pos_ff_accel=2
-check 2 $A run $S $O --set controller.obs_water=0.5
-check 2 $A run $S $O --set controller.obs_L_v=50
-check 2 $A run $S $O --set controller.obs_L_m=0
-check 2 $A run $S $O --set controller.pos_filter_omega=0
-check 2 $A run $S $O --set time.dt=0
-check 2 $A run $S $O --set time.dt=0.07
-check 2 $A run $S $O --set time.duration=-5
-check 2 $A run $S $O --set time.transient=1e9
-check 2 $A run $S $O --set time.duration=1e12
-check 2 $A run $S $O --set loop.control_rate_hz=0
-check 2 $A run $S $O --set loop.theta_max_deg=95
-check 2 $A run $S $O --set loop.psi_max_deg=90
-check 2 $A run $S $O --set loop.dive_max_deg=100
-check 2 $A run $S $O --set loop.wave_filter=3
-check 2 $A run $S $O --set loop.servo_time_constant_s=0.001
-check 2 $A run $S $O --set environment.wave_amplitude=-1
-check 2 $A run $S $O --set environment.wave_period=0
-check 2 $A run $S $O --set perturbation.table1_variation=0.7
-check 2 $A run $S $O --set reference.kind=spiral
-check 2 $A run $S $O --set reference.steps=0
-check 2 $A run $S $O --set reference.step_period=0
-check 2 $A run $S $O --set vehicle=submarine
-check 2 $A run $S $O --set limits.error=0
+# one bad --set each on the staircase
+for kv in nonsense \
+          controller.law=lqr \
+          controller.nope=1 \
+          controller.pos_c3=abc \
+          controller.pos_u_min=0 \
+          controller.pos_u_min=-1 \
+          controller.pos_ff_accel=2 \
+          controller.obs_water=0.5 \
+          controller.obs_L_v=50 \
+          controller.obs_L_m=0 \
+          controller.pos_filter_omega=0 \
+          time.dt=0 \
+          time.dt=0.07 \
+          time.duration=-5 \
+          time.transient=1e9 \
+          time.duration=1e12 \
+          loop.control_rate_hz=0 \
+          loop.theta_max_deg=95 \
+          loop.psi_max_deg=90 \
+          loop.dive_max_deg=100 \
+          loop.wave_filter=3 \
+          loop.servo_time_constant_s=0.001 \
+          environment.wave_amplitude=-1 \
+          environment.wave_period=0 \
+          perturbation.table1_variation=0.7 \
+          reference.kind=spiral \
+          reference.steps=0 \
+          reference.step_period=0 \
+          vehicle=submarine \
+          limits.error=0; do
+  check 2 $A run $S $O --set "$kv"
+done
 check 2 $A run $S $O --runs 0
 check 2 $A run $S $O --seed -3
 check 2 $A run scenarios/remus-rudder-step.toml $O --set controller.law=pid --set reference.kind=helix

@@ -146,15 +146,21 @@ def judge(rows: list[dict[str, Any]], law: str, baseline: str, tolerance: float,
     return out
 
 
-def count_line(verdicts: list[Verdict]) -> str:
-    """'N of M cases pass (MBARI a/b, REMUS c/d)', a vehicle left out when it has no case."""
+def tally(verdicts: list[Verdict]) -> str:
+    """'N/M (MBARI a/b, REMUS c/d)' of the verdicts, a vehicle left out when it has no case."""
     per_vehicle = []
     for name, mbari in (("MBARI", True), ("REMUS", False)):
         mine = [v for v in verdicts if v.mbari == mbari]
         if mine:
             per_vehicle.append(f"{name} {sum(not v.failed for v in mine)}/{len(mine)}")
-    total = sum(not v.failed for v in verdicts)
-    return f"{total} of {len(verdicts)} cases pass ({', '.join(per_vehicle)})"
+    return f"{sum(not v.failed for v in verdicts)}/{len(verdicts)} ({', '.join(per_vehicle)})"
+
+
+def count_line(verdicts: list[Verdict]) -> str:
+    """'N of M cases pass (MBARI a/b, REMUS c/d)'."""
+    counts, vehicles = tally(verdicts).split(" ", 1)
+    return counts.replace("/", " of ") + " cases pass " + vehicles
+
 
 if __name__ == "__main__":
     sys.exit(main())

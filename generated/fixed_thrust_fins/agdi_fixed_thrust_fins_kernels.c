@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 5c82deb615b274a4271ea6220c6a6698de3ec49914f04ef31aca46153f2d5763
+ * derivation sources sha256: b21addb8aa7dad9e70535e7cc1e1994fa3cdce15f3a0b12c0817a869d7e89d55
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
