@@ -74,13 +74,19 @@ def notch_correction(q2: sp.Expr, omega: sp.Expr, zeta_z: sp.Expr, zeta_p: sp.Ex
     return 2 * (zeta_z - zeta_p) * omega * q2
 
 
-def notch_step(e: sp.Expr, q1: sp.Expr, q2: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+def notch_step(e: sp.Expr, q1: sp.Expr, q2: sp.Expr, start: sp.Expr | int = 0
+               ) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """One axis of the loop's notch driven by e: (e_f - e, q1 and q2 after one control
     period by forward Euler). Off (loop.wave_filter = 0, or no wave in the water) the
-    correction is 0 and the states are held."""
+    correction is 0 and the states are held. On, start > 0 first sets the states to the
+    notch's steady state for a constant e, q1 = e / w_e^2 and q2 = 0 (a filter started as
+    if its input had always been the first one, as scipy's lfilter_zi starts one)."""
     L = loop_symbols()
     on = L["wave_filter"] * sp.Piecewise((1, E["wave_amplitude"] > 0), (0, True))
     omega, zeta_p = encounter_frequency(), L["wave_filter_width"]
+    started = start * on  # 0 or 1
+    q1 = q1 + started * (sp.Piecewise((e / omega**2, omega > 0), (q1, True)) - q1)
+    q2 = (1 - started) * q2
     zeta_z = L["wave_filter_depth"] * zeta_p
     rates = notch_rates(e, q1, q2, omega, zeta_p)
     return (on * notch_correction(q2, omega, zeta_z, zeta_p),
@@ -114,12 +120,19 @@ def water_notch_layer() -> Layer:
     water's (the PID's 1.03). The notch takes the wave's encounter frequency out before
     the low-pass, as the depth feedback's does (same settings); a steady current passes
     at unit gain. The speed through the water keeps the measurement itself.
+    The first sample (t < T_c / 2) starts the notch at its steady state for the first
+    measurement: the water was moving before t = 0, and started from zero states a current
+    already there rang it (on the MBARI staircase in a 0.5 m/s cross current and a 0.1 m
+    wave the estimate was 0.157 m/s at 5 s against 0.197 m/s without the notch).
     """
     w = column("w_N", "w_E", "w_D")
     q = column(*WATER_NOTCH_NAMES)
-    axes = [notch_step(w[k], q[k], q[3 + k]) for k in range(3)]
+    t = sp.Symbol("t", real=True)
+    first = sp.Piecewise((1, t < loop_symbols()["T_c"] / 2), (0, True))
+    axes = [notch_step(w[k], q[k], q[3 + k], first) for k in range(3)]
     steady = [w[k] + axes[k][0] for k in range(3)]
     q1_next, q2_next = [a[1] for a in axes], [a[2] for a in axes]
-    return Layer("water_notch", {"x": sp.Matrix(STATE), "w": w, "q": q, "env": ENV,
+    return Layer("water_notch", {"t": sp.Matrix([t]), "x": sp.Matrix(STATE), "w": w, "q": q,
+                                 "env": ENV,
                                  "g": sp.Matrix([PARAM["g"]]), "loop": LOOP},
                  {"steady": sp.Matrix(steady), "q_next": sp.Matrix(q1_next + q2_next)})

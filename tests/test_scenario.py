@@ -335,7 +335,7 @@ def test_a_step_period_under_a_second_is_allowed():
 
 
 def test_every_held_out_set_loads_and_repeats_no_row():
-    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to P) loads,
+    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to Q) loads,
     every row's scenario with its overrides is valid, and no row (scenario and overrides)
     appears in two sets or twice in one: a set that repeats another's row does not hold it
     out."""
@@ -343,7 +343,7 @@ def test_every_held_out_set_loads_and_repeats_no_row():
 
     seen: dict[tuple[str, frozenset[str]], str] = {}
     paths = sorted((ROOT / "scenarios").glob("comparison*.toml"))
-    assert len(paths) == 16
+    assert len(paths) == 17
     for path in paths:
         for case in compare.variant_cases(path, [], None):
             scenario.load(case.path, list(case.overrides))

@@ -91,12 +91,13 @@ def test_filter_on_shifts_the_depth_reference_and_steps_its_states_by_euler():
         q1 + 0.1 * q2, q2 + 0.1 * (error - w_e**2 * q1 - 2 * zeta_p * w_e * q2)], rtol=1e-12)
 
 
-def _call_water(on: float, amplitude: float, w: np.ndarray, q: np.ndarray
+def _call_water(on: float, amplitude: float, w: np.ndarray, q: np.ndarray, t: float = 1.0
                 ) -> dict[str, np.ndarray]:
     layer = closed_loop.layers()["water_notch"]
     loop = {n: 0.0 for n in closed_loop.LOOP_NAMES} | {
         "T_c": 0.1, "wave_filter": on, "wave_filter_width": 0.3, "wave_filter_depth": 0.1}
-    return BK.call(layer, x=_state(1.5, 0.0), w=w, q=q, env=_flow_env(8.0, 0.0, amplitude),
+    return BK.call(layer, t=np.array([t]), x=_state(1.5, 0.0), w=w, q=q,
+                   env=_flow_env(8.0, 0.0, amplitude),
                    g=np.array([G]), loop=np.array([loop[n] for n in closed_loop.LOOP_NAMES]))
 
 
@@ -117,6 +118,42 @@ def test_water_notch_is_the_depth_notch_on_each_axis_of_the_measurement():
     np.testing.assert_allclose(out["steady"], w + 2 * (zeta_z - zeta_p) * w_e * q2, rtol=1e-12)
     np.testing.assert_allclose(out["q_next"], np.concatenate([
         q1 + 0.1 * q2, q2 + 0.1 * (w - w_e**2 * q1 - 2 * zeta_p * w_e * q2)]), rtol=1e-12)
+
+
+def test_water_notch_starts_at_the_steady_state_of_its_first_measurement():
+    """At the first sample (t < T_c / 2) the states become q1 = w / w_e^2, q2 = 0 whatever
+    they were, so the output is the measurement and the states stay (the Euler step of
+    the steady state is 0); from the second sample on the states given are stepped; off,
+    the states are held at the first sample too."""
+    w, q = np.array([0.4, -0.3, 0.12]), np.array([0.3, -0.2, 0.1, -0.05, 0.07, 0.02])
+    omega = 2 * math.pi / 8.0
+    w_e = omega - omega**2 * 1.5 / G
+    first = _call_water(1.0, 0.5, w, q, t=0.0)
+    np.testing.assert_allclose(first["steady"], w, rtol=1e-12)
+    np.testing.assert_allclose(first["q_next"], np.concatenate([w / w_e**2, np.zeros(3)]),
+                               rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(_call_water(1.0, 0.5, w, q, t=0.04)["q_next"], first["q_next"],
+                               rtol=1e-12, atol=1e-15)
+    np.testing.assert_array_equal(_call_water(1.0, 0.5, w, q, t=0.1)["q_next"],
+                                  _call_water(1.0, 0.5, w, q)["q_next"])
+    np.testing.assert_array_equal(_call_water(0.0, 0.5, w, q, t=0.0)["q_next"], q)
+
+
+def test_a_current_there_at_the_start_does_not_ring_the_notch():
+    """MBARI staircase in a 0.5 m/s cross current and a 0.1 m wave: the law's east current
+    at 5 s through the notch is the low-pass's alone (loop.wave_filter = 0: 0.197 m/s
+    measured; 0.199 with the notch started at its steady state, 0.157 started from 0)."""
+    def estimate(sets: list[str]) -> float:
+        sc = scenario.load(ROOT / "scenarios" / "staircase.toml",
+                           ["environment.current_E=0.5", "environment.wave_amplitude=0.1",
+                            "time.duration=6", *sets])
+        k, inputs, _ = scenario.build(sc)
+        run = driver.run(k, inputs)
+        c_E = run.z[:, k.contract.layout("z").index("c_E")]
+        return float(c_E[np.searchsorted(run.t, 5.0)])
+
+    assert estimate(["loop.wave_filter=1"]) == pytest.approx(
+        estimate(["loop.wave_filter=0"]), abs=0.01)
 
 
 def test_water_notch_passes_a_steady_current_and_cuts_the_wave():
