@@ -52,3 +52,28 @@ def test_table_counts_each_law_and_ablation_against_the_full_runs_pid(tmp_path):
     assert rows["freeze off"][0] == "1/2 (MBARI 0/1, REMUS 1/1)"
     assert rows["obs_water=0"][0] == "-"
     assert all(c.strip(" |") == "-" for c in rows["shipped agdi"][1:])
+
+
+def test_doc_tables_replaces_each_sets_table_and_checks_it(tmp_path, capsys):
+    """tools/doc_tables.py: each "### Set X" section's table becomes its set's compare.md
+    table (the text around it kept, a set without results left and named); --check
+    writes nothing and exits 1 while a table differs, 0 once none does."""
+    import doc_tables
+
+    doc = tmp_path / "comparison.md"
+    doc.write_text("# T\n\n### Set A (first)\n\nsome text\n\n| old | a |\n|---|---|\n\n"
+                   "### Set B\n\n| old | b |\n\n## After\n| other | table |\n")
+    results = tmp_path / "results"
+    (results / "comparison").mkdir(parents=True)
+    (results / "comparison" / "compare.md").write_text("# heading\n| new | a |\n|---|---|\n"
+                                                       "| row | 1 |\n")
+    args = ["--doc", str(doc), "--results", str(results)]
+    assert doc_tables.main([*args, "--check"]) == 1
+    assert "set(s) A: the table differs" in capsys.readouterr().out
+    assert "| old | a |" in doc.read_text()
+    assert doc_tables.main(args) == 0
+    assert "no results for set(s) B" in capsys.readouterr().out
+    assert doc.read_text() == ("# T\n\n### Set A (first)\n\nsome text\n\n| new | a |\n|---|---|\n"
+                               "| row | 1 |\n\n### Set B\n\n| old | b |\n\n## After\n"
+                               "| other | table |\n")
+    assert doc_tables.main([*args, "--check"]) == 0
