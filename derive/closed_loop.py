@@ -171,8 +171,7 @@ def sample(bk: Backend, structure: str, law: str, z: Any, ref: Any, gains: Any, 
         law_gains = bk.take(gains, GAIN_LAYOUT.indices(*corrected.GAIN_LAYOUT.block_names))
         water = bk.take(bk.call(layers()["flow"], t=t, x=x, env=env, g=g)["flow"], [0, 1, 2])
         track = bk.call(layers()["water_notch"], t=t, x=x, w=water,
-                        q=_part(bk, z, "water_notch"),
-                        env=env, g=g, loop=loop)
+                        q=_part(bk, z, "water_notch"), env=env, g=g, loop=loop)
         changed = {**corrected.sample(
             bk, structure, x, delta, flt, _part(bk, z, *corrected.CS_LAYOUT.block_names),
             ref_o, law_gains, loop, bk.take(loop, LOOP_LAYOUT.indices("T_c")), p_ctrl, water,

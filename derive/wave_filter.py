@@ -133,6 +133,5 @@ def water_notch_layer() -> Layer:
     steady = [w[k] + axes[k][0] for k in range(3)]
     q1_next, q2_next = [a[1] for a in axes], [a[2] for a in axes]
     return Layer("water_notch", {"t": sp.Matrix([t]), "x": sp.Matrix(STATE), "w": w, "q": q,
-                                 "env": ENV,
-                                 "g": sp.Matrix([PARAM["g"]]), "loop": LOOP},
+                                 "env": ENV, "g": sp.Matrix([PARAM["g"]]), "loop": LOOP},
                  {"steady": sp.Matrix(steady), "q_next": sp.Matrix(q1_next + q2_next)})

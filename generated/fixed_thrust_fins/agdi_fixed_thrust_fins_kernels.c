@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 1204b06ca7b6ba8d1c1388c22f1dbd9bda620cd6c533cceaad44cb72ac1c2777
+ * derivation sources sha256: 330425cd9f53a77217219c68d4401294e3ab86d171352ed92be327b8763b46cb
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
