@@ -77,3 +77,16 @@ def test_doc_tables_replaces_each_sets_table_and_checks_it(tmp_path, capsys):
                                "| row | 1 |\n\n### Set B\n\n| old | b |\n\n## After\n"
                                "| other | table |\n")
     assert doc_tables.main([*args, "--check"]) == 0
+
+
+def test_doc_tables_gives_a_set_without_a_table_its_own_and_leaves_the_next_sections(tmp_path):
+    """A "### Set X" section with no table gets its set's table where its text ends; the
+    next heading's table is not taken for it."""
+    import doc_tables
+
+    doc = tmp_path / "comparison.md"
+    doc.write_text("### Set A\n\ntext\n## After\n| other | table |\n")
+    (tmp_path / "comparison").mkdir()
+    (tmp_path / "comparison" / "compare.md").write_text("| new | a |\n")
+    assert doc_tables.main(["--doc", str(doc), "--results", str(tmp_path)]) == 0
+    assert doc.read_text() == "### Set A\n\ntext\n| new | a |\n## After\n| other | table |\n"
