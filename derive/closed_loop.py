@@ -28,7 +28,7 @@ from typing import Any
 
 import sympy as sp
 
-from derive import controller, corrected, environment, pid, wave_filter
+from derive import controller, corrected, environment, pid, step_shaping, wave_filter
 from derive.discrete import (
     FILTER_BLOCK,
     FILTER_STATES,
@@ -70,6 +70,7 @@ Z_LAYOUT = Layout("z", (
     *pid.CS_LAYOUT.blocks,
     wave_filter.WAVE_FILTER_BLOCK,
     wave_filter.WATER_NOTCH_BLOCK,
+    step_shaping.SHAPING_BLOCK,
     block("diagnostics", DIAGNOSTICS, ("rad", "rad", "rad", "rad", "rad^2/s", "m^2", "rad^2",
                                        "m^2", "1", "1")),
 ))
@@ -133,7 +134,7 @@ def layers() -> dict[str, Layer]:
     """The layers of the loop around the laws (derived once per process)."""
     built = [command_layer(), hold_layer(), actuator_layer(), open_loop_layer(),
              environment.flow_layer(), wave_filter.wave_filter_layer(),
-             wave_filter.water_notch_layer(),
+             wave_filter.water_notch_layer(), step_shaping.step_shaping_layer(),
              euler_layer("update_printed", (*controller.INNER_STATES,
                                             *controller.OUTER_STATES))]
     return {layer.name: layer for layer in built}
@@ -154,7 +155,9 @@ def sample(bk: Backend, structure: str, law: str, z: Any, ref: Any, gains: Any, 
     steady current from the measurement through the same notch (water_notch_layer).
     Every closed-loop law is given the outer reference through the wave filter
     (derive/wave_filter.py, loop.wave_filter: the depth feedback with the wave's
-    encounter frequency notched out; with the filter off, the reference as it is)."""
+    encounter frequency notched out; with the filter off, the reference as it is); the
+    corrected law's reference has its steps shaped first (derive/step_shaping.py), so
+    that the notch filters the error to the reference the law follows."""
     if law not in LAW_FUNCTIONS:
         raise ValueError(f"law {law!r}; allowed: {', '.join(LAWS)}")
     kind = LAW_FUNCTIONS[law]
@@ -164,15 +167,22 @@ def sample(bk: Backend, structure: str, law: str, z: Any, ref: Any, gains: Any, 
             loop=loop)["delta_cmd"]})
     x, delta, flt = _part(bk, z, "plant"), _part(bk, z, "actuator"), _part(bk, z, "filter")
     g = bk.take(p_ctrl, PARAMETER_LAYOUT.indices("g"))
-    notch = bk.call(layers()["wave_filter"], x=x, ref=bk.take(ref, REF_LAYOUT.indices("outer")),
-                    q=_part(bk, z, "wave_filter"), env=env, g=g, loop=loop)
+    ref_o, changed = bk.take(ref, REF_LAYOUT.indices("outer")), {}
+    if kind == "agdi":
+        shaping = bk.call(layers()["step_shaping"], t=t, x=x, ref=ref_o,
+                          state=_part(bk, z, "shaping"), loop=loop, gains=bk.take(
+                              gains, GAIN_LAYOUT.indices("pos_shape_omega", "pos_shape",
+                                                         "pos_shape_max")))
+        ref_o, changed = shaping["ref_shaped"], {"shaping": shaping["state_next"]}
+    notch = bk.call(layers()["wave_filter"], x=x, ref=ref_o, q=_part(bk, z, "wave_filter"),
+                    env=env, g=g, loop=loop)
     ref_o = notch["ref_seen"]
     if kind == "agdi":
         law_gains = bk.take(gains, GAIN_LAYOUT.indices(*corrected.GAIN_LAYOUT.block_names))
         water = bk.take(bk.call(layers()["flow"], t=t, x=x, env=env, g=g)["flow"], [0, 1, 2])
         track = bk.call(layers()["water_notch"], t=t, x=x, w=water,
                         q=_part(bk, z, "water_notch"), env=env, g=g, loop=loop)
-        changed = {**corrected.sample(
+        changed |= {**corrected.sample(
             bk, structure, x, delta, flt, _part(bk, z, *corrected.CS_LAYOUT.block_names),
             ref_o, law_gains, loop, bk.take(loop, LOOP_LAYOUT.indices("T_c")), p_ctrl, water,
             track["steady"]), "water_notch": track["q_next"]}

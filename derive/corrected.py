@@ -46,11 +46,12 @@ ATTITUDE_GAINS = ("att_c1", "att_c2", "att_gamma", "att_nu_floor", "att_eta", "a
                   "att_k", "att_leak", "att_C_max", "att_sliding", "att_adapt", "att_cross")
 POSITION_GAINS = ("pos_c3", "pos_gamma", "pos_nu_floor", "pos_eta", "pos_lambda", "pos_k",
                   "pos_leak", "pos_C_max", "pos_sliding", "pos_adapt", "pos_course",
-                  "pos_ff", "pos_ff_accel", "pos_u_min", "pos_filter_omega", "pos_filter_zeta")
+                  "pos_ff", "pos_ff_accel", "pos_u_min", "pos_filter_omega", "pos_filter_zeta",
+                  "pos_shape", "pos_shape_omega", "pos_shape_max")
 ADAPTATION_GAINS = ("att_freeze", "pos_freeze")
 # Switches of this law: 0 or 1 (att_cross: the model's sway and heave through the water).
 FLAGS = ("obs_on", "obs_water", "att_sliding", "att_adapt", "att_cross", "pos_sliding", "pos_adapt",
-         "pos_course", "pos_ff", "pos_ff_accel", "att_freeze", "pos_freeze")
+         "pos_course", "pos_ff", "pos_ff_accel", "pos_shape", "att_freeze", "pos_freeze")
 GAIN_LAYOUT = Layout("gains[observer,attitude,position,adaptation]", tuple(
     gain_block(name, names, [f for f in FLAGS if f in names]) for name, names in (
         ("observer", OBSERVER_GAINS), ("attitude", ATTITUDE_GAINS),

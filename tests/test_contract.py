@@ -37,12 +37,12 @@ def test_layouts_in_the_manifest_are_those_of_derive():
 
 def test_z_blocks_and_units():
     """z is the plant state, the gimbal, the held command, the filter, every law's controller
-    states (printed, corrected, PID), the wave filter's (depth, then the water track's) and
-    the diagnostics, in that order; SI units."""
+    states (printed, corrected, PID), the wave filter's (depth, then the water track's), the
+    step shaping's and the diagnostics, in that order; SI units."""
     z = CON.layout("z")
     assert z.block_names == ("plant", "actuator", "command", "filter", "inner", "outer",
                              "observer", "attitude", "position", "adaptive", "surfaces", "pid",
-                             "wave_filter", "water_notch", "diagnostics")
+                             "wave_filter", "water_notch", "shaping", "diagnostics")
     units = dict(zip(z.names, (e.unit for e in z.entries), strict=True))
     assert [units[n] for n in ("x", "phi", "u", "p", "delta_psi", "psi_f_dot")] == \
         ["m", "rad", "m/s", "rad/s", "rad", "rad/s"]
@@ -51,6 +51,8 @@ def test_z_blocks_and_units():
         ["m/s", "rad s", "m s", "rad/s^2", "m/s", "rad/s", "m", "rad", "s"]
     assert [units[n] for n in ("wf_q1", "wf_q2", "wn_q1_N", "wn_q1_D", "wn_q2_E")] == \
         ["m s^2", "m s", "m s", "m s", "m"]
+    assert [units[n] for n in ("y_d_prev", "z_d_dot_prev", "o_y", "o_z_dot", "o_y_ddot")] == \
+        ["m", "m/s", "m", "m/s", "m/s^2"]
     assert list(z.block_range("actuator")) == [12, 13]
 
 

@@ -335,18 +335,19 @@ def test_a_step_period_under_a_second_is_allowed():
 
 
 def test_every_held_out_set_loads_and_repeats_no_row():
-    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to Q) loads,
-    every row's scenario with its overrides is valid, and no row (scenario and overrides)
-    appears in two sets or twice in one: a set that repeats another's row does not hold it
-    out."""
+    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to R) loads,
+    every row's scenario with its overrides is valid and builds (a check made only at build
+    time, such as a Table I variation of a vehicle without Table I, once stopped a set
+    that had never been run), and no row (scenario and overrides) appears in two sets or
+    twice in one: a set that repeats another's row does not hold it out."""
     from agdi import compare
 
     seen: dict[tuple[str, frozenset[str]], str] = {}
     paths = sorted((ROOT / "scenarios").glob("comparison*.toml"))
-    assert len(paths) == 17
+    assert len(paths) == 18
     for path in paths:
         for case in compare.variant_cases(path, [], None):
-            scenario.load(case.path, list(case.overrides))
+            scenario.build(scenario.load(case.path, list(case.overrides)))
             key = (case.path.name, frozenset(case.overrides))
             assert key not in seen, f"{path.name}: {case.name!r} repeats {seen[key]}"
             seen[key] = f"{path.name}: {case.name!r}"

@@ -94,7 +94,8 @@ def test_the_search_keeps_a_step_only_past_its_threshold_and_within_the_bound(mo
     """On a made-up cost: a factor that lowers J by 1.5% is kept, one that lowers it by 0.8%
     is not (THRESHOLD 1%); the best of the four factors is the one kept; no gain leaves a
     factor 2 of its start; the other gains stay where they started."""
-    def cost(law: str, vehicle: str, gains: dict[str, float]) -> tuple[float, dict]:
+    def cost(law: str, vehicle: str, gains: dict[str, float], extra: object = ()
+             ) -> tuple[float, dict]:
         j = 1.0
         j -= 0.015 * (gains["att_c1"] == 4.0) + 0.008 * (gains["att_c2"] == 2.0)
         j -= 0.03 * (gains["pos_c3"] == 0.3) + 0.05 * (gains["pos_c3"] == 0.6)  # 0.6: bound
@@ -105,3 +106,24 @@ def test_the_search_keeps_a_step_only_past_its_threshold_and_within_the_bound(mo
     assert tune.THRESHOLD == 0.01
     tuned = tune.tune("gdi", "mbari", start, sweeps=2)
     assert tuned == {**start, "att_c1": 4.0, "pos_c3": 0.3}
+
+
+def test_a_warm_search_starts_from_the_gains_in_use_within_the_designed_bounds(monkeypatch):
+    """--warm (a re-tuning after a change to the law): the search starts from the gains
+    given, and the factor-2 bound stays about the designed gains: from pos_c3 = 0.21
+    (designed 0.15) the factor 2 (0.42) is past the bound of 0.3 and is not tried, 1.4
+    (0.294) is."""
+    tried: list[float] = []
+
+    def cost(law: str, vehicle: str, gains: dict[str, float], extra: object = ()
+             ) -> tuple[float, dict]:
+        tried.append(gains["pos_c3"])
+        return 1.0 - 0.1 * (gains["pos_c3"] > 0.25), {}
+    monkeypatch.setattr(tune, "evaluate", cost)
+    designed = {"att_c1": 2.0, "att_c2": 1.0, "pos_c3": 0.15, "pos_filter_omega": 0.5,
+                "obs_L_m": 0.1}
+    tuned = tune.tune("gdi", "mbari", {**designed, "pos_c3": 0.21}, sweeps=1,
+                      designed=designed)
+    assert tuned["pos_c3"] == pytest.approx(0.294)
+    assert max(tried) == pytest.approx(0.294)
+    assert min(tried) == pytest.approx(0.105)

@@ -1,6 +1,7 @@
 """The tuning procedure applied to every control law (docs/comparison.md, "Tuning").
 
-    .venv/bin/python tools/tune.py LAW VEHICLE [--sweeps 4] [--out FILE]
+    .venv/bin/python tools/tune.py LAW VEHICLE [--sweeps 4] [--warm] [--set KEY=VALUE]...
+        [--out FILE]
 
 On the shipped nominal scenarios only (never the comparison sets), a staircase and a helix
 per vehicle: for the MBARI vehicle scenarios/staircase.toml and scenarios/helix.toml with
@@ -20,13 +21,18 @@ decide; the deflection rate is there against chatter, so on a staircase it is ta
 the level is held, not while a step is answered: over the whole run it counted the slew a
 step asks for and kept REMUS's outer loop slow on small steps, docs/comparison.md
 "Tuning") and a coordinate search lowers it: starting from the designed gains of
-tools/tune_start.toml (the law's defaults where that file has none), each sweep tries, for
+tools/tune_start.toml (the law's defaults where that file has none), or with --warm from
+the gains in use (a re-tuning after a change to the law: a gain the change adds starts at
+its designed default; docs/comparison.md "Tuning"), each sweep tries, for
 each of the law's gains in TUNED in turn, the gain times 0.5, 0.7, 1.4 and 2 (the others
 held) and keeps the best if it lowers J by more than THRESHOLD (1%); every gain stays within a
-factor 2 of its designed value (the design sets each law's structure, the time-scale
-separation of its loops; a nominal-only cost cannot see robustness, so the search only
-refines it); `--sweeps` sweeps (4 by default), the same budget per gain for every law;
-then the gains of RULES are set by their rule.
+factor 2 of its designed value, with --warm too (the design sets each law's structure, the
+time-scale separation of its loops; a nominal-only cost cannot see robustness, so the
+search only refines it); `--sweeps` sweeps (4 by default), the same budget per gain for
+every law;
+then the gains of RULES are set by their rule. `--set` overrides a field of every
+scenario the cost runs (a variant of the law, e.g. controller.pos_shape=1: the search then
+tunes the law with it).
 Prints each accepted step and writes the tuned gains as a TOML table (to --out, default
 stdout). Deterministic.
 """
@@ -36,6 +42,7 @@ from __future__ import annotations
 import argparse
 import sys
 import tomllib
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -93,9 +100,12 @@ def hold_rate(arrays: dict[str, np.ndarray], period: float) -> float:
     return float(np.hypot(*np.degrees(np.sqrt(np.mean(rate[hold] ** 2, axis=0)))))
 
 
-def evaluate(law: str, vehicle: str, gains: dict[str, float]) -> tuple[float, dict[str, Any]]:
-    """J of a set of gains, and the figures it is made of."""
-    sets = [f"controller.law={law}", *(f"controller.{k}={v!r}" for k, v in gains.items())]
+def evaluate(law: str, vehicle: str, gains: dict[str, float], extra: Sequence[str] = ()
+             ) -> tuple[float, dict[str, Any]]:
+    """J of a set of gains (every scenario with the `extra` overrides), and the figures it
+    is made of."""
+    sets = [f"controller.law={law}", *extra,
+            *(f"controller.{k}={v!r}" for k, v in gains.items())]
     cost, parts = 0.0, {}
     for name, extra in SCENARIOS[vehicle]:
         sc = scenario.load(ROOT / "scenarios" / name, [*extra, *sets])
@@ -123,16 +133,20 @@ def evaluate(law: str, vehicle: str, gains: dict[str, float]) -> tuple[float, di
     return cost, parts
 
 
-def tune(law: str, vehicle: str, start: dict[str, float], sweeps: int) -> dict[str, float]:
-    """The coordinate search of the module docstring."""
+def tune(law: str, vehicle: str, start: dict[str, float], sweeps: int,
+         designed: dict[str, float] | None = None, extra: Sequence[str] = ()
+         ) -> dict[str, float]:
+    """The coordinate search of the module docstring, from `start`, every gain within a
+    factor BOUND of its `designed` value (by default the start), the scenarios with the
+    `extra` overrides."""
     gains = dict(start)
-    bounds = {k: (v / BOUND, v * BOUND) for k, v in start.items()}
-    best, parts = evaluate(law, vehicle, gains)
+    bounds = {k: (v / BOUND, v * BOUND) for k, v in (designed or start).items()}
+    best, parts = evaluate(law, vehicle, gains, extra)
     print(f"start J = {best:.4f} {parts}", flush=True)
     for sweep in range(sweeps):
         for name in TUNED[law]:
             lo, hi = bounds[name]
-            trials = [(evaluate(law, vehicle, {**gains, name: gains[name] * f})[0], f)
+            trials = [(evaluate(law, vehicle, {**gains, name: gains[name] * f}, extra)[0], f)
                       for f in FACTORS if lo * (1 - 1e-9) <= gains[name] * f <= hi * (1 + 1e-9)]
             if not trials:
                 continue
@@ -145,7 +159,7 @@ def tune(law: str, vehicle: str, start: dict[str, float], sweeps: int) -> dict[s
     gains = with_rules(law, gains)
     for name, rule in RULES.get(law, {}).items():
         print(f"rule: {name} = {rule} -> {gains[name]:.6g}", flush=True)
-    cost, parts = evaluate(law, vehicle, gains)
+    cost, parts = evaluate(law, vehicle, gains, extra)
     print(f"final J = {cost:.4f} {parts}", flush=True)
     return gains
 
@@ -156,14 +170,21 @@ def main() -> int:
     parser.add_argument("vehicle", choices=sorted(SCENARIOS))
     parser.add_argument("--sweeps", type=int, default=4)
     parser.add_argument("--out", help="write the tuned gains here (TOML table)")
+    parser.add_argument("--warm", action="store_true",
+                        help="start from the gains in use (the re-tuning after a change to "
+                             "the law), the bounds still about the designed gains")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="override a field of every scenario of the cost")
     args = parser.parse_args()
     first, extra = SCENARIOS[args.vehicle][0]
-    sc = scenario.load(ROOT / "scenarios" / first, [*extra, f"controller.law={args.law}"])
+    sc = scenario.load(ROOT / "scenarios" / first,
+                       [*extra, f"controller.law={args.law}", *args.set])
     designed = tomllib.loads((ROOT / "tools" / "tune_start.toml").read_text())
     shared = designed.get("mbari", {}).get(args.law, {})
-    start = {g: float(designed.get(args.vehicle, {}).get(args.law, shared).get(
+    design = {g: float(designed.get(args.vehicle, {}).get(args.law, shared).get(
         g, shared.get(g, sc.data["controller"][g]))) for g in TUNED[args.law]}
-    gains = tune(args.law, args.vehicle, start, args.sweeps)
+    start = {g: float(sc.data["controller"][g]) for g in TUNED[args.law]} if args.warm else design
+    gains = tune(args.law, args.vehicle, start, args.sweeps, design, args.set)
     text = f"[controller.{args.law}]\n" + "".join(f"{k} = {v:.6g}\n" for k, v in gains.items())
     if args.out:
         Path(args.out).write_text(text)
