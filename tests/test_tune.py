@@ -127,3 +127,10 @@ def test_a_warm_search_starts_from_the_gains_in_use_within_the_designed_bounds(m
     assert tuned["pos_c3"] == pytest.approx(0.294)
     assert max(tried) == pytest.approx(0.294)
     assert min(tried) == pytest.approx(0.105)
+
+
+@pytest.mark.parametrize("bad", ["controller.pos_shape=7", "nonsense"])
+def test_a_bad_override_is_one_line_and_exit_2(bad: str, capsys):
+    assert tune.main(["agdi", "remus", "--sweeps", "0", "--set", bad]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("tune: ")

@@ -51,7 +51,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from agdi import driver, metrics, runner, scenario, trajectory  # noqa: E402
+from agdi import driver, metrics, results, runner, scenario, trajectory  # noqa: E402
+from agdi.errors import UserError  # noqa: E402
 
 # The gains each law tunes: those that set its loops' bandwidths, damping and robust terms.
 TUNED: dict[str, tuple[str, ...]] = {
@@ -164,7 +165,7 @@ def tune(law: str, vehicle: str, start: dict[str, float], sweeps: int,
     return gains
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("law", choices=sorted(TUNED))
     parser.add_argument("vehicle", choices=sorted(SCENARIOS))
@@ -175,10 +176,14 @@ def main() -> int:
                              "the law), the bounds still about the designed gains")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="override a field of every scenario of the cost")
-    args = parser.parse_args()
-    first, extra = SCENARIOS[args.vehicle][0]
-    sc = scenario.load(ROOT / "scenarios" / first,
-                       [*extra, f"controller.law={args.law}", *args.set])
+    args = parser.parse_args(argv)
+    try:  # every scenario of the cost takes the overrides, or the tool stops here
+        sc, *_ = [scenario.load(ROOT / "scenarios" / name,
+                                [*extra, f"controller.law={args.law}", *args.set])
+                  for name, extra in SCENARIOS[args.vehicle]]
+    except UserError as exc:
+        print(f"tune: {exc}", file=sys.stderr)
+        return 2
     designed = tomllib.loads((ROOT / "tools" / "tune_start.toml").read_text())
     shared = designed.get("mbari", {}).get(args.law, {})
     design = {g: float(designed.get(args.vehicle, {}).get(args.law, shared).get(
@@ -187,7 +192,7 @@ def main() -> int:
     gains = tune(args.law, args.vehicle, start, args.sweeps, design, args.set)
     text = f"[controller.{args.law}]\n" + "".join(f"{k} = {v:.6g}\n" for k, v in gains.items())
     if args.out:
-        Path(args.out).write_text(text)
+        results.write_bytes(Path(args.out), text.encode())
     else:
         print(text, end="")
     return 0
