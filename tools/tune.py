@@ -29,8 +29,7 @@ held) and keeps the best if it lowers J by more than THRESHOLD (1%); every gain 
 factor 2 of its designed value, with --warm too (the design sets each law's structure, the
 time-scale separation of its loops; a nominal-only cost cannot see robustness, so the
 search only refines it); `--sweeps` sweeps (4 by default), the same budget per gain for
-every law;
-then the gains of RULES are set by their rule. `--set` overrides a field of every
+every law; then the gains of RULES are set by their rule. `--set` overrides a field of every
 scenario the cost runs (a variant of the law, e.g. controller.pos_shape=1: the search then
 tunes the law with it).
 Prints each accepted step and writes the tuned gains as a TOML table (to --out, default
