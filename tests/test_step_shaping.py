@@ -96,20 +96,24 @@ def test_the_triple_pole_step_is_the_exact_transition():
     np.testing.assert_allclose(got, _transition(0.8, 0.7) @ np.array([o, v, a]), rtol=1e-12)
 
 
-def _east_peak(shape: float) -> float:
-    """The REMUS staircase's first 0.8 m east step (with a 1.6 m depth step): y's peak."""
+def _east(shape: float) -> np.ndarray:
+    """The REMUS staircase's first 0.8 m east step (with a 1.6 m depth step): y over 40 s."""
     sc = scenario.load(ROOT / "scenarios" / "remus-staircase.toml",
                        ["reference.step_y=0.8", "reference.step_z=1.6", "time.duration=40",
                         f"controller.pos_shape={shape}"])
     k, inputs, _ = scenario.build(sc)
     run = driver.run(k, inputs)
-    return float(run.z[:, k.contract.layout("z").index("y")].max())
+    return run.z[:, k.contract.layout("z").index("y")]
 
 
-def test_the_shaped_step_does_not_overshoot():
-    """REMUS's 0.8 m east step: 15% overshoot unshaped (0.923 m measured), 1% shaped (0.809)."""
-    assert _east_peak(1.0) < 0.8 * 1.03
-    assert _east_peak(0.0) > 0.8 * 1.10
+def test_the_shaped_step_does_not_overshoot_and_arrives():
+    """REMUS's 0.8 m east step: 15% overshoot unshaped (0.923 m measured), 1% shaped (0.809),
+    and the shaped step inside its 2% band at 40 s (the shaping's states advance: held,
+    the offset would keep the reference at the start)."""
+    shaped = _east(1.0)
+    assert shaped.max() < 0.8 * 1.03
+    assert abs(shaped[-1] - 0.8) < 0.8 * 0.02
+    assert _east(0.0).max() > 0.8 * 1.10
 
 
 @pytest.mark.parametrize("name", ["staircase.toml", "remus-staircase.toml"])
@@ -118,6 +122,33 @@ def test_the_shaping_is_off_by_default(name: str):
     the rows the law without it meets, with a larger RMS (docs/comparison.md, "Tried and
     dropped"): an option, not the default."""
     assert scenario.load(ROOT / "scenarios" / name, []).data["controller"]["pos_shape"] == 0.0
+
+
+@pytest.mark.parametrize("name", ["staircase.toml", "remus-staircase.toml"])
+def test_the_shaping_gains_follow_their_design_rule(name: str):
+    """omega is the command filter's, and the shaped part's peak rate 2 e^-2 omega o_max
+    (the triple pole's, at t = 2 / omega) a quarter of the east demand's bound at cruise,
+    1.5 m/s sin(psi_max), within 10% (agdi/data/controller.toml)."""
+    sc = scenario.load(ROOT / "scenarios" / name, [])
+    ctrl, loop = sc.data["controller"], sc.data["loop"]
+    assert ctrl["pos_shape_omega"] == ctrl["pos_filter_omega"]
+    peak = 2 * np.exp(-2) * ctrl["pos_shape_omega"] * ctrl["pos_shape_max"]
+    bound = 1.5 * np.sin(np.radians(loop["psi_max_deg"]))
+    assert peak == pytest.approx(bound / 4, rel=0.1)
+
+
+def test_the_peak_rate_of_a_shaped_step_is_that_of_the_triple_pole():
+    """Stepped sample by sample from o = -o_max, the shaped rate peaks at 2 e^-2 omega o_max
+    near t = 2 / omega (the design rule's figure)."""
+    state = np.zeros(10)
+    ref = np.array([O_MAX, 0.0, 0.0, 0.0, 0.0, 0.0])
+    rates = []
+    for k in range(400):
+        out = _call(ref, state, t=T * k + 1.0)
+        rates.append(out["ref_shaped"][2])
+        state = out["state_next"]
+    assert max(rates) == pytest.approx(2 * np.exp(-2) * OMEGA * O_MAX, rel=1e-3)
+    assert T * int(np.argmax(rates)) == pytest.approx(2 / OMEGA, abs=T)
 
 
 def test_a_smooth_reference_in_a_wave_is_followed_as_without_the_shaping():

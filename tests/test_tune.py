@@ -5,6 +5,7 @@ staircase (its search is run by hand, not here)."""
 from __future__ import annotations
 
 import sys
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -134,3 +135,43 @@ def test_a_bad_override_is_one_line_and_exit_2(bad: str, capsys):
     assert tune.main(["agdi", "remus", "--sweeps", "0", "--set", bad]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("tune: ")
+
+
+def test_the_overrides_reach_every_evaluation_of_the_search(monkeypatch):
+    """tune() hands `extra` to the start's, every trial's and the final evaluation."""
+    seen: list[tuple[str, ...]] = []
+
+    def cost(law: str, vehicle: str, gains: dict[str, float], extra: object = ()
+             ) -> tuple[float, dict]:
+        seen.append(tuple(extra))
+        return 1.0, {}
+    monkeypatch.setattr(tune, "evaluate", cost)
+    start = {"att_c1": 2.0, "att_c2": 1.0, "pos_c3": 0.15, "pos_filter_omega": 0.5,
+             "obs_L_m": 0.1}
+    tune.tune("gdi", "mbari", start, sweeps=1, extra=["controller.pos_shape=1"])
+    assert len(seen) == 2 + 4 * len(start)
+    assert set(seen) == {("controller.pos_shape=1",)}
+
+
+def test_evaluate_runs_the_scenarios_with_the_overrides():
+    """The shaping switched on through `extra` changes REMUS's J (1.1700 against 1.1800
+    measured at the shipped gains)."""
+    gains = {g: float(v) for g, v in scenario.load(
+        ROOT / "scenarios" / "remus-staircase.toml", []).data["controller"].items()
+        if g in tune.TUNED["agdi"]}
+    plain, _ = tune.evaluate("agdi", "remus", gains)
+    shaped, _ = tune.evaluate("agdi", "remus", gains, ["controller.pos_shape=1"])
+    assert plain == pytest.approx(1.1800, abs=5e-4)
+    assert shaped == pytest.approx(1.1700, abs=5e-4)
+
+
+@pytest.mark.parametrize(("warm", "c3"), [(False, 0.15), (True, 0.21)])
+def test_warm_starts_from_the_gains_in_use_and_cold_from_the_designs(warm, c3, tmp_path):
+    """With no sweep the written gains are the start (RULES applied): REMUS's designed
+    pos_c3 0.15 (tools/tune_start.toml), its shipped 0.21 with --warm."""
+    out = tmp_path / "gains.toml"
+    assert tune.main(["agdi", "remus", "--sweeps", "0", "--out", str(out),
+                      *(["--warm"] if warm else [])]) == 0
+    written = tomllib.loads(out.read_text())["controller"]["agdi"]
+    assert written["pos_c3"] == pytest.approx(c3)
+    assert written["pos_lambda"] == pytest.approx(c3)
