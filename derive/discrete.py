@@ -67,6 +67,12 @@ def between(value: sp.Expr, low: sp.Expr, high: sp.Expr) -> sp.Expr:
     return sp.Abs(value - (high + low) / 2) <= (high - low) / 2
 
 
+def first_sample(t: sp.Expr) -> sp.Expr:
+    """1 at the controller's first sample (t < T_c / 2), else 0: where a filter or model
+    starts its states from the first measurement instead of from zero."""
+    return sp.Piecewise((1, t < loop_symbols()["T_c"] / 2), (0, True))
+
+
 def dive_limit() -> sp.Expr:
     """The steepest pitch down the corrected guidance asks for: min(theta_max, dive_max)
     (dive_max: agdi/trim.py)."""

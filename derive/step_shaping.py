@@ -37,7 +37,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.discrete import LOOP, clip, loop_symbols
+from derive.discrete import LOOP, clip, first_sample, loop_symbols
 from derive.layers import Layer, column
 from derive.outer_loop import REF_O
 from derive.ports import block
@@ -70,7 +70,7 @@ def step_shaping_layer() -> Layer:
     state = column(*SHAPING_NAMES)
     omega, on, o_max = sp.symbols("omega on o_max", real=True)
     T = loop_symbols()["T_c"]
-    first = sp.Piecewise((1, t < T / 2), (0, True))
+    first = first_sample(t)
     prev = [first * start + (1 - first) * held
             for start, held in zip((y, z, ref[2], ref[3]), state[0:4], strict=True)]
     now, moved = [], []  # per axis: [o, o', o''] at this sample, and after T

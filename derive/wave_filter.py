@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.discrete import LOOP, loop_symbols
+from derive.discrete import LOOP, first_sample, loop_symbols
 from derive.environment import ENV, E
 from derive.kinematics import T1
 from derive.layers import Layer, column
@@ -128,8 +128,7 @@ def water_notch_layer() -> Layer:
     w = column("w_N", "w_E", "w_D")
     q = column(*WATER_NOTCH_NAMES)
     t = sp.Symbol("t", real=True)
-    first = sp.Piecewise((1, t < loop_symbols()["T_c"] / 2), (0, True))
-    axes = [notch_step(w[k], q[k], q[3 + k], first) for k in range(3)]
+    axes = [notch_step(w[k], q[k], q[3 + k], first_sample(t)) for k in range(3)]
     steady = [w[k] + axes[k][0] for k in range(3)]
     q1_next, q2_next = [a[1] for a in axes], [a[2] for a in axes]
     return Layer("water_notch", {"t": sp.Matrix([t]), "x": sp.Matrix(STATE), "w": w, "q": q,

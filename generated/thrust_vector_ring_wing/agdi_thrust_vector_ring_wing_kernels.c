@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 4a8f71f54159621fda3128f04750fef64d665c7a2f284360de59ea52d92cf9f6
+ * derivation sources sha256: 29e81a4ce235ab1d293518dbc233814e16bded1a7c0577205f9c12247e0c4d0f
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
  * agdi_thrust_vector_ring_wing_inner: 4099 instructions
