@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: run test generate check lint bench comparison ablations mutation mutation-sample clean
+.PHONY: run test generate check lint bench comparison law-campaigns ablations mutation mutation-sample clean
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "agdi needs Python >= 3.11 (found " + sys.version.split()[0] + "); set PYTHON=python3.11 or newer")'
@@ -38,6 +38,16 @@ comparison: $(STAMP)      ## every held-out set, every law, and its "done when" 
 	@for s in $(SETS); do \
 	  $(BIN)/agdi compare --variants scenarios/$$s.toml --out results/$$s > /dev/null || exit 1; \
 	  printf '%-18s ' $$s; $(BIN)/python tools/criteria.py results/$$s/compare.json | tail -n 2 | tac | paste -sd " " -; \
+	done
+
+# The laws over thousands of seeded runs (docs/comparison.md; about 12 minutes on 2 cores):
+# agdi, gdi and the PID, the same seeds under each, on both vehicles; then each campaign's
+# "done when" count (one case per grid point).
+LAW_CAMPAIGNS := laws-mbari laws-remus
+law-campaigns: $(STAMP)   ## both vehicles' law campaigns and their "done when" counts
+	@for c in $(LAW_CAMPAIGNS); do \
+	  $(BIN)/agdi campaign scenarios/campaigns/$$c.toml --out results/$$c > /dev/null || exit 1; \
+	  printf '%-12s ' $$c; $(BIN)/python tools/criteria.py results/$$c/compare.json | tail -n 2 | tac | paste -sd " " -; \
 	done
 
 # docs/comparison.md's summary table: every set's count per law and per ablation of the

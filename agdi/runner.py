@@ -91,6 +91,16 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
     return summary
 
 
+def staircase_levels(sc: scenario.Scenario) -> int | None:
+    """The staircase levels a summary reports: those that begin within the scenario's
+    duration (a stopped run reports the ones it did not reach as never settled); None for
+    another reference."""
+    ref = sc.data["reference"]
+    if ref["kind"] != "staircase":
+        return None
+    return min(ref["steps"], math.ceil(sc.data["time"]["duration"] / ref["step_period"]))
+
+
 def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndarray],
                facts: dict[str, Any], mode: str, plan: manoeuvre.Plan | None = None
                ) -> dict[str, Any]:
@@ -117,13 +127,11 @@ def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndar
                                  facts["max_deflection_rad"]))
     doc.update(metrics.gimbal_activity(arrays, facts["servo_tau_s"],
                                        facts["deflection_rate_limit_rad_s"]))
-    ref = sc.data["reference"]
-    if ref["kind"] == "staircase":
-        # the levels that begin within the scenario's duration (a stopped run reports the
-        # ones it did not reach as never settled)
-        levels = min(ref["steps"], math.ceil(sc.data["time"]["duration"] / ref["step_period"]))
-        doc["settling_time_s"] = metrics.settling_times(arrays, ref["step_period"], levels)
-        doc["overshoot"] = metrics.overshoots(arrays, ref["step_period"], levels)
+    levels = staircase_levels(sc)
+    if levels is not None:
+        period = sc.data["reference"]["step_period"]
+        doc["settling_time_s"] = metrics.settling_times(arrays, period, levels)
+        doc["overshoot"] = metrics.overshoots(arrays, period, levels)
     doc["settings"] = {k: sc.data[k] for k in [*settings, "controller"] if k in sc.data}
     # the guidance's dive limit as run: the scenario's, or derived from the vehicle
     doc["settings"]["loop"] = {**sc.data["loop"], "dive_max_deg": facts["dive_max_deg"]}

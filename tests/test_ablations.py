@@ -79,6 +79,19 @@ def test_doc_tables_replaces_each_sets_table_and_checks_it(tmp_path, capsys):
     assert doc_tables.main([*args, "--check"]) == 0
 
 
+def test_doc_tables_replaces_a_campaigns_table(tmp_path):
+    """A "### Campaign NAME" section's table becomes RESULTS/NAME/compare.md's."""
+    import doc_tables
+
+    doc = tmp_path / "comparison.md"
+    doc.write_text("### Campaign laws-x (40 seeds)\n\ntext\n| old |\n\n### Set A\n| a |\n")
+    (tmp_path / "laws-x").mkdir()
+    (tmp_path / "laws-x" / "compare.md").write_text("| new |\n|---|\n")
+    assert doc_tables.main(["--doc", str(doc), "--results", str(tmp_path)]) == 0
+    assert doc.read_text() == ("### Campaign laws-x (40 seeds)\n\ntext\n| new |\n|---|\n\n"
+                               "### Set A\n| a |\n")
+
+
 def test_doc_tables_gives_a_set_without_a_table_its_own_and_leaves_the_next_sections(tmp_path):
     """A "### Set X" section with no table gets its set's table where its text ends; the
     next heading's table is not taken for it."""

@@ -51,6 +51,23 @@ def test_shipped_campaign_plan():
         "remus-staircase", "remus-helix"}
 
 
+def test_shipped_law_campaigns_plan():
+    """laws-mbari.toml: 3 laws x 2 scenarios x 3 variations x 3 currents x 2 waves x 40
+    seeds; laws-remus.toml: 3 laws x 2 scenarios x 3 currents x 3 waves x 40 seeds; each
+    point runs its law with the vehicle's gains for it."""
+    mbari = spec.read(ROOT / "scenarios" / "campaigns" / "laws-mbari.toml")
+    assert mbari.runs == 4320 and list(mbari.seeds) == list(range(30000, 30040))
+    assert mbari.heatmap == ("controller.law", "perturbation.table1_variation")
+    remus = spec.read(ROOT / "scenarios" / "campaigns" / "laws-remus.toml")
+    assert remus.runs == 2160 and list(remus.seeds) == list(range(40000, 40040))
+    for c in (mbari, remus):
+        assert {p.grid["controller.law"] for p in c.points} == {"agdi", "gdi", "pid"}
+        assert all(p.scenario.data["controller"]["law"] == p.grid["controller.law"]
+                   for p in c.points)
+    pid = next(p for p in remus.points if p.grid["controller.law"] == "pid")
+    assert pid.scenario.data["controller"]["pid_los_delta"] == 5.0  # REMUS's tuned PID
+
+
 def test_a_key_only_some_scenarios_have(tmp_path):
     """reference.amplitude: the helix runs at each value, the staircase once, its value null."""
     text = GOOD.replace('"time.transient" = [5.0]',

@@ -79,3 +79,35 @@ def test_tally_leaves_out_a_vehicle_without_cases():
     assert criteria.count_line([ok, bad]) == "1 of 2 cases pass (MBARI 1/2)"
     remus = criteria.Verdict("c", False, [], BASE, BASE)
     assert criteria.tally([remus, bad]) == "1/2 (MBARI 0/1, REMUS 1/1)"
+
+
+def test_paired_runs_count_the_seeds_the_law_wins():
+    """A lower RMS on the same seed wins, a tie does not; the baseline's stopped run loses to
+    a finished one, the law's stopped run loses whatever the baseline's; a seed only one law
+    ran is not a pair."""
+    def run(seed, rms, stopped=None):
+        return {"seed": seed, "rms_m": rms, "saturated": 0.0, "stopped": stopped}
+
+    law = [run(1, 1.0), run(2, 2.0), run(3, 5.0), run(4, 1.0, "diverged"), run(5, 0.1)]
+    base = [run(1, 1.5), run(2, 2.0), run(3, 9.0, "diverged"), run(4, 3.0), run(6, 1.0)]
+    assert criteria.paired_runs(law, base) == (2, 4)
+    assert criteria.paired_runs([], base) == (0, 0)
+
+
+def test_cases_of_several_seeds_print_their_paired_runs(tmp_path, capsys):
+    def row(case, law, runs):
+        return {"case": case, "scenario": "scenarios/helix.toml", "law": law,
+                "metrics": BASE, "per_run": [{"seed": s, "rms_m": r, "saturated": 0.0,
+                                              "stopped": None} for s, r in runs]}
+
+    rows = [row("a", "agdi", [(1, 1.0), (2, 3.0)]), row("a", "pid", [(1, 2.0), (2, 2.0)]),
+            row("b", "agdi", [(1, 1.0)]), row("b", "pid", [(1, 2.0)])]
+    path = tmp_path / "compare.json"
+    path.write_text(json.dumps({"laws": ["agdi", "pid"], "rows": rows}))
+    assert criteria.main([str(path)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == "pass  a [wins 1 of 2 seeds]"
+    assert out[1] == "pass  b"
+    assert out[2] == ("per seed, over the 1 cases of several seeds: the law's run wins (a "
+                      "lower RMS, or the baseline's stopped) on 1 of 2 paired runs")
+    assert out[-1] == "2 of 2 cases pass (MBARI 2/2)"

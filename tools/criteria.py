@@ -9,12 +9,17 @@ For every case of `agdi compare`'s compare.json: the law's RMS error at most
 (1 + tolerance) times the baseline's (a step that never settles counts as infinite, so
 "never" against "never" passes and "never" against a time fails), no stopped run, and on
 an MBARI case (a scenario file not named remus-*) at most `saturation` of the steps
-saturated. Prints one line per case, the failing checks named, a line of margins (the
-geometric means of `margins`, finer than the count), then the count, in all and per
-vehicle (docs/comparison.md's summary table); exit 1 when any case fails. The
-criteria are the issue's, not a statistic: a tie within the tolerance passes.
+saturated. Prints one line per case, the failing checks named (and for a case of several
+seeds, on how many the law's run beats the baseline's run of the same seed: `paired_runs`),
+the paired runs' total, a line of margins (the geometric means of `margins`, finer than
+the count), then the count, in all and per vehicle (docs/comparison.md's summary table);
+exit 1 when any case fails. The criteria are the issue's, not a statistic: a tie within
+the tolerance passes.
+
 `--baseline-json` takes the baseline's rows from another compare.json of the same cases (a
-variant of the law run with `--laws agdi --set ...` against the full comparison).
+variant of the law run with `--laws agdi --set ...` against the full comparison). A
+campaign whose grid varies controller.law writes a compare.json of the same form (a case
+per grid point, over its seeds), judged the same way.
 """
 
 from __future__ import annotations
@@ -110,21 +115,48 @@ def main(argv: list[str] | None = None) -> int:
         print(f"criteria: {exc}", file=sys.stderr)
         return 2
     for v in verdicts:
+        wins, pairs = v.seeds
         print(f"{'FAIL' if v.failed else 'pass'}  {v.case}"
-              + (f": {'; '.join(v.failed)}" if v.failed else ""))
+              + (f": {'; '.join(v.failed)}" if v.failed else "")
+              + (f" [wins {wins} of {pairs} seeds]" if pairs > 1 else ""))
+    if (line := paired_line(verdicts)) is not None:
+        print(line)
     print(margins([(v.law, v.base) for v in verdicts]))
     print(count_line(verdicts))
     return 0 if all(not v.failed for v in verdicts) else 1
 
 
 class Verdict(NamedTuple):
-    """One case judged: its name, its vehicle, the checks it fails, both laws' metrics."""
+    """One case judged: its name, its vehicle, the checks it fails, both laws' metrics, and
+    (wins, pairs) of paired_runs."""
 
     case: str
     mbari: bool
     failed: list[str]
     law: dict[str, Any]
     base: dict[str, Any]
+    seeds: tuple[int, int] = (0, 0)
+
+
+def paired_runs(law: list[dict[str, Any]], base: list[dict[str, Any]]) -> tuple[int, int]:
+    """Over the seeds both laws ran (compare.json's per_run): on how many the law's run
+    wins, and how many. A run wins when it finished and either its RMS is under the
+    baseline's run of the same seed or that run stopped; a stopped run loses."""
+    theirs = {r["seed"]: r for r in base}
+    pairs = [(r, theirs[r["seed"]]) for r in law if r["seed"] in theirs]
+    wins = sum(1 for mine, other in pairs if not mine["stopped"] and (
+        other["stopped"] or mine["rms_m"] < other["rms_m"]))
+    return wins, len(pairs)
+
+
+def paired_line(verdicts: list[Verdict]) -> str | None:
+    """'per seed, over the cases of several seeds: ...' (None when no case has several)."""
+    several = [v.seeds for v in verdicts if v.seeds[1] > 1]
+    if not several:
+        return None
+    wins, pairs = (sum(x) for x in zip(*several, strict=True))
+    return (f"per seed, over the {len(several)} cases of several seeds: the law's run wins "
+            f"(a lower RMS, or the baseline's stopped) on {wins} of {pairs} paired runs")
 
 
 def judge(rows: list[dict[str, Any]], law: str, baseline: str, tolerance: float,
@@ -141,8 +173,9 @@ def judge(rows: list[dict[str, Any]], law: str, baseline: str, tolerance: float,
             raise ValueError(f"{case}: needs both {law} and {baseline}")
         mbari = not Path(laws["scenario"]).name.startswith("remus")
         mine, theirs = laws[law]["metrics"], laws[baseline]["metrics"]
+        seeds = paired_runs(laws[law].get("per_run", []), laws[baseline].get("per_run", []))
         out.append(Verdict(case, mbari, failures(mine, theirs, mbari, tolerance, saturation),
-                           mine, theirs))
+                           mine, theirs, seeds))
     return out
 
 

@@ -4,8 +4,10 @@
 
 After `make comparison`, each section headed "### Set X ..." gets its table (the lines
 starting with "|" that follow the heading's text) replaced by RESULTS/<set>/compare.md's,
-the set's letter mapped to its variant file as in tools/ablations.py. A set without
-results is left as it is and named. With --check nothing is written; the exit status is
+the set's letter mapped to its variant file as in tools/ablations.py; after `make
+law-campaigns`, each headed "### Campaign NAME ..." gets RESULTS/NAME/compare.md's (the
+laws' comparison a campaign over controller.law writes). A set without results is left
+as it is and named. With --check nothing is written; the exit status is
 1 if any table differs from its set's results (the doc is not at the measured law), else
 0.
 """
@@ -22,7 +24,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 from ablations import SETS  # noqa: E402
 
-HEADING = re.compile(r"^### Set ([A-Z])\b")
+HEADING = re.compile(r"^### (?:Set ([A-Z])\b|Campaign ([a-z0-9-]+))")
 
 
 def table_lines(compare_md: str) -> list[str]:
@@ -49,8 +51,8 @@ def refreshed(doc: str, results: Path) -> tuple[str, list[str], list[str]]:
         start = i
         while i < len(lines) and lines[i].startswith("|"):
             i += 1
-        letter = m.group(1)
-        path = results / stems.get(letter, "?") / "compare.md"
+        letter = m.group(1) or m.group(2)
+        path = results / (stems.get(letter, "?") if m.group(1) else letter) / "compare.md"
         if not path.exists():
             missing.append(letter)
             out.extend(lines[start:i])

@@ -1,6 +1,6 @@
 """`agdi campaign SPEC.toml`: check the campaign, skip the runs already in the table, run the
-rest on Dask with a progress bar, write the table as blocks finish, then the aggregate and
-the figures."""
+rest on Dask with a progress bar, write the table as blocks finish, then the aggregate, the
+figures and, when the grid varies the law, the laws' comparison (campaign/laws.py)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from agdi.campaign import engine, figures, spec, table
+from agdi.campaign import engine, figures, laws, spec, table
 from agdi.errors import UserError
 
 # While blocks finish, the table is rewritten at most every FLUSH_S seconds, and at most
@@ -102,7 +102,7 @@ def run(path: str, out: str | None = None, scheduler: str | None = None,
     agg = table.write_aggregate(folder / "aggregate.parquet", runs)
     rows = runs.ordered()
     written = [figures.write_boxes(folder / "rms.png", runs),
-               figures.write_heatmap(folder / "heatmap.png", runs)]
+               figures.write_heatmap(folder / "heatmap.png", runs), *laws.write(folder, runs)]
     stopped = sum(r["stopped"] is not None for r in rows)
     rate = f", {len(todo) / wall:.2f} runs/s" if todo else ""
     print(f"{campaign.name}: {len(rows)} runs in the table ({len(todo)} run now in "
