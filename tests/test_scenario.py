@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -335,7 +337,7 @@ def test_a_step_period_under_a_second_is_allowed():
 
 
 def test_every_held_out_set_loads_and_repeats_no_row():
-    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to R) loads,
+    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to S) loads,
     every row's scenario with its overrides is valid and builds (a check made only at build
     time, such as a Table I variation of a vehicle without Table I, once stopped a set
     that had never been run), and no row (scenario and overrides) appears in two sets or
@@ -344,10 +346,31 @@ def test_every_held_out_set_loads_and_repeats_no_row():
 
     seen: dict[tuple[str, frozenset[str]], str] = {}
     paths = sorted((ROOT / "scenarios").glob("comparison*.toml"))
-    assert len(paths) == 18
+    assert len(paths) == 19
     for path in paths:
         for case in compare.variant_cases(path, [], None):
             scenario.build(scenario.load(case.path, list(case.overrides)))
             key = (case.path.name, frozenset(case.overrides))
             assert key not in seen, f"{path.name}: {case.name!r} repeats {seen[key]}"
             seen[key] = f"{path.name}: {case.name!r}"
+
+
+def test_a_rows_named_current_direction_is_its_components():
+    """A held-out row named "current from the X" sets a current coming from X (flowing the
+    other way): the name is what the tables say the row is."""
+    from agdi import compare
+
+    compass = ("north", "north-east", "east", "south-east", "south", "south-west", "west",
+               "north-west")
+    named = 0
+    for path in sorted((ROOT / "scenarios").glob("comparison*.toml")):
+        for case in compare.variant_cases(path, [], None):
+            m = re.search(r"current from the ([a-z-]+)", case.name)
+            if not m:
+                continue
+            env = scenario.load(case.path, list(case.overrides)).data["environment"]
+            towards = math.degrees(math.atan2(env["current_E"], env["current_N"]))
+            source = compass[round(((towards + 180.0) % 360.0) / 45.0) % 8]
+            assert source == m[1], f"{path.name}: {case.name!r} comes from the {source}"
+            named += 1
+    assert named >= 25
