@@ -4,6 +4,7 @@ same seeds, metric for metric, and tools/criteria.py judges it. Short runs (60 s
 from __future__ import annotations
 
 import json
+import shutil
 import sys
 from pathlib import Path
 
@@ -71,7 +72,12 @@ def test_campaign_compare_json_is_agdi_compares_for_the_same_seeds(law_campaign,
          "(2 seeds from 21)", "agdi"),
         ("staircase, duration=60, transient=10, table1_variation=0.2, current_E=0.3 "
          "(2 seeds from 21)", "pid")]
-    assert all(not Path(r["scenario"]).is_absolute() for r in doc["rows"])
+    for r in doc["rows"]:  # as the campaign file names it, relative to the file
+        assert not Path(r["scenario"]).is_absolute()
+        assert (law_campaign.parent / r["scenario"]).resolve() == (
+            SCENARIOS / f"{r['case'].split(',')[0]}.toml").resolve()
+        assert r["set"] == ["time.duration=60.0", "time.transient=10.0",
+                            "perturbation.table1_variation=0.2", "environment.current_E=0.3"]
     for name, rows in (("helix.toml", doc["rows"][:2]), ("staircase.toml", doc["rows"][2:])):
         sets = [f"--set={s}" for s in SHORT]
         out = tmp_path / name
@@ -84,11 +90,23 @@ def test_campaign_compare_json_is_agdi_compares_for_the_same_seeds(law_campaign,
     assert text == compare.markdown(doc["rows"])
 
 
-def test_a_failed_run_counts_as_stopped_and_is_left_out_of_the_means(law_campaign):
+def test_a_channel_of_nulls_is_empty():
+    """A run stopped before its transient has no RMS: read back from the table its columns
+    are null, and its summary's channel is empty (left out of the means, as in compare)."""
+    sc = scenario.load(SCENARIOS / "helix.toml", SHORT)
+    v = batch.variant(sc, 11)
+    row = {**block.flat_metrics(v.summary), "stopped": "diverged"}
+    row.update({k: None for k in row if k.startswith("rms_error_m_")})
+    assert laws.summary(row, None)["rms_error_m"] == {}
+    assert laws.summary(row, None)["p95_error_m"] == v.summary["p95_error_m"]
+
+
+def test_a_failed_run_counts_as_stopped_and_is_left_out_of_the_means(law_campaign, tmp_path):
     """A run that failed in its worker (a row with a cause and no metrics) is one more
     stopped run of its case; the means are those of the runs that have metrics."""
     c = spec.read(law_campaign.parent / "laws.toml")
-    runs = table.RunTable(law_campaign / "runs.parquet", c)
+    shutil.copy(law_campaign / "runs.parquet", tmp_path / "runs.parquet")
+    runs = table.RunTable(tmp_path / "runs.parquet", c)
     before = laws.rows(runs)
     runs.add([{"scenario": "helix", "seed": 23, **c.points[0].grid, "stopped": "failed: boom",
                "wall_time_s": None}])
@@ -98,6 +116,10 @@ def test_a_failed_run_counts_as_stopped_and_is_left_out_of_the_means(law_campaig
     assert after[0]["per_run"][-1] == {"seed": 23, "rms_m": None, "saturated": None,
                                        "stopped": "failed: boom"}
     assert after[1:] == before[1:]
+    # read back from the table (a resumed campaign), the failed row has every column, null
+    runs.write()
+    again = laws.rows(table.RunTable(tmp_path / "runs.parquet", c))
+    assert again[0]["metrics"] == after[0]["metrics"]
 
 
 def test_criteria_judges_a_campaign_like_a_comparison(law_campaign, capsys):

@@ -78,9 +78,9 @@ def rows(table: RunTable) -> list[dict[str, Any]]:
                          "saturated": r.get("saturated_fraction"), "stopped": r["stopped"]}
                         for r in runs],
         })
+    # the plan varies the law within a case in the grid's order: a stable sort by case
     cases = list(dict.fromkeys(r["case"] for r in out))
-    laws = list(table.campaign.grid[LAW])
-    return sorted(out, key=lambda r: (cases.index(r["case"]), laws.index(r["law"])))
+    return sorted(out, key=lambda r: cases.index(r["case"]))
 
 
 def write(folder: Path, table: RunTable) -> list[Path]:
