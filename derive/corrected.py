@@ -28,7 +28,8 @@ from derive.symbols import STATE_LAYOUT
 
 # The law's states in z: the observer's velocity and current estimates, the scaling
 # factors nu of the two matrix DSGIs (55) with the integrals of the signed errors, the
-# adaptive gains, and the last sample's signed surfaces (the adaptive law's s_prev).
+# adaptive gains, the last sample's signed surfaces (the adaptive law's s_prev), and the
+# time since each loop's adaptation was last frozen (sliding.freeze_layer's hold).
 # nu has the unit of A A^T: A = H B_r [1/s^2] inner, A = M [m/s per rad] outer.
 CS_LAYOUT = Layout("cs_agdi", (
     block("observer", ("nu_hat_u", "nu_hat_v", "nu_hat_w", "c_N", "c_E", "c_D"), "m/s"),
@@ -37,6 +38,7 @@ CS_LAYOUT = Layout("cs_agdi", (
     block("adaptive", ("C_hat_theta", "C_hat_psi", "C_hat_y", "C_hat_z"),
           ("rad/s^2", "rad/s^2", "m/s", "m/s")),
     block("surfaces", ("s_theta", "s_psi", "s_y", "s_z"), ("rad/s", "rad/s", "m", "m")),
+    block("freeze_hold", ("since_i", "since_o"), "s"),
 ))
 # The states forward Euler moves (the adaptive gains have their projected update).
 EULER_LAYOUT = CS_LAYOUT.sub("observer", "attitude", "position")
@@ -48,7 +50,7 @@ POSITION_GAINS = ("pos_c3", "pos_gamma", "pos_nu_floor", "pos_eta", "pos_lambda"
                   "pos_leak", "pos_C_max", "pos_sliding", "pos_adapt", "pos_course",
                   "pos_ff", "pos_ff_accel", "pos_u_min", "pos_filter_omega", "pos_filter_zeta",
                   "pos_shape", "pos_shape_omega", "pos_shape_max")
-ADAPTATION_GAINS = ("att_freeze", "pos_freeze")
+ADAPTATION_GAINS = ("att_freeze", "pos_freeze", "att_freeze_hold", "pos_freeze_hold")
 # Switches of this law: 0 or 1 (att_cross: the model's sway and heave through the water).
 FLAGS = ("obs_on", "obs_water", "att_sliding", "att_adapt", "att_cross", "pos_sliding", "pos_adapt",
          "pos_course", "pos_ff", "pos_ff_accel", "pos_shape", "att_freeze", "pos_freeze")
@@ -150,7 +152,8 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
     freeze = bk.call(L["adaptation_freeze"],
                      limited_o=bk.vertcat(gd["limited"], cmd["limited"]), u_i=slide_i["u"],
                      delta_max=bk.take(loop, LOOP_LAYOUT.indices("delta_max")),
-                     gains=gain(*ADAPTATION_GAINS))
+                     since=state("since_i", "since_o"), T=T,
+                     gains=gain(*ADAPTATION_GAINS, "att_c2", "pos_c3"))
     adapt_i = bk.call(L["adaptive_update"], C_hat=state("C_hat_theta", "C_hat_psi"),
                       growth=slide_i["growth"], leakage=slide_i["leakage"],
                       free=freeze["free_i"], T=T, C_max=gain("att_C_max"))
@@ -165,4 +168,5 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
         ("s_theta", "s_psi"): slide_i["s"], ("s_y", "s_z"): slide_o["s"],
         ("dtheta_d", "dpsi_d"): cmd["u_o_limited"], ("theta_cmd", "psi_cmd"): cmd["cmd"],
         "dsgi_i": inv_i["delta"], "dsgi_o": inv_o["delta"],
+        ("since_i", "since_o"): freeze["since_next"],
     }

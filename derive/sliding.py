@@ -142,7 +142,8 @@ def projection_layer(name: str) -> Layer:
 
 
 def freeze_layer() -> Layer:
-    """Conditional adaptation: whether each loop's adaptive gains may grow this sample.
+    """Conditional adaptation: whether each loop's adaptive gains may grow this sample, and
+    the time since each loop was last frozen.
 
     An adaptive gain is sized against an uncertainty the nominal law does not remove; while
     a command is at its limit the reaching condition fails for want of authority instead,
@@ -153,14 +154,35 @@ def freeze_layer() -> Layer:
     only while, besides, neither axis's demand (guidance_layer) nor attitude command
     (command_layer: increment or angle) is clipped. `freeze_i`, `freeze_o` = 0 let them
     grow regardless (the law before this change).
+
+    The hold: a loop released from a limit still carries the error the limit left, which
+    its nominal law removes over its own time constant; a gain grown while it does is the
+    limit's too (on the law campaign's hardest plant the gains grew in the seconds between
+    two saturated stretches: docs/comparison.md). So a loop's gains stay frozen until
+    `n` of its time constants have passed since it was last frozen: 1/sqrt(c2) inner (the
+    natural frequency of s^2 + c1 s + c2), 1/c3 outer. With `since` the time since the
+    last frozen sample (0 at the start: a run starts as from a limit),
+        frozen = freeze * limited,  since+ = (1 - frozen) (since + T),
+        free = (1 - frozen) [since + T >= freeze n tau];
+    `n` = 0 is the freeze without its hold, `freeze` = 0 neither.
     limited_o: the outer axes' clip indicators (demand y, z; command theta, psi), 0 or 1;
-    u_i: the unsaturated gimbal command."""
+    u_i: the unsaturated gimbal command; since: [since_i, since_o] [s]; gains: freeze_i,
+    freeze_o, n_i, n_o, c2, c3."""
     limited_o, u_i = column("lim_dy", "lim_dz", "lim_th", "lim_ps"), column("u_theta", "u_psi")
-    delta_max, freeze_i, freeze_o = sp.symbols("delta_max freeze_i freeze_o", real=True)
+    since = column("since_i", "since_o")
+    delta_max, freeze_i, freeze_o, n_i, n_o, T, c2, c3 = sp.symbols(
+        "delta_max freeze_i freeze_o n_i n_o T c2 c3", real=True)
     saturated = sp.Max(*[sp.Piecewise((1, sp.Abs(c) > delta_max), (0, True)) for c in u_i])
     outer = sp.Max(saturated, *limited_o)
+    frozen = (freeze_i * saturated, freeze_o * outer)
+    hold = (freeze_i * n_i / sp.sqrt(c2), freeze_o * n_o / c3)  # no freeze, no hold
+    # products of 0/1 factors, not nested conditions: CasADi takes a flat Piecewise only
+    free = [(1 - f) * sp.Piecewise((1, s + T - h >= 0), (0, True))
+            for f, s, h in zip(frozen, since, hold, strict=True)]
     return Layer("adaptation_freeze",
                  {"limited_o": limited_o, "u_i": u_i, "delta_max": sp.Matrix([delta_max]),
-                  "gains": sp.Matrix([freeze_i, freeze_o])},
-                 {"free_i": sp.Matrix([1 - freeze_i * saturated]),
-                  "free_o": sp.Matrix([1 - freeze_o * outer])})
+                  "since": since, "T": sp.Matrix([T]),
+                  "gains": sp.Matrix([freeze_i, freeze_o, n_i, n_o, c2, c3])},
+                 {"free_i": sp.Matrix([free[0]]), "free_o": sp.Matrix([free[1]]),
+                  "since_next": sp.Matrix([(1 - f) * (s + T)
+                                           for f, s in zip(frozen, since, strict=True)])})

@@ -41,8 +41,9 @@ def test_z_blocks_and_units():
     step shaping's and the diagnostics, in that order; SI units."""
     z = CON.layout("z")
     assert z.block_names == ("plant", "actuator", "command", "filter", "inner", "outer",
-                             "observer", "attitude", "position", "adaptive", "surfaces", "pid",
-                             "wave_filter", "water_notch", "shaping", "diagnostics")
+                             "observer", "attitude", "position", "adaptive", "surfaces",
+                             "freeze_hold", "pid", "wave_filter", "water_notch", "shaping",
+                             "diagnostics")
     units = dict(zip(z.names, (e.unit for e in z.entries), strict=True))
     assert [units[n] for n in ("x", "phi", "u", "p", "delta_psi", "psi_f_dot")] == \
         ["m", "rad", "m/s", "rad/s", "rad", "rad/s"]
@@ -53,6 +54,7 @@ def test_z_blocks_and_units():
         ["m s^2", "m s", "m s", "m s", "m"]
     assert [units[n] for n in ("y_d_prev", "z_d_dot_prev", "o_y", "o_z_dot", "o_y_ddot")] == \
         ["m", "m/s", "m", "m/s", "m/s^2"]
+    assert [units[n] for n in ("since_i", "since_o")] == ["s", "s"]
     assert list(z.block_range("actuator")) == [12, 13]
 
 

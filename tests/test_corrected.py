@@ -366,10 +366,35 @@ def test_adaptation_freezes_while_a_command_is_limited(limited, u_i, free_i, fre
     """Inner gains grow only while no gimbal command exceeds delta_max; outer gains only
     while, besides, no demand or attitude command is clipped; freeze = 0 lets both grow."""
     layer = sliding.freeze_layer()
-    out = BK.call(layer, limited_o=limited, u_i=u_i, delta_max=[0.26], gains=[1.0, 1.0])
+    long_ago = dict(since=[100.0, 100.0], T=[0.1], delta_max=[0.26])
+    out = BK.call(layer, limited_o=limited, u_i=u_i, gains=[1.0, 1.0, 1, 1, 1.0, 0.15],
+                  **long_ago)
     assert (out["free_i"][0], out["free_o"][0]) == (free_i, free_o)
-    off = BK.call(layer, limited_o=limited, u_i=u_i, delta_max=[0.26], gains=[0.0, 0.0])
+    off = BK.call(layer, limited_o=limited, u_i=u_i, gains=[0.0, 0.0, 1, 1, 1.0, 0.15],
+                  **long_ago)
     assert (off["free_i"][0], off["free_o"][0]) == (1, 1)
+    # the time since the last frozen sample: back to 0 on a frozen one, else T more
+    np.testing.assert_allclose(out["since_next"].ravel(),
+                               [100.1 * free_i, 100.1 * free_o], rtol=1e-14)
+
+
+@pytest.mark.parametrize(("since", "n", "c2", "c3", "free_i", "free_o"), [
+    ([0.0, 0.0], [0, 0], 1.0, 0.15, 1, 1),           # no hold: free at once
+    ([0.0, 0.0], [1, 1], 1.0, 0.15, 0, 0),           # a run's start holds both
+    ([0.39, 6.5], [1, 1], 4.0, 0.15, 0, 0),          # 0.49 < 1/sqrt(4); 6.6 < 1/0.15
+    ([0.4, 6.57], [1, 1], 4.0, 0.15, 1, 1),          # 0.5 >= 0.5; 6.67 >= 6.667
+    ([0.9, 13.2], [2, 2], 4.0, 0.15, 1, 0),          # n = 2: 1 >= 1; 13.3 < 13.33
+])
+def test_the_freeze_holds_a_loop_for_n_of_its_time_constants(since, n, c2, c3, free_i,
+                                                             free_o):
+    """With no command limited: free once since + T >= n / sqrt(c2) (inner), n / c3 (outer)."""
+    out = BK.call(sliding.freeze_layer(), limited_o=[0, 0, 0, 0], u_i=[0.1, -0.2],
+                  delta_max=[0.26], since=since, T=[0.1], gains=[1.0, 1.0, *n, c2, c3])
+    assert (out["free_i"][0], out["free_o"][0]) == (free_i, free_o)
+    off = BK.call(sliding.freeze_layer(), limited_o=[0, 0, 0, 0], u_i=[0.1, -0.2],
+                  delta_max=[0.26], since=since, T=[0.1], gains=[0.0, 0.0, *n, c2, c3])
+    assert (off["free_i"][0], off["free_o"][0]) == (1, 1)  # no freeze: no hold either
+    np.testing.assert_allclose(out["since_next"].ravel(), [s + 0.1 for s in since], rtol=1e-14)
 
 
 def test_model_water_observed_or_measured():

@@ -272,7 +272,18 @@ def test_one_sample_grows_each_loops_gain_only_while_its_commands_are_free(sets,
     attitude angle `tilt` off its command: both surfaces outside their layers, so each
     loop's gain grows unless frozen. Clipped increments, a clipped pitch angle or a clipped
     demand freeze the outer gains only; a saturated gimbal (0.5 rad off; in heading no
-    outer limit is reached) freezes both, or the outer ones only with att_freeze = 0."""
+    outer limit is reached) freezes both, or the outer ones only with att_freeze = 0. Both
+    loops last frozen long ago (`since` 100 s, past the hold)."""
+    z, zl = composed_sample(sets, tilt, since=(100.0, 100.0))
+    grown_inner = z[zl.index("C_hat_theta")] + z[zl.index("C_hat_psi")] > 0
+    assert grown_inner == inner
+    assert (z[zl.index("C_hat_y")] > 0) == (z[zl.index("C_hat_z")] > 0) == outer
+
+
+def composed_sample(sets: list[str], tilt: tuple[str, float], since: tuple[float, float]
+                    ) -> tuple[np.ndarray, object]:
+    """One composed corrected sample (SymPy layers) 1 m off a 1 m / 1 m staircase, the
+    attitude `tilt` off its command, the loops last frozen `since` [s] ago; z after it."""
     from derive import closed_loop
     from derive.layers import NumpyBackend
 
@@ -281,11 +292,43 @@ def test_one_sample_grows_each_loops_gain_only_while_its_commands_are_free(sets,
     zl = k.contract.layout("z")
     z0 = inp.z0.copy()
     z0[zl.index(tilt[0])] += tilt[1]
-    z = closed_loop.sample(NumpyBackend(), k.structure, "agdi", z0, inp.reference[0],
-                           inp.gains, inp.loop, inp.p_ctrl, 0.0, inp.env)
-    grown_inner = z[zl.index("C_hat_theta")] + z[zl.index("C_hat_psi")] > 0
-    assert grown_inner == inner
+    z0[zl.index("since_i")], z0[zl.index("since_o")] = since
+    return closed_loop.sample(NumpyBackend(), k.structure, "agdi", z0, inp.reference[0],
+                              inp.gains, inp.loop, inp.p_ctrl, 0.0, inp.env), zl
+
+
+@pytest.mark.parametrize(("since", "inner", "outer"), [
+    ((0.0, 0.0), False, False),       # a run starts as from a limit: both held
+    ((0.85, 100.0), False, True),     # inner: 0.85 + T < 1 / sqrt(att_c2) = 1 s
+    ((0.9, 6.7), True, False),        # inner: 0.9 + T reaches 1 s; outer: 6.8 < 1 / 0.147
+    ((0.9, 6.71), True, True),        # outer: 6.71 + 0.1 >= 6.803 s
+])
+def test_a_loop_frozen_less_than_its_time_constant_ago_grows_nothing(since, inner, outer):
+    """The freeze's hold (att_freeze_hold = pos_freeze_hold = 1): a loop's gains grow only
+    once one of its time constants has passed since it was last frozen, 1/sqrt(att_c2)
+    inner and 1/pos_c3 outer at the MBARI gains (1 s and 6.80 s), and the time since then
+    counts up by T; both surfaces outside their layers, no command limited."""
+    z, zl = composed_sample([], ("theta", 0.05), since=since)
+    assert (z[zl.index("C_hat_theta")] + z[zl.index("C_hat_psi")] > 0) == inner
     assert (z[zl.index("C_hat_y")] > 0) == (z[zl.index("C_hat_z")] > 0) == outer
+    np.testing.assert_allclose([z[zl.index("since_i")], z[zl.index("since_o")]],
+                               [s + 0.1 for s in since], rtol=1e-12)
+
+
+def test_the_hold_keeps_the_hardest_campaign_plant_off_its_limits():
+    """laws-mbari's seed 30038 (a hull 27% longer and wider at 94% of the mass, a 0.5 m/s
+    current): with the hold the staircase saturates 17.5% of its steps and settles the
+    later east steps in 68 s; without it (both holds 0) 33.2% and 161 / 142 s
+    (docs/comparison.md, "The laws over thousands of seeded runs")."""
+    sc = scenario.load(STAIRCASE, ["perturbation.table1_variation=0.3",
+                                   "environment.current_E=0.5"])
+    held = batch.variant(sc, 30038).summary
+    free = batch.variant(scenario.load(STAIRCASE, [
+        "perturbation.table1_variation=0.3", "environment.current_E=0.5",
+        "controller.att_freeze_hold=0", "controller.pos_freeze_hold=0"]), 30038).summary
+    assert held["saturated_fraction"] < 0.2 < 0.3 < free["saturated_fraction"]
+    assert max(e["y"] for e in held["settling_time_s"][1:]) < 70.0
+    assert min(e["y"] for e in free["settling_time_s"][1:]) > 140.0
 
 
 @pytest.mark.parametrize("measured", [0, 1])

@@ -107,13 +107,14 @@ def _east(shape: float) -> np.ndarray:
 
 
 def test_the_shaped_step_does_not_overshoot_and_arrives():
-    """REMUS's 0.8 m east step: 15% overshoot unshaped (0.923 m measured), 1% shaped (0.809),
-    and the shaped step inside its 2% band at 40 s (the shaping's states advance: held,
-    the offset would keep the reference at the start)."""
+    """REMUS's 0.8 m east step: 8.7% overshoot unshaped (0.869 m measured at today's
+    gains; 15%, 0.923 m, at att_c1 = 2 before the freeze's hold), 1% shaped, and the
+    shaped step inside its 2% band at 40 s (the shaping's states advance: held, the
+    offset would keep the reference at the start)."""
     shaped = _east(1.0)
     assert shaped.max() < 0.8 * 1.03
     assert abs(shaped[-1] - 0.8) < 0.8 * 0.02
-    assert _east(0.0).max() > 0.8 * 1.10
+    assert _east(0.0).max() > 0.8 * 1.06
 
 
 @pytest.mark.parametrize("name", ["staircase.toml", "remus-staircase.toml"])

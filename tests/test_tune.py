@@ -154,15 +154,15 @@ def test_the_overrides_reach_every_evaluation_of_the_search(monkeypatch):
 
 
 def test_evaluate_runs_the_scenarios_with_the_overrides():
-    """The shaping switched on through `extra` changes REMUS's J (1.1700 against 1.1800
+    """The shaping switched on through `extra` changes REMUS's J (1.1537 against 1.1676
     measured at the shipped gains)."""
     gains = {g: float(v) for g, v in scenario.load(
         ROOT / "scenarios" / "remus-staircase.toml", []).data["controller"].items()
         if g in tune.TUNED["agdi"]}
     plain, _ = tune.evaluate("agdi", "remus", gains)
     shaped, _ = tune.evaluate("agdi", "remus", gains, ["controller.pos_shape=1"])
-    assert plain == pytest.approx(1.1800, abs=5e-4)
-    assert shaped == pytest.approx(1.1700, abs=5e-4)
+    assert plain == pytest.approx(1.1676, abs=5e-4)
+    assert shaped == pytest.approx(1.1537, abs=5e-4)
 
 
 @pytest.mark.parametrize(("warm", "c3"), [(False, 0.15), (True, 0.21)])

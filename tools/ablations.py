@@ -27,7 +27,7 @@ import criteria  # noqa: E402
 
 # The held-out sets in docs/comparison.md's order: the letter and the variant file's stem.
 SETS = (("A", "comparison"), ("B", "comparison-fresh"), ("C", "comparison-final"),
-        *((c.upper(), f"comparison-{c}") for c in "defghijklmnopqrs"))
+        *((c.upper(), f"comparison-{c}") for c in "defghijklmnopqrst"))
 # (label in docs/comparison.md, results folder, the --set that switches the choice off)
 ABLATIONS = (
     ("no change of speed in the feed-forward (pos_ff_accel=0)", "ffaccel0",
@@ -35,6 +35,8 @@ ABLATIONS = (
     ("no dive limit (loop.dive_max_deg=30)", "dive30", ("loop.dive_max_deg=30",)),
     ("obs_water=0", "water0", ("controller.obs_water=0",)),
     ("freeze off", "freeze0", ("controller.att_freeze=0", "controller.pos_freeze=0")),
+    ("the freeze without its hold (freeze_hold=0)", "hold0",
+     ("controller.att_freeze_hold=0", "controller.pos_freeze_hold=0")),
     ("adaptation held at 0", "adapt0", ("controller.att_adapt=0", "controller.pos_adapt=0")),
     ("no wave filter (loop.wave_filter=0), against the PID with it", "wf0",
      ("loop.wave_filter=0",)),

@@ -1,0 +1,42 @@
+"""tools/variant_table.py: docs/controller.md's table of the corrected law's choices,
+re-measured cell by cell."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tools"))
+
+import variant_table  # noqa: E402
+
+
+def test_cells_of_a_staircase_and_a_helix():
+    stairs = {"saturated_fraction": 0.0271, "settling_time_s": [
+        {"step": 1, "y": 36.6, "z": None}, {"step": 2, "y": 37.2, "z": 81.7}]}
+    assert variant_table.cell(stairs) == "y 37/37 s, z never/82 s, sat 2.7%"
+    helix = {"saturated_fraction": 0.00067, "rms_error_m": {"3d": 0.19712},
+             "max_error_m": {"3d": 0.3712}}
+    assert variant_table.cell(helix) == "0.197 m (max 0.37), sat 0.1%"
+
+
+def test_a_stale_row_is_found_and_measured_again(tmp_path, capsys):
+    """--check exits 1 on a row whose cells are not the law's and writes nothing; without
+    it the row is measured (its label and sets kept, the text around it too); then
+    --check exits 0."""
+    doc = tmp_path / "controller.md"
+    text = (f"# C\n\n{variant_table.HEADING}\n\nintro\n\n| variant | --set | a | b | c | d | e |\n"
+            "|---|---|---|---|---|---|---|\n"
+            "| no wave filter | `loop.wave_filter=0` | x | x | x | x | x |\n\nafter\n")
+    doc.write_text(text)
+    args = ["--doc", str(doc)]
+    assert variant_table.main([*args, "--check"]) == 1
+    assert "row(s) differ: no wave filter" in capsys.readouterr().out
+    assert doc.read_text() == text
+    assert variant_table.main(args) == 0
+    row = doc.read_text().split("\n")[8]
+    assert row.startswith("| no wave filter | `loop.wave_filter=0` | y 37/37/37 s, z 82/82/82 s")
+    assert "| 0.212 m (max 0.39), sat 0.1% |" in row  # the helix without its wave filter
+    assert doc.read_text().endswith("\n\nafter\n")
+    assert variant_table.main([*args, "--check"]) == 0
