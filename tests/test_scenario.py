@@ -208,6 +208,8 @@ def test_remus_rejects_mbari_only_options(capsys):
     ("controller.obs_L_m=0", "controller.obs_L_m is 0.0; allowed: > 0 and < 20 1/s"),
     ("controller.pos_u_min=0", "controller.pos_u_min is 0.0; allowed: > 0 [m/s]"),
     ("controller.pos_u_min=-0.5", "controller.pos_u_min is -0.5; allowed: > 0 [m/s]"),
+    ("controller.pos_freeze_hold=-1", "controller.pos_freeze_hold is -1.0; allowed: >= 0 (time "
+     "constants)"),
     ("controller.obs_L_m=25", "controller.obs_L_m is 25.0; allowed: > 0 and < 20 1/s"),
     ("controller.pos_freeze=0.5", "controller.pos_freeze is 0.5; allowed: 0 or 1"),
     ("controller.obs_water=2", "controller.obs_water is 2.0; allowed: 0 or 1"),

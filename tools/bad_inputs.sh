@@ -44,6 +44,7 @@ for kv in nonsense \
           controller.pos_c3=abc \
           controller.pos_u_min=0 \
           controller.pos_u_min=-1 \
+          controller.att_freeze_hold=-0.5 \
           controller.pos_ff_accel=2 \
           controller.obs_water=0.5 \
           controller.obs_L_v=50 \
