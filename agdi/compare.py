@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from agdi import batch, driver, figures, metrics, results, runner, scenario, trajectory
+from agdi import batch, figures, metrics, results, runner, scenario, trajectory
 from agdi import kernels as kn
 from agdi.config import check_table, read_toml
 from agdi.errors import UserError
@@ -93,16 +93,14 @@ def _law_runs(case: Case, base: scenario.Scenario, seed: int | None
     the first run's series. One run is the scenario as it is; --runs N are the seeded
     variants of `agdi run --runs` (batch.variant)."""
     first = seed if seed is not None else base.data["seed"]
-    k, inputs, facts = scenario.build(base)
-    summaries, series = [], {}
+    summaries, series, k = [], {}, None
     for i in range(case.runs):
         if case.runs == 1:
-            run = driver.run(k, inputs)
-            arrays = trajectory.arrays(run, k.contract.layout("z"), k.contract.layout("ref"))
-            summary, sc = runner.summary_of(base, run, arrays, facts, k.mode), base
-        else:
+            _, arrays, summary = runner.closed_loop_run(base)
+            sc = base
+        else:  # the kernels of the first variant serve the others
             v = batch.variant(base, first + i, k)
-            arrays, summary, sc = v.arrays, v.summary, v.scenario
+            arrays, summary, sc, k = v.arrays, v.summary, v.scenario, v.kernels
         summaries.append(summary)
         if i == 0:
             series = {"t": arrays["t"], "error": metrics.tracking_errors(arrays)[:, 2],

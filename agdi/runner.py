@@ -25,6 +25,7 @@ from agdi import (
     trajectory,
 )
 from agdi.errors import SimulationStoppedError
+from agdi.kernels import Kernels
 from derive.ports import Layout
 
 # Measured cost of a step (docs/performance.md), to show a progress bar only for runs that
@@ -89,6 +90,16 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
         raise SimulationStoppedError(stop_message(run, con.layout("z"))
                                      + f" (results so far in {out})")
     return summary
+
+
+def closed_loop_run(sc: scenario.Scenario, kernels: Kernels | None = None
+                    ) -> tuple[driver.Run, dict[str, np.ndarray], dict[str, Any]]:
+    """One run of a closed-loop scenario as it is (no seeded draws, nothing written): the
+    run, its trajectory arrays and its summary."""
+    k, inputs, facts = scenario.build(sc, kernels)
+    run = driver.run(k, inputs)
+    arrays = trajectory.arrays(run, k.contract.layout("z"), k.contract.layout("ref"))
+    return run, arrays, summary_of(sc, run, arrays, facts, k.mode)
 
 
 def staircase_levels(sc: scenario.Scenario) -> int | None:

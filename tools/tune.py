@@ -50,7 +50,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from agdi import driver, metrics, results, runner, scenario, trajectory  # noqa: E402
+from agdi import metrics, results, runner, scenario  # noqa: E402
 from agdi.errors import UserError  # noqa: E402
 
 # The gains each law tunes: those that set its loops' bandwidths, damping and robust terms.
@@ -109,10 +109,7 @@ def evaluate(law: str, vehicle: str, gains: dict[str, float], extra: Sequence[st
     cost, parts = 0.0, {}
     for name, extra in SCENARIOS[vehicle]:
         sc = scenario.load(ROOT / "scenarios" / name, [*extra, *sets])
-        k, inputs, facts = scenario.build(sc)
-        run = driver.run(k, inputs)
-        arrays = trajectory.arrays(run, k.contract.layout("z"), k.contract.layout("ref"))
-        s = runner.summary_of(sc, run, arrays, facts, k.mode)
+        run, arrays, s = runner.closed_loop_run(sc)
         if run.stopped:
             return float("inf"), {name: "stopped"}
         period = sc.data["reference"].get("step_period")

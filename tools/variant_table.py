@@ -21,7 +21,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from agdi import driver, results, runner, scenario, trajectory  # noqa: E402
+from agdi import results, runner, scenario  # noqa: E402
 
 HEADING = "## Corrected AGDI: what each of its choices does"
 # (scenario file, its overrides): the table's columns after "variant" and "--set"
@@ -49,10 +49,7 @@ def measure(sets: list[str]) -> list[str]:
     out = []
     for name, extra in COLUMNS:
         sc = scenario.load(ROOT / "scenarios" / name, [*extra, *sets])
-        k, inputs, facts = scenario.build(sc)
-        run = driver.run(k, inputs)
-        arrays = trajectory.arrays(run, k.contract.layout("z"), k.contract.layout("ref"))
-        out.append(cell(runner.summary_of(sc, run, arrays, facts, k.mode)))
+        out.append(cell(runner.closed_loop_run(sc)[2]))
     return out
 
 

@@ -21,8 +21,9 @@ from agdi.campaign.table import RunTable, by_point
 LAW = "controller.law"
 # The summary fields row_metrics reads that block.flat_metrics flattened: a channel table
 # (name_<channel>) each, and a staircase's per-step entries (name_<step>_<axis>).
-CHANNELS = ("rms_error_m", "p95_error_m", "max_error_m", "rms_deflection_deg",
-            "rms_deflection_rate_deg_s")
+CHANNELS = {name: re.compile(rf"{name}_([a-z0-9]+)$") for name in (
+    "rms_error_m", "p95_error_m", "max_error_m", "rms_deflection_deg",
+    "rms_deflection_rate_deg_s")}
 PER_STEP = ("settling_time_s", "overshoot")
 SCALARS = ("saturated_fraction", "rate_limited_fraction")
 
@@ -33,8 +34,7 @@ def summary(row: dict[str, Any], steps: int | None) -> dict[str, Any]:
     None: another reference, no per-step fields). A
     channel whose values are all null (a run stopped before its metrics) is empty."""
     out: dict[str, Any] = {"stopped": row["stopped"], **{k: row.get(k) for k in SCALARS}}
-    for name in CHANNELS:
-        channel = re.compile(rf"{name}_([a-z0-9]+)$")
+    for name, channel in CHANNELS.items():
         out[name] = {m[1]: v for k, v in row.items() if (m := channel.match(k)) and v is not None}
     if steps is not None:
         for name in PER_STEP:
