@@ -25,7 +25,6 @@ from agdi import (
     trajectory,
 )
 from agdi.errors import SimulationStoppedError
-from agdi.kernels import Kernels
 from derive.ports import Layout
 
 # Measured cost of a step (docs/performance.md), to show a progress bar only for runs that
@@ -92,11 +91,11 @@ def run_scenario(path: str, out: Path | None, overrides: list[str],
     return summary
 
 
-def closed_loop_run(sc: scenario.Scenario, kernels: Kernels | None = None
+def closed_loop_run(sc: scenario.Scenario
                     ) -> tuple[driver.Run, dict[str, np.ndarray], dict[str, Any]]:
     """One run of a closed-loop scenario as it is (no seeded draws, nothing written): the
     run, its trajectory arrays and its summary."""
-    k, inputs, facts = scenario.build(sc, kernels)
+    k, inputs, facts = scenario.build(sc)
     run = driver.run(k, inputs)
     arrays = trajectory.arrays(run, k.contract.layout("z"), k.contract.layout("ref"))
     return run, arrays, summary_of(sc, run, arrays, facts, k.mode)
