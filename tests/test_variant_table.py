@@ -28,15 +28,27 @@ def test_a_stale_row_is_found_and_measured_again(tmp_path, capsys):
     doc = tmp_path / "controller.md"
     text = (f"# C\n\n{variant_table.HEADING}\n\nintro\n\n| variant | --set | a | b | c | d | e |\n"
             "|---|---|---|---|---|---|---|\n"
+            "| defaults | `(defaults)` | x | x | x | x | x |\n"
             "| no wave filter | `loop.wave_filter=0` | x | x | x | x | x |\n\nafter\n")
     doc.write_text(text)
     args = ["--doc", str(doc)]
     assert variant_table.main([*args, "--check"]) == 1
-    assert "row(s) differ: no wave filter" in capsys.readouterr().out
+    assert "row(s) differ: defaults; no wave filter" in capsys.readouterr().out
     assert doc.read_text() == text
     assert variant_table.main(args) == 0
-    row = doc.read_text().split("\n")[8]
+    defaults, row = doc.read_text().split("\n")[8:10]
+    assert "| 0.197 m (max 0.37), sat 0.1% |" in defaults  # the shipped helix
     assert row.startswith("| no wave filter | `loop.wave_filter=0` | y 37/37/37 s, z 82/82/82 s")
     assert "| 0.212 m (max 0.39), sat 0.1% |" in row  # the helix without its wave filter
     assert doc.read_text().endswith("\n\nafter\n")
     assert variant_table.main([*args, "--check"]) == 0
+
+
+def test_a_doc_without_the_table_is_one_line(tmp_path, capsys):
+    doc = tmp_path / "other.md"
+    doc.write_text("# nothing here\n")
+    assert variant_table.main(["--doc", str(doc)]) == 2
+    assert variant_table.main(["--doc", str(tmp_path / "missing.md")]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 2 and all(e.startswith("variant_table: ") for e in err)
+    assert "no '| variant |' table under" in err[0]

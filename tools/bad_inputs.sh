@@ -98,6 +98,7 @@ check 2 $A frobnicate
 check 2 $A run $S --out /proc/forbidden --no-figures
 check 2 $D/.venv/bin/python tools/tune.py agdi remus --sweeps 0 --set controller.pos_shape=7
 check 2 $D/.venv/bin/python tools/tune.py agdi mbari --sweeps 0 --set nonsense
+check 2 $D/.venv/bin/python tools/variant_table.py --check --doc README.md
 check 0 $A vehicle remus
 check 0 $A run $S --out $T/ok --no-figures --set time.duration=20
 for d in o c k; do [ -e $T/$d ] && echo "RESULTS LEFT: $T/$d"; done

@@ -54,10 +54,15 @@ def measure(sets: list[str]) -> list[str]:
 
 
 def refreshed(doc: str) -> tuple[str, list[str]]:
-    """The doc with the table's cells measured again, and the labels of the rows changed."""
+    """The doc with the table's cells measured again, and the labels of the rows changed;
+    ValueError when the doc has no such table."""
     lines = doc.split("\n")
-    start = lines.index(HEADING)
-    first = next(i for i in range(start, len(lines)) if lines[i].startswith("| variant |")) + 2
+    heads = [i for i in range(len(lines)) if lines[i] == HEADING]
+    tables = [i for i in range(heads[0] if heads else len(lines), len(lines))
+              if lines[i].startswith("| variant |")]
+    if not tables:
+        raise ValueError(f"no '| variant |' table under {HEADING!r}")
+    first = tables[0] + 2
     changed = []
     i = first
     while i < len(lines) and lines[i].startswith("|"):
@@ -77,7 +82,11 @@ def main(argv: list[str] | None = None) -> int:
                         help="write nothing; exit 1 if a cell differs from its measurement")
     parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "controller.md")
     args = parser.parse_args(argv)
-    text, changed = refreshed(args.doc.read_text())
+    try:
+        text, changed = refreshed(args.doc.read_text())
+    except (OSError, ValueError) as exc:
+        print(f"variant_table: {args.doc}: {exc}", file=sys.stderr)
+        return 2
     if args.check:
         print(f"row(s) differ: {'; '.join(changed)}" if changed else "every row matches")
         return 1 if changed else 0
