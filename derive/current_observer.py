@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from derive.discrete import LOOP, loop_symbols
 from derive.kinematics import T1
 from derive.layers import Layer, column
 from derive.symbols import STATE, u, v, w
@@ -77,9 +78,28 @@ def model_water_layer() -> Layer:
     estimate, measured = CURRENT, column("w_N", "w_E", "w_D")
     steady = column("ws_N", "ws_E", "ws_D")
     observed_rate = column("co_N", "co_E", "co_D")
-    k, L_m = sp.symbols("measured L_m", real=True)
-    return Layer("model_water", {"estimate": estimate, "measured": measured, "steady": steady,
-                                 "observed_rate": observed_rate,
-                                 "gains": sp.Matrix([k, L_m])},
+    k, L_m, start = sp.symbols("measured L_m start", real=True)
+    t = sp.Symbol("t", real=True)
+    rate = water_track_rate(t, L_m, start)
+    return Layer("model_water", {"t": sp.Matrix([t]), "estimate": estimate,
+                                 "measured": measured, "steady": steady,
+                                 "observed_rate": observed_rate, "loop": LOOP,
+                                 "gains": sp.Matrix([k, L_m, start])},
                  {"water": (1 - k) * estimate + k * measured,
-                  "current_dot": (1 - k) * observed_rate + k * L_m * (steady - estimate)})
+                  "current_dot": (1 - k) * observed_rate + k * rate * (steady - estimate)})
+
+
+def water_track_rate(t: sp.Expr, L_m: sp.Expr, start: sp.Expr) -> sp.Expr:
+    """The rate of the steady current's low-pass c' = rate (w_s - c): L_m, or with `start`
+    = 1 max(L_m, 1 / (t + T_c)), the running mean of the measurement until t = 1/L_m - T_c.
+
+    The water was moving before t = 0 and the estimate starts at c = 0, so from L_m alone a
+    current already there is learnt in 1/L_m (on the REMUS staircase of 1.6 m / 2.5 m steps
+    in a 0.2 m/s cross current the estimate was 0.127 m/s at 10 s and 0.173 at 20 s, and
+    the first east step settled in 39 s against the PID's 33). Under forward Euler at the
+    control period T_c the gain T_c / (t + T_c) = 1 / (n + 1) at the n-th sample makes c the
+    mean of the samples so far (the first sample sets c to the first measurement, and the
+    wave's orbital motion is averaged, not taken at its phase at t = 0); the least-squares
+    estimate of a constant, whose gain falls until it meets the low-pass's L_m, where the
+    rate is continuous."""
+    return sp.Max(L_m, start / (t + loop_symbols()["T_c"]))

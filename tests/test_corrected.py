@@ -400,18 +400,45 @@ def test_the_freeze_holds_a_loop_for_n_of_its_time_constants(since, n, c2, c3, f
 def test_model_water_observed_or_measured():
     """measured = 0: the water is the observer's current, which moves at the observer's
     rate; measured = 1: the water is the measurement and the current the low-pass at L_m
-    of the measurement with the wave notched out (`steady`), not of the measurement."""
+    of the measurement with the wave notched out (`steady`), not of the measurement; after
+    the running mean's time (t >= 1/L_m - T_c) its start changes nothing."""
     layer = current_observer.model_water_layer()
     c, w_m, rate = RNG.uniform(-0.3, 0.3, 3), RNG.uniform(-1, 1, 3), RNG.uniform(-1, 1, 3)
     w_s = RNG.uniform(-0.3, 0.3, 3)
-    obs = BK.call(layer, estimate=c, measured=w_m, steady=w_s, observed_rate=rate,
-                  gains=[0.0, 0.1])
-    np.testing.assert_allclose(obs["water"], c, rtol=1e-15)
-    np.testing.assert_allclose(obs["current_dot"], rate, rtol=1e-15)
-    meas = BK.call(layer, estimate=c, measured=w_m, steady=w_s, observed_rate=rate,
-                   gains=[1.0, 0.1])
-    np.testing.assert_allclose(meas["water"], w_m, rtol=1e-15)
-    np.testing.assert_allclose(meas["current_dot"], 0.1 * (w_s - c), rtol=1e-14)
+    loop = loop_settings(np.radians(30), np.radians(45))
+    for t, start in ((0.0, 0.0), (9.9, 1.0), (50.0, 1.0)):
+        obs, meas = (BK.call(layer, t=[t], estimate=c, measured=w_m, steady=w_s,
+                             observed_rate=rate, loop=loop, gains=[measured, 0.1, start])
+                     for measured in (0.0, 1.0))
+        np.testing.assert_allclose(obs["water"], c, rtol=1e-15)
+        np.testing.assert_allclose(obs["current_dot"], rate, rtol=1e-15)
+        np.testing.assert_allclose(meas["water"], w_m, rtol=1e-15)
+        np.testing.assert_allclose(meas["current_dot"], 0.1 * (w_s - c), rtol=1e-12)
+
+
+def test_water_track_start_is_the_running_mean_then_the_low_pass():
+    """obs_start = 1 (water_track_rate): under forward Euler at T_c = 0.1 s the estimate
+    after n samples from c = 0 is the mean of the n measurements (the first sets it to the
+    first), until t = 1/L_m - T_c; from there the low-pass at L_m. The observer's rate
+    (measured = 0) never sees the start."""
+    layer = current_observer.model_water_layer()
+    loop = loop_settings(np.radians(30), np.radians(45))
+    samples = RNG.uniform(-0.5, 0.5, (150, 3))
+    c, T = np.zeros(3), 0.1
+    for n, w_s in enumerate(samples):
+        rate = BK.call(layer, t=[n * T], estimate=c, measured=np.zeros(3), steady=w_s,
+                       observed_rate=np.zeros(3), loop=loop,
+                       gains=[1.0, 0.1, 1.0])["current_dot"].ravel()
+        expected = (samples[:n + 1].mean(axis=0) if n < 100 else
+                    c + T * 0.1 * (w_s - c))
+        c = c + T * rate
+        np.testing.assert_allclose(c, expected, rtol=1e-9, atol=1e-15)
+        if n == 0:
+            np.testing.assert_allclose(c, samples[0], rtol=1e-12)
+    observed = BK.call(layer, t=[0.0], estimate=np.zeros(3), measured=np.zeros(3),
+                       steady=samples[0], observed_rate=np.ones(3), loop=loop,
+                       gains=[0.0, 0.1, 1.0])["current_dot"]
+    np.testing.assert_allclose(observed, np.ones(3), rtol=1e-15)
 
 
 def test_discrete_adaptive_law_finds_the_disturbance_and_stays_bounded():

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agdi import batch, compare, driver, scenario
+from agdi import batch, compare, driver, runner, scenario
 from agdi.cli import main
 from agdi.errors import UserError
 
@@ -78,16 +78,33 @@ def test_observer_estimates_the_current(measured):
     assert abs(r.z[-1, i["c_E"]] - 0.3) < 0.015 and abs(r.z[-1, i["c_N"]] - 0.2) < 0.01
 
 
-def test_water_track_estimate_follows_the_measurement_at_its_rate():
+@pytest.mark.parametrize("start", [0, 1])
+def test_water_track_estimate_follows_the_measurement_at_its_rate(start):
     """obs_water = 1: the current estimate is c' = L_m (w - c) of the measured water; in a
     steady 0.3 m/s cross current with no wave it is 0.3 (1 - exp(-L_m t)) at the samples,
-    to the Euler step's order (L_m T = 0.01)."""
+    to the Euler step's order (L_m T = 0.01); with the running mean's start (obs_start =
+    1) it is the measurement from the first sample on."""
     r, i, _ = run(STAIRCASE, ["environment.current_E=0.3", "time.duration=30",
-                              "controller.obs_L_m=0.1"])
+                              "controller.obs_L_m=0.1", f"controller.obs_start={start}"])
     t = np.arange(r.z.shape[0]) * 0.1
-    want = 0.3 * (1 - np.exp(-0.1 * t))
-    assert np.max(np.abs(r.z[:, i["c_E"]] - want)) < 0.002
+    want = np.where(t > 0, 0.3, 0.0) if start else 0.3 * (1 - np.exp(-0.1 * t))
+    assert np.max(np.abs(r.z[:, i["c_E"]] - want)) < (1e-12 if start else 0.002)
     assert np.max(np.abs(r.z[:, i["c_N"]])) < 1e-9
+
+
+def test_water_track_start_settles_a_first_step_in_a_cross_current():
+    """The REMUS staircase of 1.6 m / 2.5 m steps in a 0.2 m/s cross current (set S's row
+    that missed): from c = 0 the estimate is 0.127 m/s at 10 s and the first east step
+    settles in 39 s (the PID's 33); with the running mean's start in 22 s, and the later
+    steps as before (within 2 s)."""
+    path = ROOT / "scenarios" / "remus-staircase.toml"
+    settle = {}
+    for start in (0, 1):
+        sc = scenario.load(path, ["reference.step_y=1.6", "reference.step_z=2.5",
+                                  "environment.current_E=0.2", f"controller.obs_start={start}"])
+        settle[start] = [s["y"] for s in runner.closed_loop_run(sc)[2]["settling_time_s"]]
+    assert settle[0][0] > 35 and settle[1][0] < 25
+    assert all(abs(a - b) < 2 for a, b in zip(settle[0][1:], settle[1][1:], strict=True))
 
 
 @pytest.mark.parametrize("freeze", [0, 1])
@@ -315,20 +332,30 @@ def test_a_loop_frozen_less_than_its_time_constant_ago_grows_nothing(since, inne
                                [s + 0.1 for s in since], rtol=1e-12)
 
 
-def test_the_hold_keeps_the_hardest_campaign_plant_off_its_limits():
+@pytest.mark.parametrize("start", [0, 1])
+def test_the_hold_keeps_the_hardest_campaign_plant_off_its_limits(start):
     """laws-mbari's seed 30038 (a hull 27% longer and wider at 94% of the mass, a 0.5 m/s
-    current): with the hold the staircase saturates 17.5% of its steps and settles the
-    later east steps in 68 s; without it (both holds 0) 33.2% and 161 / 142 s
-    (docs/comparison.md, "The laws over thousands of seeded runs")."""
-    sc = scenario.load(STAIRCASE, ["perturbation.table1_variation=0.3",
-                                   "environment.current_E=0.5"])
-    held = batch.variant(sc, 30038).summary
-    free = batch.variant(scenario.load(STAIRCASE, [
-        "perturbation.table1_variation=0.3", "environment.current_E=0.5",
-        "controller.att_freeze_hold=0", "controller.pos_freeze_hold=0"]), 30038).summary
-    assert held["saturated_fraction"] < 0.2 < 0.3 < free["saturated_fraction"]
-    assert max(e["y"] for e in held["settling_time_s"][1:]) < 70.0
-    assert min(e["y"] for e in free["settling_time_s"][1:]) > 140.0
+    current). From c = 0 (obs_start = 0, the law the hold was judged on): with the hold
+    the staircase saturates 17.5% of its steps and settles the later east steps in 68 s;
+    without it (both holds 0) 33.2% and 161 / 142 s (docs/comparison.md, "The laws over
+    thousands of seeded runs"). With the water track's running-mean start the current is
+    known from the first sample and the hold buys less: 15.3% against 17.7%, the last east
+    step 68 against 91 s."""
+    def summary(hold: int) -> dict:
+        return batch.variant(scenario.load(STAIRCASE, [
+            "perturbation.table1_variation=0.3", "environment.current_E=0.5",
+            f"controller.obs_start={start}", f"controller.att_freeze_hold={hold}",
+            f"controller.pos_freeze_hold={hold}"]), 30038).summary
+    held, free = summary(1), summary(0)
+    east = {k: [e["y"] for e in r["settling_time_s"][1:]] for k, r in (("held", held),
+                                                                       ("free", free))}
+    assert max(east["held"]) < 70.0
+    if start:
+        assert held["saturated_fraction"] < 0.16 < 0.17 < free["saturated_fraction"]
+        assert max(east["free"]) > 85.0
+    else:
+        assert held["saturated_fraction"] < 0.2 < 0.3 < free["saturated_fraction"]
+        assert min(east["free"]) > 140.0
 
 
 @pytest.mark.parametrize("measured", [0, 1])
