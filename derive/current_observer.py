@@ -67,8 +67,9 @@ def model_water_layer() -> Layer:
     derive/attitude.py) and the steady current (the guidance's offsets). Measured: a
     water-track sensor (a DVL's water track) gives the water's velocity w at the vehicle,
     wave orbital motion included; it sets the speed through the water, and the steady
-    current follows its low-pass, c' = L_m (w - c) (L_m well below the wave's frequency),
-    in place of the observer's. Under waves near the surface the orbital velocity (1.6 m/s
+    current follows its low-pass, c' = L_m (w - c) (L_m well below the wave's frequency;
+    the running mean until t = 1/L_m with `start`, water_track_rate), in place of the
+    observer's. Under waves near the surface the orbital velocity (1.6 m/s
     at the surface in a 2 m, 8 s wave) is as large as the vehicle's speed, and the
     velocity over ground less a steady estimate is then no measure of the flow the fins
     and the hull see; the orbital part is kept out of the offsets, where the inversion
@@ -98,8 +99,11 @@ def water_track_rate(t: sp.Expr, L_m: sp.Expr, start: sp.Expr) -> sp.Expr:
     in a 0.2 m/s cross current the estimate was 0.127 m/s at 10 s and 0.173 at 20 s, and
     the first east step settled in 39 s against the PID's 33). Under forward Euler at the
     control period T_c the gain T_c / (t + T_c) = 1 / (n + 1) at the n-th sample makes c the
-    mean of the samples so far (the first sample sets c to the first measurement, and the
-    wave's orbital motion is averaged, not taken at its phase at t = 0); the least-squares
-    estimate of a constant, whose gain falls until it meets the low-pass's L_m, where the
-    rate is continuous."""
+    mean of the samples so far, the least-squares estimate of a constant, whose gain falls
+    until it meets the low-pass's L_m, where the rate is continuous. Its cost: the first
+    sample sets c to the first measurement, a wave's orbital velocity at its phase at t = 0
+    included, and a wave period's samples are far from independent, so near the surface
+    in a wave the estimate starts wrong by up to the orbital speed (the perturbed helix,
+    from the surface in a 1 m wave: c_E 0.78 m/s at 1 s against the true 0.15, back within
+    0.05 by 20 s; docs/derivation.md 6.5)."""
     return sp.Max(L_m, start / (t + loop_symbols()["T_c"]))

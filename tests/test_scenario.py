@@ -213,6 +213,7 @@ def test_remus_rejects_mbari_only_options(capsys):
     ("controller.obs_L_m=25", "controller.obs_L_m is 25.0; allowed: > 0 and < 20 1/s"),
     ("controller.pos_freeze=0.5", "controller.pos_freeze is 0.5; allowed: 0 or 1"),
     ("controller.obs_water=2", "controller.obs_water is 2.0; allowed: 0 or 1"),
+    ("controller.obs_start=0.5", "controller.obs_start is 0.5; allowed: 0 or 1"),
     ("controller.pid_ff=2", "controller.pid_ff is 2.0; allowed: 0 or 1"),
     ("controller.pid.pid_nope=1", "unknown key 'controller.pid.pid_nope'"),
     ("controller.gdi.att_c1=true", "controller.gdi.att_c1 is True; allowed: a number"),
@@ -339,7 +340,7 @@ def test_a_step_period_under_a_second_is_allowed():
 
 
 def test_every_held_out_set_loads_and_repeats_no_row():
-    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to T) loads,
+    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to U) loads,
     every row's scenario with its overrides is valid and builds (a check made only at build
     time, such as a Table I variation of a vehicle without Table I, once stopped a set
     that had never been run), and no row (scenario and overrides) appears in two sets or
@@ -348,7 +349,7 @@ def test_every_held_out_set_loads_and_repeats_no_row():
 
     seen: dict[tuple[str, frozenset[str]], str] = {}
     paths = sorted((ROOT / "scenarios").glob("comparison*.toml"))
-    assert len(paths) == 20
+    assert len(paths) == 21
     for path in paths:
         for case in compare.variant_cases(path, [], None):
             scenario.build(scenario.load(case.path, list(case.overrides)))

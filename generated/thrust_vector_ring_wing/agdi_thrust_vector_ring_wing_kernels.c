@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 6df138ddd3135e016a8b19cf79f3cb3abae1d50c6b617f207a3246c198b61591
+ * derivation sources sha256: d9b40244ac41e9ba9c16daf785cb116337d5b8223a0e0c9b3f3517252f060506
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
  * agdi_thrust_vector_ring_wing_inner: 4099 instructions
