@@ -29,7 +29,7 @@ check: $(STAMP)           ## fail when generated/ is stale
 bench: $(STAMP)           ## time the closed loop (agdi bench)
 	$(BIN)/agdi bench --json results/bench.json
 
-# The held-out comparison of docs/comparison.md (sets A to T, every law; about 12 minutes on
+# The held-out comparison of docs/comparison.md (sets A to T, every law; about 11 minutes on
 # 2 cores): each set's tables into results/<set>/, then its "done when" count and margins.
 SETS := comparison comparison-fresh comparison-final comparison-d comparison-e comparison-f \
         comparison-g comparison-h comparison-i comparison-j comparison-k comparison-l comparison-m \
