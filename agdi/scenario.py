@@ -265,6 +265,9 @@ def _check_loop(data: dict[str, Any], con: ct.Contract, g: float) -> None:
     # the planned surge of the corrected guidance stays on the positive side of the
     # singularity of (36) at u_r = 0 (derive/guidance.py planned_velocity)
     _require(ctrl["pos_u_min"] > 0, "controller.pos_u_min", ctrl["pos_u_min"], "> 0 [m/s]")
+    # the sea state's prior on the water track's start divides by its square
+    # (derive/current_observer.py sea_prior_time)
+    _require(ctrl["obs_prior"] > 0, "controller.obs_prior", ctrl["obs_prior"], "> 0 [m/s]")
     # the freeze's hold is a number of the loop's time constants (derive/sliding.py)
     for gain in ("att_freeze_hold", "pos_freeze_hold"):
         _require(ctrl[gain] >= 0, f"controller.{gain}", ctrl[gain], ">= 0 (time constants)")

@@ -185,7 +185,7 @@ def sample(bk: Backend, structure: str, law: str, z: Any, ref: Any, gains: Any, 
         changed |= {**corrected.sample(
             bk, structure, x, delta, flt, _part(bk, z, *corrected.CS_LAYOUT.block_names),
             ref_o, law_gains, loop, bk.take(loop, LOOP_LAYOUT.indices("T_c")), p_ctrl, water,
-            track["steady"], t), "water_notch": track["q_next"]}
+            track["steady"], t, env), "water_notch": track["q_next"]}
     elif kind == "agdi_printed":
         changed = _sample_printed(bk, structure, z, ref_o, gains, loop, p_ctrl)
     else:

@@ -24,7 +24,7 @@ from derive import attitude, controller, current_observer, guidance, inverse, sl
 from derive.discrete import LOOP_LAYOUT, euler_layer, hold_layer
 from derive.layers import Backend, Layer, assemble
 from derive.ports import Layout, block, gain_block
-from derive.symbols import STATE_LAYOUT
+from derive.symbols import PARAMETER_LAYOUT, STATE_LAYOUT
 
 # The law's states in z: the observer's velocity and current estimates, the scaling
 # factors nu of the two matrix DSGIs (55) with the integrals of the signed errors, the
@@ -43,7 +43,8 @@ CS_LAYOUT = Layout("cs_agdi", (
 # The states forward Euler moves (the adaptive gains have their projected update).
 EULER_LAYOUT = CS_LAYOUT.sub("observer", "attitude", "position")
 
-OBSERVER_GAINS = ("obs_L_v", "obs_L_c", "obs_on", "obs_water", "obs_L_m", "obs_start")
+OBSERVER_GAINS = ("obs_L_v", "obs_L_c", "obs_on", "obs_water", "obs_L_m", "obs_start",
+                  "obs_sea", "obs_prior")
 ATTITUDE_GAINS = ("att_c1", "att_c2", "att_gamma", "att_nu_floor", "att_eta", "att_lambda",
                   "att_k", "att_leak", "att_C_max", "att_sliding", "att_adapt", "att_cross")
 POSITION_GAINS = ("pos_c3", "pos_gamma", "pos_nu_floor", "pos_eta", "pos_lambda", "pos_k",
@@ -52,7 +53,7 @@ POSITION_GAINS = ("pos_c3", "pos_gamma", "pos_nu_floor", "pos_eta", "pos_lambda"
                   "pos_shape", "pos_shape_omega", "pos_shape_max")
 ADAPTATION_GAINS = ("att_freeze", "pos_freeze", "att_freeze_hold", "pos_freeze_hold")
 # Switches of this law: 0 or 1 (att_cross: the model's sway and heave through the water).
-FLAGS = ("obs_on", "obs_water", "obs_start", "att_sliding", "att_adapt", "att_cross",
+FLAGS = ("obs_on", "obs_water", "obs_start", "obs_sea", "att_sliding", "att_adapt", "att_cross",
          "pos_sliding", "pos_adapt", "pos_course", "pos_ff", "pos_ff_accel", "pos_shape",
          "att_freeze", "pos_freeze")
 GAIN_LAYOUT = Layout("gains[observer,attitude,position,adaptation]", tuple(
@@ -81,15 +82,16 @@ def layers(structure: str) -> dict[str, Layer]:
 
 
 def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, ref_o: Any,
-           gains: Any, loop: Any, T: Any, p: Any, measured: Any, steady: Any, t: Any
-           ) -> dict[str, Any]:
+           gains: Any, loop: Any, T: Any, p: Any, measured: Any, steady: Any, t: Any,
+           env: Any) -> dict[str, Any]:
     """One sample of the corrected AGDI at time t.
 
     x, delta: the plant state and gimbal angles; flt: the command filter (FILTER_LAYOUT);
     cs: this law's states (CS_LAYOUT); gains: this law's gains (GAIN_LAYOUT);
     loop: the loop settings, T their control period; measured: the NED velocity of the water
     at the vehicle as a water-track sensor measures it, steady: that measurement with the
-    wave's encounter frequency notched out (derive/wave_filter.water_notch_layer). Returns
+    wave's encounter frequency notched out (derive/wave_filter.water_notch_layer); env: the
+    water's settings (the sea state the water track's start may weigh). Returns
     the new command filter, held command, states, and the diagnostics it writes, keyed as
     z's blocks and entries.
     """
@@ -108,9 +110,10 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                   nu_hat=state("nu_hat_u", "nu_hat_v", "nu_hat_w"),
                   a=bk.take(x_dot, STATE_LAYOUT.indices("u", "v", "w")),
                   gains=gain("obs_L_v", "obs_L_c", "obs_on"))
-    seen = bk.call(L["model_water"], t=t, estimate=estimate, measured=measured, steady=steady,
-                   observed_rate=obs["current_dot"], loop=loop,
-                   gains=gain("obs_water", "obs_L_m", "obs_start"))
+    seen = bk.call(L["model_water"], t=t, x=x, estimate=estimate, measured=measured,
+                   steady=steady, observed_rate=obs["current_dot"], loop=loop, env=env,
+                   g=bk.take(p, PARAMETER_LAYOUT.indices("g")),
+                   gains=gain("obs_water", "obs_L_m", "obs_start", "obs_sea", "obs_prior"))
     water = seen["water"]
     # outer loop; the feed-forward's change of speed: the model in straight flight through
     # the water the law sees (measured, orbital motion included; its own acceleration 0)

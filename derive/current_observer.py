@@ -25,9 +25,10 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.discrete import LOOP, loop_symbols
+from derive.environment import ENV, E, orbital_speed_squared
 from derive.kinematics import T1
 from derive.layers import Layer, column
-from derive.symbols import STATE, u, v, w
+from derive.symbols import PARAM, STATE, u, v, w, z
 
 NU_HAT = column("nu_hat_u", "nu_hat_v", "nu_hat_w")
 CURRENT = column("c_N", "c_E", "c_D")
@@ -79,20 +80,23 @@ def model_water_layer() -> Layer:
     estimate, measured = CURRENT, column("w_N", "w_E", "w_D")
     steady = column("ws_N", "ws_E", "ws_D")
     observed_rate = column("co_N", "co_E", "co_D")
-    k, L_m, start = sp.symbols("measured L_m start", real=True)
+    k, L_m, start, sea, prior = sp.symbols("measured L_m start sea prior", real=True)
     t = sp.Symbol("t", real=True)
-    rate = water_track_rate(t, L_m, start)
-    return Layer("model_water", {"t": sp.Matrix([t]), "estimate": estimate,
-                                 "measured": measured, "steady": steady,
-                                 "observed_rate": observed_rate, "loop": LOOP,
-                                 "gains": sp.Matrix([k, L_m, start])},
+    rate = water_track_rate(t, L_m, start, sea * sea_prior_time(prior))
+    return Layer("model_water", {"t": sp.Matrix([t]), "x": sp.Matrix(STATE),
+                                 "estimate": estimate, "measured": measured, "steady": steady,
+                                 "observed_rate": observed_rate, "loop": LOOP, "env": ENV,
+                                 "g": sp.Matrix([PARAM["g"]]),
+                                 "gains": sp.Matrix([k, L_m, start, sea, prior])},
                  {"water": (1 - k) * estimate + k * measured,
                   "current_dot": (1 - k) * observed_rate + k * rate * (steady - estimate)})
 
 
-def water_track_rate(t: sp.Expr, L_m: sp.Expr, start: sp.Expr) -> sp.Expr:
+def water_track_rate(t: sp.Expr, L_m: sp.Expr, start: sp.Expr, tau: sp.Expr) -> sp.Expr:
     """The rate of the steady current's low-pass c' = rate (w_s - c): L_m, or with `start`
-    = 1 max(L_m, 1 / (t + T_c)), the running mean of the measurement until t = 1/L_m - T_c.
+    = 1 max(L_m, 1 / (t + T_c + tau)), the running mean of the measurement until
+    t = 1/L_m - T_c - tau, started as if tau seconds of c = 0 had been seen (tau = 0: from
+    the first sample; sea_prior_time gives the sea state's).
 
     The water was moving before t = 0 and the estimate starts at c = 0, so from L_m alone a
     current already there is learnt in 1/L_m (on the REMUS staircase of 1.6 m / 2.5 m steps
@@ -106,4 +110,23 @@ def water_track_rate(t: sp.Expr, L_m: sp.Expr, start: sp.Expr) -> sp.Expr:
     in a wave the estimate starts wrong by up to the orbital speed (the perturbed helix,
     from the surface in a 1 m wave: c_E 0.78 m/s at 1 s against the true 0.15, back within
     0.05 by 20 s; docs/derivation.md 6.5)."""
-    return sp.Max(L_m, start / (t + loop_symbols()["T_c"]))
+    return sp.Max(L_m, start / (t + loop_symbols()["T_c"] + tau))
+
+
+def sea_prior_time(prior: sp.Expr) -> sp.Expr:
+    """tau of water_track_rate for the sea state (`obs_sea` = 1, off by default): the
+    weight of the prior c = 0 against the measurements, in seconds of them.
+
+    The least-squares estimate of a constant c from y_n = c + v_n with a prior c ~ (0,
+    prior^2) and a noise of variance R per independent sample is the mean with the prior
+    counted as R / prior^2 samples. The noise here is the wave's orbital velocity at the
+    vehicle, a sinusoid of squared amplitude |grad phi_w|^2 (derive/environment.py
+    orbital_speed_squared: its mean square R = |v|^2 / 2 per axis), and its samples are
+    independent once per half period pi / w, not once per control period: so the prior
+    counts as tau = (pi / w) R / prior^2 = pi |v|^2 / (2 w prior^2) seconds of
+    measurement. In still water tau = 0 (the running mean from the first sample); at the
+    surface of the shipped 1 m, 8 s wave with prior = 0.5 m/s tau = 4.9 s, at 30 m 0.11 s.
+    It needs the wave's height at the vehicle as known, as the notch takes its period
+    and direction (a buoy's or the vehicle's own estimate of the sea)."""
+    omega = 2 * sp.pi / E["wave_period"]
+    return sp.pi * orbital_speed_squared(sp.Max(z, 0)) / (2 * omega * prior**2)

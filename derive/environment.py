@@ -44,6 +44,18 @@ def wave_potential(t: sp.Symbol, depth: sp.Expr) -> sp.Expr:
             * sp.sin(k * (x * sp.cos(beta) + y * sp.sin(beta)) - omega * t + phase))
 
 
+def orbital_speed_squared(depth: sp.Expr) -> sp.Expr:
+    """|grad phi_w|^2 of the wave at `depth`, from wave_potential: the squared speed of the
+    orbital motion (a^2 w^2 exp(-2 k depth)). A deep-water wave's orbital speed is the same
+    at every phase (tests/test_flow.py), so it is taken where the phase is 0 (x = y = 0,
+    w t = the wave's phase), where the simplification is short."""
+    t, at = sp.symbols("t depth", real=True)
+    potential = wave_potential(t, at)
+    orbital = sp.Matrix([potential.diff(x), potential.diff(y), potential.diff(at)])
+    where = {x: 0, y: 0, t: E["wave_phase"] * E["wave_period"] / (2 * sp.pi)}
+    return sp.simplify(orbital.dot(orbital).xreplace(where)).xreplace({at: depth})
+
+
 def flow_layer() -> Layer:
     """NED water velocity (current + grad phi_w) and local acceleration at the vehicle."""
     t, depth = sp.symbols("t depth", real=True)

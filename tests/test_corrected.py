@@ -12,10 +12,11 @@ from agdi import vehicle
 from agdi.packing import by_name
 from derive import attitude, current_observer, guidance, inner_loop, inverse, sliding
 from derive.discrete import LOOP_LAYOUT
+from derive.environment import ENV_LAYOUT
 from derive.eom import plant_layer
 from derive.layers import NumpyBackend
 from derive.rigid_body import rigid_body_coriolis
-from derive.symbols import MINV, RING_WING, STRUCTURES, w
+from derive.symbols import MINV, RING_WING, STATE_LAYOUT, STRUCTURES, w
 
 RNG = np.random.default_rng(909)
 BK = NumpyBackend()
@@ -397,18 +398,33 @@ def test_the_freeze_holds_a_loop_for_n_of_its_time_constants(since, n, c2, c3, f
     np.testing.assert_allclose(out["since_next"].ravel(), [s + 0.1 for s in since], rtol=1e-14)
 
 
+def _wave(amplitude: float, period: float = 8.0) -> np.ndarray:
+    """The env port: no current, a wave of this amplitude and period."""
+    return by_name(ENV_LAYOUT, {"wave_amplitude": amplitude, "wave_period": period})
+
+
+def _model_water(t: float, c: np.ndarray, w_s: np.ndarray, measured: float, start: float,
+                 sea: float = 0.0, *, w_m: np.ndarray | None = None,
+                 rate: np.ndarray | None = None, depth: float = 0.0,
+                 amplitude: float = 1.0) -> dict[str, np.ndarray]:
+    x = np.zeros(len(STATE_LAYOUT))
+    x[STATE_LAYOUT.index("z")] = depth
+    return BK.call(current_observer.model_water_layer(), t=[t], x=x, estimate=c,
+                   measured=np.zeros(3) if w_m is None else w_m, steady=w_s,
+                   observed_rate=np.zeros(3) if rate is None else rate,
+                   loop=loop_settings(np.radians(30), np.radians(45)), env=_wave(amplitude),
+                   g=[9.81], gains=[measured, 0.1, start, sea, 0.5])
+
+
 def test_model_water_observed_or_measured():
     """measured = 0: the water is the observer's current, which moves at the observer's
     rate; measured = 1: the water is the measurement and the current the low-pass at L_m
     of the measurement with the wave notched out (`steady`), not of the measurement; after
     the running mean's time (t >= 1/L_m - T_c) its start changes nothing."""
-    layer = current_observer.model_water_layer()
     c, w_m, rate = RNG.uniform(-0.3, 0.3, 3), RNG.uniform(-1, 1, 3), RNG.uniform(-1, 1, 3)
     w_s = RNG.uniform(-0.3, 0.3, 3)
-    loop = loop_settings(np.radians(30), np.radians(45))
     for t, start in ((0.0, 0.0), (9.9, 1.0), (50.0, 1.0)):
-        obs, meas = (BK.call(layer, t=[t], estimate=c, measured=w_m, steady=w_s,
-                             observed_rate=rate, loop=loop, gains=[measured, 0.1, start])
+        obs, meas = (_model_water(t, c, w_s, measured, start, w_m=w_m, rate=rate)
                      for measured in (0.0, 1.0))
         np.testing.assert_allclose(obs["water"], c, rtol=1e-15)
         np.testing.assert_allclose(obs["current_dot"], rate, rtol=1e-15)
@@ -421,24 +437,36 @@ def test_water_track_start_is_the_running_mean_then_the_low_pass():
     after n samples from c = 0 is the mean of the n measurements (the first sets it to the
     first), until t = 1/L_m - T_c; from there the low-pass at L_m. The observer's rate
     (measured = 0) never sees the start."""
-    layer = current_observer.model_water_layer()
-    loop = loop_settings(np.radians(30), np.radians(45))
     samples = RNG.uniform(-0.5, 0.5, (150, 3))
     c, T = np.zeros(3), 0.1
     for n, w_s in enumerate(samples):
-        rate = BK.call(layer, t=[n * T], estimate=c, measured=np.zeros(3), steady=w_s,
-                       observed_rate=np.zeros(3), loop=loop,
-                       gains=[1.0, 0.1, 1.0])["current_dot"].ravel()
+        rate = _model_water(n * T, c, w_s, 1.0, 1.0)["current_dot"].ravel()
         expected = (samples[:n + 1].mean(axis=0) if n < 100 else
                     c + T * 0.1 * (w_s - c))
         c = c + T * rate
         np.testing.assert_allclose(c, expected, rtol=1e-9, atol=1e-15)
         if n == 0:
             np.testing.assert_allclose(c, samples[0], rtol=1e-12)
-    observed = BK.call(layer, t=[0.0], estimate=np.zeros(3), measured=np.zeros(3),
-                       steady=samples[0], observed_rate=np.ones(3), loop=loop,
-                       gains=[0.0, 0.1, 1.0])["current_dot"]
-    np.testing.assert_allclose(observed, np.ones(3), rtol=1e-15)
+    observed = _model_water(0.0, np.zeros(3), samples[0], 0.0, 1.0, rate=np.ones(3))
+    np.testing.assert_allclose(observed["current_dot"], np.ones(3), rtol=1e-15)
+
+
+@pytest.mark.parametrize("depth, amplitude", [(0.0, 1.0), (30.0, 1.0), (0.0, 0.0)])
+def test_the_sea_state_counts_the_prior_as_seconds_of_measurement(depth, amplitude):
+    """obs_sea = 1 (sea_prior_time): at the first sample the rate is 1 / (T_c + tau),
+    tau = pi |v|^2 / (2 w prior^2) with |v| = a w exp(-k z) typed by hand here: 4.93 s at
+    the surface of a 1 m, 8 s wave with prior 0.5 m/s, 0.113 s at 30 m, 0 in still water;
+    off (obs_sea = 0) it is 1 / T_c whatever the sea."""
+    omega = 2 * np.pi / 8.0
+    speed2 = (amplitude * omega * np.exp(-omega**2 / 9.81 * depth)) ** 2
+    tau = np.pi * speed2 / (2 * omega * 0.5**2)
+    w_s = np.array([0.2, -0.1, 0.05])
+    for sea, want in ((1.0, 1 / (0.1 + tau)), (0.0, 1 / 0.1)):
+        out = _model_water(0.0, np.zeros(3), w_s, 1.0, 1.0, sea, depth=depth,
+                           amplitude=amplitude)
+        np.testing.assert_allclose(out["current_dot"].ravel(), want * w_s, rtol=1e-12)
+    if depth == 0.0 and amplitude == 1.0:
+        assert tau == pytest.approx(4.935, abs=1e-3)
 
 
 def test_discrete_adaptive_law_finds_the_disturbance_and_stays_bounded():

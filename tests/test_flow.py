@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import sympy as sp
 
 from derive import environment
@@ -80,6 +81,34 @@ def test_wave_field_is_a_linear_deep_water_wave():
                       vel.dot(vel) - (a * omega * sp.exp(-k * depth)) ** 2)
     for _ in range(50):  # numerically: simplify needs about 30 s for this identity
         assert abs(gap(*RNG.uniform(0.5, 2.0, len(phi.free_symbols)))) < 1e-12
+
+
+def test_orbital_speed_squared_is_the_flow_layers_at_any_phase():
+    """orbital_speed_squared (taken at phase 0) is a^2 w^2 exp(-2 k z) by hand and the
+    squared orbital velocity of the flow layer at random positions and times."""
+    depth = sp.Symbol("depth", real=True)
+    _, _, _, a, period, _, _ = environment.ENV
+    omega = 2 * sp.pi / period
+    by_hand = (a * omega * sp.exp(-omega**2 / P["g"] * depth)) ** 2
+    got = environment.orbital_speed_squared(depth)
+    assert sp.simplify(got - by_hand) == 0
+    layer = environment.flow_layer()
+    args = [s for key in layer.inputs for s in layer.inputs[key]]
+    flow = sp.lambdify(args, list(layer.outputs["flow"]))
+    speed2 = sp.lambdify([depth, a, period, P["g"]], got)
+    ins = layer.inputs
+    for _ in range(20):
+        vals = RNG.uniform(-1, 1, len(args))
+        vals[args.index(ins["x"][2])] = RNG.uniform(0, 30)
+        vals[args.index(ins["env"][3])] = RNG.uniform(0.2, 2)
+        vals[args.index(ins["env"][4])] = RNG.uniform(4, 12)
+        vals[args.index(ins["g"][0])] = 9.81
+        for k in range(3):  # no current: the velocity is the orbital one
+            vals[args.index(ins["env"][k])] = 0.0
+        v = np.array(flow(*vals)[:3], dtype=float)
+        want = speed2(vals[args.index(ins["x"][2])], vals[args.index(ins["env"][3])],
+                      vals[args.index(ins["env"][4])], 9.81)
+        assert v @ v == pytest.approx(want, rel=1e-12)
 
 
 def test_flow_layer_acceleration_is_the_time_derivative():

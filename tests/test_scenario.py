@@ -214,6 +214,8 @@ def test_remus_rejects_mbari_only_options(capsys):
     ("controller.pos_freeze=0.5", "controller.pos_freeze is 0.5; allowed: 0 or 1"),
     ("controller.obs_water=2", "controller.obs_water is 2.0; allowed: 0 or 1"),
     ("controller.obs_start=0.5", "controller.obs_start is 0.5; allowed: 0 or 1"),
+    ("controller.obs_sea=2", "controller.obs_sea is 2.0; allowed: 0 or 1"),
+    ("controller.obs_prior=0", "controller.obs_prior is 0.0; allowed: > 0 [m/s]"),
     ("controller.pid_ff=2", "controller.pid_ff is 2.0; allowed: 0 or 1"),
     ("controller.pid.pid_nope=1", "unknown key 'controller.pid.pid_nope'"),
     ("controller.gdi.att_c1=true", "controller.gdi.att_c1 is True; allowed: a number"),

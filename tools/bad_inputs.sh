@@ -48,6 +48,7 @@ for kv in nonsense \
           controller.pos_ff_accel=2 \
           controller.obs_water=0.5 \
           controller.obs_start=2 \
+          controller.obs_prior=0 \
           controller.obs_L_v=50 \
           controller.obs_L_m=0 \
           controller.pos_filter_omega=0 \
