@@ -451,14 +451,16 @@ def test_water_track_start_is_the_running_mean_then_the_low_pass():
     np.testing.assert_allclose(observed["current_dot"], np.ones(3), rtol=1e-15)
 
 
-@pytest.mark.parametrize("depth, amplitude", [(0.0, 1.0), (30.0, 1.0), (0.0, 0.0)])
+@pytest.mark.parametrize("depth, amplitude", [(0.0, 1.0), (30.0, 1.0), (0.0, 0.0),
+                                              (-0.5, 1.0)])
 def test_the_sea_state_counts_the_prior_as_seconds_of_measurement(depth, amplitude):
     """obs_sea = 1 (sea_prior_time): at the first sample the rate is 1 / (T_c + tau),
     tau = pi |v|^2 / (2 w prior^2) with |v| = a w exp(-k z) typed by hand here: 4.93 s at
-    the surface of a 1 m, 8 s wave with prior 0.5 m/s, 0.113 s at 30 m, 0 in still water;
-    off (obs_sea = 0) it is 1 / T_c whatever the sea."""
+    the surface of a 1 m, 8 s wave with prior 0.5 m/s, 0.113 s at 30 m, 0 in still water,
+    the surface's above it (z < 0: the flow layer's water there); off (obs_sea = 0) it is
+    1 / T_c whatever the sea."""
     omega = 2 * np.pi / 8.0
-    speed2 = (amplitude * omega * np.exp(-omega**2 / 9.81 * depth)) ** 2
+    speed2 = (amplitude * omega * np.exp(-omega**2 / 9.81 * max(depth, 0.0))) ** 2
     tau = np.pi * speed2 / (2 * omega * 0.5**2)
     w_s = np.array([0.2, -0.1, 0.05])
     for sea, want in ((1.0, 1 / (0.1 + tau)), (0.0, 1 / 0.1)):
