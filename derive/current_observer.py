@@ -25,10 +25,10 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.discrete import LOOP, loop_symbols
-from derive.environment import ENV, E, orbital_speed_squared
+from derive.environment import ENV, orbital_speed_squared, vehicle_depth, wave_frequency
 from derive.kinematics import T1
 from derive.layers import Layer, column
-from derive.symbols import PARAM, STATE, u, v, w, z
+from derive.symbols import PARAM, STATE, u, v, w
 
 NU_HAT = column("nu_hat_u", "nu_hat_v", "nu_hat_w")
 CURRENT = column("c_N", "c_E", "c_D")
@@ -128,5 +128,5 @@ def sea_prior_time(prior: sp.Expr) -> sp.Expr:
     surface of the shipped 1 m, 8 s wave with prior = 0.5 m/s tau = 4.9 s, at 30 m 0.11 s.
     It needs the wave's height at the vehicle as known, as the notch takes its period
     and direction (a buoy's or the vehicle's own estimate of the sea)."""
-    omega = 2 * sp.pi / E["wave_period"]
-    return sp.pi * orbital_speed_squared(sp.Max(z, 0)) / (2 * omega * prior**2)
+    return (sp.pi * orbital_speed_squared(vehicle_depth())
+            / (2 * wave_frequency() * prior**2))

@@ -34,36 +34,50 @@ ENV = column(*ENV_NAMES)
 E = dict(zip(ENV_NAMES, ENV, strict=True))
 
 
+def wave_frequency() -> sp.Expr:
+    """w [rad/s] of the scenario's wave, 2 pi / its period."""
+    return 2 * sp.pi / E["wave_period"]
+
+
+def vehicle_depth() -> sp.Expr:
+    """The depth the wave field is taken at for the vehicle: its own, the surface's above
+    the mean surface (z < 0)."""
+    return sp.Max(z, 0)
+
+
 def wave_potential(t: sp.Symbol, depth: sp.Expr) -> sp.Expr:
     """phi_w of a linear deep-water wave at NED position (x, y, depth)."""
-    a, period, beta, phase = (E[n] for n in ("wave_amplitude", "wave_period",
-                                             "wave_direction", "wave_phase"))
-    omega = 2 * sp.pi / period
+    a, beta, phase = (E[n] for n in ("wave_amplitude", "wave_direction", "wave_phase"))
+    omega = wave_frequency()
     k = omega**2 / PARAM["g"]
     return (a * omega / k * sp.exp(-k * depth)
             * sp.sin(k * (x * sp.cos(beta) + y * sp.sin(beta)) - omega * t + phase))
 
 
+def orbital_velocity(t: sp.Symbol, depth: sp.Symbol) -> sp.Matrix:
+    """grad phi_w, the wave's orbital velocity (NED) at (x, y, depth) and time t."""
+    potential = wave_potential(t, depth)
+    return sp.Matrix([potential.diff(x), potential.diff(y), potential.diff(depth)])
+
+
 def orbital_speed_squared(depth: sp.Expr) -> sp.Expr:
-    """|grad phi_w|^2 of the wave at `depth`, from wave_potential: the squared speed of the
-    orbital motion (a^2 w^2 exp(-2 k depth)). A deep-water wave's orbital speed is the same
-    at every phase (tests/test_flow.py), so it is taken where the phase is 0 (x = y = 0,
-    w t = the wave's phase), where the simplification is short."""
+    """|grad phi_w|^2 of the wave at `depth`: the squared speed of the orbital motion
+    (a^2 w^2 exp(-2 k depth)). A deep-water wave's orbital speed is the same at every
+    phase (tests/test_flow.py), so it is taken where the phase is 0 (x = y = 0, w t = the
+    wave's phase), where the simplification is short."""
     t, at = sp.symbols("t depth", real=True)
-    potential = wave_potential(t, at)
-    orbital = sp.Matrix([potential.diff(x), potential.diff(y), potential.diff(at)])
-    where = {x: 0, y: 0, t: E["wave_phase"] * E["wave_period"] / (2 * sp.pi)}
+    orbital = orbital_velocity(t, at)
+    where = {x: 0, y: 0, t: E["wave_phase"] / wave_frequency()}
     return sp.simplify(orbital.dot(orbital).xreplace(where)).xreplace({at: depth})
 
 
 def flow_layer() -> Layer:
     """NED water velocity (current + grad phi_w) and local acceleration at the vehicle."""
     t, depth = sp.symbols("t depth", real=True)
-    potential = wave_potential(t, depth)
-    orbital = sp.Matrix([potential.diff(x), potential.diff(y), potential.diff(depth)])
+    orbital = orbital_velocity(t, depth)
     velocity = sp.Matrix([E["current_N"], E["current_E"], E["current_D"]]) + orbital
     acceleration = orbital.diff(t)
-    at_vehicle = {depth: sp.Max(z, 0)}
+    at_vehicle = {depth: vehicle_depth()}
     return Layer(
         "flow", {"t": sp.Matrix([t]), "x": sp.Matrix(STATE), "env": ENV,
                  "g": sp.Matrix([PARAM["g"]])},

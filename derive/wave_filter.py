@@ -37,7 +37,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.discrete import LOOP, first_sample, loop_symbols
-from derive.environment import ENV, E
+from derive.environment import ENV, E, wave_frequency
 from derive.kinematics import T1
 from derive.layers import Layer, column
 from derive.outer_loop import REF_O, X_OD
@@ -55,7 +55,7 @@ WATER_NOTCH_BLOCK = block("water_notch", WATER_NOTCH_NAMES, ("m s",) * 3 + ("m",
 
 def encounter_frequency() -> sp.Expr:
     """w_e [rad/s] of the scenario's wave seen from the vehicle, moving over ground."""
-    omega = 2 * sp.pi / E["wave_period"]
+    omega = wave_frequency()
     k = omega**2 / PARAM["g"]
     ground = T1() * sp.Matrix([u, v, w])
     beta = E["wave_direction"]

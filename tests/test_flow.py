@@ -83,6 +83,24 @@ def test_wave_field_is_a_linear_deep_water_wave():
         assert abs(gap(*RNG.uniform(0.5, 2.0, len(phi.free_symbols)))) < 1e-12
 
 
+def _flow_layer() -> tuple:
+    """The flow layer as a numeric function, its flat argument list and its inputs."""
+    layer = environment.flow_layer()
+    ins = layer.inputs
+    args = [s for key in ins for s in ins[key]]
+    return sp.lambdify(args, list(layer.outputs["flow"])), args, ins
+
+
+def _random_point(args: list, ins: dict) -> np.ndarray:
+    """Arguments of the flow layer drawn at random: a depth of 0-30 m, a period of 4-12 s,
+    g = 9.81, the rest in [-1, 1]."""
+    vals = RNG.uniform(-1, 1, len(args))
+    vals[args.index(ins["x"][2])] = RNG.uniform(0, 30)   # depth
+    vals[args.index(ins["env"][4])] = RNG.uniform(4, 12)  # period
+    vals[args.index(ins["g"][0])] = 9.81
+    return vals
+
+
 def test_orbital_speed_squared_is_the_flow_layers_at_any_phase():
     """orbital_speed_squared (taken at phase 0) is a^2 w^2 exp(-2 k z) by hand and the
     squared orbital velocity of the flow layer at random positions and times."""
@@ -92,17 +110,11 @@ def test_orbital_speed_squared_is_the_flow_layers_at_any_phase():
     by_hand = (a * omega * sp.exp(-omega**2 / P["g"] * depth)) ** 2
     got = environment.orbital_speed_squared(depth)
     assert sp.simplify(got - by_hand) == 0
-    layer = environment.flow_layer()
-    args = [s for key in layer.inputs for s in layer.inputs[key]]
-    flow = sp.lambdify(args, list(layer.outputs["flow"]))
+    flow, args, ins = _flow_layer()
     speed2 = sp.lambdify([depth, a, period, P["g"]], got)
-    ins = layer.inputs
     for _ in range(20):
-        vals = RNG.uniform(-1, 1, len(args))
-        vals[args.index(ins["x"][2])] = RNG.uniform(0, 30)
-        vals[args.index(ins["env"][3])] = RNG.uniform(0.2, 2)
-        vals[args.index(ins["env"][4])] = RNG.uniform(4, 12)
-        vals[args.index(ins["g"][0])] = 9.81
+        vals = _random_point(args, ins)
+        vals[args.index(ins["env"][3])] = RNG.uniform(0.2, 2)  # amplitude
         for k in range(3):  # no current: the velocity is the orbital one
             vals[args.index(ins["env"][k])] = 0.0
         v = np.array(flow(*vals)[:3], dtype=float)
@@ -114,17 +126,11 @@ def test_orbital_speed_squared_is_the_flow_layers_at_any_phase():
 def test_flow_layer_acceleration_is_the_time_derivative():
     """The layer's water acceleration is the time derivative of its velocity at a fixed
     point (central differences), with the current added to the velocity only."""
-    layer = environment.flow_layer()
-    ins = layer.inputs
-    args = [s for key in ins for s in ins[key]]
-    flow = sp.lambdify(args, list(layer.outputs["flow"]))
+    flow, args, ins = _flow_layer()
     i_t = args.index(ins["t"][0])
     h = 1e-5
     for _ in range(20):
-        vals = RNG.uniform(-1, 1, len(args))
-        vals[args.index(ins["x"][2])] = RNG.uniform(0, 30)   # depth
-        vals[args.index(ins["env"][4])] = RNG.uniform(4, 12)  # period
-        vals[args.index(ins["g"][0])] = 9.81
+        vals = _random_point(args, ins)
         plus, minus = vals.copy(), vals.copy()
         plus[i_t] += h
         minus[i_t] -= h

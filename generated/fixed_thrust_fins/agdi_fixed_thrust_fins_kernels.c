@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: d8e091df33e3cc9a382149f82da6e6314c7cc1c5fc4fc12deac84df769ba57d9
+ * derivation sources sha256: bc8b4255c36349a1b3289896db63a8433da412630b806f943ebd1d4c9cf30880
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
