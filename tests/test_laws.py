@@ -110,14 +110,14 @@ def test_water_track_start_settles_a_first_step_in_a_cross_current():
 def test_the_sea_state_keeps_the_start_off_the_orbital_velocity():
     """The perturbed helix starts at the surface in a 1 m wave (orbital speed 0.79 m/s)
     with a 0.18 m/s current (c_E 0.15): from the first sample alone the estimate's c_E is
-    0.78 m/s at 1 s; weighed by the sea state (obs_sea = 1) 0.13. In still water the
-    sea state changes nothing (S's REMUS row, the first 60 s, to the bit)."""
+    0.78 m/s at 1 s; weighed by the sea state (obs_sea = 1, the default) 0.13. In still
+    water the sea state changes nothing (S's REMUS row, the first 60 s, to the bit)."""
     c_E = {}
-    for sea in (0, 1):
-        r, i, _ = run(HELIX, ["time.duration=5", "time.transient=0",
-                              f"controller.obs_sea={sea}"])
+    for sea in (0, 1, None):
+        flag = [] if sea is None else [f"controller.obs_sea={sea}"]
+        r, i, _ = run(HELIX, ["time.duration=5", "time.transient=0", *flag])
         c_E[sea] = r.z[np.searchsorted(r.t, 1.0), i["c_E"]]
-    assert c_E[0] > 0.6 and abs(c_E[1] - 0.15) < 0.05
+    assert c_E[0] > 0.6 and abs(c_E[1] - 0.15) < 0.05 and c_E[None] == c_E[1]
     still = [run(ROOT / "scenarios" / "remus-staircase.toml", [
         "reference.step_y=1.6", "reference.step_z=2.5", "environment.current_E=0.2",
         "time.duration=60", f"controller.obs_sea={sea}"])[0].z for sea in (0, 1)]

@@ -27,7 +27,7 @@ import criteria  # noqa: E402
 
 # The held-out sets in docs/comparison.md's order: the letter and the variant file's stem.
 SETS = (("A", "comparison"), ("B", "comparison-fresh"), ("C", "comparison-final"),
-        *((c.upper(), f"comparison-{c}") for c in "defghijklmnopqrstu"))
+        *((c.upper(), f"comparison-{c}") for c in "defghijklmnopqrstuv"))
 # (label in docs/comparison.md, results folder, the --set that switches the choice off)
 ABLATIONS = (
     ("no change of speed in the feed-forward (pos_ff_accel=0)", "ffaccel0",
@@ -36,6 +36,8 @@ ABLATIONS = (
     ("obs_water=0", "water0", ("controller.obs_water=0",)),
     ("the water track's low-pass from c = 0 (obs_start=0)", "start0",
      ("controller.obs_start=0",)),
+    ("the running mean's start without the sea state (obs_sea=0)", "sea0",
+     ("controller.obs_sea=0",)),
     ("freeze off", "freeze0", ("controller.att_freeze=0", "controller.pos_freeze=0")),
     ("the freeze without its hold (freeze_hold=0)", "hold0",
      ("controller.att_freeze_hold=0", "controller.pos_freeze_hold=0")),
