@@ -107,14 +107,15 @@ def water_track_rate(t: sp.Expr, L_m: sp.Expr, start: sp.Expr, tau: sp.Expr) -> 
     until it meets the low-pass's L_m, where the rate is continuous. Its cost: the first
     sample sets c to the first measurement, a wave's orbital velocity at its phase at t = 0
     included, and a wave period's samples are far from independent, so near the surface
-    in a wave the estimate starts wrong by up to the orbital speed (the perturbed helix,
-    from the surface in a 1 m wave: c_E 0.78 m/s at 1 s against the true 0.15, back within
-    0.05 by 20 s; docs/derivation.md 6.5)."""
+    in a wave the estimate starts wrong by up to the orbital speed (tau = 0 on the
+    perturbed helix, from the surface in a 1 m wave: c_E 0.78 m/s at 1 s against the true
+    0.15, back within 0.05 by 20 s; with sea_prior_time's tau 0.13 m/s; docs/derivation.md
+    6.5)."""
     return sp.Max(L_m, start / (t + loop_symbols()["T_c"] + tau))
 
 
 def sea_prior_time(prior: sp.Expr) -> sp.Expr:
-    """tau of water_track_rate for the sea state (`obs_sea` = 1, off by default): the
+    """tau of water_track_rate for the sea state (`obs_sea` = 1, the default): the
     weight of the prior c = 0 against the measurements, in seconds of them.
 
     The least-squares estimate of a constant c from y_n = c + v_n with a prior c ~ (0,

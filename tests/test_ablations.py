@@ -34,7 +34,8 @@ def _write(path: Path, rows: list[tuple[str, str, str, dict]]) -> None:
 def test_table_counts_each_law_and_ablation_against_the_full_runs_pid(tmp_path):
     """Set A: an MBARI case every law passes but agdi_printed (RMS 2x), and a REMUS case
     gdi misses (settling 50 > 1.05 x 40 s); the ablation 'freeze off' misses the MBARI
-    case. The other sets have no results: "-"."""
+    case; set B: a REMUS case every law passes. The other sets have
+    no results: "-". The last cell totals the sets with results."""
     full = []
     for law, m in (("agdi", {}), ("gdi", {}), ("agdi_printed", {"rms_m": 2.0}), ("pid", {})):
         full.append(("a", "scenarios/staircase.toml", law, m))
@@ -42,6 +43,8 @@ def test_table_counts_each_law_and_ablation_against_the_full_runs_pid(tmp_path):
                    ("pid", {})):
         full.append(("b", "scenarios/remus-staircase.toml", law, m))
     _write(tmp_path / "comparison", full)
+    _write(tmp_path / "comparison-fresh", [("c", "scenarios/remus-staircase.toml", law, {})
+                                           for law in ("agdi", "gdi", "agdi_printed", "pid")])
     _write(tmp_path / "ablations" / "freeze0" / "comparison",
            [("a", "scenarios/staircase.toml", "agdi", {"settling_y_s": [40.0]}),
             ("b", "scenarios/remus-staircase.toml", "agdi", {})])
@@ -51,7 +54,12 @@ def test_table_counts_each_law_and_ablation_against_the_full_runs_pid(tmp_path):
     assert rows["agdi_printed"][0] == "1/2 (MBARI 0/1, REMUS 1/1)"
     assert rows["freeze off"][0] == "1/2 (MBARI 0/1, REMUS 1/1)"
     assert rows["obs_water=0"][0] == "-"
-    assert all(c.strip(" |") == "-" for c in rows["shipped agdi"][1:])
+    assert rows["gdi"][1] == "1/1 (REMUS 1/1)"
+    assert all(c.strip(" |") == "-" for c in rows["shipped agdi"][2:-1])
+    # the last cell: the total over the sets with results, "-" for none
+    assert rows["gdi"][-1].strip(" |") == "2/3 (MBARI 1/1, REMUS 1/2)"
+    assert rows["shipped agdi"][-1].strip(" |") == "3/3 (MBARI 1/1, REMUS 2/2)"
+    assert rows["obs_water=0"][-1].strip(" |") == "-"
 
 
 def test_doc_tables_replaces_each_sets_table_and_checks_it(tmp_path, capsys):

@@ -9,7 +9,8 @@ on each set found there, `agdi` only (`agdi compare --variants SET --laws agdi -
 into RESULTS/ablations/<name>/<set>/, about 5 minutes an ablation here). Prints one
 markdown row per law and ablation, a cell per set, "passed/cases (MBARI a/b, REMUS c/d)"
 as tools/criteria.py counts them (an ablation against the PID rows of the full run), and
-"-" for a set without results.
+"-" for a set without results; the last cell is the row's total over the sets with
+results.
 """
 
 from __future__ import annotations
@@ -51,27 +52,34 @@ def _rows(path: Path) -> list[dict]:
     return json.loads(path.read_text())["rows"]
 
 
-def cell(rows: list[dict] | None, law: str = "agdi") -> str:
-    """A set's count for `law` against the PID (rows holding both), or "-" without rows."""
-    if rows is None:
-        return "-"
-    return criteria.tally(criteria.judge(rows, law, "pid", 0.05, 0.05))
+def verdicts(rows: list[dict] | None, law: str = "agdi") -> list[criteria.Verdict] | None:
+    """A set's verdicts for `law` against the PID (rows holding both), None without rows."""
+    return None if rows is None else criteria.judge(rows, law, "pid", 0.05, 0.05)
+
+
+def cells(per_set: list[list[criteria.Verdict] | None]) -> list[str]:
+    """A row's cells: each set's count ("-" without results), then their total."""
+    found = [v for v in per_set if v is not None]
+    total = criteria.tally([v for vs in found for v in vs]) if found else "-"
+    return [("-" if v is None else criteria.tally(v)) for v in per_set] + [total]
 
 
 def table(results: Path) -> list[str]:
-    """The markdown rows: shipped agdi, gdi, agdi_printed, then each ablation."""
+    """The markdown rows: shipped agdi, gdi, agdi_printed, then each ablation; the last
+    cell of each is its total over the sets with results."""
     full = {stem: _rows(results / stem / "compare.json") for _, stem in SETS
             if (results / stem / "compare.json").exists()}
-    lines = [f"| {label} | " + " | ".join(cell(full.get(stem), law) for _, stem in SETS) + " |"
+    lines = [f"| {label} | " + " | ".join(cells([verdicts(full.get(stem), law)
+                                                  for _, stem in SETS])) + " |"
              for label, law in (("shipped agdi", "agdi"), ("gdi", "gdi"),
                                 ("agdi_printed", "agdi_printed"))]
     for label, name, _ in ABLATIONS:
-        cells = []
+        per_set = []
         for _, stem in SETS:
             path = results / "ablations" / name / stem / "compare.json"
             base = [r for r in full.get(stem, []) if r["law"] == "pid"]
-            cells.append(cell(_rows(path) + base) if path.exists() and base else "-")
-        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+            per_set.append(verdicts(_rows(path) + base) if path.exists() and base else None)
+        lines.append(f"| {label} | " + " | ".join(cells(per_set)) + " |")
     return lines
 
 
@@ -96,8 +104,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.run:
         run(args.results)
-    print("| law or variant | " + " | ".join(f"set {letter}" for letter, _ in SETS) + " |")
-    print("|---|" + "---|" * len(SETS))
+    print("| law or variant | " + " | ".join(f"set {letter}" for letter, _ in SETS)
+          + " | total |")
+    print("|---|" + "---|" * (len(SETS) + 1))
     print("\n".join(table(args.results)))
     return 0
 

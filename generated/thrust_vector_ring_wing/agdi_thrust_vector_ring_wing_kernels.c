@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: bc8b4255c36349a1b3289896db63a8433da412630b806f943ebd1d4c9cf30880
+ * derivation sources sha256: 38998c3bc8375b2a3a7c7638450dfce70de58f45267de828cb39203b3455fd5c
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
  * agdi_thrust_vector_ring_wing_inner: 4099 instructions
