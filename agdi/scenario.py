@@ -227,14 +227,16 @@ def _check_loop(data: dict[str, Any], con: ct.Contract, g: float) -> None:
     _require(abs(ratio - round(ratio)) < 1e-9, "time.dt", tm["dt"],
              f"a divisor of the control period {period:g} s")
     # a switch of the loop port (unit "flag") takes 0 or 1, every other setting is positive
+    # (the filter's damping and the heading limit's widening may be 0)
     switches = {e.source.removeprefix("loop.") for e in con.layout("loop").entries
                 if e.unit == "flag"}
+    may_be_zero = ("filter_zeta", "psi_widen_deg")
     for key, value in lp.items():
         if key in switches:
             _require(value in (0.0, 1.0), f"loop.{key}", value, "0 or 1")
             continue
-        ok = value >= 0 if key == "filter_zeta" else value > 0
-        _require(ok, f"loop.{key}", value, ">= 0" if key == "filter_zeta" else "> 0")
+        ok = value >= 0 if key in may_be_zero else value > 0
+        _require(ok, f"loop.{key}", value, ">= 0" if key in may_be_zero else "> 0")
     _require(lp["wave_filter_depth"] < 1, "loop.wave_filter_depth", lp["wave_filter_depth"],
              "> 0 and < 1 (the notch's gain at the encounter frequency)")
     if lp["wave_filter"] and data["environment"]["wave_amplitude"] > 0:
@@ -276,6 +278,8 @@ def _check_loop(data: dict[str, Any], con: ct.Contract, g: float) -> None:
     _require(lp["theta_max_deg"] < math.degrees(driver.PITCH_LIMIT_RAD), "loop.theta_max_deg",
              lp["theta_max_deg"], f"> 0 and < {math.degrees(driver.PITCH_LIMIT_RAD):g} [deg]")
     _require(lp["psi_max_deg"] < 90, "loop.psi_max_deg", lp["psi_max_deg"], "> 0 and < 90 [deg]")
+    _require(lp["psi_widen_deg"] <= lp["psi_max_deg"], "loop.psi_widen_deg",
+             lp["psi_widen_deg"], f">= 0 and <= loop.psi_max_deg ({lp['psi_max_deg']:g}) [deg]")
     if "dive_max_deg" in lp:  # else derived from the vehicle (dive_max_deg below)
         _require(lp["dive_max_deg"] < 90, "loop.dive_max_deg", lp["dive_max_deg"],
                  "> 0 and < 90 [deg]")

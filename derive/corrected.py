@@ -131,7 +131,8 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                       gains=gain("pos_c3", "pos_eta", "pos_lambda", "pos_k", "pos_leak",
                                  "pos_C_max", "pos_sliding", "pos_adapt"))
     cmd = bk.call(L["guidance_command"], x=x, u_o=slide_o["u"], B_rate=gd["B_rate"],
-                  dsgi=inv_o["dsgi"], filter=flt, psi_track=gd["psi_track"], loop=loop,
+                  dsgi=inv_o["dsgi"], filter=flt, psi_track=gd["psi_track"],
+                  psi_widen=gd["psi_widen"], loop=loop,
                   gains=gain("pos_ff", "pos_filter_omega", "pos_filter_zeta"))
     # inner loop
     model = bk.call(L["attitude_model"], x=x, current=water, p=p, gains=gain("att_cross"))

@@ -28,6 +28,7 @@ LOOP_LAYOUT = Layout("loop", (Block("loop", (
     _loop("theta_max", "rad", "loop.theta_max_deg", "deg"),
     _loop("dive_max", "rad", "loop.dive_max_deg", "deg"),
     _loop("psi_max", "rad", "loop.psi_max_deg", "deg"),
+    _loop("psi_widen", "rad", "loop.psi_widen_deg", "deg"),
     _loop("dtheta_max", "rad", "loop.dtheta_max_deg", "deg"),
     _loop("dpsi_max", "rad", "loop.dpsi_max_deg", "deg"),
     _loop("filter_omega", "rad/s", "loop.filter_omega", "rad/s"),

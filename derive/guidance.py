@@ -151,13 +151,35 @@ def guidance_layer() -> Layer:
     B_rate = sp.Matrix([sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k] - ff_accel * N_rate[k],
                                       within[k]), (0, True)) for k in range(2)])
     clipped = sp.Matrix([sp.Piecewise((0, within[k]), (1, True)) for k in range(2)])
+    widen = heading_widening(e[0], psi_t, east / c_3, L["psi_widen"])
     return Layer(
         "guidance",
         {"x": sp.Matrix(STATE), "u_dot": sp.Matrix([u_dot]), "ref": REF_O, "current": CURRENT,
          "water": WATER, "loop": LOOP, "gains": sp.Matrix([c_3, course, ff_accel, u_min])},
         {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "B_rate": B_rate,
-         "psi_track": sp.Matrix([psi_t]), "limited": clipped},
+         "psi_track": sp.Matrix([psi_t]), "limited": clipped, "psi_widen": widen},
     )
+
+
+def heading_widening(e_y: sp.Expr, psi_t: sp.Expr, near: sp.Expr,
+                     widen_max: sp.Expr) -> sp.Matrix:
+    """(w_lo, w_hi): how far the heading limit about the track heading psi_t is widened
+    below and above, towards the path's own heading (0 for a staircase), while the east
+    error is large.
+
+    About psi_t the limit is the same on both sides in the water; about the path the PID's
+    limit is not: in a current that helps towards the next level it lets the heading 45 deg
+    off the path, |psi_t| further off the crab heading (docs/comparison.md, "What is left":
+    the later east steps of the MBARI staircase in a cross current). Widened by the whole
+    |psi_t| (the union of the two limits, "Tried and dropped") the turn back at the end of
+    every step grows by |psi_t| too and the gimbal saturates past 5% in a 0.5 m/s current.
+    So the widening is at most widen_max, and it fades out as the demand comes off its
+    limit: at |e_y| >= 2 near it is whole, at |e_y| <= near none, linear between; near =
+    U sin(psi_max) / c_3 is where the constraint's demand c_3 |e_y| meets the east rate
+    the vehicle can fly."""
+    fade = sp.Min(1, sp.Max(0, (sp.Abs(e_y) - near) / near))
+    return sp.Matrix([sp.Min(widen_max, sp.Max(0, psi_t)) * fade,
+                      sp.Min(widen_max, sp.Max(0, -psi_t)) * fade])
 
 
 def command_layer() -> Layer:
@@ -165,7 +187,8 @@ def command_layer() -> Layer:
 
     theta_cmd = theta + dtheta (|dtheta| <= dtheta_max), within [-min(theta_max, dive_max),
     theta_max] (no steeper dive than the descent's bound of guidance_layer asks for);
-    psi_cmd = psi + dpsi (|dpsi| <= dpsi_max), within psi_t +- psi_max.
+    psi_cmd = psi + dpsi (|dpsi| <= dpsi_max), within [psi_t - psi_max - w_lo, psi_t +
+    psi_max + w_hi] (heading_widening: w = 0 at loop.psi_widen_deg = 0).
     """
     u_o, B_rate = column("u_dtheta", "u_dpsi"), column("B_dot_y", "B_dot_z")
     dsgi = sp.Matrix(2, 2, list(column("As00", "As01", "As10", "As11")))
@@ -176,7 +199,9 @@ def command_layer() -> Layer:
     step_bound = (L["dtheta_max"], L["dpsi_max"])
     d_theta, d_psi = (clip(u_o[k], step_bound[k]) for k in range(2))
     free = sp.Matrix([theta + d_theta, psi + d_psi - psi_t])
-    bounds = ((-dive_limit(), L["theta_max"]), (-L["psi_max"], L["psi_max"]))
+    widen = column("psi_widen_lo", "psi_widen_hi")
+    bounds = ((-dive_limit(), L["theta_max"]),
+              (-L["psi_max"] - widen[0], L["psi_max"] + widen[1]))
     cmd = sp.Matrix([clip_between(free[k], *bounds[k]) for k in range(2)]) + sp.Matrix([0, psi_t])
     # the rate of the unlimited command along (36), zero on an axis whose command is limited
     rate_free = dsgi * B_rate
@@ -192,7 +217,8 @@ def command_layer() -> Layer:
         "guidance_command",
         {"x": sp.Matrix(STATE), "u_o": u_o, "B_rate": B_rate, "dsgi": vec(dsgi),
          "filter": flt,
-         "psi_track": sp.Matrix([psi_t]), "loop": LOOP, "gains": gains},
+         "psi_track": sp.Matrix([psi_t]), "psi_widen": widen, "loop": LOOP,
+         "gains": gains},
         {"ref_i": sp.Matrix.vstack(angles, rates, accel), "accel": accel, "cmd": cmd,
          "u_o_limited": sp.Matrix([d_theta, d_psi]), "rate_ff": rate_ff, "limited": clipped},
     )

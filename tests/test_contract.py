@@ -347,6 +347,7 @@ DERIVED_PORTS = {
         ("theta_max", "rad", "loop.theta_max_deg", "deg"),
         ("dive_max", "rad", "loop.dive_max_deg", "deg"),
         ("psi_max", "rad", "loop.psi_max_deg", "deg"),
+        ("psi_widen", "rad", "loop.psi_widen_deg", "deg"),
         ("dtheta_max", "rad", "loop.dtheta_max_deg", "deg"),
         ("dpsi_max", "rad", "loop.dpsi_max_deg", "deg"),
         ("filter_omega", "rad/s", "loop.filter_omega", "rad/s"),

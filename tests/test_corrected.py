@@ -158,6 +158,41 @@ def test_guidance_along_the_course():
         np.testing.assert_allclose(out["psi_track"], [psi_t], rtol=1e-12)
 
 
+def test_heading_widening_towards_the_path_fades_out_near_the_level():
+    """heading_widening (loop.psi_widen_deg): the limit about psi_t widened towards the
+    path's heading by min(|psi_t|, widen_max) on that side only, wholly at |e_y| >= 2 near,
+    not at all at |e_y| <= near, linearly between (near = U sin(psi_max) / c_3), whatever
+    the sign of e_y; from the guidance layer, with near from the run's speed and c_3."""
+    e_y, psi_t, near, w = sp.symbols("e_y psi_t near w", real=True)
+    f = sp.lambdify([e_y, psi_t, near, w], guidance.heading_widening(e_y, psi_t, near, w))
+    cap = np.radians(8.0)
+    for e, fade in ((0.0, 0.0), (7.0, 0.0), (-10.5, 0.5), (10.5, 0.5), (14.0, 1.0),
+                    (-25.0, 1.0)):
+        # a current helping east (psi_t < 0): the upper side widens, by |psi_t| or the cap
+        np.testing.assert_allclose(np.ravel(f(e, -0.1, 7.0, cap)), [0.0, 0.1 * fade],
+                                   rtol=1e-14, atol=0)
+        np.testing.assert_allclose(np.ravel(f(e, -0.3, 7.0, cap)), [0.0, cap * fade],
+                                   rtol=1e-14, atol=0)
+        np.testing.assert_allclose(np.ravel(f(e, 0.3, 7.0, cap)), [cap * fade, 0.0],
+                                   rtol=1e-14, atol=0)
+        np.testing.assert_allclose(np.ravel(f(e, 0.3, 7.0, 0.0)), [0.0, 0.0], atol=0)
+    layer = guidance.guidance_layer()
+    loop = by_name(LOOP_LAYOUT, {"theta_max": np.radians(30.0), "dive_max": np.radians(30.0),
+                                 "psi_max": np.radians(45.0), "psi_widen": cap})
+    x = np.zeros(12)
+    x[6] = 1.5  # 1.5 m/s through the water, level, heading north; a 0.2 m/s current east
+    c3, current = 0.15, np.array([0.0, 0.2, 0.0])
+    near = 1.5 * np.sin(np.radians(45.0)) / c3
+    for e in (0.5 * near, 1.5 * near, 3.0 * near):
+        ref = np.array([-e, 0.0, 0.0, 0.0, 0.0, 0.0])  # the level e metres east
+        out = BK.call(layer, x=x, u_dot=[0.0], ref=ref, current=current, water=np.zeros(3),
+                      loop=loop, gains=[c3, 1.0, 1.0, 0.5])
+        psi_t = np.arcsin(-0.2 / 1.5)
+        fade = min(1.0, max(0.0, (e - near) / near))
+        np.testing.assert_allclose(out["psi_widen"], [0.0, min(-psi_t, cap) * fade],
+                                   rtol=1e-12, atol=1e-15)
+
+
 @pytest.mark.parametrize("dive_max", [np.radians(12.0), np.radians(50.0)])
 def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
     """The depth demand through the water is limited to [-U sin(theta_max),
@@ -195,16 +230,17 @@ def test_guidance_command_dives_no_steeper_than_the_dive_limit():
     for u_theta, cmd, limited in ((-0.9, -dive_max, 1.0), (-0.4, -dive_max, 1.0),
                                   (0.9, theta_max, 1.0), (0.4, 0.4, 0.0), (-0.25, -0.25, 0.0)):
         out = BK.call(layer, x=x, u_o=[u_theta, 0.0], B_rate=np.zeros(2),
-                      dsgi=np.zeros(4), filter=np.zeros(4), psi_track=[0.0], loop=loop,
-                      gains=[1.0, 0.5, 1.0])
+                      dsgi=np.zeros(4), filter=np.zeros(4), psi_track=[0.0],
+                      psi_widen=np.zeros(2), loop=loop, gains=[1.0, 0.5, 1.0])
         np.testing.assert_allclose(out["cmd"][0], cmd, rtol=1e-14)
         assert out["limited"][0] == limited
 
 
-@pytest.mark.parametrize("case", ["free", "step", "limited"])
-def test_guidance_command_is_limited_about_the_track_and_filtered(case):
+@pytest.mark.parametrize("widen", [(0.0, 0.0), (0.05, 0.1)])
+@pytest.mark.parametrize("case", ["free", "step", "limited", "low"])
+def test_guidance_command_is_limited_about_the_track_and_filtered(case, widen):
     """The increments clipped to dtheta_max, dpsi_max; theta_cmd within +-theta_max and
-    psi_cmd within psi_t +- psi_max; the filter's acceleration
+    psi_cmd within [psi_t - psi_max - w_lo, psi_t + psi_max + w_hi]; the filter's acceleration
     w^2 (cmd - angles) + 2 zeta w (ff rate_ff - rates), with rate_ff = A* B_o' on an axis whose
     command is not limited and 0 on one that is; ref_i = [angles, rates, accel]."""
     layer = guidance.command_layer()
@@ -215,20 +251,20 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
                                  "dpsi_max": dps_max, "filter_omega": 0.7,
                                  "filter_zeta": 0.9})
     x = random_state()
-    x[4], x[5] = (0.33, 1.2) if case == "limited" else (0.05, 0.4)
+    x[4], x[5] = {"limited": (0.33, 1.2), "low": (0.33, -0.6)}.get(case, (0.05, 0.4))
     psi_t = 0.3
     u_o = {"free": np.array([0.02, -0.05]), "step": np.array([0.2, -0.3]),
-           "limited": np.array([0.4, 0.6])}[case]
+           "limited": np.array([0.4, 0.6]), "low": np.array([0.4, -0.6])}[case]
     dsgi, d_dot = RNG.uniform(-1, 1, 4), RNG.uniform(-0.2, 0.2, 2)
     flt = RNG.uniform(-0.2, 0.2, 4)  # theta_f, psi_f, theta_f_dot, psi_f_dot
     ff, w_f, zeta = 1.0, 0.6, 0.8
     out = BK.call(layer, x=x, u_o=u_o, B_rate=d_dot, dsgi=dsgi, filter=flt,
-                  psi_track=[psi_t], loop=loop, gains=[ff, w_f, zeta])
+                  psi_track=[psi_t], psi_widen=widen, loop=loop, gains=[ff, w_f, zeta])
     d = np.array([np.clip(u_o[0], -dth_max, dth_max), np.clip(u_o[1], -dps_max, dps_max)])
     free = np.array([x[4] + d[0], x[5] + d[1] - psi_t])
-    bound = np.array([th_max, ps_max])
-    cmd = np.clip(free, -bound, bound) + np.array([0.0, psi_t])
-    rate_ff = np.where(np.abs(free) <= bound, dsgi.reshape(2, 2) @ d_dot, 0.0)
+    low, high = np.array([-th_max, -ps_max - widen[0]]), np.array([th_max, ps_max + widen[1]])
+    cmd = np.clip(free, low, high) + np.array([0.0, psi_t])
+    rate_ff = np.where((free >= low) & (free <= high), dsgi.reshape(2, 2) @ d_dot, 0.0)
     F = dict(zip(("theta_f", "psi_f", "theta_f_dot", "psi_f_dot"), flt, strict=True))
     angles = np.array([F["theta_f"], F["psi_f"]])
     rates = np.array([F["theta_f_dot"], F["psi_f_dot"]])
@@ -239,8 +275,9 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case):
     np.testing.assert_allclose(out["accel"], accel, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(out["ref_i"], np.concatenate([angles, rates, accel]),
                                rtol=1e-12, atol=1e-15)
-    assert np.all(np.abs(free) <= bound) == (case != "limited")
-    clipped = (np.abs(u_o) > [dth_max, dps_max]) | (np.abs(free) > bound)
+    inside = (free >= low) & (free <= high)
+    assert np.all(inside) == (case not in ("limited", "low"))
+    clipped = (np.abs(u_o) > [dth_max, dps_max]) | ~inside
     np.testing.assert_array_equal(out["limited"], clipped)
     assert clipped.tolist() == ([False, False] if case == "free" else [True, True])
 

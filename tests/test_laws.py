@@ -107,6 +107,24 @@ def test_water_track_start_settles_a_first_step_in_a_cross_current():
     assert all(abs(a - b) < 2 for a, b in zip(settle[0][1:], settle[1][1:], strict=True))
 
 
+def test_heading_widening_meets_the_pid_on_the_later_east_steps_in_a_helping_current():
+    """Set U's MBARI staircase in a 1.65 m wave and a 0.16 m/s cross current: the later
+    east steps settle in 35.7 s about the crab heading alone (the PID's 32.6 and 32.5 s),
+    under 34 s with the limit widened towards the path by up to 8 deg far from the level
+    (loop.psi_widen_deg); in a 0.5 m/s cross current the widening's cap keeps the steps
+    saturated under 5% (the whole |psi_t| = 19.5 deg saturated 6.7%)."""
+    path = ROOT / "scenarios" / "staircase.toml"
+    later = {}
+    for w in (0, 8):
+        sc = scenario.load(path, ["environment.wave_amplitude=1.65",
+                                  "environment.current_E=0.16", f"loop.psi_widen_deg={w}"])
+        later[w] = [s["y"] for s in runner.closed_loop_run(sc)[2]["settling_time_s"]][1:]
+    assert min(later[0]) > 35 and max(later[8]) < 34
+    strong = runner.closed_loop_run(scenario.load(path, ["environment.current_E=0.5",
+                                                         "loop.psi_widen_deg=8"]))[2]
+    assert strong["saturated_fraction"] < 0.05
+
+
 def test_the_sea_state_keeps_the_start_off_the_orbital_velocity():
     """The perturbed helix starts at the surface in a 1 m wave (orbital speed 0.79 m/s)
     with a 0.18 m/s current (c_E 0.15): from the first sample alone the estimate's c_E is

@@ -192,6 +192,9 @@ def test_remus_rejects_mbari_only_options(capsys):
     ("loop.theta_max_deg=89", "loop.theta_max_deg is 89.0; allowed: > 0 and < 85"),
     ("loop.psi_max_deg=90", "loop.psi_max_deg is 90.0; allowed: > 0 and < 90"),
     ("loop.dive_max_deg=90", "loop.dive_max_deg is 90.0; allowed: > 0 and < 90 [deg]"),
+    ("loop.psi_widen_deg=-1", "loop.psi_widen_deg is -1.0; allowed: >= 0"),
+    ("loop.psi_widen_deg=46", "loop.psi_widen_deg is 46.0; allowed: >= 0 and <= "
+                              "loop.psi_max_deg (45) [deg]"),
     ("loop.dive_max_deg=0", "loop.dive_max_deg is 0.0; allowed: > 0"),
     ("loop.wave_filter=0.5", "loop.wave_filter is 0.5; allowed: 0 or 1"),
     ("loop.wave_filter_depth=1", "loop.wave_filter_depth is 1.0; allowed: > 0 and < 1"),
@@ -342,7 +345,7 @@ def test_a_step_period_under_a_second_is_allowed():
 
 
 def test_every_held_out_set_loads_and_repeats_no_row():
-    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to V) loads,
+    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to W) loads,
     every row's scenario with its overrides is valid and builds (a check made only at build
     time, such as a Table I variation of a vehicle without Table I, once stopped a set
     that had never been run), and no row (scenario and overrides) appears in two sets or
@@ -351,7 +354,7 @@ def test_every_held_out_set_loads_and_repeats_no_row():
 
     seen: dict[tuple[str, frozenset[str]], str] = {}
     paths = sorted((ROOT / "scenarios").glob("comparison*.toml"))
-    assert len(paths) == 22
+    assert len(paths) == 23
     for path in paths:
         for case in compare.variant_cases(path, [], None):
             scenario.build(scenario.load(case.path, list(case.overrides)))

@@ -49,6 +49,8 @@ for kv in nonsense \
           controller.obs_water=0.5 \
           controller.obs_start=2 \
           controller.obs_prior=0 \
+          loop.psi_widen_deg=-1 \
+          loop.psi_widen_deg=46 \
           controller.obs_L_v=50 \
           controller.obs_L_m=0 \
           controller.pos_filter_omega=0 \
