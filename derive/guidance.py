@@ -176,7 +176,9 @@ def heading_widening(e_y: sp.Expr, psi_t: sp.Expr, near: sp.Expr,
     So the widening is at most widen_max, and it fades out as the demand comes off its
     limit: at |e_y| >= 2 near it is whole, at |e_y| <= near none, linear between; near =
     U sin(psi_max) / c_3 is where the constraint's demand c_3 |e_y| meets the east rate
-    the vehicle can fly."""
+    the vehicle can fly. At widen_max = 8 deg held-out set V passed it and the MBARI law
+    campaign did not (three 30% Table I staircases in a current past 5% saturated;
+    docs/derivation.md 6.4): an option, 0 by default."""
     fade = sp.Min(1, sp.Max(0, (sp.Abs(e_y) - near) / near))
     return sp.Matrix([sp.Min(widen_max, sp.Max(0, psi_t)) * fade,
                       sp.Min(widen_max, sp.Max(0, -psi_t)) * fade])

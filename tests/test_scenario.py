@@ -336,6 +336,14 @@ def test_schema_errors_name_what_is_allowed():
         config.check_value("sections", 5, [{"length": float, "mass": float}])
 
 
+def test_a_heading_widening_up_to_the_heading_limit_is_allowed():
+    """loop.psi_widen_deg may be 0 (off) and up to loop.psi_max_deg itself."""
+    for w in (0.0, 45.0):
+        sc = scenario.load(str(ROOT / "scenarios" / "staircase.toml"),
+                           [f"loop.psi_widen_deg={w}", "time.duration=2"])
+        assert sc.data["loop"]["psi_widen_deg"] == w
+
+
 def test_a_step_period_under_a_second_is_allowed():
     """reference.step_period only has to be positive (and a whole number of periods)."""
     sc = scenario.load(str(ROOT / "scenarios" / "staircase.toml"),

@@ -64,13 +64,16 @@ def cells(per_set: list[list[criteria.Verdict] | None]) -> list[str]:
     return [("-" if v is None else criteria.tally(v)) for v in per_set] + [total]
 
 
+def _line(label: str, per_set: list[list[criteria.Verdict] | None]) -> str:
+    return f"| {label} | " + " | ".join(cells(per_set)) + " |"
+
+
 def table(results: Path) -> list[str]:
     """The markdown rows: shipped agdi, gdi, agdi_printed, then each ablation; the last
     cell of each is its total over the sets with results."""
     full = {stem: _rows(results / stem / "compare.json") for _, stem in SETS
             if (results / stem / "compare.json").exists()}
-    lines = [f"| {label} | " + " | ".join(cells([verdicts(full.get(stem), law)
-                                                  for _, stem in SETS])) + " |"
+    lines = [_line(label, [verdicts(full.get(stem), law) for _, stem in SETS])
              for label, law in (("shipped agdi", "agdi"), ("gdi", "gdi"),
                                 ("agdi_printed", "agdi_printed"))]
     for label, name, _ in ABLATIONS:
@@ -79,7 +82,7 @@ def table(results: Path) -> list[str]:
             path = results / "ablations" / name / stem / "compare.json"
             base = [r for r in full.get(stem, []) if r["law"] == "pid"]
             per_set.append(verdicts(_rows(path) + base) if path.exists() and base else None)
-        lines.append(f"| {label} | " + " | ".join(cells(per_set)) + " |")
+        lines.append(_line(label, per_set))
     return lines
 
 

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: d07c2b87161d4e7ae06cc69018e21f35e6afcf3e89d98e268f02a2d0f891f548
+ * derivation sources sha256: 77ca7ac852548ee27aa5853216b7c297cc4e4061c02197f740232588364b393c
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
