@@ -227,10 +227,10 @@ def _check_loop(data: dict[str, Any], con: ct.Contract, g: float) -> None:
     _require(abs(ratio - round(ratio)) < 1e-9, "time.dt", tm["dt"],
              f"a divisor of the control period {period:g} s")
     # a switch of the loop port (unit "flag") takes 0 or 1, every other setting is positive
-    # (the filter's damping and the heading limit's widening may be 0)
+    # (the filter's damping, the heading limit's widening and its gate may be 0)
     switches = {e.source.removeprefix("loop.") for e in con.layout("loop").entries
                 if e.unit == "flag"}
-    may_be_zero = ("filter_zeta", "psi_widen_deg")
+    may_be_zero = ("filter_zeta", "psi_widen_deg", "psi_widen_rate_deg_s")
     for key, value in lp.items():
         if key in switches:
             _require(value in (0.0, 1.0), f"loop.{key}", value, "0 or 1")

@@ -28,8 +28,9 @@ from derive.symbols import PARAMETER_LAYOUT, STATE_LAYOUT
 
 # The law's states in z: the observer's velocity and current estimates, the scaling
 # factors nu of the two matrix DSGIs (55) with the integrals of the signed errors, the
-# adaptive gains, the last sample's signed surfaces (the adaptive law's s_prev), and the
-# time since each loop's adaptation was last frozen (sliding.freeze_layer's hold).
+# adaptive gains, the last sample's signed surfaces (the adaptive law's s_prev), the
+# time since each loop's adaptation was last frozen (sliding.freeze_layer's hold), and the
+# turn rate the vehicle has shown with its yaw command at the limit (guidance.turn_rate_layer).
 # nu has the unit of A A^T: A = H B_r [1/s^2] inner, A = M [m/s per rad] outer.
 CS_LAYOUT = Layout("cs_agdi", (
     block("observer", ("nu_hat_u", "nu_hat_v", "nu_hat_w", "c_N", "c_E", "c_D"), "m/s"),
@@ -39,6 +40,7 @@ CS_LAYOUT = Layout("cs_agdi", (
           ("rad/s^2", "rad/s^2", "m/s", "m/s")),
     block("surfaces", ("s_theta", "s_psi", "s_y", "s_z"), ("rad/s", "rad/s", "m", "m")),
     block("freeze_hold", ("since_i", "since_o"), "s"),
+    block("turn", ("r_shown",), "rad/s"),
 ))
 # The states forward Euler moves (the adaptive gains have their projected update).
 EULER_LAYOUT = CS_LAYOUT.sub("observer", "attitude", "position")
@@ -69,7 +71,7 @@ def layers(structure: str) -> dict[str, Layer]:
         controller.layers(structure)["plant"], current_observer.observer_layer(),
         current_observer.model_water_layer(),
         current_observer.flow_layer(), guidance.straight_flight_layer(), guidance.guidance_layer(),
-        guidance.command_layer(),
+        guidance.command_layer(), guidance.turn_rate_layer(),
         inverse.matrix_inverse_layer("position_inverse"),
         sliding.vector_sliding_layer("position_sliding", order=1),
         attitude.model_layer(structure), attitude.constraint_layer(),
@@ -121,7 +123,7 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
     through = bk.call(L["plant"], x=straight["x_straight"], delta=straight["delta"], p=p,
                       flow=bk.call(L["observer_flow"], current=water)["flow"])["x_dot"]
     gd = bk.call(L["guidance"], x=x, u_dot=bk.take(through, STATE_LAYOUT.indices("u")),
-                 ref=ref_o, current=estimate, water=water, loop=loop,
+                 ref=ref_o, current=estimate, water=water, turn=state("r_shown"), loop=loop,
                  gains=gain("pos_c3", "pos_course", "pos_ff_accel", "pos_u_min"))
     inv_o = bk.call(L["position_inverse"], A=gd["A"], nu=state("nu_pos"), e=gd["e"],
                     gains=gain("pos_gamma", "pos_nu_floor"))
@@ -160,6 +162,8 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                      delta_max=bk.take(loop, LOOP_LAYOUT.indices("delta_max")),
                      since=state("since_i", "since_o"), T=T,
                      gains=gain(*ADAPTATION_GAINS, "att_c2", "pos_c3"))
+    turn = bk.call(L["turn_rate"], x=x, turn=state("r_shown"),
+                   u_psi=bk.take(slide_i["u"], [1]), loop=loop)
     adapt_i = bk.call(L["adaptive_update"], C_hat=state("C_hat_theta", "C_hat_psi"),
                       growth=slide_i["growth"], leakage=slide_i["leakage"],
                       free=freeze["free_i"], T=T, C_max=gain("att_C_max"))
@@ -174,5 +178,5 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
         ("s_theta", "s_psi"): slide_i["s"], ("s_y", "s_z"): slide_o["s"],
         ("dtheta_d", "dpsi_d"): cmd["u_o_limited"], ("theta_cmd", "psi_cmd"): cmd["cmd"],
         "dsgi_i": inv_i["delta"], "dsgi_o": inv_o["delta"],
-        ("since_i", "since_o"): freeze["since_next"],
+        ("since_i", "since_o"): freeze["since_next"], "r_shown": turn["r_next"],
     }

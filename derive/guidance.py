@@ -52,7 +52,7 @@ from derive.discrete import (
 from derive.kinematics import T1
 from derive.layers import Layer, column, vec
 from derive.outer_loop import REF_O, X_OD, X_OD_DDOT, X_OD_DOT
-from derive.symbols import STATE, psi, theta, u, v, w, y, z
+from derive.symbols import STATE, psi, r, theta, u, v, w, y, z
 
 CURRENT = column("c_N", "c_E", "c_D")
 # The water's velocity at the vehicle for the speed through it: the estimated current, or
@@ -151,11 +151,13 @@ def guidance_layer() -> Layer:
     B_rate = sp.Matrix([sp.Piecewise((X_OD_DDOT[k] - c_3 * e_dot[k] - ff_accel * N_rate[k],
                                       within[k]), (0, True)) for k in range(2)])
     clipped = sp.Matrix([sp.Piecewise((0, within[k]), (1, True)) for k in range(2)])
-    widen = heading_widening(e[0], psi_t, east / c_3, L["psi_widen"])
+    gate = widening_gate(R_SHOWN, L["psi_widen_rate"])
+    widen = heading_widening(e[0], psi_t, east / c_3, L["psi_widen"] * gate)
     return Layer(
         "guidance",
         {"x": sp.Matrix(STATE), "u_dot": sp.Matrix([u_dot]), "ref": REF_O, "current": CURRENT,
-         "water": WATER, "loop": LOOP, "gains": sp.Matrix([c_3, course, ff_accel, u_min])},
+         "water": WATER, "turn": sp.Matrix([R_SHOWN]), "loop": LOOP,
+         "gains": sp.Matrix([c_3, course, ff_accel, u_min])},
         {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "B_rate": B_rate,
          "psi_track": sp.Matrix([psi_t]), "limited": clipped, "psi_widen": widen},
     )
@@ -182,6 +184,49 @@ def heading_widening(e_y: sp.Expr, psi_t: sp.Expr, near: sp.Expr,
     fade = sp.Min(1, sp.Max(0, (sp.Abs(e_y) - near) / near))
     return sp.Matrix([sp.Min(widen_max, sp.Max(0, psi_t)) * fade,
                       sp.Min(widen_max, sp.Max(0, -psi_t)) * fade])
+
+
+# The turn rate the vehicle has shown with its yaw command at the limit (a state of the
+# corrected law, 0 at the start: no turn shown yet).
+R_SHOWN = sp.Symbol("r_shown", real=True)
+# Its low-pass while the yaw command is at the limit [s]: a saturated turn's rate rises to
+# its peak within about a second, so at a turn's end the estimate is near the rate the
+# plant turns at with its gimbal at the limit; between such turns it is held.
+TURN_TAU = 1.0
+# The widening's gate opens over the last tenth below the rate it needs, so that the
+# heading limit moves continuously as the estimate crosses it.
+GATE_RAMP = 0.1
+
+
+def turn_rate_layer() -> Layer:
+    """r_shown after this sample: r_shown + k (|r| - r_shown) on a sample whose yaw command
+    u_psi is at the gimbal's limit (|u_psi| >= delta_max, the saturation of the metrics),
+    k = T / (T + TURN_TAU); unchanged on any other sample."""
+    u_psi = sp.Symbol("u_psi", real=True)
+    L = loop_symbols()
+    k = L["T_c"] / (L["T_c"] + TURN_TAU)
+    at_limit = sp.Piecewise((1, sp.Abs(u_psi) >= L["delta_max"]), (0, True))
+    return Layer("turn_rate", {"x": sp.Matrix(STATE), "turn": sp.Matrix([R_SHOWN]),
+                               "u_psi": sp.Matrix([u_psi]), "loop": LOOP},
+                 {"r_next": sp.Matrix([R_SHOWN + at_limit * k * (sp.Abs(r) - R_SHOWN)])})
+
+
+def widening_gate(r_shown: sp.Expr, r_need: sp.Expr) -> sp.Expr:
+    """The share of heading_widening's cap allowed: 1 once the vehicle has shown the turn
+    rate r_need with its yaw command at the limit (turn_rate_layer), 0 below
+    (1 - GATE_RAMP) r_need, linear between; 1 at r_need = 0 (no gate).
+
+    The widening's cost is the longer turn back at the end of a step, and a plant that
+    turns slower than the model pays it in saturation and overshoot of the level
+    (docs/comparison.md, "Tried and dropped": seed 30030 of the MBARI law campaign turns
+    at 4.1-4.3 deg/s where the nominal vehicle turns at 6.2-6.4 deg/s). The model's own
+    rate would not see such a plant; the rate it has shown does. With the cap at 8 deg and
+    r_need 5.5 deg/s the seen sets A to V meet 376 of 378 rows and the law campaigns every
+    case; held-out set W and campaign laws-mbari-held-out gained no row and lost a little
+    RMS: an option, off by default (docs/derivation.md 6.4)."""
+    ramp = clip_between((r_shown - (1 - GATE_RAMP) * r_need) / (GATE_RAMP * sp.Max(r_need, 1e-9)),
+                        0, 1)
+    return sp.Piecewise((1, r_need <= 0), (ramp, True))
 
 
 def command_layer() -> Layer:

@@ -42,8 +42,8 @@ def test_z_blocks_and_units():
     z = CON.layout("z")
     assert z.block_names == ("plant", "actuator", "command", "filter", "inner", "outer",
                              "observer", "attitude", "position", "adaptive", "surfaces",
-                             "freeze_hold", "pid", "wave_filter", "water_notch", "shaping",
-                             "diagnostics")
+                             "freeze_hold", "turn", "pid", "wave_filter", "water_notch",
+                             "shaping", "diagnostics")
     units = dict(zip(z.names, (e.unit for e in z.entries), strict=True))
     assert [units[n] for n in ("x", "phi", "u", "p", "delta_psi", "psi_f_dot")] == \
         ["m", "rad", "m/s", "rad/s", "rad", "rad/s"]
@@ -54,7 +54,7 @@ def test_z_blocks_and_units():
         ["m s^2", "m s", "m s", "m s", "m"]
     assert [units[n] for n in ("y_d_prev", "z_d_dot_prev", "o_y", "o_z_dot", "o_y_ddot")] == \
         ["m", "m/s", "m", "m/s", "m/s^2"]
-    assert [units[n] for n in ("since_i", "since_o")] == ["s", "s"]
+    assert [units[n] for n in ("since_i", "since_o", "r_shown")] == ["s", "s", "rad/s"]
     assert list(z.block_range("actuator")) == [12, 13]
 
 
@@ -68,7 +68,8 @@ def distinct_scenario() -> scenario.Scenario:
             "environment.current_D=0.017", "environment.wave_amplitude=0.8",
             "environment.wave_period=9.5", "environment.wave_direction_deg=75",
             "environment.wave_phase_deg=33", "controller.c_3=0.37", "controller.a_2=1.9",
-            "controller.null_on_i=0", "time.duration=1", "time.transient=0"]
+            "controller.null_on_i=0", "loop.psi_widen_deg=7", "loop.psi_widen_rate_deg_s=5.5",
+            "time.duration=1", "time.transient=0"]
     return scenario.load(HELIX, sets)
 
 
@@ -82,6 +83,8 @@ def test_loop_and_water_are_packed_by_name_in_si_units():
     assert loop["psi_max"] == pytest.approx(math.radians(43))
     assert loop["dtheta_max"] == pytest.approx(math.radians(17))
     assert loop["dpsi_max"] == pytest.approx(math.radians(29))
+    assert loop["psi_widen"] == pytest.approx(math.radians(7))
+    assert loop["psi_widen_rate"] == pytest.approx(math.radians(5.5))
     assert (loop["filter_omega"], loop["filter_zeta"]) == (0.7, 0.9)
     assert loop["servo_tau"] == 0.3
     assert (loop["wave_filter"], loop["wave_filter_width"], loop["wave_filter_depth"]) == \
@@ -348,6 +351,7 @@ DERIVED_PORTS = {
         ("dive_max", "rad", "loop.dive_max_deg", "deg"),
         ("psi_max", "rad", "loop.psi_max_deg", "deg"),
         ("psi_widen", "rad", "loop.psi_widen_deg", "deg"),
+        ("psi_widen_rate", "rad/s", "loop.psi_widen_rate_deg_s", "deg/s"),
         ("dtheta_max", "rad", "loop.dtheta_max_deg", "deg"),
         ("dpsi_max", "rad", "loop.dpsi_max_deg", "deg"),
         ("filter_omega", "rad/s", "loop.filter_omega", "rad/s"),

@@ -135,7 +135,8 @@ def test_guidance_along_the_course():
         U = nu_r[0]
         # the floor above the surge through the water (slow) or below it
         u_min = U + (0.4 if slow else -0.4)
-        out = BK.call(layer, x=x, u_dot=[u_dot], ref=ref, current=c, water=water, loop=loop,
+        out = BK.call(layer, x=x, u_dot=[u_dot], turn=[0.0],
+                      ref=ref, current=c, water=water, loop=loop,
                       gains=[c3, 1.0, a, u_min])
         P = max(U, u_min)
         N = np.array([U * np.cos(th) * np.sin(ps) + c[1], -U * np.sin(th) + c[2]])
@@ -185,12 +186,45 @@ def test_heading_widening_towards_the_path_fades_out_near_the_level():
     near = 1.5 * np.sin(np.radians(45.0)) / c3
     for e in (0.5 * near, 1.5 * near, 3.0 * near):
         ref = np.array([-e, 0.0, 0.0, 0.0, 0.0, 0.0])  # the level e metres east
-        out = BK.call(layer, x=x, u_dot=[0.0], ref=ref, current=current, water=np.zeros(3),
+        out = BK.call(layer, x=x, u_dot=[0.0], turn=[0.0],
+                      ref=ref, current=current, water=np.zeros(3),
                       loop=loop, gains=[c3, 1.0, 1.0, 0.5])
         psi_t = np.arcsin(-0.2 / 1.5)
         fade = min(1.0, max(0.0, (e - near) / near))
         np.testing.assert_allclose(out["psi_widen"], [0.0, min(-psi_t, cap) * fade],
                                    rtol=1e-12, atol=1e-15)
+    # the gate (loop.psi_widen_rate_deg_s) scales the cap: none before the vehicle has
+    # shown the rate, half at 0.95 of it, whole at it
+    gated = loop.copy()
+    gated[LOOP_LAYOUT.index("psi_widen_rate")] = 0.1
+    ref = np.array([-3.0 * near, 0.0, 0.0, 0.0, 0.0, 0.0])
+    for shown, share in ((0.0, 0.0), (0.09, 0.0), (0.095, 0.5), (0.1, 1.0), (0.3, 1.0)):
+        out = BK.call(layer, x=x, u_dot=[0.0], turn=[shown], ref=ref, current=current,
+                      water=np.zeros(3), loop=gated, gains=[c3, 1.0, 1.0, 0.5])
+        np.testing.assert_allclose(out["psi_widen"], [0.0, min(-psi_t, cap * share)],
+                                   rtol=1e-9, atol=1e-15)
+
+
+def test_widening_gate_opens_once_the_turn_rate_is_shown():
+    """widening_gate: 0 up to 0.9 r_need, linear to 1 at r_need, 1 above; 1 whatever the
+    rate shown when r_need = 0 (no gate). turn_rate_layer: r_shown moves towards |r| by
+    T / (T + 1 s) of the gap on a sample whose yaw command is at the gimbal's limit (either
+    sign), and is held on any other."""
+    shown, need = sp.symbols("shown need", real=True)
+    gate = sp.lambdify([shown, need], guidance.widening_gate(shown, need))
+    for s_, n_, g in ((0.0, 0.1, 0.0), (0.09, 0.1, 0.0), (0.095, 0.1, 0.5), (0.1, 0.1, 1.0),
+                      (0.5, 0.1, 1.0), (0.0, 0.0, 1.0), (0.2, 0.0, 1.0)):
+        assert float(gate(s_, n_)) == pytest.approx(g, abs=1e-12)
+    layer = guidance.turn_rate_layer()
+    loop = by_name(LOOP_LAYOUT, {"T_c": 0.1, "delta_max": np.radians(15.0)})
+    x = np.zeros(12)
+    x[11] = -0.11  # turning left at 6.3 deg/s
+    k = 0.1 / 1.1
+    for u_psi, moved in ((np.radians(15.0), True), (-np.radians(16.0), True),
+                         (np.radians(14.9), False), (0.0, False)):
+        out = BK.call(layer, x=x, turn=[0.04], u_psi=[u_psi], loop=loop)
+        expected = 0.04 + k * (0.11 - 0.04) if moved else 0.04
+        np.testing.assert_allclose(out["r_next"], [expected], rtol=1e-14)
 
 
 @pytest.mark.parametrize("dive_max", [np.radians(12.0), np.radians(50.0)])
@@ -210,7 +244,8 @@ def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
     for rate in (0.5 * down, 0.9 * speed * np.sin(theta_max), 2.0 * speed,
                  -0.9 * speed * np.sin(theta_max), -2.0 * speed):
         ref = np.concatenate([[x[1], x[2] + rate / c3], np.zeros(4)])
-        out = BK.call(layer, x=x, u_dot=[0.0], ref=ref, current=c, water=water, loop=loop,
+        out = BK.call(layer, x=x, u_dot=[0.0], turn=[0.0],
+                      ref=ref, current=c, water=water, loop=loop,
                       gains=[c3, 1.0, 1.0, 0.0])
         N_z = -x[6] * np.sin(x[4])  # course = 1, still water: -u sin(theta)
         expected = float(np.clip(rate, -speed * np.sin(theta_max), down))
@@ -296,7 +331,8 @@ def test_guidance_measured_rate_holds_the_velocity_through_water(floor):
     ref = np.concatenate([x[1:3], np.zeros(4)])
     u_dot = RNG.uniform(-0.1, 0.1)
     nu_r = x[6:9] - np.array(T1_f(*x[3:6]), float).T @ c
-    out = BK.call(layer, x=x, u_dot=[u_dot], ref=ref, current=np.zeros(3), water=c, loop=loop,
+    out = BK.call(layer, x=x, u_dot=[u_dot], turn=[0.0],
+                  ref=ref, current=np.zeros(3), water=c, loop=loop,
                   gains=[0.2, 0.0, 1.0, nu_r[0] + floor])
     nu_r[0] = max(nu_r[0], nu_r[0] + floor)
     h = 1e-6

@@ -125,6 +125,25 @@ def test_heading_widening_meets_the_pid_on_the_later_east_steps_in_a_helping_cur
     assert strong["saturated_fraction"] < 0.05
 
 
+def test_the_widening_waits_for_the_turn_rate_the_plant_has_shown():
+    """loop.psi_widen_rate_deg_s = 5.5: the nominal vehicle shows it in its first turn back
+    (r_shown past 5.5 deg/s within the first 40 s) and keeps the widening's later east
+    steps under 34 s; the weakest plant of the MBARI law campaign's 30% Table I staircase
+    in a 0.25 m/s current (seed 30032, at most 4.6 deg/s with its yaw command at the limit)
+    never opens the gate and flies the unwidened run to the bit."""
+    gate = ["loop.psi_widen_deg=8", "loop.psi_widen_rate_deg_s=5.5"]
+    family = ["environment.wave_amplitude=1.65", "environment.current_E=0.16"]
+    r, i, sc = run(STAIRCASE, family + gate)
+    shown = r.z[:, i["r_shown"]]
+    assert shown[0] == 0 and np.radians(5.5) <= shown[np.searchsorted(r.t, 40.0)]
+    later = [s["y"] for s in runner.closed_loop_run(sc)[2]["settling_time_s"]][1:]
+    assert max(later) < 34
+    weak = ["perturbation.table1_variation=0.3", "environment.current_E=0.25", "seed=30032"]
+    gated, i, _ = run(STAIRCASE, weak + gate)
+    assert gated.z[:, i["r_shown"]].max() < 0.9 * np.radians(5.5)
+    np.testing.assert_array_equal(gated.z[:, :12], run(STAIRCASE, weak)[0].z[:, :12])
+
+
 def test_the_sea_state_keeps_the_start_off_the_orbital_velocity():
     """The perturbed helix starts at the surface in a 1 m wave (orbital speed 0.79 m/s)
     with a 0.18 m/s current (c_E 0.15): from the first sample alone the estimate's c_E is

@@ -195,6 +195,7 @@ def test_remus_rejects_mbari_only_options(capsys):
     ("loop.psi_widen_deg=-1", "loop.psi_widen_deg is -1.0; allowed: >= 0"),
     ("loop.psi_widen_deg=46", "loop.psi_widen_deg is 46.0; allowed: >= 0 and <= "
                               "loop.psi_max_deg (45) [deg]"),
+    ("loop.psi_widen_rate_deg_s=-2", "loop.psi_widen_rate_deg_s is -2.0; allowed: >= 0"),
     ("loop.dive_max_deg=0", "loop.dive_max_deg is 0.0; allowed: > 0"),
     ("loop.wave_filter=0.5", "loop.wave_filter is 0.5; allowed: 0 or 1"),
     ("loop.wave_filter_depth=1", "loop.wave_filter_depth is 1.0; allowed: > 0 and < 1"),
@@ -337,11 +338,14 @@ def test_schema_errors_name_what_is_allowed():
 
 
 def test_a_heading_widening_up_to_the_heading_limit_is_allowed():
-    """loop.psi_widen_deg may be 0 (off) and up to loop.psi_max_deg itself."""
-    for w in (0.0, 45.0):
+    """loop.psi_widen_deg may be 0 (off) and up to loop.psi_max_deg itself; its gate
+    loop.psi_widen_rate_deg_s 0 (no gate) or any rate above."""
+    for w, rate in ((0.0, 0.0), (45.0, 5.5)):
         sc = scenario.load(str(ROOT / "scenarios" / "staircase.toml"),
-                           [f"loop.psi_widen_deg={w}", "time.duration=2"])
+                           [f"loop.psi_widen_deg={w}", f"loop.psi_widen_rate_deg_s={rate}",
+                            "time.duration=2"])
         assert sc.data["loop"]["psi_widen_deg"] == w
+        assert sc.data["loop"]["psi_widen_rate_deg_s"] == rate
 
 
 def test_a_step_period_under_a_second_is_allowed():

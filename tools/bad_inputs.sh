@@ -51,6 +51,7 @@ for kv in nonsense \
           controller.obs_prior=0 \
           loop.psi_widen_deg=-1 \
           loop.psi_widen_deg=46 \
+          loop.psi_widen_rate_deg_s=-2 \
           controller.obs_L_v=50 \
           controller.obs_L_m=0 \
           controller.pos_filter_omega=0 \

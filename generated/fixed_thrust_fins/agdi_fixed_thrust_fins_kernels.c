@@ -4,16 +4,16 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 77ca7ac852548ee27aa5853216b7c297cc4e4061c02197f740232588364b393c
+ * derivation sources sha256: 7f6f3dae2d9204522a7ac84fa3778890a0e67e0693aaa8be611f6f141519e2af
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
  * agdi_fixed_thrust_fins_outer: 1333 instructions
- * agdi_fixed_thrust_fins_sample_agdi: 2156 instructions
- * agdi_fixed_thrust_fins_sample_agdi_printed: 2671 instructions
- * agdi_fixed_thrust_fins_sample_pid: 346 instructions
- * agdi_fixed_thrust_fins_sample_open_loop: 170 instructions
- * agdi_fixed_thrust_fins_advance: 2521 instructions
+ * agdi_fixed_thrust_fins_sample_agdi: 2182 instructions
+ * agdi_fixed_thrust_fins_sample_agdi_printed: 2673 instructions
+ * agdi_fixed_thrust_fins_sample_pid: 348 instructions
+ * agdi_fixed_thrust_fins_sample_open_loop: 172 instructions
+ * agdi_fixed_thrust_fins_advance: 2523 instructions
  * agdi_fixed_thrust_fins_step: 17 instructions
  * agdi_fixed_thrust_fins_chunk: 1290 instructions
  */
@@ -152,14 +152,14 @@ static const casadi_int casadi_s5[3] = {6, 1, 1};
 static const casadi_int casadi_s6[3] = {5, 1, 1};
 static const casadi_int casadi_s7[3] = {1, 1, 1};
 static const casadi_int casadi_s8[3] = {3, 1, 1};
-static const casadi_int casadi_s9[3] = {82, 1, 1};
+static const casadi_int casadi_s9[3] = {83, 1, 1};
 static const casadi_int casadi_s10[3] = {8, 1, 1};
 static const casadi_int casadi_s11[3] = {97, 1, 1};
-static const casadi_int casadi_s12[3] = {16, 1, 1};
+static const casadi_int casadi_s12[3] = {17, 1, 1};
 static const casadi_int casadi_s13[3] = {7, 1, 1};
 static const casadi_int casadi_s14[3] = {1, 256, 1};
 static const casadi_int casadi_s15[3] = {8, 256, 1};
-static const casadi_int casadi_s16[3] = {82, 256, 1};
+static const casadi_int casadi_s16[3] = {83, 256, 1};
 
 static const casadi_real casadi_zeros[2048] = 
   {0.};
@@ -7255,7 +7255,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_outer_work_bytes(casadi_int *sz_
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_sample_agdi:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_fixed_thrust_fins_sample_agdi:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -7278,7 +7278,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a216, a217, a218, a219, a220, a221, a222, a223, a224, a225, a226, a227;
   casadi_real a228, a229, a230, a231, a232, a233, a234, a235, a236, a237, a238, a239;
   casadi_real a240, a241, a242, a243, a244, a245, a246, a247, a248, a249, a250, a251;
-  casadi_real a252;
+  casadi_real a252, a253, a254;
   a000=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a000;
   a001=arg[0]? arg[0][1] : 0;
@@ -7498,7 +7498,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a077=arg[3]? arg[3][5] : 0;
   a077=casadi_fmin(a077,a076);
   a078=(-a077);
-  a079=arg[3]? arg[3][8] : 0;
+  a079=arg[3]? arg[3][9] : 0;
   a080=arg[2]? arg[2][71] : 0;
   a081=(a023-a080);
   a082=(a055*a046);
@@ -7604,7 +7604,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a112=arg[3]? arg[3][6] : 0;
   a113=sin(a112);
   a114=(a111*a113);
-  a115=arg[0]? arg[0][68] : 0;
+  a115=arg[0]? arg[0][69] : 0;
   a116=arg[1]? arg[1][2] : 0;
   a117=(a115+a116);
   a118=(a117-a042);
@@ -7612,7 +7612,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a120=arg[1]? arg[1][0] : 0;
   a121=arg[2]? arg[2][79] : 0;
   a122=(-a121);
-  a123=arg[0]? arg[0][66] : 0;
+  a123=arg[0]? arg[0][67] : 0;
   a124=arg[2]? arg[2][77] : 0;
   a125=arg[3]? arg[3][0] : 0;
   a126=(a015*a125);
@@ -7620,7 +7620,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(-a001);
   a127=(a126?a127:0);
   a127=(a120+a127);
-  a128=arg[0]? arg[0][62] : 0;
+  a128=arg[0]? arg[0][63] : 0;
   a129=-1.;
   a130=(a126?a129:0);
   a130=(a023+a130);
@@ -7629,7 +7629,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a131=(a053*a125);
   a132=(a126?a116:0);
   a132=(a116+a132);
-  a133=arg[0]? arg[0][64] : 0;
+  a133=arg[0]? arg[0][65] : 0;
   a134=(a133*a130);
   a134=(a132+a134);
   a134=(a131*a134);
@@ -7683,21 +7683,21 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a145=(a145-a146);
   a147=sin(a077);
   a148=(a111*a147);
-  a149=arg[0]? arg[0][69] : 0;
+  a149=arg[0]? arg[0][70] : 0;
   a150=arg[1]? arg[1][3] : 0;
   a151=(a149+a150);
   a152=(a151-a022);
   a153=arg[1]? arg[1][1] : 0;
-  a154=arg[0]? arg[0][67] : 0;
+  a154=arg[0]? arg[0][68] : 0;
   a155=(-a002);
   a155=(a126?a155:0);
   a155=(a153+a155);
-  a156=arg[0]? arg[0][63] : 0;
+  a156=arg[0]? arg[0][64] : 0;
   a157=(a156*a130);
   a155=(a155-a157);
   a157=(a126?a150:0);
   a157=(a150+a157);
-  a158=arg[0]? arg[0][65] : 0;
+  a158=arg[0]? arg[0][66] : 0;
   a130=(a158*a130);
   a130=(a157+a130);
   a131=(a131*a130);
@@ -7708,12 +7708,12 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a155=casadi_fmin(a121,a155);
   a131=(a153+a155);
   a130=(a035<a029);
-  a159=arg[3]? arg[3][12] : 0;
-  a160=arg[0]? arg[0][55] : 0;
+  a159=arg[3]? arg[3][13] : 0;
+  a160=arg[0]? arg[0][56] : 0;
   a161=(a159*a160);
-  a162=arg[3]? arg[3][13] : 0;
+  a162=arg[3]? arg[3][14] : 0;
   a163=(a059*a162);
-  a164=arg[3]? arg[3][14] : 0;
+  a164=arg[3]? arg[3][15] : 0;
   a164=(2.*a164);
   a164=(a164*a162);
   a164=(a163+a164);
@@ -7784,7 +7784,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a077=(a077+a135);
   a077=casadi_fabs(a077);
   a077=(a077<=a114);
-  a114=arg[0]? arg[0][70] : 0;
+  a114=arg[0]? arg[0][71] : 0;
   a135=arg[1]? arg[1][4] : 0;
   a135=(a114+a135);
   a106=(a106-a117);
@@ -7996,7 +7996,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a108=(a108*a147);
   a040=(a040+a108);
   a172=(a172<=a040);
-  a040=arg[0]? arg[0][71] : 0;
+  a040=arg[0]? arg[0][72] : 0;
   a108=arg[1]? arg[1][5] : 0;
   a108=(a040+a108);
   a097=(a097-a151);
@@ -8276,10 +8276,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043-a235);
   a048=(a048*a010);
   a043=(a043-a048);
-  a037=(a020*a081);
-  a037=(a037*a000);
-  a037=(a037*a086);
-  a043=(a043+a037);
+  a188=(a020*a081);
+  a188=(a188*a000);
+  a188=(a188*a086);
+  a043=(a043+a188);
   a081=(a212*a081);
   a081=(a081*a086);
   a081=(a081*a085);
@@ -8358,99 +8358,117 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a220=arg[0]? arg[0][40] : 0;
   a146=arg[2]? arg[2][53] : 0;
   a086=(a220+a146);
-  a037=(a063*a086);
-  a188=arg[2]? arg[2][54] : 0;
-  a060=(a188/a086);
-  a231=(a010*a055);
-  a231=(a231-a104);
-  a247=(a011*a003);
-  a231=(a231-a247);
-  a247=arg[0]? arg[0][35] : 0;
-  a248=(a247*a000);
-  a231=(a231+a248);
+  a188=(a063*a086);
+  a060=arg[2]? arg[2][54] : 0;
+  a231=(a060/a086);
+  a247=(a010*a055);
+  a247=(a247-a104);
+  a248=(a011*a003);
+  a247=(a247-a248);
+  a248=arg[0]? arg[0][35] : 0;
+  a249=(a248*a000);
+  a247=(a247+a249);
   a004=(a004-a162);
-  a248=(a227*a004);
-  a231=(a231+a248);
-  a060=(a060*a231);
-  a060=casadi_fmax(a129,a060);
-  a060=casadi_fmin(a023,a060);
-  a037=(a037*a060);
-  a069=(a069-a037);
+  a249=(a227*a004);
+  a247=(a247+a249);
+  a231=(a231*a247);
+  a231=casadi_fmax(a129,a231);
+  a231=casadi_fmin(a023,a231);
+  a188=(a188*a231);
+  a069=(a069-a188);
   a070=(a070*a069);
   a072=(a061+a072);
   a072=(a072+a073);
   a073=(a019*a072);
-  a037=(a057*a071);
-  a073=(a073-a037);
-  a037=(a073/a068);
-  a060=(-a113);
+  a188=(a057*a071);
+  a073=(a073-a188);
+  a188=(a073/a068);
+  a231=(-a113);
   a110=pow(a110,a053);
   a118=(a110*a118);
-  a060=casadi_fmax(a060,a118);
-  a060=casadi_fmin(a113,a060);
-  a060=asin(a060);
+  a231=casadi_fmax(a231,a118);
+  a231=casadi_fmin(a113,a231);
+  a231=asin(a231);
   a118=arg[0]? arg[0][17] : 0;
-  a248=(a060-a118);
+  a249=(a231-a118);
   a110=(a119*a110);
   a110=(a110/a113);
-  a249=casadi_fabs(a134);
+  a250=casadi_fabs(a134);
   a111=(a111/a119);
   a111=(a111*a113);
-  a249=(a249-a111);
-  a110=(a110*a249);
+  a250=(a250-a111);
+  a110=(a110*a250);
   a110=casadi_fmax(a035,a110);
   a110=casadi_fmin(a023,a110);
-  a249=arg[3]? arg[3][7] : 0;
-  a111=(-a060);
-  a111=casadi_fmax(a035,a111);
-  a111=casadi_fmin(a249,a111);
-  a111=(a110*a111);
-  a113=(a112+a111);
-  a250=casadi_fmax(a035,a060);
-  a249=casadi_fmin(a249,a250);
-  a110=(a110*a249);
-  a249=(a112+a110);
-  a249=(-a249);
-  a250=(a005-a060);
-  a251=arg[3]? arg[3][9] : 0;
+  a250=arg[3]? arg[3][7] : 0;
+  a111=arg[3]? arg[3][8] : 0;
+  a113=(a111<=a035);
+  a251=(a113?a023:0);
+  a113=(!a113);
+  a252=10.;
+  a253=1.0000000000000001e-09;
+  a253=casadi_fmax(a253,a111);
+  a252=(a252/a253);
+  a253=arg[0]? arg[0][50] : 0;
+  a254=-9.0000000000000002e-01;
+  a254=(a254*a111);
+  a254=(a253+a254);
+  a252=(a252*a254);
+  a252=casadi_fmax(a035,a252);
+  a252=casadi_fmin(a023,a252);
+  a113=(a113?a252:0);
+  a251=(a251+a113);
+  a250=(a250*a251);
+  a251=(-a231);
+  a251=casadi_fmax(a035,a251);
+  a251=casadi_fmin(a250,a251);
+  a251=(a110*a251);
+  a113=(a112+a251);
+  a252=casadi_fmax(a035,a231);
+  a250=casadi_fmin(a250,a252);
+  a110=(a110*a250);
+  a250=(a112+a110);
+  a250=(-a250);
+  a252=(a005-a231);
+  a254=arg[3]? arg[3][10] : 0;
   a100=(a105*a100);
-  a252=(a100/a103);
-  a107=(a252*a107);
+  a111=(a100/a103);
+  a107=(a111*a107);
   a102=(a105*a102);
   a102=(a102/a103);
   a145=(a102*a145);
   a107=(a107+a145);
-  a145=(-a251);
+  a145=(-a254);
   a145=casadi_fmax(a107,a145);
-  a145=casadi_fmin(a251,a145);
-  a250=(a250+a145);
-  a249=casadi_fmax(a249,a250);
-  a113=casadi_fmin(a113,a249);
-  a248=(a248+a113);
-  a075=(a075*a248);
+  a145=casadi_fmin(a254,a145);
+  a252=(a252+a145);
+  a250=casadi_fmax(a250,a252);
+  a113=casadi_fmin(a113,a250);
+  a249=(a249+a113);
+  a075=(a075*a249);
   a110=(a015*a110);
-  a248=(a005+a110);
-  a248=(a248-a060);
-  a249=(a053*a111);
-  a248=(a248+a249);
-  a248=(a248+a145);
-  a248=casadi_fabs(a248);
-  a111=(a015*a111);
-  a112=(a112+a111);
+  a249=(a005+a110);
+  a249=(a249-a231);
+  a250=(a053*a251);
+  a249=(a249+a250);
+  a249=(a249+a145);
+  a249=casadi_fabs(a249);
+  a251=(a015*a251);
+  a112=(a112+a251);
   a112=(a112+a110);
-  a248=(a248<=a112);
-  a252=(a252*a135);
-  a252=(a077?a252:0);
+  a249=(a249<=a112);
+  a111=(a111*a135);
+  a111=(a077?a111:0);
   a102=(a102*a108);
   a102=(a172?a102:0);
-  a252=(a252+a102);
-  a076=(a076*a252);
-  a076=(a248?a076:0);
-  a252=arg[0]? arg[0][19] : 0;
-  a076=(a076-a252);
+  a111=(a111+a102);
+  a076=(a076*a111);
+  a076=(a249?a076:0);
+  a111=arg[0]? arg[0][19] : 0;
+  a076=(a076-a111);
   a074=(a074*a076);
   a075=(a075+a074);
-  a074=(a227*a252);
+  a074=(a227*a111);
   a074=(a075+a074);
   a076=(a000*a118);
   a074=(a074+a076);
@@ -8514,10 +8532,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a195=arg[0]? arg[0][41] : 0;
   a065=(a195+a146);
   a043=(a063*a065);
-  a232=(a188/a065);
+  a232=(a060/a065);
   a018=(a010/a047);
   a018=(a018*a003);
-  a018=(a018-a252);
+  a018=(a018-a111);
   a180=(a011/a047);
   a180=(a180*a055);
   a018=(a018+a180);
@@ -8532,10 +8550,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a232=casadi_fmin(a023,a232);
   a043=(a043*a232);
   a074=(a074-a043);
-  a037=(a037*a074);
-  a070=(a070+a037);
-  a037=(-a014);
-  a043=casadi_fmax(a070,a037);
+  a188=(a188*a074);
+  a070=(a070+a188);
+  a188=(-a014);
+  a043=casadi_fmax(a070,a188);
   a043=casadi_fmin(a014,a043);
   if (res[0]!=0) res[0][14]=a043;
   a062=(a064*a062);
@@ -8549,17 +8567,17 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a071=(a072/a068);
   a071=(a071*a074);
   a043=(a043+a071);
-  a037=casadi_fmax(a043,a037);
-  a037=casadi_fmin(a014,a037);
-  if (res[0]!=0) res[0][15]=a037;
-  a037=(a125*a104);
-  a162=(a162+a037);
-  a037=(a015*a167);
+  a188=casadi_fmax(a043,a188);
+  a188=casadi_fmin(a014,a188);
+  if (res[0]!=0) res[0][15]=a188;
+  a188=(a125*a104);
+  a162=(a162+a188);
+  a188=(a015*a167);
   a071=casadi_sq(a125);
-  a037=(a037*a071);
-  a162=(a162+a037);
+  a188=(a188*a071);
+  a162=(a162+a188);
   if (res[0]!=0) res[0][16]=a162;
-  a162=(a125*a252);
+  a162=(a125*a111);
   a118=(a118+a162);
   a162=(a015*a075);
   a162=(a162*a071);
@@ -8569,25 +8587,25 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a104=(a104+a167);
   if (res[0]!=0) res[0][18]=a104;
   a075=(a125*a075);
-  a252=(a252+a075);
-  if (res[0]!=0) res[0][19]=a252;
-  a252=arg[0]? arg[0][20] : 0;
-  if (res[0]!=0) res[0][20]=a252;
-  a252=arg[0]? arg[0][21] : 0;
-  if (res[0]!=0) res[0][21]=a252;
-  a252=arg[0]? arg[0][22] : 0;
-  if (res[0]!=0) res[0][22]=a252;
-  a252=arg[0]? arg[0][23] : 0;
-  if (res[0]!=0) res[0][23]=a252;
-  a252=arg[0]? arg[0][24] : 0;
-  if (res[0]!=0) res[0][24]=a252;
-  a252=arg[0]? arg[0][25] : 0;
-  if (res[0]!=0) res[0][25]=a252;
-  a252=arg[0]? arg[0][26] : 0;
-  if (res[0]!=0) res[0][26]=a252;
-  a252=arg[0]? arg[0][27] : 0;
-  if (res[0]!=0) res[0][27]=a252;
-  a252=arg[0]? arg[0][28] : 0;
+  a111=(a111+a075);
+  if (res[0]!=0) res[0][19]=a111;
+  a111=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a111;
+  a111=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a111;
+  a111=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a111;
+  a111=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a111;
+  a111=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a111;
+  a111=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a111;
+  a111=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a111;
+  a111=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a111;
+  a111=arg[0]? arg[0][28] : 0;
   a075=(a042*a084);
   a104=(a007-a075);
   a167=(a050*a088);
@@ -8601,7 +8619,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=(a117-a162);
   a162=(a075+a167);
   a162=(a162+a118);
-  a037=(a011*a162);
+  a188=(a011*a162);
   a074=(a042*a094);
   a069=(a050*a083);
   a232=(a074+a069);
@@ -8609,13 +8627,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a227=(a227*a047);
   a232=(a232+a227);
   a067=(a010*a232);
-  a037=(a037-a067);
-  a037=(a211*a037);
-  a117=(a117-a037);
-  a037=(a008-a074);
-  a037=(a037-a069);
-  a037=(a037-a227);
-  a067=(a197*a037);
+  a188=(a188-a067);
+  a188=(a211*a188);
+  a117=(a117-a188);
+  a188=(a008-a074);
+  a188=(a188-a069);
+  a188=(a188-a227);
+  a067=(a197*a188);
   a147=(a147+a067);
   a067=(a010*a147);
   a117=(a117+a067);
@@ -8688,9 +8706,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a176=(a176-a197);
   a176=(a176+a179);
   a186=(a186*a234);
-  a186=(a186*a037);
+  a186=(a186*a188);
   a176=(a176+a186);
-  a189=(a189*a037);
+  a189=(a189*a188);
   a186=(a069-a008);
   a087=(a042*a087);
   a186=(a186-a087);
@@ -8719,11 +8737,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a176=(a176+a016);
   a178=(a178*a176);
   a109=(a109+a178);
-  a178=(a151*a037);
+  a178=(a151*a188);
   a026=(a026+a178);
   a011=(a011*a026);
   a193=(a193-a011);
-  a011=(a080*a037);
+  a011=(a080*a188);
   a193=(a193-a011);
   a011=(a106*a104);
   a233=(a233+a011);
@@ -8754,14 +8772,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a199=(a199+a093);
   a199=(a199+a058);
   a209=(a209*a234);
-  a209=(a209*a037);
+  a209=(a209*a188);
   a199=(a199+a209);
-  a210=(a210*a037);
+  a210=(a210*a188);
   a210=(a210*a186);
   a199=(a199+a210);
   a211=(a211*a234);
-  a037=(a211*a037);
-  a199=(a199+a037);
+  a188=(a211*a188);
+  a199=(a199+a188);
   a199=(a199-a244);
   a199=(a199+a095);
   a199=(a199+a096);
@@ -8804,13 +8822,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a198=(a198*a009);
   a109=(a109+a198);
   a198=arg[2]? arg[2][41] : 0;
-  a006=(a006-a252);
+  a006=(a006-a111);
   a191=(a198*a006);
   a109=(a109+a191);
   a109=(a125*a109);
-  a252=(a252+a109);
-  if (res[0]!=0) res[0][28]=a252;
-  a252=arg[0]? arg[0][29] : 0;
+  a111=(a111+a109);
+  if (res[0]!=0) res[0][28]=a111;
+  a111=arg[0]? arg[0][29] : 0;
   a109=arg[4]? arg[4][47] : 0;
   a109=(a109*a117);
   a191=arg[4]? arg[4][48] : 0;
@@ -8828,13 +8846,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a191=arg[4]? arg[4][52] : 0;
   a191=(a191*a009);
   a109=(a109+a191);
-  a007=(a007-a252);
+  a007=(a007-a111);
   a191=(a198*a007);
   a109=(a109+a191);
   a109=(a125*a109);
-  a252=(a252+a109);
-  if (res[0]!=0) res[0][29]=a252;
-  a252=arg[0]? arg[0][30] : 0;
+  a111=(a111+a109);
+  if (res[0]!=0) res[0][29]=a111;
+  a111=arg[0]? arg[0][30] : 0;
   a109=arg[4]? arg[4][53] : 0;
   a109=(a109*a117);
   a117=arg[4]? arg[4][54] : 0;
@@ -8852,24 +8870,24 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=arg[4]? arg[4][58] : 0;
   a117=(a117*a009);
   a109=(a109+a117);
-  a008=(a008-a252);
+  a008=(a008-a111);
   a198=(a198*a008);
   a109=(a109+a198);
   a109=(a125*a109);
-  a252=(a252+a109);
-  if (res[0]!=0) res[0][30]=a252;
-  a252=arg[2]? arg[2][42] : 0;
+  a111=(a111+a109);
+  if (res[0]!=0) res[0][30]=a111;
+  a111=arg[2]? arg[2][42] : 0;
   a109=arg[2]? arg[2][43] : 0;
-  a252=(a252*a109);
+  a111=(a111*a109);
   a088=(a007*a088);
   a083=(a008*a083);
   a088=(a088+a083);
   a046=(a006*a046);
   a046=(a046*a047);
   a088=(a088+a046);
-  a088=(a252*a088);
+  a088=(a111*a088);
   a088=(a088*a025);
-  a046=arg[0]? arg[0][59] : 0;
+  a046=arg[0]? arg[0][60] : 0;
   a083=(a159*a046);
   a109=(-a159);
   a109=(a130?a109:0);
@@ -8914,9 +8932,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a094=(a006*a047);
   a094=(a094*a049);
   a084=(a084+a094);
-  a084=(a252*a084);
+  a084=(a111*a084);
   a084=(a084*a025);
-  a094=arg[0]? arg[0][60] : 0;
+  a094=arg[0]? arg[0][61] : 0;
   a049=(a159*a094);
   a049=(a049*a109);
   a049=(a049*a164);
@@ -8937,9 +8955,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a008=(a008*a055);
   a008=(a008*a047);
   a007=(a007+a008);
-  a252=(a252*a007);
-  a252=(a252*a025);
-  a025=arg[0]? arg[0][61] : 0;
+  a111=(a111*a007);
+  a111=(a111*a025);
+  a025=arg[0]? arg[0][62] : 0;
   a007=(a159*a025);
   a007=(a007*a109);
   a007=(a007*a164);
@@ -8949,42 +8967,42 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a007=(a007-a022);
   a024=(a024*a007);
   a024=(a024*a198);
-  a252=(a252+a024);
-  a252=(a125*a252);
-  a022=(a022+a252);
+  a111=(a111+a024);
+  a111=(a125*a111);
+  a022=(a022+a111);
   if (res[0]!=0) res[0][33]=a022;
   a022=arg[2]? arg[2][51] : 0;
-  a252=arg[2]? arg[2][52] : 0;
+  a111=arg[2]? arg[2][52] : 0;
   a024=casadi_sq(a004);
-  a252=(a252+a024);
+  a111=(a111+a024);
   a024=casadi_sq(a005);
-  a252=(a252+a024);
-  a022=(a022/a252);
+  a111=(a111+a024);
+  a022=(a022/a111);
   a022=(a022-a061);
   a022=(a125*a022);
   a061=(a061+a022);
   if (res[0]!=0) res[0][34]=a061;
-  a061=casadi_fabs(a231);
-  a086=(a086/a188);
+  a061=casadi_fabs(a247);
+  a086=(a086/a060);
   a022=(a061<=a086);
   a004=(a125*a004);
   a022=(a022?a004:0);
-  a247=(a247+a022);
-  if (res[0]!=0) res[0][35]=a247;
-  a247=casadi_fabs(a018);
-  a065=(a065/a188);
-  a188=(a247<=a065);
+  a248=(a248+a022);
+  if (res[0]!=0) res[0][35]=a248;
+  a248=casadi_fabs(a018);
+  a065=(a065/a060);
+  a060=(a248<=a065);
   a005=(a125*a005);
-  a188=(a188?a005:0);
-  a180=(a180+a188);
+  a060=(a060?a005:0);
+  a180=(a180+a060);
   if (res[0]!=0) res[0][36]=a180;
   a180=arg[2]? arg[2][62] : 0;
-  a188=arg[2]? arg[2][63] : 0;
+  a060=arg[2]? arg[2][63] : 0;
   a005=casadi_sq(a134);
-  a188=(a188+a005);
+  a060=(a060+a005);
   a005=casadi_sq(a161);
-  a188=(a188+a005);
-  a180=(a180/a188);
+  a060=(a060+a005);
+  a180=(a180/a060);
   a180=(a180-a098);
   a180=(a125*a180);
   a098=(a098+a180);
@@ -9015,32 +9033,32 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a180=(a141-a180);
   a180=(a035<=a180);
   a043=casadi_fabs(a043);
-  a043=(a014<a043);
-  a043=(a043?a023:0);
+  a000=(a014<a043);
+  a000=(a000?a023:0);
   a070=casadi_fabs(a070);
-  a014=(a014<a070);
-  a014=(a014?a023:0);
-  a070=casadi_fmax(a043,a014);
-  a161=(a161*a070);
+  a070=(a014<a070);
+  a070=(a070?a023:0);
+  a134=casadi_fmax(a000,a070);
+  a161=(a161*a134);
   a161=(a023-a161);
-  a070=arg[2]? arg[2][59] : 0;
-  a000=(a070*a063);
-  a134=arg[2]? arg[2][55] : 0;
-  a188=arg[0]? arg[0][44] : 0;
-  a188=casadi_fabs(a188);
-  a061=(a061-a188);
+  a134=arg[2]? arg[2][59] : 0;
+  a060=(a134*a063);
+  a005=arg[2]? arg[2][55] : 0;
+  a022=arg[0]? arg[0][44] : 0;
+  a022=casadi_fabs(a022);
+  a061=(a061-a022);
   a061=(a061/a125);
   a061=(a146+a061);
   a061=casadi_fmax(a035,a061);
   a061=casadi_fmin(a165,a061);
-  a061=(a134*a061);
-  a061=(a000*a061);
+  a061=(a005*a061);
+  a061=(a060*a061);
   a061=(a161*a061);
   a061=(a180?a061:0);
   a086=(a086?a061:0);
-  a061=(a220*a070);
-  a188=arg[2]? arg[2][56] : 0;
-  a061=(a061*a188);
+  a061=(a220*a134);
+  a022=arg[2]? arg[2][56] : 0;
+  a061=(a061*a022);
   a061=(a061*a063);
   a086=(a086-a061);
   a086=(a125*a086);
@@ -9048,23 +9066,23 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a220=casadi_fmax(a035,a220);
   a220=casadi_fmin(a165,a220);
   if (res[0]!=0) res[0][40]=a220;
-  a065=(a065<a247);
+  a065=(a065<a248);
   a220=arg[0]? arg[0][45] : 0;
   a220=casadi_fabs(a220);
-  a247=(a247-a220);
-  a247=(a247/a125);
-  a146=(a146+a247);
+  a248=(a248-a220);
+  a248=(a248/a125);
+  a146=(a146+a248);
   a146=casadi_fmax(a035,a146);
   a146=casadi_fmin(a165,a146);
-  a134=(a134*a146);
-  a000=(a000*a134);
-  a000=(a161*a000);
-  a180=(a180?a000:0);
+  a005=(a005*a146);
+  a060=(a060*a005);
+  a060=(a161*a060);
+  a180=(a180?a060:0);
   a065=(a065?a180:0);
-  a070=(a195*a070);
-  a070=(a070*a188);
-  a070=(a070*a063);
-  a065=(a065-a070);
+  a134=(a195*a134);
+  a134=(a134*a022);
+  a134=(a134*a063);
+  a065=(a065-a134);
   a065=(a125*a065);
   a195=(a195+a065);
   a195=casadi_fmax(a035,a195);
@@ -9075,23 +9093,23 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a195=arg[0]? arg[0][49] : 0;
   a195=(a125+a195);
   a065=arg[2]? arg[2][81] : 0;
-  a070=arg[2]? arg[2][83] : 0;
-  a070=(a065*a070);
-  a070=(a070/a119);
-  a070=(a195-a070);
-  a070=(a035<=a070);
+  a134=arg[2]? arg[2][83] : 0;
+  a134=(a065*a134);
+  a134=(a134/a119);
+  a134=(a195-a134);
+  a134=(a035<=a134);
   a077=(!a077);
   a077=(a077?a023:0);
   a172=(!a172);
   a172=(a172?a023:0);
   a077=casadi_fmax(a077,a172);
   a107=casadi_fabs(a107);
-  a251=(a251<a107);
-  a251=(a251?a023:0);
-  a248=(!a248);
-  a248=(a248?a023:0);
-  a251=casadi_fmax(a251,a248);
-  a077=casadi_fmax(a077,a251);
+  a254=(a254<a107);
+  a254=(a254?a023:0);
+  a249=(!a249);
+  a249=(a249?a023:0);
+  a254=casadi_fmax(a254,a249);
+  a077=casadi_fmax(a077,a254);
   a140=casadi_fabs(a140);
   a079=(a079<a140);
   a079=(a079?a023:0);
@@ -9099,13 +9117,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a168=(a168?a023:0);
   a079=casadi_fmax(a079,a168);
   a077=casadi_fmax(a077,a079);
-  a077=casadi_fmax(a077,a043);
-  a077=casadi_fmax(a077,a014);
+  a077=casadi_fmax(a077,a000);
+  a077=casadi_fmax(a077,a070);
   a065=(a065*a077);
   a065=(a023-a065);
   a077=arg[2]? arg[2][70] : 0;
-  a014=(a077*a136);
-  a043=arg[2]? arg[2][66] : 0;
+  a070=(a077*a136);
+  a000=arg[2]? arg[2][66] : 0;
   a079=arg[0]? arg[0][46] : 0;
   a079=casadi_fabs(a079);
   a098=(a098-a079);
@@ -9113,10 +9131,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a098=(a138+a098);
   a098=casadi_fmax(a035,a098);
   a098=casadi_fmin(a165,a098);
-  a098=(a043*a098);
-  a098=(a014*a098);
+  a098=(a000*a098);
+  a098=(a070*a098);
   a098=(a065*a098);
-  a098=(a070?a098:0);
+  a098=(a134?a098:0);
   a139=(a139?a098:0);
   a098=(a137*a077);
   a079=arg[2]? arg[2][67] : 0;
@@ -9136,11 +9154,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a138=(a138+a143);
   a138=casadi_fmax(a035,a138);
   a138=casadi_fmin(a165,a138);
-  a043=(a043*a138);
-  a014=(a014*a043);
-  a014=(a065*a014);
-  a070=(a070?a014:0);
-  a152=(a152?a070:0);
+  a000=(a000*a138);
+  a070=(a070*a000);
+  a070=(a065*a070);
+  a134=(a134?a070:0);
+  a152=(a152?a134:0);
   a077=(a148*a077);
   a077=(a077*a079);
   a077=(a077*a136);
@@ -9150,7 +9168,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a148=casadi_fmax(a035,a148);
   a165=casadi_fmin(a165,a148);
   if (res[0]!=0) res[0][43]=a165;
-  if (res[0]!=0) res[0][44]=a231;
+  if (res[0]!=0) res[0][44]=a247;
   if (res[0]!=0) res[0][45]=a018;
   if (res[0]!=0) res[0][46]=a144;
   if (res[0]!=0) res[0][47]=a166;
@@ -9158,78 +9176,86 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][48]=a161;
   a065=(a065*a195);
   if (res[0]!=0) res[0][49]=a065;
-  a065=arg[0]? arg[0][50] : 0;
-  if (res[0]!=0) res[0][50]=a065;
-  a065=arg[0]? arg[0][51] : 0;
-  if (res[0]!=0) res[0][51]=a065;
-  a065=arg[0]? arg[0][52] : 0;
-  if (res[0]!=0) res[0][52]=a065;
-  a065=arg[0]? arg[0][53] : 0;
-  if (res[0]!=0) res[0][53]=a065;
-  a065=arg[0]? arg[0][54] : 0;
-  a195=(a125*a159);
-  a161=(a195*a160);
-  a161=(a130?a161:0);
-  a161=(a065+a161);
-  if (res[0]!=0) res[0][54]=a161;
+  a014=(a014<=a043);
+  a043=(a023+a125);
+  a043=(a125/a043);
+  a037=(a037-a253);
+  a043=(a043*a037);
+  a014=(a014?a043:0);
+  a253=(a253+a014);
+  if (res[0]!=0) res[0][50]=a253;
+  a253=arg[0]? arg[0][51] : 0;
+  if (res[0]!=0) res[0][51]=a253;
+  a253=arg[0]? arg[0][52] : 0;
+  if (res[0]!=0) res[0][52]=a253;
+  a253=arg[0]? arg[0][53] : 0;
+  if (res[0]!=0) res[0][53]=a253;
+  a253=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a253;
+  a253=arg[0]? arg[0][55] : 0;
+  a014=(a125*a159);
+  a043=(a014*a160);
+  a043=(a130?a043:0);
+  a043=(a253+a043);
+  if (res[0]!=0) res[0][55]=a043;
   a131=(a002-a131);
   a045=casadi_sq(a045);
-  a065=(a065*a045);
-  a131=(a131-a065);
-  a065=(a163*a160);
-  a065=(a065*a032);
-  a131=(a131+a065);
-  a131=(a195*a131);
+  a253=(a253*a045);
+  a131=(a131-a253);
+  a253=(a163*a160);
+  a253=(a253*a032);
+  a131=(a131+a253);
+  a131=(a014*a131);
   a131=(a130?a131:0);
   a160=(a160+a131);
-  if (res[0]!=0) res[0][55]=a160;
-  a160=arg[0]? arg[0][56] : 0;
+  if (res[0]!=0) res[0][56]=a160;
+  a160=arg[0]? arg[0][57] : 0;
   a035=(a035<a032);
   a131=(a052/a045);
   a131=(a035?a131:0);
-  a065=(!a035);
-  a161=(a065?a160:0);
-  a131=(a131+a161);
+  a253=(!a035);
+  a043=(a253?a160:0);
+  a131=(a131+a043);
   a131=(a131-a160);
   a131=(a159*a131);
   a131=(a130?a131:0);
   a131=(a126?a131:0);
   a160=(a160+a131);
-  a131=(a195*a046);
+  a131=(a014*a046);
   a131=(a131*a109);
   a131=(a130?a131:0);
   a131=(a160+a131);
-  if (res[0]!=0) res[0][56]=a131;
-  a131=arg[0]? arg[0][57] : 0;
-  a161=(a044/a045);
-  a161=(a035?a161:0);
-  a141=(a065?a131:0);
-  a161=(a161+a141);
-  a161=(a161-a131);
-  a161=(a159*a161);
-  a161=(a130?a161:0);
-  a161=(a126?a161:0);
-  a131=(a131+a161);
-  a161=(a195*a094);
-  a161=(a161*a109);
-  a161=(a130?a161:0);
-  a161=(a131+a161);
-  if (res[0]!=0) res[0][57]=a161;
-  a161=arg[0]? arg[0][58] : 0;
-  a141=(a027/a045);
-  a035=(a035?a141:0);
-  a065=(a065?a161:0);
-  a035=(a035+a065);
-  a035=(a035-a161);
+  if (res[0]!=0) res[0][57]=a131;
+  a131=arg[0]? arg[0][58] : 0;
+  a043=(a044/a045);
+  a043=(a035?a043:0);
+  a037=(a253?a131:0);
+  a043=(a043+a037);
+  a043=(a043-a131);
+  a043=(a159*a043);
+  a043=(a130?a043:0);
+  a043=(a126?a043:0);
+  a131=(a131+a043);
+  a043=(a014*a094);
+  a043=(a043*a109);
+  a043=(a130?a043:0);
+  a043=(a131+a043);
+  if (res[0]!=0) res[0][58]=a043;
+  a043=arg[0]? arg[0][59] : 0;
+  a037=(a027/a045);
+  a035=(a035?a037:0);
+  a253=(a253?a043:0);
+  a035=(a035+a253);
+  a035=(a035-a043);
   a159=(a159*a035);
   a159=(a130?a159:0);
   a159=(a126?a159:0);
-  a161=(a161+a159);
-  a159=(a195*a025);
+  a043=(a043+a159);
+  a159=(a014*a025);
   a159=(a159*a109);
   a159=(a130?a159:0);
-  a159=(a161+a159);
-  if (res[0]!=0) res[0][58]=a159;
+  a159=(a043+a159);
+  if (res[0]!=0) res[0][59]=a159;
   a159=(a046*a109);
   a160=(a045*a160);
   a052=(a052-a160);
@@ -9237,10 +9263,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a046=(a046*a109);
   a046=(a046*a032);
   a052=(a052+a046);
-  a052=(a195*a052);
+  a052=(a014*a052);
   a052=(a130?a052:0);
   a159=(a159+a052);
-  if (res[0]!=0) res[0][59]=a159;
+  if (res[0]!=0) res[0][60]=a159;
   a159=(a094*a109);
   a131=(a045*a131);
   a044=(a044-a131);
@@ -9248,34 +9274,34 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a094=(a094*a109);
   a094=(a094*a032);
   a044=(a044+a094);
-  a044=(a195*a044);
+  a044=(a014*a044);
   a044=(a130?a044:0);
   a159=(a159+a044);
-  if (res[0]!=0) res[0][60]=a159;
+  if (res[0]!=0) res[0][61]=a159;
   a159=(a025*a109);
-  a045=(a045*a161);
+  a045=(a045*a043);
   a027=(a027-a045);
   a163=(a163*a025);
   a163=(a163*a109);
   a163=(a163*a032);
   a027=(a027+a163);
-  a195=(a195*a027);
-  a130=(a130?a195:0);
+  a014=(a014*a027);
+  a130=(a130?a014:0);
   a159=(a159+a130);
-  if (res[0]!=0) res[0][61]=a159;
-  if (res[0]!=0) res[0][62]=a120;
-  if (res[0]!=0) res[0][63]=a153;
-  if (res[0]!=0) res[0][64]=a116;
-  if (res[0]!=0) res[0][65]=a150;
+  if (res[0]!=0) res[0][62]=a159;
+  if (res[0]!=0) res[0][63]=a120;
+  if (res[0]!=0) res[0][64]=a153;
+  if (res[0]!=0) res[0][65]=a116;
+  if (res[0]!=0) res[0][66]=a150;
   a150=arg[2]? arg[2][78] : 0;
   a116=(a150*a127);
   a116=(a115+a116);
   a159=(a125*a116);
   a130=(a015*a114);
-  a195=(a150*a116);
-  a130=(a130+a195);
-  a195=casadi_sq(a150);
-  a053=(a053*a195);
+  a014=(a150*a116);
+  a130=(a130+a014);
+  a014=casadi_sq(a150);
+  a053=(a053*a014);
   a027=(a053*a127);
   a130=(a130+a027);
   a027=(a071*a130);
@@ -9285,7 +9311,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(-a127);
   a127=exp(a127);
   a027=(a159*a127);
-  if (res[0]!=0) res[0][66]=a027;
+  if (res[0]!=0) res[0][67]=a027;
   a027=(a150*a155);
   a027=(a149+a027);
   a163=(a125*a027);
@@ -9298,7 +9324,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a163=(a163+a053);
   a163=(a163+a155);
   a155=(a163*a127);
-  if (res[0]!=0) res[0][67]=a155;
+  if (res[0]!=0) res[0][68]=a155;
   a155=(2.*a125);
   a130=(a155*a130);
   a116=(a116+a130);
@@ -9306,15 +9332,15 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a159=(a150*a159);
   a159=(a159*a127);
   a116=(a116-a159);
-  if (res[0]!=0) res[0][68]=a116;
+  if (res[0]!=0) res[0][69]=a116;
   a032=(a155*a032);
   a027=(a027+a032);
   a027=(a027*a127);
   a163=(a150*a163);
   a163=(a163*a127);
   a027=(a027-a163);
-  if (res[0]!=0) res[0][69]=a027;
-  a027=(a015*a195);
+  if (res[0]!=0) res[0][70]=a027;
+  a027=(a015*a014);
   a124=(a015*a124);
   a120=(a059*a120);
   a023=(a126?a023:0);
@@ -9334,7 +9360,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a123=casadi_fmax(a122,a123);
   a123=casadi_fmin(a121,a123);
   a120=(2.*a123);
-  a001=(a195*a123);
+  a001=(a014*a123);
   a128=(a114-a001);
   a132=(2.*a150);
   a123=(a150*a123);
@@ -9356,7 +9382,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a114=(a114+a115);
   a114=(a114+a023);
   a114=(a114*a127);
-  if (res[0]!=0) res[0][70]=a114;
+  if (res[0]!=0) res[0][71]=a114;
   a153=(a059*a153);
   a158=(a158*a129);
   a157=(a157-a158);
@@ -9373,8 +9399,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a122=casadi_fmax(a122,a154);
   a121=casadi_fmin(a121,a122);
   a122=(2.*a121);
-  a195=(a195*a121);
-  a154=(a040-a195);
+  a014=(a014*a121);
+  a154=(a040-a014);
   a150=(a150*a121);
   a121=(a149+a150);
   a132=(a132*a121);
@@ -9385,7 +9411,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a122=(a122+a155);
   a027=(a027*a122);
   a040=(a040+a027);
-  a040=(a040-a195);
+  a040=(a040-a014);
   a125=(a125*a154);
   a149=(a149+a125);
   a149=(a149+a150);
@@ -9393,20 +9419,20 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a040=(a040+a001);
   a040=(a040+a132);
   a040=(a040*a127);
-  if (res[0]!=0) res[0][71]=a040;
-  if (res[0]!=0) res[0][72]=a041;
-  if (res[0]!=0) res[0][73]=a145;
-  if (res[0]!=0) res[0][74]=a078;
-  a060=(a060+a113);
-  if (res[0]!=0) res[0][75]=a060;
-  a060=arg[0]? arg[0][76] : 0;
-  if (res[0]!=0) res[0][76]=a060;
-  a060=arg[0]? arg[0][77] : 0;
-  if (res[0]!=0) res[0][77]=a060;
-  a060=arg[0]? arg[0][78] : 0;
-  if (res[0]!=0) res[0][78]=a060;
-  a060=arg[0]? arg[0][79] : 0;
-  if (res[0]!=0) res[0][79]=a060;
+  if (res[0]!=0) res[0][72]=a040;
+  if (res[0]!=0) res[0][73]=a041;
+  if (res[0]!=0) res[0][74]=a145;
+  if (res[0]!=0) res[0][75]=a078;
+  a231=(a231+a113);
+  if (res[0]!=0) res[0][76]=a231;
+  a231=arg[0]? arg[0][77] : 0;
+  if (res[0]!=0) res[0][77]=a231;
+  a231=arg[0]? arg[0][78] : 0;
+  if (res[0]!=0) res[0][78]=a231;
+  a231=arg[0]? arg[0][79] : 0;
+  if (res[0]!=0) res[0][79]=a231;
+  a231=arg[0]? arg[0][80] : 0;
+  if (res[0]!=0) res[0][80]=a231;
   a057=(a015*a057);
   a057=(a057/a068);
   a057=(a057*a038);
@@ -9422,7 +9448,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a066/a068);
   a066=(a066*a072);
   a057=(a057+a066);
-  if (res[0]!=0) res[0][80]=a057;
+  if (res[0]!=0) res[0][81]=a057;
   a092=(a015*a092);
   a092=(a092/a103);
   a092=(a092*a101);
@@ -9434,7 +9460,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a015=(a015/a103);
   a015=(a015*a142);
   a092=(a092-a015);
-  if (res[0]!=0) res[0][81]=a092;
+  if (res[0]!=0) res[0][82]=a092;
   return 0;
 }
 
@@ -9521,7 +9547,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_work_bytes(casadi_in
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_sample_agdi_printed:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_fixed_thrust_fins_sample_agdi_printed:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -10331,11 +10357,11 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a163=(a167*a163);
   a142=(a142+a163);
   a147=(a125*a053);
-  a128=arg[3]? arg[3][10] : 0;
+  a128=arg[3]? arg[3][11] : 0;
   a159=casadi_sq(a128);
   a158=arg[3]? arg[3][4] : 0;
   a134=(-a158);
-  a157=arg[3]? arg[3][8] : 0;
+  a157=arg[3]? arg[3][9] : 0;
   a156=arg[2]? arg[2][32] : 0;
   a143=arg[2]? arg[2][33] : 0;
   a154=(a016-a143);
@@ -10558,12 +10584,12 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a117=0.;
   a106=arg[6]? arg[6][3] : 0;
   a106=(a117<a106);
-  a127=arg[3]? arg[3][12] : 0;
-  a209=arg[0]? arg[0][55] : 0;
+  a127=arg[3]? arg[3][13] : 0;
+  a209=arg[0]? arg[0][56] : 0;
   a180=(a127*a209);
-  a155=arg[3]? arg[3][13] : 0;
+  a155=arg[3]? arg[3][14] : 0;
   a208=(a049*a155);
-  a207=arg[3]? arg[3][14] : 0;
+  a207=arg[3]? arg[3][15] : 0;
   a207=(2.*a207);
   a207=(a207*a155);
   a207=(a208+a207);
@@ -10871,7 +10897,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a134=(a158-a053);
   a134=(a159*a134);
   a128=(a049*a128);
-  a126=arg[3]? arg[3][11] : 0;
+  a126=arg[3]? arg[3][12] : 0;
   a128=(a128*a126);
   a126=(a128*a187);
   a134=(a134+a126);
@@ -10888,7 +10914,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a150=(a167*a066);
   a196=arg[3]? arg[3][6] : 0;
   a206=(-a196);
-  a194=arg[3]? arg[3][9] : 0;
+  a194=arg[3]? arg[3][10] : 0;
   a155=(a155*a203);
   a155=(a155*a144);
   a155=(a155*a138);
@@ -12150,11 +12176,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a164=arg[0]? arg[0][53] : 0;
   if (res[0]!=0) res[0][53]=a164;
   a164=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a164;
+  a164=arg[0]? arg[0][55] : 0;
   a013=(a013*a127);
   a127=(a013*a209);
   a127=(a106?a127:0);
   a127=(a164+a127);
-  if (res[0]!=0) res[0][54]=a127;
+  if (res[0]!=0) res[0][55]=a127;
   a001=(a001-a135);
   a207=casadi_sq(a207);
   a164=(a164*a207);
@@ -12165,8 +12193,6 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a013=(a013*a001);
   a106=(a106?a013:0);
   a209=(a209+a106);
-  if (res[0]!=0) res[0][55]=a209;
-  a209=arg[0]? arg[0][56] : 0;
   if (res[0]!=0) res[0][56]=a209;
   a209=arg[0]? arg[0][57] : 0;
   if (res[0]!=0) res[0][57]=a209;
@@ -12198,22 +12224,24 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][70]=a209;
   a209=arg[0]? arg[0][71] : 0;
   if (res[0]!=0) res[0][71]=a209;
-  if (res[0]!=0) res[0][72]=a157;
-  if (res[0]!=0) res[0][73]=a194;
-  if (res[0]!=0) res[0][74]=a158;
-  if (res[0]!=0) res[0][75]=a196;
-  if (res[0]!=0) res[0][76]=a201;
-  if (res[0]!=0) res[0][77]=a231;
-  if (res[0]!=0) res[0][78]=a160;
-  if (res[0]!=0) res[0][79]=a118;
+  a209=arg[0]? arg[0][72] : 0;
+  if (res[0]!=0) res[0][72]=a209;
+  if (res[0]!=0) res[0][73]=a157;
+  if (res[0]!=0) res[0][74]=a194;
+  if (res[0]!=0) res[0][75]=a158;
+  if (res[0]!=0) res[0][76]=a196;
+  if (res[0]!=0) res[0][77]=a201;
+  if (res[0]!=0) res[0][78]=a231;
+  if (res[0]!=0) res[0][79]=a160;
+  if (res[0]!=0) res[0][80]=a118;
   a077=(a077/a115);
   a100=(a100/a115);
   a077=(a077+a100);
-  if (res[0]!=0) res[0][80]=a077;
+  if (res[0]!=0) res[0][81]=a077;
   a141=(a141/a222);
   a227=(a227/a222);
   a141=(a141+a227);
-  if (res[0]!=0) res[0][81]=a141;
+  if (res[0]!=0) res[0][82]=a141;
   return 0;
 }
 
@@ -12300,7 +12328,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_printed_work_bytes(c
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_sample_pid:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_fixed_thrust_fins_sample_pid:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -12335,23 +12363,23 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][13]=a10;
   a10=arg[3]? arg[3][1] : 0;
   a11=(-a10);
-  a12=arg[0]? arg[0][51] : 0;
+  a12=arg[0]? arg[0][52] : 0;
   a13=arg[2]? arg[2][86] : 0;
   a14=arg[3]? arg[3][4] : 0;
   a15=(-a14);
-  a16=arg[0]? arg[0][50] : 0;
+  a16=arg[0]? arg[0][51] : 0;
   a17=arg[2]? arg[2][84] : 0;
   a18=arg[1]? arg[1][1] : 0;
   a19=0.;
   a20=arg[6]? arg[6][3] : 0;
   a20=(a19<a20);
-  a21=arg[3]? arg[3][12] : 0;
-  a22=arg[0]? arg[0][55] : 0;
+  a21=arg[3]? arg[3][13] : 0;
+  a22=arg[0]? arg[0][56] : 0;
   a23=(a21*a22);
   a24=-2.;
-  a25=arg[3]? arg[3][13] : 0;
+  a25=arg[3]? arg[3][14] : 0;
   a24=(a24*a25);
-  a26=arg[3]? arg[3][14] : 0;
+  a26=arg[3]? arg[3][15] : 0;
   a26=(2.*a26);
   a26=(a26*a25);
   a26=(a24+a26);
@@ -12438,7 +12466,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a15=casadi_fmax(a11,a15);
   a15=casadi_fmin(a10,a15);
   if (res[0]!=0) res[0][14]=a15;
-  a08=arg[0]? arg[0][53] : 0;
+  a08=arg[0]? arg[0][54] : 0;
   a28=arg[2]? arg[2][92] : 0;
   a34=arg[3]? arg[3][6] : 0;
   a07=sin(a34);
@@ -12454,7 +12482,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a31=arg[1]? arg[1][0] : 0;
   a00=(a00-a31);
   a31=arg[2]? arg[2][90] : 0;
-  a05=arg[0]? arg[0][52] : 0;
+  a05=arg[0]? arg[0][53] : 0;
   a31=(a31*a05);
   a31=(a00+a31);
   a29=arg[2]? arg[2][89] : 0;
@@ -12541,6 +12569,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][48]=a19;
   a19=arg[0]? arg[0][49] : 0;
   if (res[0]!=0) res[0][49]=a19;
+  a19=arg[0]? arg[0][50] : 0;
+  if (res[0]!=0) res[0][50]=a19;
   a19=arg[3]? arg[3][0] : 0;
   a34=arg[2]? arg[2][85] : 0;
   a34=(a34*a23);
@@ -12552,7 +12582,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a34=(a34+a35);
   a34=(a19*a34);
   a16=(a16+a34);
-  if (res[0]!=0) res[0][50]=a16;
+  if (res[0]!=0) res[0][51]=a16;
   a16=arg[2]? arg[2][87] : 0;
   a16=(a16*a03);
   a33=(a33-a12);
@@ -12562,7 +12592,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a16=(a16+a33);
   a16=(a19*a16);
   a12=(a12+a16);
-  if (res[0]!=0) res[0][51]=a12;
+  if (res[0]!=0) res[0][52]=a12;
   a12=casadi_fabs(a00);
   a16=arg[2]? arg[2][91] : 0;
   a12=(a12<=a16);
@@ -12574,7 +12604,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a29=(a19*a29);
   a12=(a12?a29:0);
   a05=(a05+a12);
-  if (res[0]!=0) res[0][52]=a05;
+  if (res[0]!=0) res[0][53]=a05;
   a05=arg[2]? arg[2][93] : 0;
   a05=(a05*a06);
   a32=(a32-a08);
@@ -12584,13 +12614,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a32);
   a05=(a19*a05);
   a08=(a08+a05);
-  if (res[0]!=0) res[0][53]=a08;
-  a08=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a08;
+  a08=arg[0]? arg[0][55] : 0;
   a19=(a19*a21);
   a21=(a19*a22);
   a21=(a20?a21:0);
   a21=(a08+a21);
-  if (res[0]!=0) res[0][54]=a21;
+  if (res[0]!=0) res[0][55]=a21;
   a01=(a01-a18);
   a26=casadi_sq(a26);
   a08=(a08*a26);
@@ -12601,8 +12631,6 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a19=(a19*a01);
   a20=(a20?a19:0);
   a22=(a22+a20);
-  if (res[0]!=0) res[0][55]=a22;
-  a22=arg[0]? arg[0][56] : 0;
   if (res[0]!=0) res[0][56]=a22;
   a22=arg[0]? arg[0][57] : 0;
   if (res[0]!=0) res[0][57]=a22;
@@ -12634,12 +12662,12 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][70]=a22;
   a22=arg[0]? arg[0][71] : 0;
   if (res[0]!=0) res[0][71]=a22;
-  if (res[0]!=0) res[0][72]=a03;
+  a22=arg[0]? arg[0][72] : 0;
+  if (res[0]!=0) res[0][72]=a22;
+  if (res[0]!=0) res[0][73]=a03;
   a04=(a02-a04);
-  if (res[0]!=0) res[0][73]=a04;
-  if (res[0]!=0) res[0][74]=a14;
-  if (res[0]!=0) res[0][75]=a02;
-  a02=arg[0]? arg[0][76] : 0;
+  if (res[0]!=0) res[0][74]=a04;
+  if (res[0]!=0) res[0][75]=a14;
   if (res[0]!=0) res[0][76]=a02;
   a02=arg[0]? arg[0][77] : 0;
   if (res[0]!=0) res[0][77]=a02;
@@ -12651,6 +12679,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][80]=a02;
   a02=arg[0]? arg[0][81] : 0;
   if (res[0]!=0) res[0][81]=a02;
+  a02=arg[0]? arg[0][82] : 0;
+  if (res[0]!=0) res[0][82]=a02;
   return 0;
 }
 
@@ -12737,7 +12767,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_pid_work_bytes(casadi_int
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_sample_open_loop:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_fixed_thrust_fins_sample_open_loop:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2;
   a0=arg[0]? arg[0][0] : 0;
@@ -12910,6 +12940,8 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][80]=a0;
   a0=arg[0]? arg[0][81] : 0;
   if (res[0]!=0) res[0][81]=a0;
+  a0=arg[0]? arg[0][82] : 0;
+  if (res[0]!=0) res[0][82]=a0;
   return 0;
 }
 
@@ -12996,7 +13028,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_open_loop_work_bytes(casa
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_advance:(z[82],t,dt,loop[16],env[7],p[77])->(z_next[82]) */
+/* agdi_fixed_thrust_fins_advance:(z[83],t,dt,loop[17],env[7],p[77])->(z_next[83]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -15537,6 +15569,8 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][80]=a127;
   a127=arg[0]? arg[0][81] : 0;
   if (res[0]!=0) res[0][81]=a127;
+  a127=arg[0]? arg[0][82] : 0;
+  if (res[0]!=0) res[0][82]=a127;
   return 0;
 }
 
@@ -15621,7 +15655,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_advance_work_bytes(casadi_int *s
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_hold:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_fixed_thrust_fins_hold:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[0]? arg[0][0] : 0;
@@ -15788,10 +15822,12 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]!=0) res[0][80]=a0;
   a0=arg[0]? arg[0][81] : 0;
   if (res[0]!=0) res[0][81]=a0;
+  a0=arg[0]? arg[0][82] : 0;
+  if (res[0]!=0) res[0][82]=a0;
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_sample:(i0,i1[82],i2[8],i3[97],i4[16],i5[77],i6,i7[7])->(o0[82]) */
+/* agdi_fixed_thrust_fins_sample:(i0,i1[83],i2[8],i3[97],i4[17],i5[77],i6,i7[7])->(o0[83]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
@@ -15819,9 +15855,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_step:(z[82],t,sample,dt,ref[8],gains[97],loop[16],env[7],p_plant[77],p_ctrl[77])->(z_next[82]) */
+/* agdi_fixed_thrust_fins_step:(z[83],t,sample,dt,ref[8],gains[97],loop[17],env[7],p_plant[77],p_ctrl[77])->(z_next[83]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w0, w1, w3, *w4=w+253, *w8=w+335, *w9=w+342;
+  casadi_real **res1=res+1, w0, w1, w3, *w4=w+255, *w8=w+338, *w9=w+345;
   const casadi_real **arg1=arg+10, *wr2, *wr4, *wr5, *wr6, *wr7;
   /* #0: @0 = input[2][0] */
   w0 = arg[2] ? arg[2][0] : 0;
@@ -15829,8 +15865,8 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   w1 = 1.;
   /* #2: @2 = input[6][0] */
   wr2 = arg[6] ? arg[6] : casadi_zeros;
-  /* #3: @3 = @2[15] */
-  w3 = wr2[15];
+  /* #3: @3 = @2[16] */
+  w3 = wr2[16];
   /* #4: @1 = (@1+@3) */
   w1 += w3;
   /* #5: @0 = (@0*@1) */
@@ -15872,7 +15908,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w4;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   /* #16: output[0][0] = @4 */
-  casadi_copy(w4, 82, res[0]);
+  casadi_copy(w4, 83, res[0]);
   return 0;
 }
 
@@ -15953,7 +15989,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step_work(casadi_int *sz_arg, ca
   if (sz_arg) *sz_arg = 25;
   if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 424;
+  if (sz_w) *sz_w = 428;
   return 0;
 }
 
@@ -15961,13 +15997,13 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step_work_bytes(casadi_int *sz_a
   if (sz_arg) *sz_arg = 25*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 424*sizeof(casadi_real);
+  if (sz_w) *sz_w = 428*sizeof(casadi_real);
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_chunk:(z[82],t[1x256],sample[1x256],dt,ref[8x256],gains[97],loop[16],env[7],p_plant[77],p_ctrl[77])->(z_steps[82x256]) */
+/* agdi_fixed_thrust_fins_chunk:(z[83],t[1x256],sample[1x256],dt,ref[8x256],gains[97],loop[17],env[7],p_plant[77],p_ctrl[77])->(z_steps[83x256]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w00=w+625, w02, w04, w05, *w10=w+707, *w13=w+714;
+  casadi_real **res1=res+1, *w00=w+630, w02, w04, w05, *w10=w+713, *w13=w+720;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr03, *wr06, *wr07, *wr08, *wr09, *wr11, *wr12;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -16009,7 +16045,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #14: output[0][0] = @13 */
-  casadi_copy(w13, 82, res[0]);
+  casadi_copy(w13, 83, res[0]);
   /* #15: @2 = @1[1] */
   w02 = wr01[1];
   /* #16: @4 = @3[1] */
@@ -16030,7 +16066,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #19: output[0][1] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+82);
+  if (res[0]) casadi_copy(w00, 83, res[0]+83);
   /* #20: @2 = @1[2] */
   w02 = wr01[2];
   /* #21: @4 = @3[2] */
@@ -16051,7 +16087,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #24: output[0][2] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+164);
+  if (res[0]) casadi_copy(w13, 83, res[0]+166);
   /* #25: @2 = @1[3] */
   w02 = wr01[3];
   /* #26: @4 = @3[3] */
@@ -16072,7 +16108,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #29: output[0][3] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+246);
+  if (res[0]) casadi_copy(w00, 83, res[0]+249);
   /* #30: @2 = @1[4] */
   w02 = wr01[4];
   /* #31: @4 = @3[4] */
@@ -16093,7 +16129,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][4] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+328);
+  if (res[0]) casadi_copy(w13, 83, res[0]+332);
   /* #35: @2 = @1[5] */
   w02 = wr01[5];
   /* #36: @4 = @3[5] */
@@ -16114,7 +16150,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #39: output[0][5] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+410);
+  if (res[0]) casadi_copy(w00, 83, res[0]+415);
   /* #40: @2 = @1[6] */
   w02 = wr01[6];
   /* #41: @4 = @3[6] */
@@ -16135,7 +16171,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #44: output[0][6] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+492);
+  if (res[0]) casadi_copy(w13, 83, res[0]+498);
   /* #45: @2 = @1[7] */
   w02 = wr01[7];
   /* #46: @4 = @3[7] */
@@ -16156,7 +16192,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #49: output[0][7] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+574);
+  if (res[0]) casadi_copy(w00, 83, res[0]+581);
   /* #50: @2 = @1[8] */
   w02 = wr01[8];
   /* #51: @4 = @3[8] */
@@ -16177,7 +16213,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #54: output[0][8] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+656);
+  if (res[0]) casadi_copy(w13, 83, res[0]+664);
   /* #55: @2 = @1[9] */
   w02 = wr01[9];
   /* #56: @4 = @3[9] */
@@ -16198,7 +16234,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #59: output[0][9] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+738);
+  if (res[0]) casadi_copy(w00, 83, res[0]+747);
   /* #60: @2 = @1[10] */
   w02 = wr01[10];
   /* #61: @4 = @3[10] */
@@ -16219,7 +16255,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][10] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+820);
+  if (res[0]) casadi_copy(w13, 83, res[0]+830);
   /* #65: @2 = @1[11] */
   w02 = wr01[11];
   /* #66: @4 = @3[11] */
@@ -16240,7 +16276,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #69: output[0][11] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+902);
+  if (res[0]) casadi_copy(w00, 83, res[0]+913);
   /* #70: @2 = @1[12] */
   w02 = wr01[12];
   /* #71: @4 = @3[12] */
@@ -16261,7 +16297,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #74: output[0][12] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+984);
+  if (res[0]) casadi_copy(w13, 83, res[0]+996);
   /* #75: @2 = @1[13] */
   w02 = wr01[13];
   /* #76: @4 = @3[13] */
@@ -16282,7 +16318,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #79: output[0][13] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1066);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1079);
   /* #80: @2 = @1[14] */
   w02 = wr01[14];
   /* #81: @4 = @3[14] */
@@ -16303,7 +16339,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][14] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1148);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1162);
   /* #85: @2 = @1[15] */
   w02 = wr01[15];
   /* #86: @4 = @3[15] */
@@ -16324,7 +16360,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #89: output[0][15] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1230);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1245);
   /* #90: @2 = @1[16] */
   w02 = wr01[16];
   /* #91: @4 = @3[16] */
@@ -16345,7 +16381,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #94: output[0][16] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1312);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1328);
   /* #95: @2 = @1[17] */
   w02 = wr01[17];
   /* #96: @4 = @3[17] */
@@ -16366,7 +16402,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #99: output[0][17] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1394);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1411);
   /* #100: @2 = @1[18] */
   w02 = wr01[18];
   /* #101: @4 = @3[18] */
@@ -16387,7 +16423,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #104: output[0][18] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1476);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1494);
   /* #105: @2 = @1[19] */
   w02 = wr01[19];
   /* #106: @4 = @3[19] */
@@ -16408,7 +16444,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #109: output[0][19] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1558);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1577);
   /* #110: @2 = @1[20] */
   w02 = wr01[20];
   /* #111: @4 = @3[20] */
@@ -16429,7 +16465,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][20] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1640);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1660);
   /* #115: @2 = @1[21] */
   w02 = wr01[21];
   /* #116: @4 = @3[21] */
@@ -16450,7 +16486,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #119: output[0][21] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1722);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1743);
   /* #120: @2 = @1[22] */
   w02 = wr01[22];
   /* #121: @4 = @3[22] */
@@ -16471,7 +16507,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #124: output[0][22] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1804);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1826);
   /* #125: @2 = @1[23] */
   w02 = wr01[23];
   /* #126: @4 = @3[23] */
@@ -16492,7 +16528,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #129: output[0][23] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1886);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1909);
   /* #130: @2 = @1[24] */
   w02 = wr01[24];
   /* #131: @4 = @3[24] */
@@ -16513,7 +16549,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #134: output[0][24] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1968);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1992);
   /* #135: @2 = @1[25] */
   w02 = wr01[25];
   /* #136: @4 = @3[25] */
@@ -16534,7 +16570,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #139: output[0][25] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2050);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2075);
   /* #140: @2 = @1[26] */
   w02 = wr01[26];
   /* #141: @4 = @3[26] */
@@ -16555,7 +16591,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #144: output[0][26] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2132);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2158);
   /* #145: @2 = @1[27] */
   w02 = wr01[27];
   /* #146: @4 = @3[27] */
@@ -16576,7 +16612,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #149: output[0][27] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2214);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2241);
   /* #150: @2 = @1[28] */
   w02 = wr01[28];
   /* #151: @4 = @3[28] */
@@ -16597,7 +16633,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #154: output[0][28] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2296);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2324);
   /* #155: @2 = @1[29] */
   w02 = wr01[29];
   /* #156: @4 = @3[29] */
@@ -16618,7 +16654,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #159: output[0][29] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2378);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2407);
   /* #160: @2 = @1[30] */
   w02 = wr01[30];
   /* #161: @4 = @3[30] */
@@ -16639,7 +16675,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #164: output[0][30] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2460);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2490);
   /* #165: @2 = @1[31] */
   w02 = wr01[31];
   /* #166: @4 = @3[31] */
@@ -16660,7 +16696,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #169: output[0][31] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2542);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2573);
   /* #170: @2 = @1[32] */
   w02 = wr01[32];
   /* #171: @4 = @3[32] */
@@ -16681,7 +16717,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #174: output[0][32] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2624);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2656);
   /* #175: @2 = @1[33] */
   w02 = wr01[33];
   /* #176: @4 = @3[33] */
@@ -16702,7 +16738,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #179: output[0][33] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2706);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2739);
   /* #180: @2 = @1[34] */
   w02 = wr01[34];
   /* #181: @4 = @3[34] */
@@ -16723,7 +16759,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #184: output[0][34] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2788);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2822);
   /* #185: @2 = @1[35] */
   w02 = wr01[35];
   /* #186: @4 = @3[35] */
@@ -16744,7 +16780,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #189: output[0][35] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2870);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2905);
   /* #190: @2 = @1[36] */
   w02 = wr01[36];
   /* #191: @4 = @3[36] */
@@ -16765,7 +16801,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #194: output[0][36] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2952);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2988);
   /* #195: @2 = @1[37] */
   w02 = wr01[37];
   /* #196: @4 = @3[37] */
@@ -16786,7 +16822,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #199: output[0][37] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3034);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3071);
   /* #200: @2 = @1[38] */
   w02 = wr01[38];
   /* #201: @4 = @3[38] */
@@ -16807,7 +16843,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #204: output[0][38] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3116);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3154);
   /* #205: @2 = @1[39] */
   w02 = wr01[39];
   /* #206: @4 = @3[39] */
@@ -16828,7 +16864,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #209: output[0][39] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3198);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3237);
   /* #210: @2 = @1[40] */
   w02 = wr01[40];
   /* #211: @4 = @3[40] */
@@ -16849,7 +16885,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #214: output[0][40] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3280);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3320);
   /* #215: @2 = @1[41] */
   w02 = wr01[41];
   /* #216: @4 = @3[41] */
@@ -16870,7 +16906,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #219: output[0][41] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3362);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3403);
   /* #220: @2 = @1[42] */
   w02 = wr01[42];
   /* #221: @4 = @3[42] */
@@ -16891,7 +16927,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #224: output[0][42] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3444);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3486);
   /* #225: @2 = @1[43] */
   w02 = wr01[43];
   /* #226: @4 = @3[43] */
@@ -16912,7 +16948,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #229: output[0][43] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3526);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3569);
   /* #230: @2 = @1[44] */
   w02 = wr01[44];
   /* #231: @4 = @3[44] */
@@ -16933,7 +16969,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #234: output[0][44] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3608);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3652);
   /* #235: @2 = @1[45] */
   w02 = wr01[45];
   /* #236: @4 = @3[45] */
@@ -16954,7 +16990,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #239: output[0][45] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3690);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3735);
   /* #240: @2 = @1[46] */
   w02 = wr01[46];
   /* #241: @4 = @3[46] */
@@ -16975,7 +17011,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #244: output[0][46] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3772);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3818);
   /* #245: @2 = @1[47] */
   w02 = wr01[47];
   /* #246: @4 = @3[47] */
@@ -16996,7 +17032,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #249: output[0][47] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3854);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3901);
   /* #250: @2 = @1[48] */
   w02 = wr01[48];
   /* #251: @4 = @3[48] */
@@ -17017,7 +17053,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #254: output[0][48] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3936);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3984);
   /* #255: @2 = @1[49] */
   w02 = wr01[49];
   /* #256: @4 = @3[49] */
@@ -17038,7 +17074,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #259: output[0][49] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4018);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4067);
   /* #260: @2 = @1[50] */
   w02 = wr01[50];
   /* #261: @4 = @3[50] */
@@ -17059,7 +17095,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #264: output[0][50] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4100);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4150);
   /* #265: @2 = @1[51] */
   w02 = wr01[51];
   /* #266: @4 = @3[51] */
@@ -17080,7 +17116,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #269: output[0][51] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4182);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4233);
   /* #270: @2 = @1[52] */
   w02 = wr01[52];
   /* #271: @4 = @3[52] */
@@ -17101,7 +17137,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #274: output[0][52] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4264);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4316);
   /* #275: @2 = @1[53] */
   w02 = wr01[53];
   /* #276: @4 = @3[53] */
@@ -17122,7 +17158,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #279: output[0][53] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4346);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4399);
   /* #280: @2 = @1[54] */
   w02 = wr01[54];
   /* #281: @4 = @3[54] */
@@ -17143,7 +17179,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #284: output[0][54] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4428);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4482);
   /* #285: @2 = @1[55] */
   w02 = wr01[55];
   /* #286: @4 = @3[55] */
@@ -17164,7 +17200,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #289: output[0][55] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4510);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4565);
   /* #290: @2 = @1[56] */
   w02 = wr01[56];
   /* #291: @4 = @3[56] */
@@ -17185,7 +17221,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #294: output[0][56] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4592);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4648);
   /* #295: @2 = @1[57] */
   w02 = wr01[57];
   /* #296: @4 = @3[57] */
@@ -17206,7 +17242,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #299: output[0][57] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4674);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4731);
   /* #300: @2 = @1[58] */
   w02 = wr01[58];
   /* #301: @4 = @3[58] */
@@ -17227,7 +17263,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #304: output[0][58] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4756);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4814);
   /* #305: @2 = @1[59] */
   w02 = wr01[59];
   /* #306: @4 = @3[59] */
@@ -17248,7 +17284,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #309: output[0][59] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4838);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4897);
   /* #310: @2 = @1[60] */
   w02 = wr01[60];
   /* #311: @4 = @3[60] */
@@ -17269,7 +17305,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #314: output[0][60] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4920);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4980);
   /* #315: @2 = @1[61] */
   w02 = wr01[61];
   /* #316: @4 = @3[61] */
@@ -17290,7 +17326,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #319: output[0][61] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5002);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5063);
   /* #320: @2 = @1[62] */
   w02 = wr01[62];
   /* #321: @4 = @3[62] */
@@ -17311,7 +17347,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #324: output[0][62] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5084);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5146);
   /* #325: @2 = @1[63] */
   w02 = wr01[63];
   /* #326: @4 = @3[63] */
@@ -17332,7 +17368,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #329: output[0][63] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5166);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5229);
   /* #330: @2 = @1[64] */
   w02 = wr01[64];
   /* #331: @4 = @3[64] */
@@ -17353,7 +17389,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #334: output[0][64] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5248);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5312);
   /* #335: @2 = @1[65] */
   w02 = wr01[65];
   /* #336: @4 = @3[65] */
@@ -17374,7 +17410,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #339: output[0][65] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5330);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5395);
   /* #340: @2 = @1[66] */
   w02 = wr01[66];
   /* #341: @4 = @3[66] */
@@ -17395,7 +17431,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #344: output[0][66] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5412);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5478);
   /* #345: @2 = @1[67] */
   w02 = wr01[67];
   /* #346: @4 = @3[67] */
@@ -17416,7 +17452,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #349: output[0][67] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5494);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5561);
   /* #350: @2 = @1[68] */
   w02 = wr01[68];
   /* #351: @4 = @3[68] */
@@ -17437,7 +17473,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #354: output[0][68] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5576);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5644);
   /* #355: @2 = @1[69] */
   w02 = wr01[69];
   /* #356: @4 = @3[69] */
@@ -17458,7 +17494,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #359: output[0][69] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5658);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5727);
   /* #360: @2 = @1[70] */
   w02 = wr01[70];
   /* #361: @4 = @3[70] */
@@ -17479,7 +17515,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #364: output[0][70] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5740);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5810);
   /* #365: @2 = @1[71] */
   w02 = wr01[71];
   /* #366: @4 = @3[71] */
@@ -17500,7 +17536,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #369: output[0][71] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5822);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5893);
   /* #370: @2 = @1[72] */
   w02 = wr01[72];
   /* #371: @4 = @3[72] */
@@ -17521,7 +17557,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #374: output[0][72] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5904);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5976);
   /* #375: @2 = @1[73] */
   w02 = wr01[73];
   /* #376: @4 = @3[73] */
@@ -17542,7 +17578,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #379: output[0][73] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5986);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6059);
   /* #380: @2 = @1[74] */
   w02 = wr01[74];
   /* #381: @4 = @3[74] */
@@ -17563,7 +17599,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #384: output[0][74] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6068);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6142);
   /* #385: @2 = @1[75] */
   w02 = wr01[75];
   /* #386: @4 = @3[75] */
@@ -17584,7 +17620,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #389: output[0][75] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6150);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6225);
   /* #390: @2 = @1[76] */
   w02 = wr01[76];
   /* #391: @4 = @3[76] */
@@ -17605,7 +17641,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #394: output[0][76] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6232);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6308);
   /* #395: @2 = @1[77] */
   w02 = wr01[77];
   /* #396: @4 = @3[77] */
@@ -17626,7 +17662,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #399: output[0][77] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6314);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6391);
   /* #400: @2 = @1[78] */
   w02 = wr01[78];
   /* #401: @4 = @3[78] */
@@ -17647,7 +17683,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #404: output[0][78] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6396);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6474);
   /* #405: @2 = @1[79] */
   w02 = wr01[79];
   /* #406: @4 = @3[79] */
@@ -17668,7 +17704,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #409: output[0][79] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6478);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6557);
   /* #410: @2 = @1[80] */
   w02 = wr01[80];
   /* #411: @4 = @3[80] */
@@ -17689,7 +17725,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #414: output[0][80] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6560);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6640);
   /* #415: @2 = @1[81] */
   w02 = wr01[81];
   /* #416: @4 = @3[81] */
@@ -17710,7 +17746,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #419: output[0][81] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6642);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6723);
   /* #420: @2 = @1[82] */
   w02 = wr01[82];
   /* #421: @4 = @3[82] */
@@ -17731,7 +17767,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #424: output[0][82] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6724);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6806);
   /* #425: @2 = @1[83] */
   w02 = wr01[83];
   /* #426: @4 = @3[83] */
@@ -17752,7 +17788,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #429: output[0][83] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6806);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6889);
   /* #430: @2 = @1[84] */
   w02 = wr01[84];
   /* #431: @4 = @3[84] */
@@ -17773,7 +17809,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #434: output[0][84] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6888);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6972);
   /* #435: @2 = @1[85] */
   w02 = wr01[85];
   /* #436: @4 = @3[85] */
@@ -17794,7 +17830,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #439: output[0][85] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6970);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7055);
   /* #440: @2 = @1[86] */
   w02 = wr01[86];
   /* #441: @4 = @3[86] */
@@ -17815,7 +17851,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #444: output[0][86] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7052);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7138);
   /* #445: @2 = @1[87] */
   w02 = wr01[87];
   /* #446: @4 = @3[87] */
@@ -17836,7 +17872,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #449: output[0][87] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7134);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7221);
   /* #450: @2 = @1[88] */
   w02 = wr01[88];
   /* #451: @4 = @3[88] */
@@ -17857,7 +17893,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #454: output[0][88] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7216);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7304);
   /* #455: @2 = @1[89] */
   w02 = wr01[89];
   /* #456: @4 = @3[89] */
@@ -17878,7 +17914,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #459: output[0][89] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7298);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7387);
   /* #460: @2 = @1[90] */
   w02 = wr01[90];
   /* #461: @4 = @3[90] */
@@ -17899,7 +17935,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #464: output[0][90] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7380);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7470);
   /* #465: @2 = @1[91] */
   w02 = wr01[91];
   /* #466: @4 = @3[91] */
@@ -17920,7 +17956,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #469: output[0][91] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7462);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7553);
   /* #470: @2 = @1[92] */
   w02 = wr01[92];
   /* #471: @4 = @3[92] */
@@ -17941,7 +17977,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #474: output[0][92] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7544);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7636);
   /* #475: @2 = @1[93] */
   w02 = wr01[93];
   /* #476: @4 = @3[93] */
@@ -17962,7 +17998,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #479: output[0][93] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7626);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7719);
   /* #480: @2 = @1[94] */
   w02 = wr01[94];
   /* #481: @4 = @3[94] */
@@ -17983,7 +18019,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #484: output[0][94] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7708);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7802);
   /* #485: @2 = @1[95] */
   w02 = wr01[95];
   /* #486: @4 = @3[95] */
@@ -18004,7 +18040,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #489: output[0][95] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7790);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7885);
   /* #490: @2 = @1[96] */
   w02 = wr01[96];
   /* #491: @4 = @3[96] */
@@ -18025,7 +18061,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #494: output[0][96] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7872);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7968);
   /* #495: @2 = @1[97] */
   w02 = wr01[97];
   /* #496: @4 = @3[97] */
@@ -18046,7 +18082,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #499: output[0][97] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7954);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8051);
   /* #500: @2 = @1[98] */
   w02 = wr01[98];
   /* #501: @4 = @3[98] */
@@ -18067,7 +18103,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #504: output[0][98] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8036);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8134);
   /* #505: @2 = @1[99] */
   w02 = wr01[99];
   /* #506: @4 = @3[99] */
@@ -18088,7 +18124,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #509: output[0][99] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8118);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8217);
   /* #510: @2 = @1[100] */
   w02 = wr01[100];
   /* #511: @4 = @3[100] */
@@ -18109,7 +18145,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #514: output[0][100] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8200);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8300);
   /* #515: @2 = @1[101] */
   w02 = wr01[101];
   /* #516: @4 = @3[101] */
@@ -18130,7 +18166,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #519: output[0][101] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8282);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8383);
   /* #520: @2 = @1[102] */
   w02 = wr01[102];
   /* #521: @4 = @3[102] */
@@ -18151,7 +18187,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #524: output[0][102] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8364);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8466);
   /* #525: @2 = @1[103] */
   w02 = wr01[103];
   /* #526: @4 = @3[103] */
@@ -18172,7 +18208,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #529: output[0][103] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8446);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8549);
   /* #530: @2 = @1[104] */
   w02 = wr01[104];
   /* #531: @4 = @3[104] */
@@ -18193,7 +18229,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #534: output[0][104] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8528);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8632);
   /* #535: @2 = @1[105] */
   w02 = wr01[105];
   /* #536: @4 = @3[105] */
@@ -18214,7 +18250,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #539: output[0][105] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8610);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8715);
   /* #540: @2 = @1[106] */
   w02 = wr01[106];
   /* #541: @4 = @3[106] */
@@ -18235,7 +18271,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #544: output[0][106] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8692);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8798);
   /* #545: @2 = @1[107] */
   w02 = wr01[107];
   /* #546: @4 = @3[107] */
@@ -18256,7 +18292,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #549: output[0][107] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8774);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8881);
   /* #550: @2 = @1[108] */
   w02 = wr01[108];
   /* #551: @4 = @3[108] */
@@ -18277,7 +18313,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #554: output[0][108] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8856);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8964);
   /* #555: @2 = @1[109] */
   w02 = wr01[109];
   /* #556: @4 = @3[109] */
@@ -18298,7 +18334,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #559: output[0][109] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8938);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9047);
   /* #560: @2 = @1[110] */
   w02 = wr01[110];
   /* #561: @4 = @3[110] */
@@ -18319,7 +18355,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #564: output[0][110] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9020);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9130);
   /* #565: @2 = @1[111] */
   w02 = wr01[111];
   /* #566: @4 = @3[111] */
@@ -18340,7 +18376,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #569: output[0][111] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9102);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9213);
   /* #570: @2 = @1[112] */
   w02 = wr01[112];
   /* #571: @4 = @3[112] */
@@ -18361,7 +18397,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #574: output[0][112] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9184);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9296);
   /* #575: @2 = @1[113] */
   w02 = wr01[113];
   /* #576: @4 = @3[113] */
@@ -18382,7 +18418,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #579: output[0][113] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9266);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9379);
   /* #580: @2 = @1[114] */
   w02 = wr01[114];
   /* #581: @4 = @3[114] */
@@ -18403,7 +18439,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #584: output[0][114] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9348);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9462);
   /* #585: @2 = @1[115] */
   w02 = wr01[115];
   /* #586: @4 = @3[115] */
@@ -18424,7 +18460,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #589: output[0][115] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9430);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9545);
   /* #590: @2 = @1[116] */
   w02 = wr01[116];
   /* #591: @4 = @3[116] */
@@ -18445,7 +18481,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #594: output[0][116] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9512);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9628);
   /* #595: @2 = @1[117] */
   w02 = wr01[117];
   /* #596: @4 = @3[117] */
@@ -18466,7 +18502,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #599: output[0][117] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9594);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9711);
   /* #600: @2 = @1[118] */
   w02 = wr01[118];
   /* #601: @4 = @3[118] */
@@ -18487,7 +18523,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #604: output[0][118] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9676);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9794);
   /* #605: @2 = @1[119] */
   w02 = wr01[119];
   /* #606: @4 = @3[119] */
@@ -18508,7 +18544,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #609: output[0][119] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9758);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9877);
   /* #610: @2 = @1[120] */
   w02 = wr01[120];
   /* #611: @4 = @3[120] */
@@ -18529,7 +18565,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #614: output[0][120] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9840);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9960);
   /* #615: @2 = @1[121] */
   w02 = wr01[121];
   /* #616: @4 = @3[121] */
@@ -18550,7 +18586,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #619: output[0][121] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9922);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10043);
   /* #620: @2 = @1[122] */
   w02 = wr01[122];
   /* #621: @4 = @3[122] */
@@ -18571,7 +18607,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #624: output[0][122] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10004);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10126);
   /* #625: @2 = @1[123] */
   w02 = wr01[123];
   /* #626: @4 = @3[123] */
@@ -18592,7 +18628,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #629: output[0][123] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10086);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10209);
   /* #630: @2 = @1[124] */
   w02 = wr01[124];
   /* #631: @4 = @3[124] */
@@ -18613,7 +18649,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #634: output[0][124] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10168);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10292);
   /* #635: @2 = @1[125] */
   w02 = wr01[125];
   /* #636: @4 = @3[125] */
@@ -18634,7 +18670,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #639: output[0][125] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10250);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10375);
   /* #640: @2 = @1[126] */
   w02 = wr01[126];
   /* #641: @4 = @3[126] */
@@ -18655,7 +18691,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #644: output[0][126] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10332);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10458);
   /* #645: @2 = @1[127] */
   w02 = wr01[127];
   /* #646: @4 = @3[127] */
@@ -18676,7 +18712,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #649: output[0][127] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10414);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10541);
   /* #650: @2 = @1[128] */
   w02 = wr01[128];
   /* #651: @4 = @3[128] */
@@ -18697,7 +18733,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #654: output[0][128] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10496);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10624);
   /* #655: @2 = @1[129] */
   w02 = wr01[129];
   /* #656: @4 = @3[129] */
@@ -18718,7 +18754,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #659: output[0][129] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10578);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10707);
   /* #660: @2 = @1[130] */
   w02 = wr01[130];
   /* #661: @4 = @3[130] */
@@ -18739,7 +18775,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #664: output[0][130] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10660);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10790);
   /* #665: @2 = @1[131] */
   w02 = wr01[131];
   /* #666: @4 = @3[131] */
@@ -18760,7 +18796,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #669: output[0][131] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10742);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10873);
   /* #670: @2 = @1[132] */
   w02 = wr01[132];
   /* #671: @4 = @3[132] */
@@ -18781,7 +18817,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #674: output[0][132] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10824);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10956);
   /* #675: @2 = @1[133] */
   w02 = wr01[133];
   /* #676: @4 = @3[133] */
@@ -18802,7 +18838,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #679: output[0][133] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10906);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11039);
   /* #680: @2 = @1[134] */
   w02 = wr01[134];
   /* #681: @4 = @3[134] */
@@ -18823,7 +18859,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #684: output[0][134] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10988);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11122);
   /* #685: @2 = @1[135] */
   w02 = wr01[135];
   /* #686: @4 = @3[135] */
@@ -18844,7 +18880,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #689: output[0][135] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11070);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11205);
   /* #690: @2 = @1[136] */
   w02 = wr01[136];
   /* #691: @4 = @3[136] */
@@ -18865,7 +18901,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #694: output[0][136] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11152);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11288);
   /* #695: @2 = @1[137] */
   w02 = wr01[137];
   /* #696: @4 = @3[137] */
@@ -18886,7 +18922,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #699: output[0][137] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11234);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11371);
   /* #700: @2 = @1[138] */
   w02 = wr01[138];
   /* #701: @4 = @3[138] */
@@ -18907,7 +18943,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #704: output[0][138] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11316);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11454);
   /* #705: @2 = @1[139] */
   w02 = wr01[139];
   /* #706: @4 = @3[139] */
@@ -18928,7 +18964,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #709: output[0][139] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11398);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11537);
   /* #710: @2 = @1[140] */
   w02 = wr01[140];
   /* #711: @4 = @3[140] */
@@ -18949,7 +18985,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #714: output[0][140] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11480);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11620);
   /* #715: @2 = @1[141] */
   w02 = wr01[141];
   /* #716: @4 = @3[141] */
@@ -18970,7 +19006,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #719: output[0][141] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11562);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11703);
   /* #720: @2 = @1[142] */
   w02 = wr01[142];
   /* #721: @4 = @3[142] */
@@ -18991,7 +19027,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #724: output[0][142] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11644);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11786);
   /* #725: @2 = @1[143] */
   w02 = wr01[143];
   /* #726: @4 = @3[143] */
@@ -19012,7 +19048,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #729: output[0][143] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11726);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11869);
   /* #730: @2 = @1[144] */
   w02 = wr01[144];
   /* #731: @4 = @3[144] */
@@ -19033,7 +19069,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #734: output[0][144] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11808);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11952);
   /* #735: @2 = @1[145] */
   w02 = wr01[145];
   /* #736: @4 = @3[145] */
@@ -19054,7 +19090,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #739: output[0][145] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11890);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12035);
   /* #740: @2 = @1[146] */
   w02 = wr01[146];
   /* #741: @4 = @3[146] */
@@ -19075,7 +19111,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #744: output[0][146] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11972);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12118);
   /* #745: @2 = @1[147] */
   w02 = wr01[147];
   /* #746: @4 = @3[147] */
@@ -19096,7 +19132,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #749: output[0][147] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12054);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12201);
   /* #750: @2 = @1[148] */
   w02 = wr01[148];
   /* #751: @4 = @3[148] */
@@ -19117,7 +19153,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #754: output[0][148] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12136);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12284);
   /* #755: @2 = @1[149] */
   w02 = wr01[149];
   /* #756: @4 = @3[149] */
@@ -19138,7 +19174,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #759: output[0][149] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12218);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12367);
   /* #760: @2 = @1[150] */
   w02 = wr01[150];
   /* #761: @4 = @3[150] */
@@ -19159,7 +19195,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #764: output[0][150] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12300);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12450);
   /* #765: @2 = @1[151] */
   w02 = wr01[151];
   /* #766: @4 = @3[151] */
@@ -19180,7 +19216,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #769: output[0][151] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12382);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12533);
   /* #770: @2 = @1[152] */
   w02 = wr01[152];
   /* #771: @4 = @3[152] */
@@ -19201,7 +19237,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #774: output[0][152] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12464);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12616);
   /* #775: @2 = @1[153] */
   w02 = wr01[153];
   /* #776: @4 = @3[153] */
@@ -19222,7 +19258,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #779: output[0][153] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12546);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12699);
   /* #780: @2 = @1[154] */
   w02 = wr01[154];
   /* #781: @4 = @3[154] */
@@ -19243,7 +19279,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #784: output[0][154] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12628);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12782);
   /* #785: @2 = @1[155] */
   w02 = wr01[155];
   /* #786: @4 = @3[155] */
@@ -19264,7 +19300,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #789: output[0][155] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12710);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12865);
   /* #790: @2 = @1[156] */
   w02 = wr01[156];
   /* #791: @4 = @3[156] */
@@ -19285,7 +19321,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #794: output[0][156] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12792);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12948);
   /* #795: @2 = @1[157] */
   w02 = wr01[157];
   /* #796: @4 = @3[157] */
@@ -19306,7 +19342,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #799: output[0][157] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12874);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13031);
   /* #800: @2 = @1[158] */
   w02 = wr01[158];
   /* #801: @4 = @3[158] */
@@ -19327,7 +19363,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #804: output[0][158] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12956);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13114);
   /* #805: @2 = @1[159] */
   w02 = wr01[159];
   /* #806: @4 = @3[159] */
@@ -19348,7 +19384,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #809: output[0][159] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13038);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13197);
   /* #810: @2 = @1[160] */
   w02 = wr01[160];
   /* #811: @4 = @3[160] */
@@ -19369,7 +19405,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #814: output[0][160] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13120);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13280);
   /* #815: @2 = @1[161] */
   w02 = wr01[161];
   /* #816: @4 = @3[161] */
@@ -19390,7 +19426,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #819: output[0][161] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13202);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13363);
   /* #820: @2 = @1[162] */
   w02 = wr01[162];
   /* #821: @4 = @3[162] */
@@ -19411,7 +19447,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #824: output[0][162] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13284);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13446);
   /* #825: @2 = @1[163] */
   w02 = wr01[163];
   /* #826: @4 = @3[163] */
@@ -19432,7 +19468,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #829: output[0][163] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13366);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13529);
   /* #830: @2 = @1[164] */
   w02 = wr01[164];
   /* #831: @4 = @3[164] */
@@ -19453,7 +19489,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #834: output[0][164] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13448);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13612);
   /* #835: @2 = @1[165] */
   w02 = wr01[165];
   /* #836: @4 = @3[165] */
@@ -19474,7 +19510,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #839: output[0][165] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13530);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13695);
   /* #840: @2 = @1[166] */
   w02 = wr01[166];
   /* #841: @4 = @3[166] */
@@ -19495,7 +19531,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #844: output[0][166] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13612);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13778);
   /* #845: @2 = @1[167] */
   w02 = wr01[167];
   /* #846: @4 = @3[167] */
@@ -19516,7 +19552,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #849: output[0][167] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13694);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13861);
   /* #850: @2 = @1[168] */
   w02 = wr01[168];
   /* #851: @4 = @3[168] */
@@ -19537,7 +19573,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #854: output[0][168] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13776);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13944);
   /* #855: @2 = @1[169] */
   w02 = wr01[169];
   /* #856: @4 = @3[169] */
@@ -19558,7 +19594,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #859: output[0][169] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13858);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14027);
   /* #860: @2 = @1[170] */
   w02 = wr01[170];
   /* #861: @4 = @3[170] */
@@ -19579,7 +19615,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #864: output[0][170] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13940);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14110);
   /* #865: @2 = @1[171] */
   w02 = wr01[171];
   /* #866: @4 = @3[171] */
@@ -19600,7 +19636,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #869: output[0][171] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14022);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14193);
   /* #870: @2 = @1[172] */
   w02 = wr01[172];
   /* #871: @4 = @3[172] */
@@ -19621,7 +19657,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #874: output[0][172] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14104);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14276);
   /* #875: @2 = @1[173] */
   w02 = wr01[173];
   /* #876: @4 = @3[173] */
@@ -19642,7 +19678,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #879: output[0][173] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14186);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14359);
   /* #880: @2 = @1[174] */
   w02 = wr01[174];
   /* #881: @4 = @3[174] */
@@ -19663,7 +19699,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #884: output[0][174] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14268);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14442);
   /* #885: @2 = @1[175] */
   w02 = wr01[175];
   /* #886: @4 = @3[175] */
@@ -19684,7 +19720,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #889: output[0][175] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14350);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14525);
   /* #890: @2 = @1[176] */
   w02 = wr01[176];
   /* #891: @4 = @3[176] */
@@ -19705,7 +19741,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #894: output[0][176] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14432);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14608);
   /* #895: @2 = @1[177] */
   w02 = wr01[177];
   /* #896: @4 = @3[177] */
@@ -19726,7 +19762,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #899: output[0][177] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14514);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14691);
   /* #900: @2 = @1[178] */
   w02 = wr01[178];
   /* #901: @4 = @3[178] */
@@ -19747,7 +19783,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #904: output[0][178] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14596);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14774);
   /* #905: @2 = @1[179] */
   w02 = wr01[179];
   /* #906: @4 = @3[179] */
@@ -19768,7 +19804,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #909: output[0][179] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14678);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14857);
   /* #910: @2 = @1[180] */
   w02 = wr01[180];
   /* #911: @4 = @3[180] */
@@ -19789,7 +19825,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #914: output[0][180] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14760);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14940);
   /* #915: @2 = @1[181] */
   w02 = wr01[181];
   /* #916: @4 = @3[181] */
@@ -19810,7 +19846,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #919: output[0][181] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14842);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15023);
   /* #920: @2 = @1[182] */
   w02 = wr01[182];
   /* #921: @4 = @3[182] */
@@ -19831,7 +19867,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #924: output[0][182] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14924);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15106);
   /* #925: @2 = @1[183] */
   w02 = wr01[183];
   /* #926: @4 = @3[183] */
@@ -19852,7 +19888,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #929: output[0][183] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15006);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15189);
   /* #930: @2 = @1[184] */
   w02 = wr01[184];
   /* #931: @4 = @3[184] */
@@ -19873,7 +19909,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #934: output[0][184] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15088);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15272);
   /* #935: @2 = @1[185] */
   w02 = wr01[185];
   /* #936: @4 = @3[185] */
@@ -19894,7 +19930,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #939: output[0][185] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15170);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15355);
   /* #940: @2 = @1[186] */
   w02 = wr01[186];
   /* #941: @4 = @3[186] */
@@ -19915,7 +19951,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #944: output[0][186] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15252);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15438);
   /* #945: @2 = @1[187] */
   w02 = wr01[187];
   /* #946: @4 = @3[187] */
@@ -19936,7 +19972,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #949: output[0][187] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15334);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15521);
   /* #950: @2 = @1[188] */
   w02 = wr01[188];
   /* #951: @4 = @3[188] */
@@ -19957,7 +19993,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #954: output[0][188] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15416);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15604);
   /* #955: @2 = @1[189] */
   w02 = wr01[189];
   /* #956: @4 = @3[189] */
@@ -19978,7 +20014,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #959: output[0][189] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15498);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15687);
   /* #960: @2 = @1[190] */
   w02 = wr01[190];
   /* #961: @4 = @3[190] */
@@ -19999,7 +20035,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #964: output[0][190] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15580);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15770);
   /* #965: @2 = @1[191] */
   w02 = wr01[191];
   /* #966: @4 = @3[191] */
@@ -20020,7 +20056,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #969: output[0][191] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15662);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15853);
   /* #970: @2 = @1[192] */
   w02 = wr01[192];
   /* #971: @4 = @3[192] */
@@ -20041,7 +20077,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #974: output[0][192] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15744);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15936);
   /* #975: @2 = @1[193] */
   w02 = wr01[193];
   /* #976: @4 = @3[193] */
@@ -20062,7 +20098,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #979: output[0][193] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15826);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16019);
   /* #980: @2 = @1[194] */
   w02 = wr01[194];
   /* #981: @4 = @3[194] */
@@ -20083,7 +20119,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #984: output[0][194] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15908);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16102);
   /* #985: @2 = @1[195] */
   w02 = wr01[195];
   /* #986: @4 = @3[195] */
@@ -20104,7 +20140,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #989: output[0][195] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15990);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16185);
   /* #990: @2 = @1[196] */
   w02 = wr01[196];
   /* #991: @4 = @3[196] */
@@ -20125,7 +20161,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #994: output[0][196] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16072);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16268);
   /* #995: @2 = @1[197] */
   w02 = wr01[197];
   /* #996: @4 = @3[197] */
@@ -20146,7 +20182,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #999: output[0][197] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16154);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16351);
   /* #1000: @2 = @1[198] */
   w02 = wr01[198];
   /* #1001: @4 = @3[198] */
@@ -20167,7 +20203,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1004: output[0][198] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16236);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16434);
   /* #1005: @2 = @1[199] */
   w02 = wr01[199];
   /* #1006: @4 = @3[199] */
@@ -20188,7 +20224,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1009: output[0][199] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16318);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16517);
   /* #1010: @2 = @1[200] */
   w02 = wr01[200];
   /* #1011: @4 = @3[200] */
@@ -20209,7 +20245,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1014: output[0][200] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16400);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16600);
   /* #1015: @2 = @1[201] */
   w02 = wr01[201];
   /* #1016: @4 = @3[201] */
@@ -20230,7 +20266,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1019: output[0][201] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16482);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16683);
   /* #1020: @2 = @1[202] */
   w02 = wr01[202];
   /* #1021: @4 = @3[202] */
@@ -20251,7 +20287,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1024: output[0][202] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16564);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16766);
   /* #1025: @2 = @1[203] */
   w02 = wr01[203];
   /* #1026: @4 = @3[203] */
@@ -20272,7 +20308,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1029: output[0][203] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16646);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16849);
   /* #1030: @2 = @1[204] */
   w02 = wr01[204];
   /* #1031: @4 = @3[204] */
@@ -20293,7 +20329,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1034: output[0][204] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16728);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16932);
   /* #1035: @2 = @1[205] */
   w02 = wr01[205];
   /* #1036: @4 = @3[205] */
@@ -20314,7 +20350,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1039: output[0][205] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16810);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17015);
   /* #1040: @2 = @1[206] */
   w02 = wr01[206];
   /* #1041: @4 = @3[206] */
@@ -20335,7 +20371,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1044: output[0][206] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16892);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17098);
   /* #1045: @2 = @1[207] */
   w02 = wr01[207];
   /* #1046: @4 = @3[207] */
@@ -20356,7 +20392,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1049: output[0][207] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16974);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17181);
   /* #1050: @2 = @1[208] */
   w02 = wr01[208];
   /* #1051: @4 = @3[208] */
@@ -20377,7 +20413,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1054: output[0][208] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17056);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17264);
   /* #1055: @2 = @1[209] */
   w02 = wr01[209];
   /* #1056: @4 = @3[209] */
@@ -20398,7 +20434,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1059: output[0][209] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17138);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17347);
   /* #1060: @2 = @1[210] */
   w02 = wr01[210];
   /* #1061: @4 = @3[210] */
@@ -20419,7 +20455,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1064: output[0][210] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17220);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17430);
   /* #1065: @2 = @1[211] */
   w02 = wr01[211];
   /* #1066: @4 = @3[211] */
@@ -20440,7 +20476,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1069: output[0][211] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17302);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17513);
   /* #1070: @2 = @1[212] */
   w02 = wr01[212];
   /* #1071: @4 = @3[212] */
@@ -20461,7 +20497,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1074: output[0][212] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17384);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17596);
   /* #1075: @2 = @1[213] */
   w02 = wr01[213];
   /* #1076: @4 = @3[213] */
@@ -20482,7 +20518,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1079: output[0][213] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17466);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17679);
   /* #1080: @2 = @1[214] */
   w02 = wr01[214];
   /* #1081: @4 = @3[214] */
@@ -20503,7 +20539,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1084: output[0][214] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17548);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17762);
   /* #1085: @2 = @1[215] */
   w02 = wr01[215];
   /* #1086: @4 = @3[215] */
@@ -20524,7 +20560,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1089: output[0][215] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17630);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17845);
   /* #1090: @2 = @1[216] */
   w02 = wr01[216];
   /* #1091: @4 = @3[216] */
@@ -20545,7 +20581,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1094: output[0][216] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17712);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17928);
   /* #1095: @2 = @1[217] */
   w02 = wr01[217];
   /* #1096: @4 = @3[217] */
@@ -20566,7 +20602,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1099: output[0][217] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17794);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18011);
   /* #1100: @2 = @1[218] */
   w02 = wr01[218];
   /* #1101: @4 = @3[218] */
@@ -20587,7 +20623,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1104: output[0][218] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17876);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18094);
   /* #1105: @2 = @1[219] */
   w02 = wr01[219];
   /* #1106: @4 = @3[219] */
@@ -20608,7 +20644,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1109: output[0][219] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17958);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18177);
   /* #1110: @2 = @1[220] */
   w02 = wr01[220];
   /* #1111: @4 = @3[220] */
@@ -20629,7 +20665,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1114: output[0][220] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18040);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18260);
   /* #1115: @2 = @1[221] */
   w02 = wr01[221];
   /* #1116: @4 = @3[221] */
@@ -20650,7 +20686,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1119: output[0][221] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18122);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18343);
   /* #1120: @2 = @1[222] */
   w02 = wr01[222];
   /* #1121: @4 = @3[222] */
@@ -20671,7 +20707,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1124: output[0][222] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18204);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18426);
   /* #1125: @2 = @1[223] */
   w02 = wr01[223];
   /* #1126: @4 = @3[223] */
@@ -20692,7 +20728,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1129: output[0][223] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18286);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18509);
   /* #1130: @2 = @1[224] */
   w02 = wr01[224];
   /* #1131: @4 = @3[224] */
@@ -20713,7 +20749,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1134: output[0][224] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18368);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18592);
   /* #1135: @2 = @1[225] */
   w02 = wr01[225];
   /* #1136: @4 = @3[225] */
@@ -20734,7 +20770,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1139: output[0][225] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18450);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18675);
   /* #1140: @2 = @1[226] */
   w02 = wr01[226];
   /* #1141: @4 = @3[226] */
@@ -20755,7 +20791,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1144: output[0][226] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18532);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18758);
   /* #1145: @2 = @1[227] */
   w02 = wr01[227];
   /* #1146: @4 = @3[227] */
@@ -20776,7 +20812,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1149: output[0][227] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18614);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18841);
   /* #1150: @2 = @1[228] */
   w02 = wr01[228];
   /* #1151: @4 = @3[228] */
@@ -20797,7 +20833,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1154: output[0][228] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18696);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18924);
   /* #1155: @2 = @1[229] */
   w02 = wr01[229];
   /* #1156: @4 = @3[229] */
@@ -20818,7 +20854,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1159: output[0][229] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18778);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19007);
   /* #1160: @2 = @1[230] */
   w02 = wr01[230];
   /* #1161: @4 = @3[230] */
@@ -20839,7 +20875,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1164: output[0][230] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18860);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19090);
   /* #1165: @2 = @1[231] */
   w02 = wr01[231];
   /* #1166: @4 = @3[231] */
@@ -20860,7 +20896,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1169: output[0][231] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18942);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19173);
   /* #1170: @2 = @1[232] */
   w02 = wr01[232];
   /* #1171: @4 = @3[232] */
@@ -20881,7 +20917,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1174: output[0][232] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19024);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19256);
   /* #1175: @2 = @1[233] */
   w02 = wr01[233];
   /* #1176: @4 = @3[233] */
@@ -20902,7 +20938,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1179: output[0][233] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19106);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19339);
   /* #1180: @2 = @1[234] */
   w02 = wr01[234];
   /* #1181: @4 = @3[234] */
@@ -20923,7 +20959,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1184: output[0][234] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19188);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19422);
   /* #1185: @2 = @1[235] */
   w02 = wr01[235];
   /* #1186: @4 = @3[235] */
@@ -20944,7 +20980,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1189: output[0][235] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19270);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19505);
   /* #1190: @2 = @1[236] */
   w02 = wr01[236];
   /* #1191: @4 = @3[236] */
@@ -20965,7 +21001,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1194: output[0][236] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19352);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19588);
   /* #1195: @2 = @1[237] */
   w02 = wr01[237];
   /* #1196: @4 = @3[237] */
@@ -20986,7 +21022,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1199: output[0][237] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19434);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19671);
   /* #1200: @2 = @1[238] */
   w02 = wr01[238];
   /* #1201: @4 = @3[238] */
@@ -21007,7 +21043,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1204: output[0][238] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19516);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19754);
   /* #1205: @2 = @1[239] */
   w02 = wr01[239];
   /* #1206: @4 = @3[239] */
@@ -21028,7 +21064,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1209: output[0][239] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19598);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19837);
   /* #1210: @2 = @1[240] */
   w02 = wr01[240];
   /* #1211: @4 = @3[240] */
@@ -21049,7 +21085,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1214: output[0][240] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19680);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19920);
   /* #1215: @2 = @1[241] */
   w02 = wr01[241];
   /* #1216: @4 = @3[241] */
@@ -21070,7 +21106,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1219: output[0][241] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19762);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20003);
   /* #1220: @2 = @1[242] */
   w02 = wr01[242];
   /* #1221: @4 = @3[242] */
@@ -21091,7 +21127,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1224: output[0][242] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19844);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20086);
   /* #1225: @2 = @1[243] */
   w02 = wr01[243];
   /* #1226: @4 = @3[243] */
@@ -21112,7 +21148,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1229: output[0][243] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19926);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20169);
   /* #1230: @2 = @1[244] */
   w02 = wr01[244];
   /* #1231: @4 = @3[244] */
@@ -21133,7 +21169,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1234: output[0][244] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20008);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20252);
   /* #1235: @2 = @1[245] */
   w02 = wr01[245];
   /* #1236: @4 = @3[245] */
@@ -21154,7 +21190,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1239: output[0][245] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20090);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20335);
   /* #1240: @2 = @1[246] */
   w02 = wr01[246];
   /* #1241: @4 = @3[246] */
@@ -21175,7 +21211,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1244: output[0][246] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20172);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20418);
   /* #1245: @2 = @1[247] */
   w02 = wr01[247];
   /* #1246: @4 = @3[247] */
@@ -21196,7 +21232,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1249: output[0][247] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20254);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20501);
   /* #1250: @2 = @1[248] */
   w02 = wr01[248];
   /* #1251: @4 = @3[248] */
@@ -21217,7 +21253,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1254: output[0][248] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20336);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20584);
   /* #1255: @2 = @1[249] */
   w02 = wr01[249];
   /* #1256: @4 = @3[249] */
@@ -21238,7 +21274,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1259: output[0][249] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20418);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20667);
   /* #1260: @2 = @1[250] */
   w02 = wr01[250];
   /* #1261: @4 = @3[250] */
@@ -21259,7 +21295,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1264: output[0][250] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20500);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20750);
   /* #1265: @2 = @1[251] */
   w02 = wr01[251];
   /* #1266: @4 = @3[251] */
@@ -21280,7 +21316,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1269: output[0][251] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20582);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20833);
   /* #1270: @2 = @1[252] */
   w02 = wr01[252];
   /* #1271: @4 = @3[252] */
@@ -21301,7 +21337,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1274: output[0][252] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20664);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20916);
   /* #1275: @2 = @1[253] */
   w02 = wr01[253];
   /* #1276: @4 = @3[253] */
@@ -21322,7 +21358,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1279: output[0][253] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20746);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20999);
   /* #1280: @2 = @1[254] */
   w02 = wr01[254];
   /* #1281: @4 = @3[254] */
@@ -21343,7 +21379,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1284: output[0][254] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20828);
+  if (res[0]) casadi_copy(w13, 83, res[0]+21082);
   /* #1285: @2 = @1[255] */
   w02 = wr01[255];
   /* #1286: @4 = @3[255] */
@@ -21364,7 +21400,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1289: output[0][255] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20910);
+  if (res[0]) casadi_copy(w00, 83, res[0]+21165);
   return 0;
 }
 
@@ -21445,7 +21481,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_chunk_work(casadi_int *sz_arg, c
   if (sz_arg) *sz_arg = 35;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 796;
+  if (sz_w) *sz_w = 803;
   return 0;
 }
 
@@ -21453,7 +21489,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_chunk_work_bytes(casadi_int *sz_
   if (sz_arg) *sz_arg = 35*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 796*sizeof(casadi_real);
+  if (sz_w) *sz_w = 803*sizeof(casadi_real);
   return 0;
 }
 

@@ -4,16 +4,16 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 77ca7ac852548ee27aa5853216b7c297cc4e4061c02197f740232588364b393c
+ * derivation sources sha256: 7f6f3dae2d9204522a7ac84fa3778890a0e67e0693aaa8be611f6f141519e2af
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
  * agdi_thrust_vector_ring_wing_inner: 4099 instructions
  * agdi_thrust_vector_ring_wing_outer: 1355 instructions
- * agdi_thrust_vector_ring_wing_sample_agdi: 2154 instructions
- * agdi_thrust_vector_ring_wing_sample_agdi_printed: 2700 instructions
- * agdi_thrust_vector_ring_wing_sample_pid: 346 instructions
- * agdi_thrust_vector_ring_wing_sample_open_loop: 170 instructions
- * agdi_thrust_vector_ring_wing_advance: 2587 instructions
+ * agdi_thrust_vector_ring_wing_sample_agdi: 2180 instructions
+ * agdi_thrust_vector_ring_wing_sample_agdi_printed: 2702 instructions
+ * agdi_thrust_vector_ring_wing_sample_pid: 348 instructions
+ * agdi_thrust_vector_ring_wing_sample_open_loop: 172 instructions
+ * agdi_thrust_vector_ring_wing_advance: 2589 instructions
  * agdi_thrust_vector_ring_wing_step: 17 instructions
  * agdi_thrust_vector_ring_wing_chunk: 1290 instructions
  */
@@ -152,14 +152,14 @@ static const casadi_int casadi_s5[3] = {6, 1, 1};
 static const casadi_int casadi_s6[3] = {5, 1, 1};
 static const casadi_int casadi_s7[3] = {1, 1, 1};
 static const casadi_int casadi_s8[3] = {3, 1, 1};
-static const casadi_int casadi_s9[3] = {82, 1, 1};
+static const casadi_int casadi_s9[3] = {83, 1, 1};
 static const casadi_int casadi_s10[3] = {8, 1, 1};
 static const casadi_int casadi_s11[3] = {97, 1, 1};
-static const casadi_int casadi_s12[3] = {16, 1, 1};
+static const casadi_int casadi_s12[3] = {17, 1, 1};
 static const casadi_int casadi_s13[3] = {7, 1, 1};
 static const casadi_int casadi_s14[3] = {1, 256, 1};
 static const casadi_int casadi_s15[3] = {8, 256, 1};
-static const casadi_int casadi_s16[3] = {82, 256, 1};
+static const casadi_int casadi_s16[3] = {83, 256, 1};
 
 static const casadi_real casadi_zeros[2048] = 
   {0.};
@@ -7220,7 +7220,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_outer_work_bytes(casadi_in
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_sample_agdi:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_thrust_vector_ring_wing_sample_agdi:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -7243,7 +7243,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a216, a217, a218, a219, a220, a221, a222, a223, a224, a225, a226, a227;
   casadi_real a228, a229, a230, a231, a232, a233, a234, a235, a236, a237, a238, a239;
   casadi_real a240, a241, a242, a243, a244, a245, a246, a247, a248, a249, a250, a251;
-  casadi_real a252, a253, a254;
+  casadi_real a252, a253, a254, a255, a256;
   a000=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a000;
   a001=arg[0]? arg[0][1] : 0;
@@ -7450,7 +7450,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a078=arg[3]? arg[3][5] : 0;
   a078=casadi_fmin(a078,a077);
   a079=(-a078);
-  a080=arg[3]? arg[3][8] : 0;
+  a080=arg[3]? arg[3][9] : 0;
   a081=arg[2]? arg[2][71] : 0;
   a082=(a023-a081);
   a083=(a059*a046);
@@ -7556,7 +7556,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a113=arg[3]? arg[3][6] : 0;
   a114=sin(a113);
   a115=(a112*a114);
-  a116=arg[0]? arg[0][68] : 0;
+  a116=arg[0]? arg[0][69] : 0;
   a117=arg[1]? arg[1][2] : 0;
   a118=(a116+a117);
   a119=(a118-a042);
@@ -7564,7 +7564,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a121=arg[1]? arg[1][0] : 0;
   a122=arg[2]? arg[2][79] : 0;
   a123=(-a122);
-  a124=arg[0]? arg[0][66] : 0;
+  a124=arg[0]? arg[0][67] : 0;
   a125=arg[2]? arg[2][77] : 0;
   a126=arg[3]? arg[3][0] : 0;
   a127=(a017*a126);
@@ -7572,7 +7572,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a128=(-a001);
   a128=(a127?a128:0);
   a128=(a121+a128);
-  a129=arg[0]? arg[0][62] : 0;
+  a129=arg[0]? arg[0][63] : 0;
   a130=-1.;
   a131=(a127?a130:0);
   a131=(a023+a131);
@@ -7581,7 +7581,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a132=(a056*a126);
   a133=(a127?a117:0);
   a133=(a117+a133);
-  a134=arg[0]? arg[0][64] : 0;
+  a134=arg[0]? arg[0][65] : 0;
   a135=(a134*a131);
   a135=(a133+a135);
   a135=(a132*a135);
@@ -7635,21 +7635,21 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a146=(a146-a147);
   a148=sin(a078);
   a149=(a112*a148);
-  a150=arg[0]? arg[0][69] : 0;
+  a150=arg[0]? arg[0][70] : 0;
   a151=arg[1]? arg[1][3] : 0;
   a152=(a150+a151);
   a153=(a152-a022);
   a154=arg[1]? arg[1][1] : 0;
-  a155=arg[0]? arg[0][67] : 0;
+  a155=arg[0]? arg[0][68] : 0;
   a156=(-a002);
   a156=(a127?a156:0);
   a156=(a154+a156);
-  a157=arg[0]? arg[0][63] : 0;
+  a157=arg[0]? arg[0][64] : 0;
   a158=(a157*a131);
   a156=(a156-a158);
   a158=(a127?a151:0);
   a158=(a151+a158);
-  a159=arg[0]? arg[0][65] : 0;
+  a159=arg[0]? arg[0][66] : 0;
   a131=(a159*a131);
   a131=(a158+a131);
   a132=(a132*a131);
@@ -7660,12 +7660,12 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a156=casadi_fmin(a122,a156);
   a132=(a154+a156);
   a131=(a035<a029);
-  a160=arg[3]? arg[3][12] : 0;
-  a161=arg[0]? arg[0][55] : 0;
+  a160=arg[3]? arg[3][13] : 0;
+  a161=arg[0]? arg[0][56] : 0;
   a162=(a160*a161);
-  a163=arg[3]? arg[3][13] : 0;
+  a163=arg[3]? arg[3][14] : 0;
   a164=(a062*a163);
-  a165=arg[3]? arg[3][14] : 0;
+  a165=arg[3]? arg[3][15] : 0;
   a165=(2.*a165);
   a165=(a165*a163);
   a165=(a164+a165);
@@ -7736,7 +7736,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a078=(a078+a136);
   a078=casadi_fabs(a078);
   a078=(a078<=a115);
-  a115=arg[0]? arg[0][70] : 0;
+  a115=arg[0]? arg[0][71] : 0;
   a136=arg[1]? arg[1][4] : 0;
   a136=(a115+a136);
   a107=(a107-a118);
@@ -7941,7 +7941,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a109=(a109*a148);
   a040=(a040+a109);
   a171=(a171<=a040);
-  a040=arg[0]? arg[0][71] : 0;
+  a040=arg[0]? arg[0][72] : 0;
   a109=arg[1]? arg[1][5] : 0;
   a109=(a040+a109);
   a098=(a098-a152);
@@ -8222,10 +8222,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043-a237);
   a048=(a048*a010);
   a043=(a043-a048);
-  a037=(a214*a098);
-  a037=(a037*a000);
-  a037=(a037*a087);
-  a043=(a043+a037);
+  a189=(a214*a098);
+  a189=(a189*a000);
+  a189=(a189*a087);
+  a043=(a043+a189);
   a098=(a215*a098);
   a098=(a098*a087);
   a098=(a098*a086);
@@ -8304,99 +8304,117 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a222=arg[0]? arg[0][40] : 0;
   a107=arg[2]? arg[2][53] : 0;
   a087=(a222+a107);
-  a037=(a065*a087);
-  a189=arg[2]? arg[2][54] : 0;
-  a063=(a189/a087);
-  a233=(a010*a059);
-  a233=(a233-a105);
-  a249=(a011*a003);
-  a233=(a233-a249);
-  a249=arg[0]? arg[0][35] : 0;
-  a250=(a249*a000);
-  a233=(a233+a250);
+  a189=(a065*a087);
+  a063=arg[2]? arg[2][54] : 0;
+  a233=(a063/a087);
+  a249=(a010*a059);
+  a249=(a249-a105);
+  a250=(a011*a003);
+  a249=(a249-a250);
+  a250=arg[0]? arg[0][35] : 0;
+  a251=(a250*a000);
+  a249=(a249+a251);
   a004=(a004-a163);
-  a250=(a229*a004);
-  a233=(a233+a250);
-  a063=(a063*a233);
-  a063=casadi_fmax(a130,a063);
-  a063=casadi_fmin(a023,a063);
-  a037=(a037*a063);
-  a070=(a070-a037);
+  a251=(a229*a004);
+  a249=(a249+a251);
+  a233=(a233*a249);
+  a233=casadi_fmax(a130,a233);
+  a233=casadi_fmin(a023,a233);
+  a189=(a189*a233);
+  a070=(a070-a189);
   a038=(a038*a070);
   a073=(a057+a073);
   a073=(a073+a074);
   a074=(a054*a073);
-  a037=(a060*a072);
-  a074=(a074-a037);
-  a037=(a074/a053);
-  a063=(-a114);
+  a189=(a060*a072);
+  a074=(a074-a189);
+  a189=(a074/a053);
+  a233=(-a114);
   a111=pow(a111,a056);
   a119=(a111*a119);
-  a063=casadi_fmax(a063,a119);
-  a063=casadi_fmin(a114,a063);
-  a063=asin(a063);
+  a233=casadi_fmax(a233,a119);
+  a233=casadi_fmin(a114,a233);
+  a233=asin(a233);
   a119=arg[0]? arg[0][17] : 0;
-  a250=(a063-a119);
+  a251=(a233-a119);
   a111=(a120*a111);
   a111=(a111/a114);
-  a251=casadi_fabs(a135);
+  a252=casadi_fabs(a135);
   a112=(a112/a120);
   a112=(a112*a114);
-  a251=(a251-a112);
-  a111=(a111*a251);
+  a252=(a252-a112);
+  a111=(a111*a252);
   a111=casadi_fmax(a035,a111);
   a111=casadi_fmin(a023,a111);
-  a251=arg[3]? arg[3][7] : 0;
-  a112=(-a063);
-  a112=casadi_fmax(a035,a112);
-  a112=casadi_fmin(a251,a112);
-  a112=(a111*a112);
-  a114=(a113+a112);
-  a252=casadi_fmax(a035,a063);
-  a251=casadi_fmin(a251,a252);
-  a111=(a111*a251);
-  a251=(a113+a111);
-  a251=(-a251);
-  a252=(a005-a063);
-  a253=arg[3]? arg[3][9] : 0;
+  a252=arg[3]? arg[3][7] : 0;
+  a112=arg[3]? arg[3][8] : 0;
+  a114=(a112<=a035);
+  a253=(a114?a023:0);
+  a114=(!a114);
+  a254=10.;
+  a255=1.0000000000000001e-09;
+  a255=casadi_fmax(a255,a112);
+  a254=(a254/a255);
+  a255=arg[0]? arg[0][50] : 0;
+  a256=-9.0000000000000002e-01;
+  a256=(a256*a112);
+  a256=(a255+a256);
+  a254=(a254*a256);
+  a254=casadi_fmax(a035,a254);
+  a254=casadi_fmin(a023,a254);
+  a114=(a114?a254:0);
+  a253=(a253+a114);
+  a252=(a252*a253);
+  a253=(-a233);
+  a253=casadi_fmax(a035,a253);
+  a253=casadi_fmin(a252,a253);
+  a253=(a111*a253);
+  a114=(a113+a253);
+  a254=casadi_fmax(a035,a233);
+  a252=casadi_fmin(a252,a254);
+  a111=(a111*a252);
+  a252=(a113+a111);
+  a252=(-a252);
+  a254=(a005-a233);
+  a256=arg[3]? arg[3][10] : 0;
   a101=(a106*a101);
-  a254=(a101/a104);
-  a108=(a254*a108);
+  a112=(a101/a104);
+  a108=(a112*a108);
   a103=(a106*a103);
   a103=(a103/a104);
   a146=(a103*a146);
   a108=(a108+a146);
-  a146=(-a253);
+  a146=(-a256);
   a146=casadi_fmax(a108,a146);
-  a146=casadi_fmin(a253,a146);
-  a252=(a252+a146);
-  a251=casadi_fmax(a251,a252);
-  a114=casadi_fmin(a114,a251);
-  a250=(a250+a114);
-  a076=(a076*a250);
+  a146=casadi_fmin(a256,a146);
+  a254=(a254+a146);
+  a252=casadi_fmax(a252,a254);
+  a114=casadi_fmin(a114,a252);
+  a251=(a251+a114);
+  a076=(a076*a251);
   a111=(a017*a111);
-  a250=(a005+a111);
-  a250=(a250-a063);
-  a251=(a056*a112);
-  a250=(a250+a251);
-  a250=(a250+a146);
-  a250=casadi_fabs(a250);
-  a112=(a017*a112);
-  a113=(a113+a112);
+  a251=(a005+a111);
+  a251=(a251-a233);
+  a252=(a056*a253);
+  a251=(a251+a252);
+  a251=(a251+a146);
+  a251=casadi_fabs(a251);
+  a253=(a017*a253);
+  a113=(a113+a253);
   a113=(a113+a111);
-  a250=(a250<=a113);
-  a254=(a254*a136);
-  a254=(a078?a254:0);
+  a251=(a251<=a113);
+  a112=(a112*a136);
+  a112=(a078?a112:0);
   a103=(a103*a109);
   a103=(a171?a103:0);
-  a254=(a254+a103);
-  a077=(a077*a254);
-  a077=(a250?a077:0);
-  a254=arg[0]? arg[0][19] : 0;
-  a077=(a077-a254);
+  a112=(a112+a103);
+  a077=(a077*a112);
+  a077=(a251?a077:0);
+  a112=arg[0]? arg[0][19] : 0;
+  a077=(a077-a112);
   a075=(a075*a077);
   a076=(a076+a075);
-  a075=(a229*a254);
+  a075=(a229*a112);
   a075=(a076+a075);
   a077=(a000*a119);
   a075=(a075+a077);
@@ -8460,10 +8478,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a196=arg[0]? arg[0][41] : 0;
   a067=(a196+a107);
   a043=(a065*a067);
-  a234=(a189/a067);
+  a234=(a063/a067);
   a015=(a010/a047);
   a015=(a015*a003);
-  a015=(a015-a254);
+  a015=(a015-a112);
   a192=(a011/a047);
   a192=(a192*a059);
   a015=(a015+a192);
@@ -8478,10 +8496,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a234=casadi_fmin(a023,a234);
   a043=(a043*a234);
   a075=(a075-a043);
-  a037=(a037*a075);
-  a038=(a038+a037);
-  a037=(-a014);
-  a043=casadi_fmax(a038,a037);
+  a189=(a189*a075);
+  a038=(a038+a189);
+  a189=(-a014);
+  a043=casadi_fmax(a038,a189);
   a043=casadi_fmin(a014,a043);
   if (res[0]!=0) res[0][14]=a043;
   a064=(a066*a064);
@@ -8495,17 +8513,17 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a072=(a073/a053);
   a072=(a072*a075);
   a043=(a043+a072);
-  a037=casadi_fmax(a043,a037);
-  a037=casadi_fmin(a014,a037);
-  if (res[0]!=0) res[0][15]=a037;
-  a037=(a126*a105);
-  a163=(a163+a037);
-  a037=(a017*a168);
+  a189=casadi_fmax(a043,a189);
+  a189=casadi_fmin(a014,a189);
+  if (res[0]!=0) res[0][15]=a189;
+  a189=(a126*a105);
+  a163=(a163+a189);
+  a189=(a017*a168);
   a072=casadi_sq(a126);
-  a037=(a037*a072);
-  a163=(a163+a037);
+  a189=(a189*a072);
+  a163=(a163+a189);
   if (res[0]!=0) res[0][16]=a163;
-  a163=(a126*a254);
+  a163=(a126*a112);
   a119=(a119+a163);
   a163=(a017*a076);
   a163=(a163*a072);
@@ -8515,25 +8533,25 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a105=(a105+a168);
   if (res[0]!=0) res[0][18]=a105;
   a076=(a126*a076);
-  a254=(a254+a076);
-  if (res[0]!=0) res[0][19]=a254;
-  a254=arg[0]? arg[0][20] : 0;
-  if (res[0]!=0) res[0][20]=a254;
-  a254=arg[0]? arg[0][21] : 0;
-  if (res[0]!=0) res[0][21]=a254;
-  a254=arg[0]? arg[0][22] : 0;
-  if (res[0]!=0) res[0][22]=a254;
-  a254=arg[0]? arg[0][23] : 0;
-  if (res[0]!=0) res[0][23]=a254;
-  a254=arg[0]? arg[0][24] : 0;
-  if (res[0]!=0) res[0][24]=a254;
-  a254=arg[0]? arg[0][25] : 0;
-  if (res[0]!=0) res[0][25]=a254;
-  a254=arg[0]? arg[0][26] : 0;
-  if (res[0]!=0) res[0][26]=a254;
-  a254=arg[0]? arg[0][27] : 0;
-  if (res[0]!=0) res[0][27]=a254;
-  a254=arg[0]? arg[0][28] : 0;
+  a112=(a112+a076);
+  if (res[0]!=0) res[0][19]=a112;
+  a112=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a112;
+  a112=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a112;
+  a112=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a112;
+  a112=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a112;
+  a112=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a112;
+  a112=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a112;
+  a112=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a112;
+  a112=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a112;
+  a112=arg[0]? arg[0][28] : 0;
   a076=(a042*a085);
   a105=(a007-a076);
   a168=(a050*a089);
@@ -8547,7 +8565,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a170=(a170-a163);
   a163=(a076+a168);
   a163=(a163+a119);
-  a037=(a011*a163);
+  a189=(a011*a163);
   a075=(a042*a095);
   a070=(a050*a084);
   a234=(a075+a070);
@@ -8555,13 +8573,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a229=(a229*a047);
   a234=(a234+a229);
   a069=(a010*a234);
-  a037=(a037-a069);
-  a037=(a212*a037);
-  a170=(a170-a037);
-  a037=(a008-a075);
-  a037=(a037-a070);
-  a037=(a037-a229);
-  a069=(a198*a037);
+  a189=(a189-a069);
+  a189=(a212*a189);
+  a170=(a170-a189);
+  a189=(a008-a075);
+  a189=(a189-a070);
+  a189=(a189-a229);
+  a069=(a198*a189);
   a148=(a148+a069);
   a069=(a010*a148);
   a170=(a170+a069);
@@ -8646,9 +8664,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a016=(a016+a198);
   a016=(a016+a180);
   a187=(a187*a055);
-  a187=(a187*a037);
+  a187=(a187*a189);
   a016=(a016+a187);
-  a190=(a190*a037);
+  a190=(a190*a189);
   a187=(a070-a008);
   a088=(a042*a088);
   a187=(a187-a088);
@@ -8677,11 +8695,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a016=(a016+a018);
   a179=(a179*a016);
   a110=(a110+a179);
-  a179=(a152*a037);
+  a179=(a152*a189);
   a026=(a026+a179);
   a011=(a011*a026);
   a194=(a194-a011);
-  a011=(a082*a037);
+  a011=(a082*a189);
   a194=(a194-a011);
   a011=(a081*a105);
   a235=(a235+a011);
@@ -8712,14 +8730,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a200=(a200+a094);
   a200=(a200+a061);
   a210=(a210*a055);
-  a210=(a210*a037);
+  a210=(a210*a189);
   a200=(a200+a210);
-  a211=(a211*a037);
+  a211=(a211*a189);
   a211=(a211*a187);
   a200=(a200+a211);
   a212=(a212*a055);
-  a037=(a212*a037);
-  a200=(a200+a037);
+  a189=(a212*a189);
+  a200=(a200+a189);
   a200=(a200-a246);
   a177=(a058*a177);
   a200=(a200-a177);
@@ -8767,13 +8785,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a199=(a199*a009);
   a110=(a110+a199);
   a199=arg[2]? arg[2][41] : 0;
-  a006=(a006-a254);
+  a006=(a006-a112);
   a020=(a199*a006);
   a110=(a110+a020);
   a110=(a126*a110);
-  a254=(a254+a110);
-  if (res[0]!=0) res[0][28]=a254;
-  a254=arg[0]? arg[0][29] : 0;
+  a112=(a112+a110);
+  if (res[0]!=0) res[0][28]=a112;
+  a112=arg[0]? arg[0][29] : 0;
   a110=arg[4]? arg[4][47] : 0;
   a110=(a110*a170);
   a020=arg[4]? arg[4][48] : 0;
@@ -8791,13 +8809,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a020=arg[4]? arg[4][52] : 0;
   a020=(a020*a009);
   a110=(a110+a020);
-  a007=(a007-a254);
+  a007=(a007-a112);
   a020=(a199*a007);
   a110=(a110+a020);
   a110=(a126*a110);
-  a254=(a254+a110);
-  if (res[0]!=0) res[0][29]=a254;
-  a254=arg[0]? arg[0][30] : 0;
+  a112=(a112+a110);
+  if (res[0]!=0) res[0][29]=a112;
+  a112=arg[0]? arg[0][30] : 0;
   a110=arg[4]? arg[4][53] : 0;
   a110=(a110*a170);
   a170=arg[4]? arg[4][54] : 0;
@@ -8815,24 +8833,24 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a170=arg[4]? arg[4][58] : 0;
   a170=(a170*a009);
   a110=(a110+a170);
-  a008=(a008-a254);
+  a008=(a008-a112);
   a199=(a199*a008);
   a110=(a110+a199);
   a110=(a126*a110);
-  a254=(a254+a110);
-  if (res[0]!=0) res[0][30]=a254;
-  a254=arg[2]? arg[2][42] : 0;
+  a112=(a112+a110);
+  if (res[0]!=0) res[0][30]=a112;
+  a112=arg[2]? arg[2][42] : 0;
   a110=arg[2]? arg[2][43] : 0;
-  a254=(a254*a110);
+  a112=(a112*a110);
   a089=(a007*a089);
   a084=(a008*a084);
   a089=(a089+a084);
   a046=(a006*a046);
   a046=(a046*a047);
   a089=(a089+a046);
-  a089=(a254*a089);
+  a089=(a112*a089);
   a089=(a089*a025);
-  a046=arg[0]? arg[0][59] : 0;
+  a046=arg[0]? arg[0][60] : 0;
   a084=(a160*a046);
   a110=(-a160);
   a110=(a131?a110:0);
@@ -8877,9 +8895,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a095=(a006*a047);
   a095=(a095*a049);
   a085=(a085+a095);
-  a085=(a254*a085);
+  a085=(a112*a085);
   a085=(a085*a025);
-  a095=arg[0]? arg[0][60] : 0;
+  a095=arg[0]? arg[0][61] : 0;
   a049=(a160*a095);
   a049=(a049*a110);
   a049=(a049*a165);
@@ -8900,9 +8918,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a008=(a008*a059);
   a008=(a008*a047);
   a007=(a007+a008);
-  a254=(a254*a007);
-  a254=(a254*a025);
-  a025=arg[0]? arg[0][61] : 0;
+  a112=(a112*a007);
+  a112=(a112*a025);
+  a025=arg[0]? arg[0][62] : 0;
   a007=(a160*a025);
   a007=(a007*a110);
   a007=(a007*a165);
@@ -8912,42 +8930,42 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a007=(a007-a022);
   a024=(a024*a007);
   a024=(a024*a199);
-  a254=(a254+a024);
-  a254=(a126*a254);
-  a022=(a022+a254);
+  a112=(a112+a024);
+  a112=(a126*a112);
+  a022=(a022+a112);
   if (res[0]!=0) res[0][33]=a022;
   a022=arg[2]? arg[2][51] : 0;
-  a254=arg[2]? arg[2][52] : 0;
+  a112=arg[2]? arg[2][52] : 0;
   a024=casadi_sq(a004);
-  a254=(a254+a024);
+  a112=(a112+a024);
   a024=casadi_sq(a005);
-  a254=(a254+a024);
-  a022=(a022/a254);
+  a112=(a112+a024);
+  a022=(a022/a112);
   a022=(a022-a057);
   a022=(a126*a022);
   a057=(a057+a022);
   if (res[0]!=0) res[0][34]=a057;
-  a057=casadi_fabs(a233);
-  a087=(a087/a189);
+  a057=casadi_fabs(a249);
+  a087=(a087/a063);
   a022=(a057<=a087);
   a004=(a126*a004);
   a022=(a022?a004:0);
-  a249=(a249+a022);
-  if (res[0]!=0) res[0][35]=a249;
-  a249=casadi_fabs(a015);
-  a067=(a067/a189);
-  a189=(a249<=a067);
+  a250=(a250+a022);
+  if (res[0]!=0) res[0][35]=a250;
+  a250=casadi_fabs(a015);
+  a067=(a067/a063);
+  a063=(a250<=a067);
   a005=(a126*a005);
-  a189=(a189?a005:0);
-  a192=(a192+a189);
+  a063=(a063?a005:0);
+  a192=(a192+a063);
   if (res[0]!=0) res[0][36]=a192;
   a192=arg[2]? arg[2][62] : 0;
-  a189=arg[2]? arg[2][63] : 0;
+  a063=arg[2]? arg[2][63] : 0;
   a005=casadi_sq(a135);
-  a189=(a189+a005);
+  a063=(a063+a005);
   a005=casadi_sq(a162);
-  a189=(a189+a005);
-  a192=(a192/a189);
+  a063=(a063+a005);
+  a192=(a192/a063);
   a192=(a192-a099);
   a192=(a126*a192);
   a099=(a099+a192);
@@ -8978,32 +8996,32 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a192=(a142-a192);
   a192=(a035<=a192);
   a043=casadi_fabs(a043);
-  a043=(a014<a043);
-  a043=(a043?a023:0);
+  a000=(a014<a043);
+  a000=(a000?a023:0);
   a038=casadi_fabs(a038);
-  a014=(a014<a038);
-  a014=(a014?a023:0);
-  a038=casadi_fmax(a043,a014);
-  a162=(a162*a038);
+  a038=(a014<a038);
+  a038=(a038?a023:0);
+  a135=casadi_fmax(a000,a038);
+  a162=(a162*a135);
   a162=(a023-a162);
-  a038=arg[2]? arg[2][59] : 0;
-  a000=(a038*a065);
-  a135=arg[2]? arg[2][55] : 0;
-  a189=arg[0]? arg[0][44] : 0;
-  a189=casadi_fabs(a189);
-  a057=(a057-a189);
+  a135=arg[2]? arg[2][59] : 0;
+  a063=(a135*a065);
+  a005=arg[2]? arg[2][55] : 0;
+  a022=arg[0]? arg[0][44] : 0;
+  a022=casadi_fabs(a022);
+  a057=(a057-a022);
   a057=(a057/a126);
   a057=(a107+a057);
   a057=casadi_fmax(a035,a057);
   a057=casadi_fmin(a166,a057);
-  a057=(a135*a057);
-  a057=(a000*a057);
+  a057=(a005*a057);
+  a057=(a063*a057);
   a057=(a162*a057);
   a057=(a192?a057:0);
   a087=(a087?a057:0);
-  a057=(a222*a038);
-  a189=arg[2]? arg[2][56] : 0;
-  a057=(a057*a189);
+  a057=(a222*a135);
+  a022=arg[2]? arg[2][56] : 0;
+  a057=(a057*a022);
   a057=(a057*a065);
   a087=(a087-a057);
   a087=(a126*a087);
@@ -9011,23 +9029,23 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a222=casadi_fmax(a035,a222);
   a222=casadi_fmin(a166,a222);
   if (res[0]!=0) res[0][40]=a222;
-  a067=(a067<a249);
+  a067=(a067<a250);
   a222=arg[0]? arg[0][45] : 0;
   a222=casadi_fabs(a222);
-  a249=(a249-a222);
-  a249=(a249/a126);
-  a107=(a107+a249);
+  a250=(a250-a222);
+  a250=(a250/a126);
+  a107=(a107+a250);
   a107=casadi_fmax(a035,a107);
   a107=casadi_fmin(a166,a107);
-  a135=(a135*a107);
-  a000=(a000*a135);
-  a000=(a162*a000);
-  a192=(a192?a000:0);
+  a005=(a005*a107);
+  a063=(a063*a005);
+  a063=(a162*a063);
+  a192=(a192?a063:0);
   a067=(a067?a192:0);
-  a038=(a196*a038);
-  a038=(a038*a189);
-  a038=(a038*a065);
-  a067=(a067-a038);
+  a135=(a196*a135);
+  a135=(a135*a022);
+  a135=(a135*a065);
+  a067=(a067-a135);
   a067=(a126*a067);
   a196=(a196+a067);
   a196=casadi_fmax(a035,a196);
@@ -9038,23 +9056,23 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a196=arg[0]? arg[0][49] : 0;
   a196=(a126+a196);
   a067=arg[2]? arg[2][81] : 0;
-  a038=arg[2]? arg[2][83] : 0;
-  a038=(a067*a038);
-  a038=(a038/a120);
-  a038=(a196-a038);
-  a038=(a035<=a038);
+  a135=arg[2]? arg[2][83] : 0;
+  a135=(a067*a135);
+  a135=(a135/a120);
+  a135=(a196-a135);
+  a135=(a035<=a135);
   a078=(!a078);
   a078=(a078?a023:0);
   a171=(!a171);
   a171=(a171?a023:0);
   a078=casadi_fmax(a078,a171);
   a108=casadi_fabs(a108);
-  a253=(a253<a108);
-  a253=(a253?a023:0);
-  a250=(!a250);
-  a250=(a250?a023:0);
-  a253=casadi_fmax(a253,a250);
-  a078=casadi_fmax(a078,a253);
+  a256=(a256<a108);
+  a256=(a256?a023:0);
+  a251=(!a251);
+  a251=(a251?a023:0);
+  a256=casadi_fmax(a256,a251);
+  a078=casadi_fmax(a078,a256);
   a141=casadi_fabs(a141);
   a080=(a080<a141);
   a080=(a080?a023:0);
@@ -9062,13 +9080,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a169=(a169?a023:0);
   a080=casadi_fmax(a080,a169);
   a078=casadi_fmax(a078,a080);
-  a078=casadi_fmax(a078,a043);
-  a078=casadi_fmax(a078,a014);
+  a078=casadi_fmax(a078,a000);
+  a078=casadi_fmax(a078,a038);
   a067=(a067*a078);
   a067=(a023-a067);
   a078=arg[2]? arg[2][70] : 0;
-  a014=(a078*a137);
-  a043=arg[2]? arg[2][66] : 0;
+  a038=(a078*a137);
+  a000=arg[2]? arg[2][66] : 0;
   a080=arg[0]? arg[0][46] : 0;
   a080=casadi_fabs(a080);
   a099=(a099-a080);
@@ -9076,10 +9094,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a099=(a139+a099);
   a099=casadi_fmax(a035,a099);
   a099=casadi_fmin(a166,a099);
-  a099=(a043*a099);
-  a099=(a014*a099);
+  a099=(a000*a099);
+  a099=(a038*a099);
   a099=(a067*a099);
-  a099=(a038?a099:0);
+  a099=(a135?a099:0);
   a140=(a140?a099:0);
   a099=(a138*a078);
   a080=arg[2]? arg[2][67] : 0;
@@ -9099,11 +9117,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a139=(a139+a144);
   a139=casadi_fmax(a035,a139);
   a139=casadi_fmin(a166,a139);
-  a043=(a043*a139);
-  a014=(a014*a043);
-  a014=(a067*a014);
-  a038=(a038?a014:0);
-  a153=(a153?a038:0);
+  a000=(a000*a139);
+  a038=(a038*a000);
+  a038=(a067*a038);
+  a135=(a135?a038:0);
+  a153=(a153?a135:0);
   a078=(a149*a078);
   a078=(a078*a080);
   a078=(a078*a137);
@@ -9113,7 +9131,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a149=casadi_fmax(a035,a149);
   a166=casadi_fmin(a166,a149);
   if (res[0]!=0) res[0][43]=a166;
-  if (res[0]!=0) res[0][44]=a233;
+  if (res[0]!=0) res[0][44]=a249;
   if (res[0]!=0) res[0][45]=a015;
   if (res[0]!=0) res[0][46]=a145;
   if (res[0]!=0) res[0][47]=a167;
@@ -9121,78 +9139,86 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][48]=a162;
   a067=(a067*a196);
   if (res[0]!=0) res[0][49]=a067;
-  a067=arg[0]? arg[0][50] : 0;
-  if (res[0]!=0) res[0][50]=a067;
-  a067=arg[0]? arg[0][51] : 0;
-  if (res[0]!=0) res[0][51]=a067;
-  a067=arg[0]? arg[0][52] : 0;
-  if (res[0]!=0) res[0][52]=a067;
-  a067=arg[0]? arg[0][53] : 0;
-  if (res[0]!=0) res[0][53]=a067;
-  a067=arg[0]? arg[0][54] : 0;
-  a196=(a126*a160);
-  a162=(a196*a161);
-  a162=(a131?a162:0);
-  a162=(a067+a162);
-  if (res[0]!=0) res[0][54]=a162;
+  a014=(a014<=a043);
+  a043=(a023+a126);
+  a043=(a126/a043);
+  a037=(a037-a255);
+  a043=(a043*a037);
+  a014=(a014?a043:0);
+  a255=(a255+a014);
+  if (res[0]!=0) res[0][50]=a255;
+  a255=arg[0]? arg[0][51] : 0;
+  if (res[0]!=0) res[0][51]=a255;
+  a255=arg[0]? arg[0][52] : 0;
+  if (res[0]!=0) res[0][52]=a255;
+  a255=arg[0]? arg[0][53] : 0;
+  if (res[0]!=0) res[0][53]=a255;
+  a255=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a255;
+  a255=arg[0]? arg[0][55] : 0;
+  a014=(a126*a160);
+  a043=(a014*a161);
+  a043=(a131?a043:0);
+  a043=(a255+a043);
+  if (res[0]!=0) res[0][55]=a043;
   a132=(a002-a132);
   a045=casadi_sq(a045);
-  a067=(a067*a045);
-  a132=(a132-a067);
-  a067=(a164*a161);
-  a067=(a067*a032);
-  a132=(a132+a067);
-  a132=(a196*a132);
+  a255=(a255*a045);
+  a132=(a132-a255);
+  a255=(a164*a161);
+  a255=(a255*a032);
+  a132=(a132+a255);
+  a132=(a014*a132);
   a132=(a131?a132:0);
   a161=(a161+a132);
-  if (res[0]!=0) res[0][55]=a161;
-  a161=arg[0]? arg[0][56] : 0;
+  if (res[0]!=0) res[0][56]=a161;
+  a161=arg[0]? arg[0][57] : 0;
   a035=(a035<a032);
   a132=(a052/a045);
   a132=(a035?a132:0);
-  a067=(!a035);
-  a162=(a067?a161:0);
-  a132=(a132+a162);
+  a255=(!a035);
+  a043=(a255?a161:0);
+  a132=(a132+a043);
   a132=(a132-a161);
   a132=(a160*a132);
   a132=(a131?a132:0);
   a132=(a127?a132:0);
   a161=(a161+a132);
-  a132=(a196*a046);
+  a132=(a014*a046);
   a132=(a132*a110);
   a132=(a131?a132:0);
   a132=(a161+a132);
-  if (res[0]!=0) res[0][56]=a132;
-  a132=arg[0]? arg[0][57] : 0;
-  a162=(a044/a045);
-  a162=(a035?a162:0);
-  a142=(a067?a132:0);
-  a162=(a162+a142);
-  a162=(a162-a132);
-  a162=(a160*a162);
-  a162=(a131?a162:0);
-  a162=(a127?a162:0);
-  a132=(a132+a162);
-  a162=(a196*a095);
-  a162=(a162*a110);
-  a162=(a131?a162:0);
-  a162=(a132+a162);
-  if (res[0]!=0) res[0][57]=a162;
-  a162=arg[0]? arg[0][58] : 0;
-  a142=(a027/a045);
-  a035=(a035?a142:0);
-  a067=(a067?a162:0);
-  a035=(a035+a067);
-  a035=(a035-a162);
+  if (res[0]!=0) res[0][57]=a132;
+  a132=arg[0]? arg[0][58] : 0;
+  a043=(a044/a045);
+  a043=(a035?a043:0);
+  a037=(a255?a132:0);
+  a043=(a043+a037);
+  a043=(a043-a132);
+  a043=(a160*a043);
+  a043=(a131?a043:0);
+  a043=(a127?a043:0);
+  a132=(a132+a043);
+  a043=(a014*a095);
+  a043=(a043*a110);
+  a043=(a131?a043:0);
+  a043=(a132+a043);
+  if (res[0]!=0) res[0][58]=a043;
+  a043=arg[0]? arg[0][59] : 0;
+  a037=(a027/a045);
+  a035=(a035?a037:0);
+  a255=(a255?a043:0);
+  a035=(a035+a255);
+  a035=(a035-a043);
   a160=(a160*a035);
   a160=(a131?a160:0);
   a160=(a127?a160:0);
-  a162=(a162+a160);
-  a160=(a196*a025);
+  a043=(a043+a160);
+  a160=(a014*a025);
   a160=(a160*a110);
   a160=(a131?a160:0);
-  a160=(a162+a160);
-  if (res[0]!=0) res[0][58]=a160;
+  a160=(a043+a160);
+  if (res[0]!=0) res[0][59]=a160;
   a160=(a046*a110);
   a161=(a045*a161);
   a052=(a052-a161);
@@ -9200,10 +9226,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a046=(a046*a110);
   a046=(a046*a032);
   a052=(a052+a046);
-  a052=(a196*a052);
+  a052=(a014*a052);
   a052=(a131?a052:0);
   a160=(a160+a052);
-  if (res[0]!=0) res[0][59]=a160;
+  if (res[0]!=0) res[0][60]=a160;
   a160=(a095*a110);
   a132=(a045*a132);
   a044=(a044-a132);
@@ -9211,34 +9237,34 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a095=(a095*a110);
   a095=(a095*a032);
   a044=(a044+a095);
-  a044=(a196*a044);
+  a044=(a014*a044);
   a044=(a131?a044:0);
   a160=(a160+a044);
-  if (res[0]!=0) res[0][60]=a160;
+  if (res[0]!=0) res[0][61]=a160;
   a160=(a025*a110);
-  a045=(a045*a162);
+  a045=(a045*a043);
   a027=(a027-a045);
   a164=(a164*a025);
   a164=(a164*a110);
   a164=(a164*a032);
   a027=(a027+a164);
-  a196=(a196*a027);
-  a131=(a131?a196:0);
+  a014=(a014*a027);
+  a131=(a131?a014:0);
   a160=(a160+a131);
-  if (res[0]!=0) res[0][61]=a160;
-  if (res[0]!=0) res[0][62]=a121;
-  if (res[0]!=0) res[0][63]=a154;
-  if (res[0]!=0) res[0][64]=a117;
-  if (res[0]!=0) res[0][65]=a151;
+  if (res[0]!=0) res[0][62]=a160;
+  if (res[0]!=0) res[0][63]=a121;
+  if (res[0]!=0) res[0][64]=a154;
+  if (res[0]!=0) res[0][65]=a117;
+  if (res[0]!=0) res[0][66]=a151;
   a151=arg[2]? arg[2][78] : 0;
   a117=(a151*a128);
   a117=(a116+a117);
   a160=(a126*a117);
   a131=(a017*a115);
-  a196=(a151*a117);
-  a131=(a131+a196);
-  a196=casadi_sq(a151);
-  a056=(a056*a196);
+  a014=(a151*a117);
+  a131=(a131+a014);
+  a014=casadi_sq(a151);
+  a056=(a056*a014);
   a027=(a056*a128);
   a131=(a131+a027);
   a027=(a072*a131);
@@ -9248,7 +9274,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a128=(-a128);
   a128=exp(a128);
   a027=(a160*a128);
-  if (res[0]!=0) res[0][66]=a027;
+  if (res[0]!=0) res[0][67]=a027;
   a027=(a151*a156);
   a027=(a150+a027);
   a164=(a126*a027);
@@ -9261,7 +9287,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a164=(a164+a056);
   a164=(a164+a156);
   a156=(a164*a128);
-  if (res[0]!=0) res[0][67]=a156;
+  if (res[0]!=0) res[0][68]=a156;
   a156=(2.*a126);
   a131=(a156*a131);
   a117=(a117+a131);
@@ -9269,15 +9295,15 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a160=(a151*a160);
   a160=(a160*a128);
   a117=(a117-a160);
-  if (res[0]!=0) res[0][68]=a117;
+  if (res[0]!=0) res[0][69]=a117;
   a032=(a156*a032);
   a027=(a027+a032);
   a027=(a027*a128);
   a164=(a151*a164);
   a164=(a164*a128);
   a027=(a027-a164);
-  if (res[0]!=0) res[0][69]=a027;
-  a027=(a017*a196);
+  if (res[0]!=0) res[0][70]=a027;
+  a027=(a017*a014);
   a125=(a017*a125);
   a121=(a062*a121);
   a023=(a127?a023:0);
@@ -9297,7 +9323,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a124=casadi_fmax(a123,a124);
   a124=casadi_fmin(a122,a124);
   a121=(2.*a124);
-  a001=(a196*a124);
+  a001=(a014*a124);
   a129=(a115-a001);
   a133=(2.*a151);
   a124=(a151*a124);
@@ -9319,7 +9345,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a115=(a115+a116);
   a115=(a115+a023);
   a115=(a115*a128);
-  if (res[0]!=0) res[0][70]=a115;
+  if (res[0]!=0) res[0][71]=a115;
   a154=(a062*a154);
   a159=(a159*a130);
   a158=(a158-a159);
@@ -9336,8 +9362,8 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a123=casadi_fmax(a123,a155);
   a122=casadi_fmin(a122,a123);
   a123=(2.*a122);
-  a196=(a196*a122);
-  a155=(a040-a196);
+  a014=(a014*a122);
+  a155=(a040-a014);
   a151=(a151*a122);
   a122=(a150+a151);
   a133=(a133*a122);
@@ -9348,7 +9374,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a123=(a123+a156);
   a027=(a027*a123);
   a040=(a040+a027);
-  a040=(a040-a196);
+  a040=(a040-a014);
   a126=(a126*a155);
   a150=(a150+a126);
   a150=(a150+a151);
@@ -9356,20 +9382,20 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a040=(a040+a001);
   a040=(a040+a133);
   a040=(a040*a128);
-  if (res[0]!=0) res[0][71]=a040;
-  if (res[0]!=0) res[0][72]=a041;
-  if (res[0]!=0) res[0][73]=a146;
-  if (res[0]!=0) res[0][74]=a079;
-  a063=(a063+a114);
-  if (res[0]!=0) res[0][75]=a063;
-  a063=arg[0]? arg[0][76] : 0;
-  if (res[0]!=0) res[0][76]=a063;
-  a063=arg[0]? arg[0][77] : 0;
-  if (res[0]!=0) res[0][77]=a063;
-  a063=arg[0]? arg[0][78] : 0;
-  if (res[0]!=0) res[0][78]=a063;
-  a063=arg[0]? arg[0][79] : 0;
-  if (res[0]!=0) res[0][79]=a063;
+  if (res[0]!=0) res[0][72]=a040;
+  if (res[0]!=0) res[0][73]=a041;
+  if (res[0]!=0) res[0][74]=a146;
+  if (res[0]!=0) res[0][75]=a079;
+  a233=(a233+a114);
+  if (res[0]!=0) res[0][76]=a233;
+  a233=arg[0]? arg[0][77] : 0;
+  if (res[0]!=0) res[0][77]=a233;
+  a233=arg[0]? arg[0][78] : 0;
+  if (res[0]!=0) res[0][78]=a233;
+  a233=arg[0]? arg[0][79] : 0;
+  if (res[0]!=0) res[0][79]=a233;
+  a233=arg[0]? arg[0][80] : 0;
+  if (res[0]!=0) res[0][80]=a233;
   a060=(a017*a060);
   a060=(a060/a053);
   a060=(a060*a071);
@@ -9385,7 +9411,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a068=(a068/a053);
   a068=(a068*a073);
   a060=(a060+a068);
-  if (res[0]!=0) res[0][80]=a060;
+  if (res[0]!=0) res[0][81]=a060;
   a093=(a017*a093);
   a093=(a093/a104);
   a093=(a093*a102);
@@ -9397,7 +9423,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a017=(a017/a104);
   a017=(a017*a143);
   a093=(a093-a017);
-  if (res[0]!=0) res[0][81]=a093;
+  if (res[0]!=0) res[0][82]=a093;
   return 0;
 }
 
@@ -9484,7 +9510,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_agdi_work_bytes(cas
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_sample_agdi_printed:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_thrust_vector_ring_wing_sample_agdi_printed:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -10273,11 +10299,11 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a181=(a185*a181);
   a240=(a240+a181);
   a161=(a124*a054);
-  a134=arg[3]? arg[3][10] : 0;
+  a134=arg[3]? arg[3][11] : 0;
   a142=casadi_sq(a134);
   a171=arg[3]? arg[3][4] : 0;
   a164=(-a171);
-  a241=arg[3]? arg[3][8] : 0;
+  a241=arg[3]? arg[3][9] : 0;
   a242=arg[2]? arg[2][32] : 0;
   a243=arg[2]? arg[2][33] : 0;
   a244=(a016-a243);
@@ -10549,12 +10575,12 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a113=0.;
   a170=arg[6]? arg[6][3] : 0;
   a170=(a113<a170);
-  a226=arg[3]? arg[3][12] : 0;
-  a225=arg[0]? arg[0][55] : 0;
+  a226=arg[3]? arg[3][13] : 0;
+  a225=arg[0]? arg[0][56] : 0;
   a194=(a226*a225);
-  a224=arg[3]? arg[3][13] : 0;
+  a224=arg[3]? arg[3][14] : 0;
   a148=(a050*a224);
-  a223=arg[3]? arg[3][14] : 0;
+  a223=arg[3]? arg[3][15] : 0;
   a223=(2.*a223);
   a223=(a223*a224);
   a223=(a148+a223);
@@ -10862,7 +10888,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a164=(a171-a054);
   a164=(a142*a164);
   a134=(a050*a134);
-  a206=arg[3]? arg[3][11] : 0;
+  a206=arg[3]? arg[3][12] : 0;
   a134=(a134*a206);
   a206=(a134*a205);
   a164=(a164+a206);
@@ -10879,7 +10905,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a020=(a185*a067);
   a116=arg[3]? arg[3][6] : 0;
   a111=(-a116);
-  a196=arg[3]? arg[3][9] : 0;
+  a196=arg[3]? arg[3][10] : 0;
   a224=(a224*a209);
   a224=(a224*a247);
   a224=(a224*a212);
@@ -12145,11 +12171,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a182=arg[0]? arg[0][53] : 0;
   if (res[0]!=0) res[0][53]=a182;
   a182=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a182;
+  a182=arg[0]? arg[0][55] : 0;
   a013=(a013*a226);
   a226=(a013*a225);
   a226=(a170?a226:0);
   a226=(a182+a226);
-  if (res[0]!=0) res[0][54]=a226;
+  if (res[0]!=0) res[0][55]=a226;
   a001=(a001-a137);
   a223=casadi_sq(a223);
   a182=(a182*a223);
@@ -12160,8 +12188,6 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a013=(a013*a001);
   a170=(a170?a013:0);
   a225=(a225+a170);
-  if (res[0]!=0) res[0][55]=a225;
-  a225=arg[0]? arg[0][56] : 0;
   if (res[0]!=0) res[0][56]=a225;
   a225=arg[0]? arg[0][57] : 0;
   if (res[0]!=0) res[0][57]=a225;
@@ -12193,22 +12219,24 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][70]=a225;
   a225=arg[0]? arg[0][71] : 0;
   if (res[0]!=0) res[0][71]=a225;
-  if (res[0]!=0) res[0][72]=a241;
-  if (res[0]!=0) res[0][73]=a196;
-  if (res[0]!=0) res[0][74]=a171;
-  if (res[0]!=0) res[0][75]=a116;
-  if (res[0]!=0) res[0][76]=a022;
-  if (res[0]!=0) res[0][77]=a266;
-  if (res[0]!=0) res[0][78]=a178;
-  if (res[0]!=0) res[0][79]=a108;
+  a225=arg[0]? arg[0][72] : 0;
+  if (res[0]!=0) res[0][72]=a225;
+  if (res[0]!=0) res[0][73]=a241;
+  if (res[0]!=0) res[0][74]=a196;
+  if (res[0]!=0) res[0][75]=a171;
+  if (res[0]!=0) res[0][76]=a116;
+  if (res[0]!=0) res[0][77]=a022;
+  if (res[0]!=0) res[0][78]=a266;
+  if (res[0]!=0) res[0][79]=a178;
+  if (res[0]!=0) res[0][80]=a108;
   a078=(a078/a117);
   a101=(a101/a117);
   a078=(a078+a101);
-  if (res[0]!=0) res[0][80]=a078;
+  if (res[0]!=0) res[0][81]=a078;
   a248=(a248/a257);
   a262=(a262/a257);
   a248=(a248+a262);
-  if (res[0]!=0) res[0][81]=a248;
+  if (res[0]!=0) res[0][82]=a248;
   return 0;
 }
 
@@ -12295,7 +12323,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_agdi_printed_work_b
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_sample_pid:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_thrust_vector_ring_wing_sample_pid:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -12330,23 +12358,23 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][13]=a10;
   a10=arg[3]? arg[3][1] : 0;
   a11=(-a10);
-  a12=arg[0]? arg[0][51] : 0;
+  a12=arg[0]? arg[0][52] : 0;
   a13=arg[2]? arg[2][86] : 0;
   a14=arg[3]? arg[3][4] : 0;
   a15=(-a14);
-  a16=arg[0]? arg[0][50] : 0;
+  a16=arg[0]? arg[0][51] : 0;
   a17=arg[2]? arg[2][84] : 0;
   a18=arg[1]? arg[1][1] : 0;
   a19=0.;
   a20=arg[6]? arg[6][3] : 0;
   a20=(a19<a20);
-  a21=arg[3]? arg[3][12] : 0;
-  a22=arg[0]? arg[0][55] : 0;
+  a21=arg[3]? arg[3][13] : 0;
+  a22=arg[0]? arg[0][56] : 0;
   a23=(a21*a22);
   a24=-2.;
-  a25=arg[3]? arg[3][13] : 0;
+  a25=arg[3]? arg[3][14] : 0;
   a24=(a24*a25);
-  a26=arg[3]? arg[3][14] : 0;
+  a26=arg[3]? arg[3][15] : 0;
   a26=(2.*a26);
   a26=(a26*a25);
   a26=(a24+a26);
@@ -12433,7 +12461,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a15=casadi_fmax(a11,a15);
   a15=casadi_fmin(a10,a15);
   if (res[0]!=0) res[0][14]=a15;
-  a08=arg[0]? arg[0][53] : 0;
+  a08=arg[0]? arg[0][54] : 0;
   a28=arg[2]? arg[2][92] : 0;
   a34=arg[3]? arg[3][6] : 0;
   a07=sin(a34);
@@ -12449,7 +12477,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a31=arg[1]? arg[1][0] : 0;
   a00=(a00-a31);
   a31=arg[2]? arg[2][90] : 0;
-  a05=arg[0]? arg[0][52] : 0;
+  a05=arg[0]? arg[0][53] : 0;
   a31=(a31*a05);
   a31=(a00+a31);
   a29=arg[2]? arg[2][89] : 0;
@@ -12536,6 +12564,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][48]=a19;
   a19=arg[0]? arg[0][49] : 0;
   if (res[0]!=0) res[0][49]=a19;
+  a19=arg[0]? arg[0][50] : 0;
+  if (res[0]!=0) res[0][50]=a19;
   a19=arg[3]? arg[3][0] : 0;
   a34=arg[2]? arg[2][85] : 0;
   a34=(a34*a23);
@@ -12547,7 +12577,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a34=(a34+a35);
   a34=(a19*a34);
   a16=(a16+a34);
-  if (res[0]!=0) res[0][50]=a16;
+  if (res[0]!=0) res[0][51]=a16;
   a16=arg[2]? arg[2][87] : 0;
   a16=(a16*a03);
   a33=(a33-a12);
@@ -12557,7 +12587,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a16=(a16+a33);
   a16=(a19*a16);
   a12=(a12+a16);
-  if (res[0]!=0) res[0][51]=a12;
+  if (res[0]!=0) res[0][52]=a12;
   a12=casadi_fabs(a00);
   a16=arg[2]? arg[2][91] : 0;
   a12=(a12<=a16);
@@ -12569,7 +12599,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a29=(a19*a29);
   a12=(a12?a29:0);
   a05=(a05+a12);
-  if (res[0]!=0) res[0][52]=a05;
+  if (res[0]!=0) res[0][53]=a05;
   a05=arg[2]? arg[2][93] : 0;
   a05=(a05*a06);
   a32=(a32-a08);
@@ -12579,13 +12609,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a32);
   a05=(a19*a05);
   a08=(a08+a05);
-  if (res[0]!=0) res[0][53]=a08;
-  a08=arg[0]? arg[0][54] : 0;
+  if (res[0]!=0) res[0][54]=a08;
+  a08=arg[0]? arg[0][55] : 0;
   a19=(a19*a21);
   a21=(a19*a22);
   a21=(a20?a21:0);
   a21=(a08+a21);
-  if (res[0]!=0) res[0][54]=a21;
+  if (res[0]!=0) res[0][55]=a21;
   a01=(a01-a18);
   a26=casadi_sq(a26);
   a08=(a08*a26);
@@ -12596,8 +12626,6 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a19=(a19*a01);
   a20=(a20?a19:0);
   a22=(a22+a20);
-  if (res[0]!=0) res[0][55]=a22;
-  a22=arg[0]? arg[0][56] : 0;
   if (res[0]!=0) res[0][56]=a22;
   a22=arg[0]? arg[0][57] : 0;
   if (res[0]!=0) res[0][57]=a22;
@@ -12629,12 +12657,12 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][70]=a22;
   a22=arg[0]? arg[0][71] : 0;
   if (res[0]!=0) res[0][71]=a22;
-  if (res[0]!=0) res[0][72]=a03;
+  a22=arg[0]? arg[0][72] : 0;
+  if (res[0]!=0) res[0][72]=a22;
+  if (res[0]!=0) res[0][73]=a03;
   a04=(a02-a04);
-  if (res[0]!=0) res[0][73]=a04;
-  if (res[0]!=0) res[0][74]=a14;
-  if (res[0]!=0) res[0][75]=a02;
-  a02=arg[0]? arg[0][76] : 0;
+  if (res[0]!=0) res[0][74]=a04;
+  if (res[0]!=0) res[0][75]=a14;
   if (res[0]!=0) res[0][76]=a02;
   a02=arg[0]? arg[0][77] : 0;
   if (res[0]!=0) res[0][77]=a02;
@@ -12646,6 +12674,8 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][80]=a02;
   a02=arg[0]? arg[0][81] : 0;
   if (res[0]!=0) res[0][81]=a02;
+  a02=arg[0]? arg[0][82] : 0;
+  if (res[0]!=0) res[0][82]=a02;
   return 0;
 }
 
@@ -12732,7 +12762,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_pid_work_bytes(casa
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_sample_open_loop:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_thrust_vector_ring_wing_sample_open_loop:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2;
   a0=arg[0]? arg[0][0] : 0;
@@ -12905,6 +12935,8 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][80]=a0;
   a0=arg[0]? arg[0][81] : 0;
   if (res[0]!=0) res[0][81]=a0;
+  a0=arg[0]? arg[0][82] : 0;
+  if (res[0]!=0) res[0][82]=a0;
   return 0;
 }
 
@@ -12991,7 +13023,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_open_loop_work_byte
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_advance:(z[82],t,dt,loop[16],env[7],p[77])->(z_next[82]) */
+/* agdi_thrust_vector_ring_wing_advance:(z[83],t,dt,loop[17],env[7],p[77])->(z_next[83]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -15598,6 +15630,8 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][80]=a174;
   a174=arg[0]? arg[0][81] : 0;
   if (res[0]!=0) res[0][81]=a174;
+  a174=arg[0]? arg[0][82] : 0;
+  if (res[0]!=0) res[0][82]=a174;
   return 0;
 }
 
@@ -15682,7 +15716,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_advance_work_bytes(casadi_
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_hold:(z[82],ref[8],gains[97],loop[16],p[77],t,env[7])->(z_sampled[82]) */
+/* agdi_thrust_vector_ring_wing_hold:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[0]? arg[0][0] : 0;
@@ -15849,10 +15883,12 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]!=0) res[0][80]=a0;
   a0=arg[0]? arg[0][81] : 0;
   if (res[0]!=0) res[0][81]=a0;
+  a0=arg[0]? arg[0][82] : 0;
+  if (res[0]!=0) res[0][82]=a0;
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_sample:(i0,i1[82],i2[8],i3[97],i4[16],i5[77],i6,i7[7])->(o0[82]) */
+/* agdi_thrust_vector_ring_wing_sample:(i0,i1[83],i2[8],i3[97],i4[17],i5[77],i6,i7[7])->(o0[83]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
@@ -15880,9 +15916,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_step:(z[82],t,sample,dt,ref[8],gains[97],loop[16],env[7],p_plant[77],p_ctrl[77])->(z_next[82]) */
+/* agdi_thrust_vector_ring_wing_step:(z[83],t,sample,dt,ref[8],gains[97],loop[17],env[7],p_plant[77],p_ctrl[77])->(z_next[83]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w0, w1, w3, *w4=w+271, *w8=w+353, *w9=w+360;
+  casadi_real **res1=res+1, w0, w1, w3, *w4=w+271, *w8=w+354, *w9=w+361;
   const casadi_real **arg1=arg+10, *wr2, *wr4, *wr5, *wr6, *wr7;
   /* #0: @0 = input[2][0] */
   w0 = arg[2] ? arg[2][0] : 0;
@@ -15890,8 +15926,8 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   w1 = 1.;
   /* #2: @2 = input[6][0] */
   wr2 = arg[6] ? arg[6] : casadi_zeros;
-  /* #3: @3 = @2[15] */
-  w3 = wr2[15];
+  /* #3: @3 = @2[16] */
+  w3 = wr2[16];
   /* #4: @1 = (@1+@3) */
   w1 += w3;
   /* #5: @0 = (@0*@1) */
@@ -15933,7 +15969,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w4;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   /* #16: output[0][0] = @4 */
-  casadi_copy(w4, 82, res[0]);
+  casadi_copy(w4, 83, res[0]);
   return 0;
 }
 
@@ -16014,7 +16050,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_step_work(casadi_int *sz_a
   if (sz_arg) *sz_arg = 25;
   if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 442;
+  if (sz_w) *sz_w = 444;
   return 0;
 }
 
@@ -16022,13 +16058,13 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_step_work_bytes(casadi_int
   if (sz_arg) *sz_arg = 25*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 442*sizeof(casadi_real);
+  if (sz_w) *sz_w = 444*sizeof(casadi_real);
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_chunk:(z[82],t[1x256],sample[1x256],dt,ref[8x256],gains[97],loop[16],env[7],p_plant[77],p_ctrl[77])->(z_steps[82x256]) */
+/* agdi_thrust_vector_ring_wing_chunk:(z[83],t[1x256],sample[1x256],dt,ref[8x256],gains[97],loop[17],env[7],p_plant[77],p_ctrl[77])->(z_steps[83x256]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w00=w+643, w02, w04, w05, *w10=w+725, *w13=w+732;
+  casadi_real **res1=res+1, *w00=w+646, w02, w04, w05, *w10=w+729, *w13=w+736;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr03, *wr06, *wr07, *wr08, *wr09, *wr11, *wr12;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -16070,7 +16106,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #14: output[0][0] = @13 */
-  casadi_copy(w13, 82, res[0]);
+  casadi_copy(w13, 83, res[0]);
   /* #15: @2 = @1[1] */
   w02 = wr01[1];
   /* #16: @4 = @3[1] */
@@ -16091,7 +16127,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #19: output[0][1] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+82);
+  if (res[0]) casadi_copy(w00, 83, res[0]+83);
   /* #20: @2 = @1[2] */
   w02 = wr01[2];
   /* #21: @4 = @3[2] */
@@ -16112,7 +16148,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #24: output[0][2] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+164);
+  if (res[0]) casadi_copy(w13, 83, res[0]+166);
   /* #25: @2 = @1[3] */
   w02 = wr01[3];
   /* #26: @4 = @3[3] */
@@ -16133,7 +16169,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #29: output[0][3] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+246);
+  if (res[0]) casadi_copy(w00, 83, res[0]+249);
   /* #30: @2 = @1[4] */
   w02 = wr01[4];
   /* #31: @4 = @3[4] */
@@ -16154,7 +16190,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][4] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+328);
+  if (res[0]) casadi_copy(w13, 83, res[0]+332);
   /* #35: @2 = @1[5] */
   w02 = wr01[5];
   /* #36: @4 = @3[5] */
@@ -16175,7 +16211,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #39: output[0][5] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+410);
+  if (res[0]) casadi_copy(w00, 83, res[0]+415);
   /* #40: @2 = @1[6] */
   w02 = wr01[6];
   /* #41: @4 = @3[6] */
@@ -16196,7 +16232,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #44: output[0][6] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+492);
+  if (res[0]) casadi_copy(w13, 83, res[0]+498);
   /* #45: @2 = @1[7] */
   w02 = wr01[7];
   /* #46: @4 = @3[7] */
@@ -16217,7 +16253,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #49: output[0][7] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+574);
+  if (res[0]) casadi_copy(w00, 83, res[0]+581);
   /* #50: @2 = @1[8] */
   w02 = wr01[8];
   /* #51: @4 = @3[8] */
@@ -16238,7 +16274,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #54: output[0][8] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+656);
+  if (res[0]) casadi_copy(w13, 83, res[0]+664);
   /* #55: @2 = @1[9] */
   w02 = wr01[9];
   /* #56: @4 = @3[9] */
@@ -16259,7 +16295,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #59: output[0][9] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+738);
+  if (res[0]) casadi_copy(w00, 83, res[0]+747);
   /* #60: @2 = @1[10] */
   w02 = wr01[10];
   /* #61: @4 = @3[10] */
@@ -16280,7 +16316,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][10] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+820);
+  if (res[0]) casadi_copy(w13, 83, res[0]+830);
   /* #65: @2 = @1[11] */
   w02 = wr01[11];
   /* #66: @4 = @3[11] */
@@ -16301,7 +16337,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #69: output[0][11] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+902);
+  if (res[0]) casadi_copy(w00, 83, res[0]+913);
   /* #70: @2 = @1[12] */
   w02 = wr01[12];
   /* #71: @4 = @3[12] */
@@ -16322,7 +16358,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #74: output[0][12] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+984);
+  if (res[0]) casadi_copy(w13, 83, res[0]+996);
   /* #75: @2 = @1[13] */
   w02 = wr01[13];
   /* #76: @4 = @3[13] */
@@ -16343,7 +16379,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #79: output[0][13] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1066);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1079);
   /* #80: @2 = @1[14] */
   w02 = wr01[14];
   /* #81: @4 = @3[14] */
@@ -16364,7 +16400,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][14] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1148);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1162);
   /* #85: @2 = @1[15] */
   w02 = wr01[15];
   /* #86: @4 = @3[15] */
@@ -16385,7 +16421,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #89: output[0][15] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1230);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1245);
   /* #90: @2 = @1[16] */
   w02 = wr01[16];
   /* #91: @4 = @3[16] */
@@ -16406,7 +16442,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #94: output[0][16] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1312);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1328);
   /* #95: @2 = @1[17] */
   w02 = wr01[17];
   /* #96: @4 = @3[17] */
@@ -16427,7 +16463,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #99: output[0][17] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1394);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1411);
   /* #100: @2 = @1[18] */
   w02 = wr01[18];
   /* #101: @4 = @3[18] */
@@ -16448,7 +16484,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #104: output[0][18] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1476);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1494);
   /* #105: @2 = @1[19] */
   w02 = wr01[19];
   /* #106: @4 = @3[19] */
@@ -16469,7 +16505,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #109: output[0][19] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1558);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1577);
   /* #110: @2 = @1[20] */
   w02 = wr01[20];
   /* #111: @4 = @3[20] */
@@ -16490,7 +16526,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][20] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1640);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1660);
   /* #115: @2 = @1[21] */
   w02 = wr01[21];
   /* #116: @4 = @3[21] */
@@ -16511,7 +16547,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #119: output[0][21] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1722);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1743);
   /* #120: @2 = @1[22] */
   w02 = wr01[22];
   /* #121: @4 = @3[22] */
@@ -16532,7 +16568,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #124: output[0][22] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1804);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1826);
   /* #125: @2 = @1[23] */
   w02 = wr01[23];
   /* #126: @4 = @3[23] */
@@ -16553,7 +16589,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #129: output[0][23] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+1886);
+  if (res[0]) casadi_copy(w00, 83, res[0]+1909);
   /* #130: @2 = @1[24] */
   w02 = wr01[24];
   /* #131: @4 = @3[24] */
@@ -16574,7 +16610,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #134: output[0][24] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+1968);
+  if (res[0]) casadi_copy(w13, 83, res[0]+1992);
   /* #135: @2 = @1[25] */
   w02 = wr01[25];
   /* #136: @4 = @3[25] */
@@ -16595,7 +16631,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #139: output[0][25] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2050);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2075);
   /* #140: @2 = @1[26] */
   w02 = wr01[26];
   /* #141: @4 = @3[26] */
@@ -16616,7 +16652,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #144: output[0][26] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2132);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2158);
   /* #145: @2 = @1[27] */
   w02 = wr01[27];
   /* #146: @4 = @3[27] */
@@ -16637,7 +16673,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #149: output[0][27] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2214);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2241);
   /* #150: @2 = @1[28] */
   w02 = wr01[28];
   /* #151: @4 = @3[28] */
@@ -16658,7 +16694,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #154: output[0][28] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2296);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2324);
   /* #155: @2 = @1[29] */
   w02 = wr01[29];
   /* #156: @4 = @3[29] */
@@ -16679,7 +16715,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #159: output[0][29] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2378);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2407);
   /* #160: @2 = @1[30] */
   w02 = wr01[30];
   /* #161: @4 = @3[30] */
@@ -16700,7 +16736,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #164: output[0][30] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2460);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2490);
   /* #165: @2 = @1[31] */
   w02 = wr01[31];
   /* #166: @4 = @3[31] */
@@ -16721,7 +16757,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #169: output[0][31] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2542);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2573);
   /* #170: @2 = @1[32] */
   w02 = wr01[32];
   /* #171: @4 = @3[32] */
@@ -16742,7 +16778,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #174: output[0][32] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2624);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2656);
   /* #175: @2 = @1[33] */
   w02 = wr01[33];
   /* #176: @4 = @3[33] */
@@ -16763,7 +16799,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #179: output[0][33] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2706);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2739);
   /* #180: @2 = @1[34] */
   w02 = wr01[34];
   /* #181: @4 = @3[34] */
@@ -16784,7 +16820,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #184: output[0][34] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2788);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2822);
   /* #185: @2 = @1[35] */
   w02 = wr01[35];
   /* #186: @4 = @3[35] */
@@ -16805,7 +16841,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #189: output[0][35] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+2870);
+  if (res[0]) casadi_copy(w00, 83, res[0]+2905);
   /* #190: @2 = @1[36] */
   w02 = wr01[36];
   /* #191: @4 = @3[36] */
@@ -16826,7 +16862,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #194: output[0][36] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+2952);
+  if (res[0]) casadi_copy(w13, 83, res[0]+2988);
   /* #195: @2 = @1[37] */
   w02 = wr01[37];
   /* #196: @4 = @3[37] */
@@ -16847,7 +16883,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #199: output[0][37] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3034);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3071);
   /* #200: @2 = @1[38] */
   w02 = wr01[38];
   /* #201: @4 = @3[38] */
@@ -16868,7 +16904,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #204: output[0][38] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3116);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3154);
   /* #205: @2 = @1[39] */
   w02 = wr01[39];
   /* #206: @4 = @3[39] */
@@ -16889,7 +16925,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #209: output[0][39] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3198);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3237);
   /* #210: @2 = @1[40] */
   w02 = wr01[40];
   /* #211: @4 = @3[40] */
@@ -16910,7 +16946,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #214: output[0][40] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3280);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3320);
   /* #215: @2 = @1[41] */
   w02 = wr01[41];
   /* #216: @4 = @3[41] */
@@ -16931,7 +16967,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #219: output[0][41] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3362);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3403);
   /* #220: @2 = @1[42] */
   w02 = wr01[42];
   /* #221: @4 = @3[42] */
@@ -16952,7 +16988,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #224: output[0][42] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3444);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3486);
   /* #225: @2 = @1[43] */
   w02 = wr01[43];
   /* #226: @4 = @3[43] */
@@ -16973,7 +17009,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #229: output[0][43] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3526);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3569);
   /* #230: @2 = @1[44] */
   w02 = wr01[44];
   /* #231: @4 = @3[44] */
@@ -16994,7 +17030,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #234: output[0][44] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3608);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3652);
   /* #235: @2 = @1[45] */
   w02 = wr01[45];
   /* #236: @4 = @3[45] */
@@ -17015,7 +17051,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #239: output[0][45] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3690);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3735);
   /* #240: @2 = @1[46] */
   w02 = wr01[46];
   /* #241: @4 = @3[46] */
@@ -17036,7 +17072,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #244: output[0][46] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3772);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3818);
   /* #245: @2 = @1[47] */
   w02 = wr01[47];
   /* #246: @4 = @3[47] */
@@ -17057,7 +17093,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #249: output[0][47] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+3854);
+  if (res[0]) casadi_copy(w00, 83, res[0]+3901);
   /* #250: @2 = @1[48] */
   w02 = wr01[48];
   /* #251: @4 = @3[48] */
@@ -17078,7 +17114,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #254: output[0][48] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+3936);
+  if (res[0]) casadi_copy(w13, 83, res[0]+3984);
   /* #255: @2 = @1[49] */
   w02 = wr01[49];
   /* #256: @4 = @3[49] */
@@ -17099,7 +17135,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #259: output[0][49] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4018);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4067);
   /* #260: @2 = @1[50] */
   w02 = wr01[50];
   /* #261: @4 = @3[50] */
@@ -17120,7 +17156,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #264: output[0][50] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4100);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4150);
   /* #265: @2 = @1[51] */
   w02 = wr01[51];
   /* #266: @4 = @3[51] */
@@ -17141,7 +17177,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #269: output[0][51] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4182);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4233);
   /* #270: @2 = @1[52] */
   w02 = wr01[52];
   /* #271: @4 = @3[52] */
@@ -17162,7 +17198,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #274: output[0][52] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4264);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4316);
   /* #275: @2 = @1[53] */
   w02 = wr01[53];
   /* #276: @4 = @3[53] */
@@ -17183,7 +17219,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #279: output[0][53] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4346);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4399);
   /* #280: @2 = @1[54] */
   w02 = wr01[54];
   /* #281: @4 = @3[54] */
@@ -17204,7 +17240,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #284: output[0][54] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4428);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4482);
   /* #285: @2 = @1[55] */
   w02 = wr01[55];
   /* #286: @4 = @3[55] */
@@ -17225,7 +17261,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #289: output[0][55] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4510);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4565);
   /* #290: @2 = @1[56] */
   w02 = wr01[56];
   /* #291: @4 = @3[56] */
@@ -17246,7 +17282,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #294: output[0][56] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4592);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4648);
   /* #295: @2 = @1[57] */
   w02 = wr01[57];
   /* #296: @4 = @3[57] */
@@ -17267,7 +17303,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #299: output[0][57] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4674);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4731);
   /* #300: @2 = @1[58] */
   w02 = wr01[58];
   /* #301: @4 = @3[58] */
@@ -17288,7 +17324,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #304: output[0][58] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4756);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4814);
   /* #305: @2 = @1[59] */
   w02 = wr01[59];
   /* #306: @4 = @3[59] */
@@ -17309,7 +17345,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #309: output[0][59] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+4838);
+  if (res[0]) casadi_copy(w00, 83, res[0]+4897);
   /* #310: @2 = @1[60] */
   w02 = wr01[60];
   /* #311: @4 = @3[60] */
@@ -17330,7 +17366,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #314: output[0][60] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+4920);
+  if (res[0]) casadi_copy(w13, 83, res[0]+4980);
   /* #315: @2 = @1[61] */
   w02 = wr01[61];
   /* #316: @4 = @3[61] */
@@ -17351,7 +17387,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #319: output[0][61] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5002);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5063);
   /* #320: @2 = @1[62] */
   w02 = wr01[62];
   /* #321: @4 = @3[62] */
@@ -17372,7 +17408,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #324: output[0][62] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5084);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5146);
   /* #325: @2 = @1[63] */
   w02 = wr01[63];
   /* #326: @4 = @3[63] */
@@ -17393,7 +17429,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #329: output[0][63] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5166);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5229);
   /* #330: @2 = @1[64] */
   w02 = wr01[64];
   /* #331: @4 = @3[64] */
@@ -17414,7 +17450,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #334: output[0][64] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5248);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5312);
   /* #335: @2 = @1[65] */
   w02 = wr01[65];
   /* #336: @4 = @3[65] */
@@ -17435,7 +17471,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #339: output[0][65] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5330);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5395);
   /* #340: @2 = @1[66] */
   w02 = wr01[66];
   /* #341: @4 = @3[66] */
@@ -17456,7 +17492,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #344: output[0][66] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5412);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5478);
   /* #345: @2 = @1[67] */
   w02 = wr01[67];
   /* #346: @4 = @3[67] */
@@ -17477,7 +17513,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #349: output[0][67] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5494);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5561);
   /* #350: @2 = @1[68] */
   w02 = wr01[68];
   /* #351: @4 = @3[68] */
@@ -17498,7 +17534,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #354: output[0][68] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5576);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5644);
   /* #355: @2 = @1[69] */
   w02 = wr01[69];
   /* #356: @4 = @3[69] */
@@ -17519,7 +17555,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #359: output[0][69] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5658);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5727);
   /* #360: @2 = @1[70] */
   w02 = wr01[70];
   /* #361: @4 = @3[70] */
@@ -17540,7 +17576,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #364: output[0][70] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5740);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5810);
   /* #365: @2 = @1[71] */
   w02 = wr01[71];
   /* #366: @4 = @3[71] */
@@ -17561,7 +17597,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #369: output[0][71] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5822);
+  if (res[0]) casadi_copy(w00, 83, res[0]+5893);
   /* #370: @2 = @1[72] */
   w02 = wr01[72];
   /* #371: @4 = @3[72] */
@@ -17582,7 +17618,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #374: output[0][72] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+5904);
+  if (res[0]) casadi_copy(w13, 83, res[0]+5976);
   /* #375: @2 = @1[73] */
   w02 = wr01[73];
   /* #376: @4 = @3[73] */
@@ -17603,7 +17639,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #379: output[0][73] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+5986);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6059);
   /* #380: @2 = @1[74] */
   w02 = wr01[74];
   /* #381: @4 = @3[74] */
@@ -17624,7 +17660,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #384: output[0][74] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6068);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6142);
   /* #385: @2 = @1[75] */
   w02 = wr01[75];
   /* #386: @4 = @3[75] */
@@ -17645,7 +17681,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #389: output[0][75] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6150);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6225);
   /* #390: @2 = @1[76] */
   w02 = wr01[76];
   /* #391: @4 = @3[76] */
@@ -17666,7 +17702,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #394: output[0][76] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6232);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6308);
   /* #395: @2 = @1[77] */
   w02 = wr01[77];
   /* #396: @4 = @3[77] */
@@ -17687,7 +17723,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #399: output[0][77] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6314);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6391);
   /* #400: @2 = @1[78] */
   w02 = wr01[78];
   /* #401: @4 = @3[78] */
@@ -17708,7 +17744,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #404: output[0][78] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6396);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6474);
   /* #405: @2 = @1[79] */
   w02 = wr01[79];
   /* #406: @4 = @3[79] */
@@ -17729,7 +17765,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #409: output[0][79] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6478);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6557);
   /* #410: @2 = @1[80] */
   w02 = wr01[80];
   /* #411: @4 = @3[80] */
@@ -17750,7 +17786,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #414: output[0][80] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6560);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6640);
   /* #415: @2 = @1[81] */
   w02 = wr01[81];
   /* #416: @4 = @3[81] */
@@ -17771,7 +17807,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #419: output[0][81] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6642);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6723);
   /* #420: @2 = @1[82] */
   w02 = wr01[82];
   /* #421: @4 = @3[82] */
@@ -17792,7 +17828,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #424: output[0][82] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6724);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6806);
   /* #425: @2 = @1[83] */
   w02 = wr01[83];
   /* #426: @4 = @3[83] */
@@ -17813,7 +17849,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #429: output[0][83] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6806);
+  if (res[0]) casadi_copy(w00, 83, res[0]+6889);
   /* #430: @2 = @1[84] */
   w02 = wr01[84];
   /* #431: @4 = @3[84] */
@@ -17834,7 +17870,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #434: output[0][84] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+6888);
+  if (res[0]) casadi_copy(w13, 83, res[0]+6972);
   /* #435: @2 = @1[85] */
   w02 = wr01[85];
   /* #436: @4 = @3[85] */
@@ -17855,7 +17891,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #439: output[0][85] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+6970);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7055);
   /* #440: @2 = @1[86] */
   w02 = wr01[86];
   /* #441: @4 = @3[86] */
@@ -17876,7 +17912,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #444: output[0][86] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7052);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7138);
   /* #445: @2 = @1[87] */
   w02 = wr01[87];
   /* #446: @4 = @3[87] */
@@ -17897,7 +17933,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #449: output[0][87] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7134);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7221);
   /* #450: @2 = @1[88] */
   w02 = wr01[88];
   /* #451: @4 = @3[88] */
@@ -17918,7 +17954,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #454: output[0][88] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7216);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7304);
   /* #455: @2 = @1[89] */
   w02 = wr01[89];
   /* #456: @4 = @3[89] */
@@ -17939,7 +17975,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #459: output[0][89] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7298);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7387);
   /* #460: @2 = @1[90] */
   w02 = wr01[90];
   /* #461: @4 = @3[90] */
@@ -17960,7 +17996,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #464: output[0][90] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7380);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7470);
   /* #465: @2 = @1[91] */
   w02 = wr01[91];
   /* #466: @4 = @3[91] */
@@ -17981,7 +18017,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #469: output[0][91] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7462);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7553);
   /* #470: @2 = @1[92] */
   w02 = wr01[92];
   /* #471: @4 = @3[92] */
@@ -18002,7 +18038,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #474: output[0][92] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7544);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7636);
   /* #475: @2 = @1[93] */
   w02 = wr01[93];
   /* #476: @4 = @3[93] */
@@ -18023,7 +18059,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #479: output[0][93] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7626);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7719);
   /* #480: @2 = @1[94] */
   w02 = wr01[94];
   /* #481: @4 = @3[94] */
@@ -18044,7 +18080,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #484: output[0][94] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7708);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7802);
   /* #485: @2 = @1[95] */
   w02 = wr01[95];
   /* #486: @4 = @3[95] */
@@ -18065,7 +18101,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #489: output[0][95] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7790);
+  if (res[0]) casadi_copy(w00, 83, res[0]+7885);
   /* #490: @2 = @1[96] */
   w02 = wr01[96];
   /* #491: @4 = @3[96] */
@@ -18086,7 +18122,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #494: output[0][96] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+7872);
+  if (res[0]) casadi_copy(w13, 83, res[0]+7968);
   /* #495: @2 = @1[97] */
   w02 = wr01[97];
   /* #496: @4 = @3[97] */
@@ -18107,7 +18143,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #499: output[0][97] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+7954);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8051);
   /* #500: @2 = @1[98] */
   w02 = wr01[98];
   /* #501: @4 = @3[98] */
@@ -18128,7 +18164,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #504: output[0][98] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8036);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8134);
   /* #505: @2 = @1[99] */
   w02 = wr01[99];
   /* #506: @4 = @3[99] */
@@ -18149,7 +18185,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #509: output[0][99] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8118);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8217);
   /* #510: @2 = @1[100] */
   w02 = wr01[100];
   /* #511: @4 = @3[100] */
@@ -18170,7 +18206,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #514: output[0][100] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8200);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8300);
   /* #515: @2 = @1[101] */
   w02 = wr01[101];
   /* #516: @4 = @3[101] */
@@ -18191,7 +18227,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #519: output[0][101] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8282);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8383);
   /* #520: @2 = @1[102] */
   w02 = wr01[102];
   /* #521: @4 = @3[102] */
@@ -18212,7 +18248,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #524: output[0][102] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8364);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8466);
   /* #525: @2 = @1[103] */
   w02 = wr01[103];
   /* #526: @4 = @3[103] */
@@ -18233,7 +18269,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #529: output[0][103] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8446);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8549);
   /* #530: @2 = @1[104] */
   w02 = wr01[104];
   /* #531: @4 = @3[104] */
@@ -18254,7 +18290,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #534: output[0][104] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8528);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8632);
   /* #535: @2 = @1[105] */
   w02 = wr01[105];
   /* #536: @4 = @3[105] */
@@ -18275,7 +18311,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #539: output[0][105] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8610);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8715);
   /* #540: @2 = @1[106] */
   w02 = wr01[106];
   /* #541: @4 = @3[106] */
@@ -18296,7 +18332,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #544: output[0][106] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8692);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8798);
   /* #545: @2 = @1[107] */
   w02 = wr01[107];
   /* #546: @4 = @3[107] */
@@ -18317,7 +18353,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #549: output[0][107] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8774);
+  if (res[0]) casadi_copy(w00, 83, res[0]+8881);
   /* #550: @2 = @1[108] */
   w02 = wr01[108];
   /* #551: @4 = @3[108] */
@@ -18338,7 +18374,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #554: output[0][108] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+8856);
+  if (res[0]) casadi_copy(w13, 83, res[0]+8964);
   /* #555: @2 = @1[109] */
   w02 = wr01[109];
   /* #556: @4 = @3[109] */
@@ -18359,7 +18395,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #559: output[0][109] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+8938);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9047);
   /* #560: @2 = @1[110] */
   w02 = wr01[110];
   /* #561: @4 = @3[110] */
@@ -18380,7 +18416,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #564: output[0][110] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9020);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9130);
   /* #565: @2 = @1[111] */
   w02 = wr01[111];
   /* #566: @4 = @3[111] */
@@ -18401,7 +18437,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #569: output[0][111] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9102);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9213);
   /* #570: @2 = @1[112] */
   w02 = wr01[112];
   /* #571: @4 = @3[112] */
@@ -18422,7 +18458,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #574: output[0][112] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9184);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9296);
   /* #575: @2 = @1[113] */
   w02 = wr01[113];
   /* #576: @4 = @3[113] */
@@ -18443,7 +18479,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #579: output[0][113] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9266);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9379);
   /* #580: @2 = @1[114] */
   w02 = wr01[114];
   /* #581: @4 = @3[114] */
@@ -18464,7 +18500,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #584: output[0][114] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9348);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9462);
   /* #585: @2 = @1[115] */
   w02 = wr01[115];
   /* #586: @4 = @3[115] */
@@ -18485,7 +18521,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #589: output[0][115] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9430);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9545);
   /* #590: @2 = @1[116] */
   w02 = wr01[116];
   /* #591: @4 = @3[116] */
@@ -18506,7 +18542,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #594: output[0][116] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9512);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9628);
   /* #595: @2 = @1[117] */
   w02 = wr01[117];
   /* #596: @4 = @3[117] */
@@ -18527,7 +18563,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #599: output[0][117] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9594);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9711);
   /* #600: @2 = @1[118] */
   w02 = wr01[118];
   /* #601: @4 = @3[118] */
@@ -18548,7 +18584,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #604: output[0][118] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9676);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9794);
   /* #605: @2 = @1[119] */
   w02 = wr01[119];
   /* #606: @4 = @3[119] */
@@ -18569,7 +18605,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #609: output[0][119] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9758);
+  if (res[0]) casadi_copy(w00, 83, res[0]+9877);
   /* #610: @2 = @1[120] */
   w02 = wr01[120];
   /* #611: @4 = @3[120] */
@@ -18590,7 +18626,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #614: output[0][120] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+9840);
+  if (res[0]) casadi_copy(w13, 83, res[0]+9960);
   /* #615: @2 = @1[121] */
   w02 = wr01[121];
   /* #616: @4 = @3[121] */
@@ -18611,7 +18647,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #619: output[0][121] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+9922);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10043);
   /* #620: @2 = @1[122] */
   w02 = wr01[122];
   /* #621: @4 = @3[122] */
@@ -18632,7 +18668,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #624: output[0][122] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10004);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10126);
   /* #625: @2 = @1[123] */
   w02 = wr01[123];
   /* #626: @4 = @3[123] */
@@ -18653,7 +18689,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #629: output[0][123] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10086);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10209);
   /* #630: @2 = @1[124] */
   w02 = wr01[124];
   /* #631: @4 = @3[124] */
@@ -18674,7 +18710,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #634: output[0][124] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10168);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10292);
   /* #635: @2 = @1[125] */
   w02 = wr01[125];
   /* #636: @4 = @3[125] */
@@ -18695,7 +18731,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #639: output[0][125] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10250);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10375);
   /* #640: @2 = @1[126] */
   w02 = wr01[126];
   /* #641: @4 = @3[126] */
@@ -18716,7 +18752,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #644: output[0][126] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10332);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10458);
   /* #645: @2 = @1[127] */
   w02 = wr01[127];
   /* #646: @4 = @3[127] */
@@ -18737,7 +18773,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #649: output[0][127] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10414);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10541);
   /* #650: @2 = @1[128] */
   w02 = wr01[128];
   /* #651: @4 = @3[128] */
@@ -18758,7 +18794,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #654: output[0][128] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10496);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10624);
   /* #655: @2 = @1[129] */
   w02 = wr01[129];
   /* #656: @4 = @3[129] */
@@ -18779,7 +18815,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #659: output[0][129] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10578);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10707);
   /* #660: @2 = @1[130] */
   w02 = wr01[130];
   /* #661: @4 = @3[130] */
@@ -18800,7 +18836,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #664: output[0][130] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10660);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10790);
   /* #665: @2 = @1[131] */
   w02 = wr01[131];
   /* #666: @4 = @3[131] */
@@ -18821,7 +18857,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #669: output[0][131] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10742);
+  if (res[0]) casadi_copy(w00, 83, res[0]+10873);
   /* #670: @2 = @1[132] */
   w02 = wr01[132];
   /* #671: @4 = @3[132] */
@@ -18842,7 +18878,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #674: output[0][132] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10824);
+  if (res[0]) casadi_copy(w13, 83, res[0]+10956);
   /* #675: @2 = @1[133] */
   w02 = wr01[133];
   /* #676: @4 = @3[133] */
@@ -18863,7 +18899,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #679: output[0][133] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+10906);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11039);
   /* #680: @2 = @1[134] */
   w02 = wr01[134];
   /* #681: @4 = @3[134] */
@@ -18884,7 +18920,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #684: output[0][134] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+10988);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11122);
   /* #685: @2 = @1[135] */
   w02 = wr01[135];
   /* #686: @4 = @3[135] */
@@ -18905,7 +18941,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #689: output[0][135] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11070);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11205);
   /* #690: @2 = @1[136] */
   w02 = wr01[136];
   /* #691: @4 = @3[136] */
@@ -18926,7 +18962,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #694: output[0][136] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11152);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11288);
   /* #695: @2 = @1[137] */
   w02 = wr01[137];
   /* #696: @4 = @3[137] */
@@ -18947,7 +18983,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #699: output[0][137] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11234);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11371);
   /* #700: @2 = @1[138] */
   w02 = wr01[138];
   /* #701: @4 = @3[138] */
@@ -18968,7 +19004,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #704: output[0][138] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11316);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11454);
   /* #705: @2 = @1[139] */
   w02 = wr01[139];
   /* #706: @4 = @3[139] */
@@ -18989,7 +19025,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #709: output[0][139] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11398);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11537);
   /* #710: @2 = @1[140] */
   w02 = wr01[140];
   /* #711: @4 = @3[140] */
@@ -19010,7 +19046,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #714: output[0][140] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11480);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11620);
   /* #715: @2 = @1[141] */
   w02 = wr01[141];
   /* #716: @4 = @3[141] */
@@ -19031,7 +19067,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #719: output[0][141] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11562);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11703);
   /* #720: @2 = @1[142] */
   w02 = wr01[142];
   /* #721: @4 = @3[142] */
@@ -19052,7 +19088,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #724: output[0][142] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11644);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11786);
   /* #725: @2 = @1[143] */
   w02 = wr01[143];
   /* #726: @4 = @3[143] */
@@ -19073,7 +19109,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #729: output[0][143] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11726);
+  if (res[0]) casadi_copy(w00, 83, res[0]+11869);
   /* #730: @2 = @1[144] */
   w02 = wr01[144];
   /* #731: @4 = @3[144] */
@@ -19094,7 +19130,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #734: output[0][144] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11808);
+  if (res[0]) casadi_copy(w13, 83, res[0]+11952);
   /* #735: @2 = @1[145] */
   w02 = wr01[145];
   /* #736: @4 = @3[145] */
@@ -19115,7 +19151,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #739: output[0][145] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+11890);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12035);
   /* #740: @2 = @1[146] */
   w02 = wr01[146];
   /* #741: @4 = @3[146] */
@@ -19136,7 +19172,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #744: output[0][146] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+11972);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12118);
   /* #745: @2 = @1[147] */
   w02 = wr01[147];
   /* #746: @4 = @3[147] */
@@ -19157,7 +19193,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #749: output[0][147] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12054);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12201);
   /* #750: @2 = @1[148] */
   w02 = wr01[148];
   /* #751: @4 = @3[148] */
@@ -19178,7 +19214,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #754: output[0][148] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12136);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12284);
   /* #755: @2 = @1[149] */
   w02 = wr01[149];
   /* #756: @4 = @3[149] */
@@ -19199,7 +19235,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #759: output[0][149] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12218);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12367);
   /* #760: @2 = @1[150] */
   w02 = wr01[150];
   /* #761: @4 = @3[150] */
@@ -19220,7 +19256,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #764: output[0][150] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12300);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12450);
   /* #765: @2 = @1[151] */
   w02 = wr01[151];
   /* #766: @4 = @3[151] */
@@ -19241,7 +19277,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #769: output[0][151] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12382);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12533);
   /* #770: @2 = @1[152] */
   w02 = wr01[152];
   /* #771: @4 = @3[152] */
@@ -19262,7 +19298,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #774: output[0][152] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12464);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12616);
   /* #775: @2 = @1[153] */
   w02 = wr01[153];
   /* #776: @4 = @3[153] */
@@ -19283,7 +19319,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #779: output[0][153] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12546);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12699);
   /* #780: @2 = @1[154] */
   w02 = wr01[154];
   /* #781: @4 = @3[154] */
@@ -19304,7 +19340,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #784: output[0][154] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12628);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12782);
   /* #785: @2 = @1[155] */
   w02 = wr01[155];
   /* #786: @4 = @3[155] */
@@ -19325,7 +19361,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #789: output[0][155] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12710);
+  if (res[0]) casadi_copy(w00, 83, res[0]+12865);
   /* #790: @2 = @1[156] */
   w02 = wr01[156];
   /* #791: @4 = @3[156] */
@@ -19346,7 +19382,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #794: output[0][156] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12792);
+  if (res[0]) casadi_copy(w13, 83, res[0]+12948);
   /* #795: @2 = @1[157] */
   w02 = wr01[157];
   /* #796: @4 = @3[157] */
@@ -19367,7 +19403,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #799: output[0][157] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+12874);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13031);
   /* #800: @2 = @1[158] */
   w02 = wr01[158];
   /* #801: @4 = @3[158] */
@@ -19388,7 +19424,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #804: output[0][158] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+12956);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13114);
   /* #805: @2 = @1[159] */
   w02 = wr01[159];
   /* #806: @4 = @3[159] */
@@ -19409,7 +19445,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #809: output[0][159] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13038);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13197);
   /* #810: @2 = @1[160] */
   w02 = wr01[160];
   /* #811: @4 = @3[160] */
@@ -19430,7 +19466,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #814: output[0][160] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13120);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13280);
   /* #815: @2 = @1[161] */
   w02 = wr01[161];
   /* #816: @4 = @3[161] */
@@ -19451,7 +19487,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #819: output[0][161] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13202);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13363);
   /* #820: @2 = @1[162] */
   w02 = wr01[162];
   /* #821: @4 = @3[162] */
@@ -19472,7 +19508,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #824: output[0][162] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13284);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13446);
   /* #825: @2 = @1[163] */
   w02 = wr01[163];
   /* #826: @4 = @3[163] */
@@ -19493,7 +19529,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #829: output[0][163] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13366);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13529);
   /* #830: @2 = @1[164] */
   w02 = wr01[164];
   /* #831: @4 = @3[164] */
@@ -19514,7 +19550,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #834: output[0][164] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13448);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13612);
   /* #835: @2 = @1[165] */
   w02 = wr01[165];
   /* #836: @4 = @3[165] */
@@ -19535,7 +19571,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #839: output[0][165] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13530);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13695);
   /* #840: @2 = @1[166] */
   w02 = wr01[166];
   /* #841: @4 = @3[166] */
@@ -19556,7 +19592,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #844: output[0][166] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13612);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13778);
   /* #845: @2 = @1[167] */
   w02 = wr01[167];
   /* #846: @4 = @3[167] */
@@ -19577,7 +19613,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #849: output[0][167] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13694);
+  if (res[0]) casadi_copy(w00, 83, res[0]+13861);
   /* #850: @2 = @1[168] */
   w02 = wr01[168];
   /* #851: @4 = @3[168] */
@@ -19598,7 +19634,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #854: output[0][168] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13776);
+  if (res[0]) casadi_copy(w13, 83, res[0]+13944);
   /* #855: @2 = @1[169] */
   w02 = wr01[169];
   /* #856: @4 = @3[169] */
@@ -19619,7 +19655,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #859: output[0][169] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+13858);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14027);
   /* #860: @2 = @1[170] */
   w02 = wr01[170];
   /* #861: @4 = @3[170] */
@@ -19640,7 +19676,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #864: output[0][170] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+13940);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14110);
   /* #865: @2 = @1[171] */
   w02 = wr01[171];
   /* #866: @4 = @3[171] */
@@ -19661,7 +19697,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #869: output[0][171] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14022);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14193);
   /* #870: @2 = @1[172] */
   w02 = wr01[172];
   /* #871: @4 = @3[172] */
@@ -19682,7 +19718,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #874: output[0][172] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14104);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14276);
   /* #875: @2 = @1[173] */
   w02 = wr01[173];
   /* #876: @4 = @3[173] */
@@ -19703,7 +19739,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #879: output[0][173] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14186);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14359);
   /* #880: @2 = @1[174] */
   w02 = wr01[174];
   /* #881: @4 = @3[174] */
@@ -19724,7 +19760,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #884: output[0][174] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14268);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14442);
   /* #885: @2 = @1[175] */
   w02 = wr01[175];
   /* #886: @4 = @3[175] */
@@ -19745,7 +19781,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #889: output[0][175] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14350);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14525);
   /* #890: @2 = @1[176] */
   w02 = wr01[176];
   /* #891: @4 = @3[176] */
@@ -19766,7 +19802,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #894: output[0][176] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14432);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14608);
   /* #895: @2 = @1[177] */
   w02 = wr01[177];
   /* #896: @4 = @3[177] */
@@ -19787,7 +19823,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #899: output[0][177] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14514);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14691);
   /* #900: @2 = @1[178] */
   w02 = wr01[178];
   /* #901: @4 = @3[178] */
@@ -19808,7 +19844,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #904: output[0][178] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14596);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14774);
   /* #905: @2 = @1[179] */
   w02 = wr01[179];
   /* #906: @4 = @3[179] */
@@ -19829,7 +19865,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #909: output[0][179] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14678);
+  if (res[0]) casadi_copy(w00, 83, res[0]+14857);
   /* #910: @2 = @1[180] */
   w02 = wr01[180];
   /* #911: @4 = @3[180] */
@@ -19850,7 +19886,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #914: output[0][180] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14760);
+  if (res[0]) casadi_copy(w13, 83, res[0]+14940);
   /* #915: @2 = @1[181] */
   w02 = wr01[181];
   /* #916: @4 = @3[181] */
@@ -19871,7 +19907,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #919: output[0][181] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+14842);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15023);
   /* #920: @2 = @1[182] */
   w02 = wr01[182];
   /* #921: @4 = @3[182] */
@@ -19892,7 +19928,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #924: output[0][182] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+14924);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15106);
   /* #925: @2 = @1[183] */
   w02 = wr01[183];
   /* #926: @4 = @3[183] */
@@ -19913,7 +19949,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #929: output[0][183] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15006);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15189);
   /* #930: @2 = @1[184] */
   w02 = wr01[184];
   /* #931: @4 = @3[184] */
@@ -19934,7 +19970,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #934: output[0][184] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15088);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15272);
   /* #935: @2 = @1[185] */
   w02 = wr01[185];
   /* #936: @4 = @3[185] */
@@ -19955,7 +19991,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #939: output[0][185] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15170);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15355);
   /* #940: @2 = @1[186] */
   w02 = wr01[186];
   /* #941: @4 = @3[186] */
@@ -19976,7 +20012,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #944: output[0][186] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15252);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15438);
   /* #945: @2 = @1[187] */
   w02 = wr01[187];
   /* #946: @4 = @3[187] */
@@ -19997,7 +20033,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #949: output[0][187] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15334);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15521);
   /* #950: @2 = @1[188] */
   w02 = wr01[188];
   /* #951: @4 = @3[188] */
@@ -20018,7 +20054,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #954: output[0][188] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15416);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15604);
   /* #955: @2 = @1[189] */
   w02 = wr01[189];
   /* #956: @4 = @3[189] */
@@ -20039,7 +20075,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #959: output[0][189] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15498);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15687);
   /* #960: @2 = @1[190] */
   w02 = wr01[190];
   /* #961: @4 = @3[190] */
@@ -20060,7 +20096,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #964: output[0][190] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15580);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15770);
   /* #965: @2 = @1[191] */
   w02 = wr01[191];
   /* #966: @4 = @3[191] */
@@ -20081,7 +20117,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #969: output[0][191] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15662);
+  if (res[0]) casadi_copy(w00, 83, res[0]+15853);
   /* #970: @2 = @1[192] */
   w02 = wr01[192];
   /* #971: @4 = @3[192] */
@@ -20102,7 +20138,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #974: output[0][192] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15744);
+  if (res[0]) casadi_copy(w13, 83, res[0]+15936);
   /* #975: @2 = @1[193] */
   w02 = wr01[193];
   /* #976: @4 = @3[193] */
@@ -20123,7 +20159,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #979: output[0][193] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15826);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16019);
   /* #980: @2 = @1[194] */
   w02 = wr01[194];
   /* #981: @4 = @3[194] */
@@ -20144,7 +20180,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #984: output[0][194] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+15908);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16102);
   /* #985: @2 = @1[195] */
   w02 = wr01[195];
   /* #986: @4 = @3[195] */
@@ -20165,7 +20201,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #989: output[0][195] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+15990);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16185);
   /* #990: @2 = @1[196] */
   w02 = wr01[196];
   /* #991: @4 = @3[196] */
@@ -20186,7 +20222,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #994: output[0][196] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16072);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16268);
   /* #995: @2 = @1[197] */
   w02 = wr01[197];
   /* #996: @4 = @3[197] */
@@ -20207,7 +20243,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #999: output[0][197] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16154);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16351);
   /* #1000: @2 = @1[198] */
   w02 = wr01[198];
   /* #1001: @4 = @3[198] */
@@ -20228,7 +20264,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1004: output[0][198] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16236);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16434);
   /* #1005: @2 = @1[199] */
   w02 = wr01[199];
   /* #1006: @4 = @3[199] */
@@ -20249,7 +20285,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1009: output[0][199] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16318);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16517);
   /* #1010: @2 = @1[200] */
   w02 = wr01[200];
   /* #1011: @4 = @3[200] */
@@ -20270,7 +20306,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1014: output[0][200] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16400);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16600);
   /* #1015: @2 = @1[201] */
   w02 = wr01[201];
   /* #1016: @4 = @3[201] */
@@ -20291,7 +20327,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1019: output[0][201] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16482);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16683);
   /* #1020: @2 = @1[202] */
   w02 = wr01[202];
   /* #1021: @4 = @3[202] */
@@ -20312,7 +20348,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1024: output[0][202] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16564);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16766);
   /* #1025: @2 = @1[203] */
   w02 = wr01[203];
   /* #1026: @4 = @3[203] */
@@ -20333,7 +20369,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1029: output[0][203] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16646);
+  if (res[0]) casadi_copy(w00, 83, res[0]+16849);
   /* #1030: @2 = @1[204] */
   w02 = wr01[204];
   /* #1031: @4 = @3[204] */
@@ -20354,7 +20390,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1034: output[0][204] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16728);
+  if (res[0]) casadi_copy(w13, 83, res[0]+16932);
   /* #1035: @2 = @1[205] */
   w02 = wr01[205];
   /* #1036: @4 = @3[205] */
@@ -20375,7 +20411,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1039: output[0][205] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16810);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17015);
   /* #1040: @2 = @1[206] */
   w02 = wr01[206];
   /* #1041: @4 = @3[206] */
@@ -20396,7 +20432,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1044: output[0][206] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+16892);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17098);
   /* #1045: @2 = @1[207] */
   w02 = wr01[207];
   /* #1046: @4 = @3[207] */
@@ -20417,7 +20453,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1049: output[0][207] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+16974);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17181);
   /* #1050: @2 = @1[208] */
   w02 = wr01[208];
   /* #1051: @4 = @3[208] */
@@ -20438,7 +20474,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1054: output[0][208] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17056);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17264);
   /* #1055: @2 = @1[209] */
   w02 = wr01[209];
   /* #1056: @4 = @3[209] */
@@ -20459,7 +20495,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1059: output[0][209] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17138);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17347);
   /* #1060: @2 = @1[210] */
   w02 = wr01[210];
   /* #1061: @4 = @3[210] */
@@ -20480,7 +20516,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1064: output[0][210] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17220);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17430);
   /* #1065: @2 = @1[211] */
   w02 = wr01[211];
   /* #1066: @4 = @3[211] */
@@ -20501,7 +20537,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1069: output[0][211] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17302);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17513);
   /* #1070: @2 = @1[212] */
   w02 = wr01[212];
   /* #1071: @4 = @3[212] */
@@ -20522,7 +20558,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1074: output[0][212] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17384);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17596);
   /* #1075: @2 = @1[213] */
   w02 = wr01[213];
   /* #1076: @4 = @3[213] */
@@ -20543,7 +20579,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1079: output[0][213] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17466);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17679);
   /* #1080: @2 = @1[214] */
   w02 = wr01[214];
   /* #1081: @4 = @3[214] */
@@ -20564,7 +20600,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1084: output[0][214] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17548);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17762);
   /* #1085: @2 = @1[215] */
   w02 = wr01[215];
   /* #1086: @4 = @3[215] */
@@ -20585,7 +20621,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1089: output[0][215] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17630);
+  if (res[0]) casadi_copy(w00, 83, res[0]+17845);
   /* #1090: @2 = @1[216] */
   w02 = wr01[216];
   /* #1091: @4 = @3[216] */
@@ -20606,7 +20642,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1094: output[0][216] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17712);
+  if (res[0]) casadi_copy(w13, 83, res[0]+17928);
   /* #1095: @2 = @1[217] */
   w02 = wr01[217];
   /* #1096: @4 = @3[217] */
@@ -20627,7 +20663,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1099: output[0][217] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17794);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18011);
   /* #1100: @2 = @1[218] */
   w02 = wr01[218];
   /* #1101: @4 = @3[218] */
@@ -20648,7 +20684,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1104: output[0][218] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+17876);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18094);
   /* #1105: @2 = @1[219] */
   w02 = wr01[219];
   /* #1106: @4 = @3[219] */
@@ -20669,7 +20705,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1109: output[0][219] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+17958);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18177);
   /* #1110: @2 = @1[220] */
   w02 = wr01[220];
   /* #1111: @4 = @3[220] */
@@ -20690,7 +20726,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1114: output[0][220] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18040);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18260);
   /* #1115: @2 = @1[221] */
   w02 = wr01[221];
   /* #1116: @4 = @3[221] */
@@ -20711,7 +20747,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1119: output[0][221] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18122);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18343);
   /* #1120: @2 = @1[222] */
   w02 = wr01[222];
   /* #1121: @4 = @3[222] */
@@ -20732,7 +20768,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1124: output[0][222] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18204);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18426);
   /* #1125: @2 = @1[223] */
   w02 = wr01[223];
   /* #1126: @4 = @3[223] */
@@ -20753,7 +20789,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1129: output[0][223] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18286);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18509);
   /* #1130: @2 = @1[224] */
   w02 = wr01[224];
   /* #1131: @4 = @3[224] */
@@ -20774,7 +20810,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1134: output[0][224] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18368);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18592);
   /* #1135: @2 = @1[225] */
   w02 = wr01[225];
   /* #1136: @4 = @3[225] */
@@ -20795,7 +20831,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1139: output[0][225] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18450);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18675);
   /* #1140: @2 = @1[226] */
   w02 = wr01[226];
   /* #1141: @4 = @3[226] */
@@ -20816,7 +20852,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1144: output[0][226] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18532);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18758);
   /* #1145: @2 = @1[227] */
   w02 = wr01[227];
   /* #1146: @4 = @3[227] */
@@ -20837,7 +20873,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1149: output[0][227] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18614);
+  if (res[0]) casadi_copy(w00, 83, res[0]+18841);
   /* #1150: @2 = @1[228] */
   w02 = wr01[228];
   /* #1151: @4 = @3[228] */
@@ -20858,7 +20894,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1154: output[0][228] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18696);
+  if (res[0]) casadi_copy(w13, 83, res[0]+18924);
   /* #1155: @2 = @1[229] */
   w02 = wr01[229];
   /* #1156: @4 = @3[229] */
@@ -20879,7 +20915,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1159: output[0][229] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18778);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19007);
   /* #1160: @2 = @1[230] */
   w02 = wr01[230];
   /* #1161: @4 = @3[230] */
@@ -20900,7 +20936,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1164: output[0][230] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+18860);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19090);
   /* #1165: @2 = @1[231] */
   w02 = wr01[231];
   /* #1166: @4 = @3[231] */
@@ -20921,7 +20957,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1169: output[0][231] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+18942);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19173);
   /* #1170: @2 = @1[232] */
   w02 = wr01[232];
   /* #1171: @4 = @3[232] */
@@ -20942,7 +20978,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1174: output[0][232] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19024);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19256);
   /* #1175: @2 = @1[233] */
   w02 = wr01[233];
   /* #1176: @4 = @3[233] */
@@ -20963,7 +20999,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1179: output[0][233] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19106);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19339);
   /* #1180: @2 = @1[234] */
   w02 = wr01[234];
   /* #1181: @4 = @3[234] */
@@ -20984,7 +21020,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1184: output[0][234] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19188);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19422);
   /* #1185: @2 = @1[235] */
   w02 = wr01[235];
   /* #1186: @4 = @3[235] */
@@ -21005,7 +21041,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1189: output[0][235] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19270);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19505);
   /* #1190: @2 = @1[236] */
   w02 = wr01[236];
   /* #1191: @4 = @3[236] */
@@ -21026,7 +21062,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1194: output[0][236] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19352);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19588);
   /* #1195: @2 = @1[237] */
   w02 = wr01[237];
   /* #1196: @4 = @3[237] */
@@ -21047,7 +21083,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1199: output[0][237] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19434);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19671);
   /* #1200: @2 = @1[238] */
   w02 = wr01[238];
   /* #1201: @4 = @3[238] */
@@ -21068,7 +21104,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1204: output[0][238] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19516);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19754);
   /* #1205: @2 = @1[239] */
   w02 = wr01[239];
   /* #1206: @4 = @3[239] */
@@ -21089,7 +21125,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1209: output[0][239] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19598);
+  if (res[0]) casadi_copy(w00, 83, res[0]+19837);
   /* #1210: @2 = @1[240] */
   w02 = wr01[240];
   /* #1211: @4 = @3[240] */
@@ -21110,7 +21146,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1214: output[0][240] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19680);
+  if (res[0]) casadi_copy(w13, 83, res[0]+19920);
   /* #1215: @2 = @1[241] */
   w02 = wr01[241];
   /* #1216: @4 = @3[241] */
@@ -21131,7 +21167,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1219: output[0][241] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19762);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20003);
   /* #1220: @2 = @1[242] */
   w02 = wr01[242];
   /* #1221: @4 = @3[242] */
@@ -21152,7 +21188,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1224: output[0][242] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+19844);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20086);
   /* #1225: @2 = @1[243] */
   w02 = wr01[243];
   /* #1226: @4 = @3[243] */
@@ -21173,7 +21209,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1229: output[0][243] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+19926);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20169);
   /* #1230: @2 = @1[244] */
   w02 = wr01[244];
   /* #1231: @4 = @3[244] */
@@ -21194,7 +21230,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1234: output[0][244] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20008);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20252);
   /* #1235: @2 = @1[245] */
   w02 = wr01[245];
   /* #1236: @4 = @3[245] */
@@ -21215,7 +21251,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1239: output[0][245] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20090);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20335);
   /* #1240: @2 = @1[246] */
   w02 = wr01[246];
   /* #1241: @4 = @3[246] */
@@ -21236,7 +21272,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1244: output[0][246] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20172);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20418);
   /* #1245: @2 = @1[247] */
   w02 = wr01[247];
   /* #1246: @4 = @3[247] */
@@ -21257,7 +21293,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1249: output[0][247] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20254);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20501);
   /* #1250: @2 = @1[248] */
   w02 = wr01[248];
   /* #1251: @4 = @3[248] */
@@ -21278,7 +21314,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1254: output[0][248] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20336);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20584);
   /* #1255: @2 = @1[249] */
   w02 = wr01[249];
   /* #1256: @4 = @3[249] */
@@ -21299,7 +21335,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1259: output[0][249] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20418);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20667);
   /* #1260: @2 = @1[250] */
   w02 = wr01[250];
   /* #1261: @4 = @3[250] */
@@ -21320,7 +21356,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1264: output[0][250] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20500);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20750);
   /* #1265: @2 = @1[251] */
   w02 = wr01[251];
   /* #1266: @4 = @3[251] */
@@ -21341,7 +21377,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1269: output[0][251] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20582);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20833);
   /* #1270: @2 = @1[252] */
   w02 = wr01[252];
   /* #1271: @4 = @3[252] */
@@ -21362,7 +21398,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1274: output[0][252] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20664);
+  if (res[0]) casadi_copy(w13, 83, res[0]+20916);
   /* #1275: @2 = @1[253] */
   w02 = wr01[253];
   /* #1276: @4 = @3[253] */
@@ -21383,7 +21419,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1279: output[0][253] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20746);
+  if (res[0]) casadi_copy(w00, 83, res[0]+20999);
   /* #1280: @2 = @1[254] */
   w02 = wr01[254];
   /* #1281: @4 = @3[254] */
@@ -21404,7 +21440,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w13;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1284: output[0][254] = @13 */
-  if (res[0]) casadi_copy(w13, 82, res[0]+20828);
+  if (res[0]) casadi_copy(w13, 83, res[0]+21082);
   /* #1285: @2 = @1[255] */
   w02 = wr01[255];
   /* #1286: @4 = @3[255] */
@@ -21425,7 +21461,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w00;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #1289: output[0][255] = @0 */
-  if (res[0]) casadi_copy(w00, 82, res[0]+20910);
+  if (res[0]) casadi_copy(w00, 83, res[0]+21165);
   return 0;
 }
 
@@ -21506,7 +21542,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_chunk_work(casadi_int *sz_
   if (sz_arg) *sz_arg = 35;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 814;
+  if (sz_w) *sz_w = 819;
   return 0;
 }
 
@@ -21514,7 +21550,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_chunk_work_bytes(casadi_in
   if (sz_arg) *sz_arg = 35*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 814*sizeof(casadi_real);
+  if (sz_w) *sz_w = 819*sizeof(casadi_real);
   return 0;
 }
 
