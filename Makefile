@@ -29,12 +29,12 @@ check: $(STAMP)           ## fail when generated/ is stale
 bench: $(STAMP)           ## time the closed loop (agdi bench)
 	$(BIN)/agdi bench --json results/bench.json
 
-# The held-out comparison of docs/comparison.md (sets A to V, every law; about 11 minutes on
+# The held-out comparison of docs/comparison.md (sets A to W, every law; about 11 minutes on
 # 2 cores): each set's tables into results/<set>/, then its "done when" count and margins.
 SETS := comparison comparison-fresh comparison-final comparison-d comparison-e comparison-f \
         comparison-g comparison-h comparison-i comparison-j comparison-k comparison-l comparison-m \
         comparison-n comparison-o comparison-p comparison-q comparison-r comparison-s \
-        comparison-t comparison-u comparison-v
+        comparison-t comparison-u comparison-v comparison-w
 comparison: $(STAMP)      ## every held-out set, every law, and its "done when" count
 	@for s in $(SETS); do \
 	  $(BIN)/agdi compare --variants scenarios/$$s.toml --out results/$$s > /dev/null || exit 1; \
@@ -42,11 +42,12 @@ comparison: $(STAMP)      ## every held-out set, every law, and its "done when" 
 	done
 
 # The laws over thousands of seeded runs (docs/comparison.md; about 12 minutes on 2 cores):
-# agdi, gdi and the PID, the same seeds under each, on both vehicles; then each campaign's
+# agdi, gdi and the PID, the same seeds under each, on both vehicles (and a held-out MBARI
+# staircase campaign); then each campaign's
 # "done when" count (one case per grid point). From scratch: a table of an earlier law is
 # another study, which agdi campaign would refuse to resume.
-LAW_CAMPAIGNS := laws-mbari laws-remus
-law-campaigns: $(STAMP)   ## both vehicles' law campaigns and their "done when" counts
+LAW_CAMPAIGNS := laws-mbari laws-remus laws-mbari-held-out
+law-campaigns: $(STAMP)   ## the law campaigns (both vehicles, MBARI's held-out one) and their "done when" counts
 	@for c in $(LAW_CAMPAIGNS); do \
 	  rm -rf results/$$c; \
 	  $(BIN)/agdi campaign scenarios/campaigns/$$c.toml --out results/$$c > /dev/null || exit 1; \
