@@ -41,7 +41,7 @@ comparison: $(STAMP)      ## every held-out set, every law, and its "done when" 
 	  printf '%-18s ' $$s; $(BIN)/python tools/criteria.py results/$$s/compare.json | tail -n 2 | tac | paste -sd " " -; \
 	done
 
-# The laws over thousands of seeded runs (docs/comparison.md; about 12 minutes on 2 cores):
+# The laws over thousands of seeded runs (docs/comparison.md; about 7 minutes on 2 cores):
 # agdi, gdi and the PID, the same seeds under each, on both vehicles (and a held-out MBARI
 # staircase campaign); then each campaign's
 # "done when" count (one case per grid point). From scratch: a table of an earlier law is

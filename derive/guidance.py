@@ -224,6 +224,8 @@ def widening_gate(r_shown: sp.Expr, r_need: sp.Expr) -> sp.Expr:
     r_need 5.5 deg/s the seen sets A to V meet 376 of 378 rows and the law campaigns every
     case; held-out set W and campaign laws-mbari-held-out gained no row and lost a little
     RMS: an option, off by default (docs/derivation.md 6.4)."""
+    # the Max keeps the branch not taken finite at r_need = 0 (a CasADi conditional
+    # evaluates both)
     ramp = clip_between((r_shown - (1 - GATE_RAMP) * r_need) / (GATE_RAMP * sp.Max(r_need, 1e-9)),
                         0, 1)
     return sp.Piecewise((1, r_need <= 0), (ramp, True))

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 7f6f3dae2d9204522a7ac84fa3778890a0e67e0693aaa8be611f6f141519e2af
+ * derivation sources sha256: 0a6a7777cbade3d2e2e6153885af3e2ffe5c1b53f75451dda1fc5f25a610487a
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
  * agdi_thrust_vector_ring_wing_inner: 4099 instructions
