@@ -126,9 +126,9 @@ def test_heading_widening_meets_the_pid_on_the_later_east_steps_in_a_helping_cur
 
 
 def test_the_widening_waits_for_the_turn_rate_the_plant_has_shown():
-    """loop.psi_widen_rate_deg_s = 5.5: the nominal vehicle shows it in its first turn back
-    (r_shown past 5.5 deg/s within the first 40 s) and keeps the widening's later east
-    steps under 34 s; the weakest plant of the MBARI law campaign's 30% Table I staircase
+    """loop.psi_widen_rate_deg_s = 5.5 (the default): the nominal vehicle shows it in its
+    first turn back (r_shown past 5.5 deg/s within the first 40 s) and keeps the widening's
+    later east steps under 34 s; the weakest plant of the MBARI law campaign's 30% Table I staircase
     in a 0.25 m/s current (seed 30032, at most 4.6 deg/s with its yaw command at the limit)
     never opens the gate and flies the unwidened run to the bit."""
     gate = ["loop.psi_widen_deg=8", "loop.psi_widen_rate_deg_s=5.5"]
@@ -141,7 +141,15 @@ def test_the_widening_waits_for_the_turn_rate_the_plant_has_shown():
     weak = ["perturbation.table1_variation=0.3", "environment.current_E=0.25", "seed=30032"]
     gated, i, _ = run(STAIRCASE, weak + gate)
     assert gated.z[:, i["r_shown"]].max() < 0.9 * np.radians(5.5)
-    np.testing.assert_array_equal(gated.z[:, :12], run(STAIRCASE, weak)[0].z[:, :12])
+    ungated = run(STAIRCASE, [*weak, "loop.psi_widen_deg=0"])[0]
+    np.testing.assert_array_equal(gated.z[:, :12], ungated.z[:, :12])
+
+
+def test_the_default_widens_the_heading_limit_once_the_turn_rate_is_shown():
+    """The shipped law widens the heading limit by up to 8 deg once the vehicle has shown
+    5.5 deg/s (the default since set X judged it)."""
+    loop = scenario.load(STAIRCASE).data["loop"]
+    assert (loop["psi_widen_deg"], loop["psi_widen_rate_deg_s"]) == (8.0, 5.5)
 
 
 def test_the_sea_state_keeps_the_start_off_the_orbital_velocity():
@@ -394,10 +402,12 @@ def test_the_hold_keeps_the_hardest_campaign_plant_off_its_limits(start):
     without it (both holds 0) 33.2% and 161 / 142 s (docs/comparison.md, "The laws over
     thousands of seeded runs"). With the water track's running-mean start the current is
     known from the first sample and the hold buys less: 15.3% against 17.7%, the last east
-    step 68 against 91 s."""
+    step 68 against 91 s. Both without the heading limit's widening (psi_widen_deg = 0),
+    the law the hold was judged on."""
     def summary(hold: int) -> dict:
         return batch.variant(scenario.load(STAIRCASE, [
             "perturbation.table1_variation=0.3", "environment.current_E=0.5",
+            "loop.psi_widen_deg=0",
             f"controller.obs_start={start}", f"controller.att_freeze_hold={hold}",
             f"controller.pos_freeze_hold={hold}"]), 30038).summary
     held, free = summary(1), summary(0)

@@ -34,6 +34,7 @@ ABLATIONS = (
     ("no change of speed in the feed-forward (pos_ff_accel=0)", "ffaccel0",
      ("controller.pos_ff_accel=0",)),
     ("no dive limit (loop.dive_max_deg=30)", "dive30", ("loop.dive_max_deg=30",)),
+    ("the heading limit not widened (loop.psi_widen_deg=0)", "widen0", ("loop.psi_widen_deg=0",)),
     ("obs_water=0", "water0", ("controller.obs_water=0",)),
     ("the water track's low-pass from c = 0 (obs_start=0)", "start0",
      ("controller.obs_start=0",)),
