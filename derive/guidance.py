@@ -178,9 +178,9 @@ def heading_widening(e_y: sp.Expr, psi_t: sp.Expr, near: sp.Expr,
     So the widening is at most widen_max, and it fades out as the demand comes off its
     limit: at |e_y| >= 2 near it is whole, at |e_y| <= near none, linear between; near =
     U sin(psi_max) / c_3 is where the constraint's demand c_3 |e_y| meets the east rate
-    the vehicle can fly. At widen_max = 8 deg held-out set V passed it and the MBARI law
-    campaign did not (three 30% Table I staircases in a current past 5% saturated;
-    docs/derivation.md 6.4): an option, 0 by default."""
+    the vehicle can fly. At widen_max = 8 deg alone held-out set V passed it and the MBARI
+    law campaign did not (three 30% Table I staircases in a current past 5% saturated;
+    docs/derivation.md 6.4); with widening_gate's gate it is the default."""
     fade = sp.Min(1, sp.Max(0, (sp.Abs(e_y) - near) / near))
     return sp.Matrix([sp.Min(widen_max, sp.Max(0, psi_t)) * fade,
                       sp.Min(widen_max, sp.Max(0, -psi_t)) * fade])
@@ -223,7 +223,8 @@ def widening_gate(r_shown: sp.Expr, r_need: sp.Expr) -> sp.Expr:
     rate would not see such a plant; the rate it has shown does. With the cap at 8 deg and
     r_need 5.5 deg/s the seen sets A to V meet 376 of 378 rows and the law campaigns every
     case; held-out set W and campaign laws-mbari-held-out gained no row and lost a little
-    RMS: an option, off by default (docs/derivation.md 6.4)."""
+    RMS, held-out set X 17 of 17 rows against 15: the default since (docs/derivation.md
+    6.4)."""
     # the Max keeps the branch not taken finite at r_need = 0 (a CasADi conditional
     # evaluates both)
     ramp = clip_between((r_shown - (1 - GATE_RAMP) * r_need) / (GATE_RAMP * sp.Max(r_need, 1e-9)),

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 0a6a7777cbade3d2e2e6153885af3e2ffe5c1b53f75451dda1fc5f25a610487a
+ * derivation sources sha256: 6ce4ad67494be1e85319a4b1ce56a64d95814b3cbaf232d998924f7da95e3930
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
