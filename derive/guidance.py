@@ -20,6 +20,9 @@ Departures from the printed outer loop (34)-(54), each derived here:
 - the heading command is limited about the track heading psi_t, the heading whose
   velocity through the water gives the reference's east rate in the estimated current,
   psi_t = asin((y_d' - c_E) / U_w) (the track runs north, x is free), instead of about north;
+  far from the level it is widened towards the path by the crab angle, up to a cap, once
+  the vehicle has shown the turn rate the wider turn back needs (heading_widening,
+  turn_rate_layer, widening_gate);
 - the command filter gets the rate of the command as a feed-forward,
   x_f'' = w^2 (cmd - x_f) + 2 zeta w (ff r_ff - x_f'), r_ff = A_o* B_o' the rate of the
   command along (36) for the rate at fixed attitude of B_o = d - N: the rate d' of the

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: 6ce4ad67494be1e85319a4b1ce56a64d95814b3cbaf232d998924f7da95e3930
+ * derivation sources sha256: adc47ac612751d1ce23b92eb784e614ecbb73bd2695c05a5c96841d0f60ec25b
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
