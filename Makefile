@@ -29,12 +29,12 @@ check: $(STAMP)           ## fail when generated/ is stale
 bench: $(STAMP)           ## time the closed loop (agdi bench)
 	$(BIN)/agdi bench --json results/bench.json
 
-# The held-out comparison of docs/comparison.md (sets A to X, every law; about 11 minutes on
+# The held-out comparison of docs/comparison.md (sets A to Y, every law; about 13 minutes on
 # 2 cores): each set's tables into results/<set>/, then its "done when" count and margins.
 SETS := comparison comparison-fresh comparison-final comparison-d comparison-e comparison-f \
         comparison-g comparison-h comparison-i comparison-j comparison-k comparison-l comparison-m \
         comparison-n comparison-o comparison-p comparison-q comparison-r comparison-s \
-        comparison-t comparison-u comparison-v comparison-w comparison-x
+        comparison-t comparison-u comparison-v comparison-w comparison-x comparison-y
 comparison: $(STAMP)      ## every held-out set, every law, and its "done when" count
 	@for s in $(SETS); do \
 	  $(BIN)/agdi compare --variants scenarios/$$s.toml --out results/$$s > /dev/null || exit 1; \

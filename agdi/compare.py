@@ -109,11 +109,13 @@ def _law_runs(case: Case, base: scenario.Scenario, seed: int | None
     return summaries, series
 
 
-def _worst_settling(summaries: list[dict[str, Any]], axis: str) -> list[float | None] | None:
-    """Per step, the longest settling time over the runs (None if a run never settles)."""
-    if "settling_time_s" not in summaries[0]:
+def _worst_per_step(summaries: list[dict[str, Any]], key: str, axis: str
+                    ) -> list[float | None] | None:
+    """Per step, the largest of a per-step metric over the runs (None if a run has none):
+    the longest settling time (None if a run never settles), the largest level residual."""
+    if key not in summaries[0]:
         return None
-    per_run = [[entry[axis] for entry in s["settling_time_s"]] for s in summaries]
+    per_run = [[entry[axis] for entry in s[key]] for s in summaries]
     return [None if any(v is None for v in step) else max(step) for step in zip(*per_run,
                                                                                   strict=True)]
 
@@ -131,7 +133,8 @@ def _magnitude(channels: dict[str, float]) -> float:
 
 def row_metrics(summaries: list[dict[str, Any]]) -> dict[str, Any]:
     """The table's metrics of one case under one law, over its runs: mean RMS and p95 of
-    the 3-D error, the largest max; the worst settling time per step and overshoot; mean
+    the 3-D error, the largest max; the worst settling time and level residual per step
+    (agdi/metrics.py level_residuals) and the largest overshoot; mean
     saturated fraction and gimbal activity; the stopped runs."""
     def mean(get: Any) -> float:
         return float(np.mean([get(s) for s in summaries]))
@@ -143,8 +146,10 @@ def row_metrics(summaries: list[dict[str, Any]]) -> dict[str, Any]:
         "rms_m": float(np.mean([s["rms_error_m"]["3d"] for s in ok])) if ok else None,
         "p95_m": float(np.mean([s["p95_error_m"]["3d"] for s in ok])) if ok else None,
         "max_m": float(np.max([s["max_error_m"]["3d"] for s in ok])) if ok else None,
-        "settling_y_s": _worst_settling(summaries, "y"),
-        "settling_z_s": _worst_settling(summaries, "z"),
+        "settling_y_s": _worst_per_step(summaries, "settling_time_s", "y"),
+        "settling_z_s": _worst_per_step(summaries, "settling_time_s", "z"),
+        "residual_y_m": _worst_per_step(summaries, "level_residual_m", "y"),
+        "residual_z_m": _worst_per_step(summaries, "level_residual_m", "z"),
         "overshoot_y": _max_overshoot(summaries, "y"),
         "overshoot_z": _max_overshoot(summaries, "z"),
         "saturated": mean(lambda s: s["saturated_fraction"]),

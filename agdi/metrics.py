@@ -31,6 +31,13 @@ def _stats(e: np.ndarray) -> tuple[dict[str, float], dict[str, float]]:
 
 # Settling: within this fraction of the step size, the usual 2% band of control texts.
 SETTLING_BAND = 0.02
+# ... and held there for at least this fraction of the level's time before the next step (or
+# the run's end): an entry in the level's last tenth is not shown to be a settling. Where a
+# wave heaves the vehicle by more than the band, every law's error passes in and out of it
+# with the wave, and without this the last entry, decided by the wave's phase at the level's
+# end, was reported (REMUS's first level in a 0.5 m wave: 147.9 to 149.8 s of 150 s for
+# every law; docs/comparison.md, "What the rows say").
+SETTLING_DWELL = 0.1
 # A command counts as saturated (or the servo at its rate limit) at its limit, to round-off
 # (the kernels clip it exactly).
 SATURATION_TOLERANCE = 1e-9
@@ -57,9 +64,11 @@ def _steps(data: Mapping[str, np.ndarray], step_period: float, steps: int
 
 
 def settling_times(data: Mapping[str, np.ndarray], step_period: float, steps: int,
-                   band: float = SETTLING_BAND) -> list[dict[str, Any]]:
+                   band: float = SETTLING_BAND, dwell: float = SETTLING_DWELL
+                   ) -> list[dict[str, Any]]:
     """Per staircase step: the time after the step when y and z enter, and stay in, the band
-    of `band` times that axis's step size until the next step; None when they never do."""
+    of `band` times that axis's step size until the next step (or the run's end), staying
+    there for at least `dwell` times the step period; None when they never do."""
     out = []
     for entry, axes in _steps(data, step_period, steps):
         for axis in ("y", "z"):
@@ -70,11 +79,33 @@ def settling_times(data: Mapping[str, np.ndarray], step_period: float, steps: in
             outside = np.nonzero(np.abs(err) > band * abs(size))[0]
             if outside.size == 0:
                 entry[axis] = 0.0
-            elif outside[-1] == err.size - 1:
-                entry[axis] = None
+                continue
+            last = outside[-1]
+            if last == err.size - 1 or t[-1] - t[last + 1] < dwell * step_period - 1e-9:
+                entry[axis] = None  # outside at the end, or inside for less than the dwell
             else:
-                entry[axis] = round(float(t[outside[-1] + 1] - entry["t_step_s"]), 6)
+                entry[axis] = round(float(t[last + 1] - entry["t_step_s"]), 6)
         out.append(entry)
+    return out
+
+
+def level_residuals(data: Mapping[str, np.ndarray], step_period: float, steps: int,
+                    dwell: float = SETTLING_DWELL) -> list[dict[str, Any]]:
+    """Per staircase step and axis: the largest |error| over the level's last `dwell` of
+    the step period (the window a settling must hold through) [m]; None when the run
+    stopped before the step. Where a wave heaves the vehicle by more than the band, the
+    level never settles under any law and this is what tells them apart."""
+    out = []
+    for entry, axes in _steps(data, step_period, steps):
+        row: dict[str, Any] = {"step": entry["step"]}
+        for axis in ("y", "z"):
+            if axis not in axes:
+                row[axis] = None
+                continue
+            t, err, _ = axes[axis]
+            tail = t >= entry["t_step_s"] + (1 - dwell) * step_period - 1e-9
+            row[axis] = round(float(np.abs(err[tail]).max()), 6) if np.any(tail) else None
+        out.append(row)
     return out
 
 

@@ -142,6 +142,7 @@ def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndar
         period = sc.data["reference"]["step_period"]
         doc["settling_time_s"] = metrics.settling_times(arrays, period, levels)
         doc["overshoot"] = metrics.overshoots(arrays, period, levels)
+        doc["level_residual_m"] = metrics.level_residuals(arrays, period, levels)
     doc["settings"] = {k: sc.data[k] for k in [*settings, "controller"] if k in sc.data}
     # the guidance's dive limit as run: the scenario's, or derived from the vehicle
     doc["settings"]["loop"] = {**sc.data["loop"], "dive_max_deg": facts["dive_max_deg"]}

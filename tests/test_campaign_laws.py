@@ -28,7 +28,10 @@ SHORT = ["time.duration=60.0", "time.transient=10.0", "perturbation.table1_varia
 def test_flat_row_rebuilds_the_summary_row_metrics_reads(name):
     """flat_metrics then laws.summary gives row_metrics what the summary gives it (a
     staircase's settled and unsettled steps included)."""
-    sc = scenario.load(SCENARIOS / name, SHORT)
+    # a 65 s level, run for 60 s: the east step settles with more than the dwell (6.5 s)
+    # to spare, the depth step does not settle
+    level = ["reference.step_period=65.0"] if name == "staircase.toml" else []
+    sc = scenario.load(SCENARIOS / name, SHORT + level)
     v = batch.variant(sc, 11)
     row = {**block.flat_metrics(v.summary), "stopped": v.run.stopped}
     rebuilt = laws.summary(row, 1 if name == "staircase.toml" else None)

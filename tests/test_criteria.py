@@ -111,3 +111,19 @@ def test_cases_of_several_seeds_print_their_paired_runs(tmp_path, capsys):
     assert out[2] == ("per seed, over the 1 cases of several seeds: the law's run wins (a "
                       "lower RMS, or the baseline's stopped) on 1 of 2 paired runs")
     assert out[-1] == "2 of 2 cases pass (MBARI 2/2)"
+
+
+def test_unsettled_line_compares_the_residuals_of_levels_neither_law_settles():
+    """Only steps where both settle never count: step 2 of y (0.2 against 0.4 m, lower)
+    and of z (0.3 against 0.2 m, higher); step 1 (both settled) does not, nor a case
+    without residuals (rows of before the metric) or a helix."""
+    law = dict(BASE, residual_y_m=[0.01, 0.2], residual_z_m=[0.02, 0.3])
+    base = dict(BASE, residual_y_m=[0.01, 0.4], residual_z_m=[0.01, 0.2])
+    helix = dict(BASE, settling_y_s=None, settling_z_s=None)
+    verdicts = [criteria.Verdict("a", False, [], law, base),
+                criteria.Verdict("b", False, [], BASE, BASE),
+                criteria.Verdict("c", True, [], helix, helix)]
+    assert criteria.unsettled_line(verdicts) == (
+        "of the 2 levels neither law settles: the law's level residual is lower on 1, its "
+        "ratio to the baseline's 0.866 (geometric mean)")
+    assert criteria.unsettled_line(verdicts[1:]) is None

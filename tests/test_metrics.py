@@ -116,10 +116,54 @@ def test_settling_reports_levels_a_stopped_run_did_not_reach():
     """A run that stopped at 150 s of a three-level staircase: the third level has no
     settling time for either axis."""
     t = np.round(np.arange(0, 150, 0.1), 10)
-    y, y_d = staircase_response(t, [25.0, 35.0, 45.0], 100.0, [30.0, 40.0, 1.0])
+    y, y_d = staircase_response(t, [25.0, 35.0, 45.0], 100.0, [30.0, 30.0, 1.0])
     entries = metrics.settling_times(trajectory(t, y, y, y_d, y_d), 100.0, 3)
-    assert entries[1]["y"] == 40.0
+    assert entries[1]["y"] == 30.0
     assert entries[2] == {"step": 3, "t_step_s": 200.0, "y": None, "z": None}
+
+
+def test_settling_needs_the_dwell_before_the_level_ends():
+    """Entered 89 s into a 100 s level (in the band for 10.9 s, past the dwell of a tenth of
+    the level): settled at 89 s; entered at 91 s (8.9 s before the last sample): not shown
+    to settle (None), as an error that swings through the band with a wave and is inside it
+    when the level ends. With no dwell, the last entry."""
+    t = np.round(np.arange(0, 100, 0.1), 10)
+    level = np.full(t.size, 25.0)
+    early, late = (np.where(t < entry, 24.0, 25.0) for entry in (89.0, 91.0))
+    d = trajectory(t, early, late, level, level)
+    (entry,) = metrics.settling_times(d, 100.0, 1)
+    assert entry["y"] == 89.0 and entry["z"] is None
+    assert metrics.SETTLING_DWELL == 0.1
+    assert metrics.settling_times(d, 100.0, 1, dwell=0.0)[0]["z"] == 91.0
+
+
+def test_settling_dwell_counts_in_a_stopped_runs_last_level():
+    """A run that stopped 5 s after its second level settled: the level is not shown to
+    settle (None), its first level (settled with 70 s to spare) is."""
+    t = np.round(np.arange(0, 145, 0.1), 10)
+    y, y_d = staircase_response(t, [25.0, 35.0], 100.0, [30.0, 40.0])
+    first, second = metrics.settling_times(trajectory(t, y, y, y_d, y_d), 100.0, 2)
+    assert first["y"] == 30.0 and second["y"] is None
+
+
+def test_level_residual_is_the_largest_error_over_the_levels_last_tenth():
+    """A level of 100 s whose error swings +-0.3 m with an 8 s period about 25 m after 20 s,
+    and is 2 m off before: the residual is 0.3 m (the swing over 90-100 s), not the 2 m of
+    the level's start; the swing exceeds the 2% band (0.5 m) nowhere, so it also settles.
+    The second level's error, 1 m until 95 s and then 0, leaves a residual of 1 m; a level
+    the run did not reach, None."""
+    t = np.round(np.arange(0, 200, 0.1), 10)
+    y_d = np.where(t < 100, 25.0, 35.0)
+    swing = 0.3 * np.sin(2 * np.pi * t / 8.0 + 0.4)
+    y = np.where(t < 20, 23.0, 25.0 + swing)
+    y = np.where(t >= 100, np.where(t < 195, 34.0, 35.0), y)
+    d = trajectory(t, y, np.zeros(t.size), y_d, np.zeros(t.size))
+    first, second, third = metrics.level_residuals(d, 100.0, 3)
+    assert first["y"] == pytest.approx(np.abs(swing[(t >= 90) & (t < 100)]).max())
+    assert first["y"] == pytest.approx(0.3, abs=1e-3) and first["z"] == 0.0
+    assert second == {"step": 2, "y": 1.0, "z": 0.0}
+    assert third == {"step": 3, "y": None, "z": None}
+    assert metrics.settling_times(d, 100.0, 2)[0]["y"] == pytest.approx(20.0)
 
 
 def test_settling_band_edge():

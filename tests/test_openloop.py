@@ -164,7 +164,8 @@ def test_turning_circle_metrics_in_the_summary(tmp_path):
     tc = doc["manoeuvre"]["turning_circle"]
     assert tc["direction"] == "port" and tc["tactical_diameter_m"] > tc["transfer_m"] > 0
     assert tc["steady_turning_diameter_m"] is None  # 40 s turn under 540 deg
-    assert "settling_time_s" not in doc and "overshoot" not in doc  # a staircase's only
+    # a staircase's only
+    assert not {"settling_time_s", "overshoot", "level_residual_m"} & doc.keys()
 
 
 def test_coefficient_set_from_the_scenario(tmp_path):

@@ -82,7 +82,9 @@ def test_stopped_run_summary_is_strict_json(tmp_path):
     code = main(["run", str(STAIRCASE), "--out", str(out), "--no-figures",
                  "--set", "controller.pos_c3=-2", "--set", "limits.error=100"])
     assert code == 1
-    json.loads((out / "summary.json").read_text(), parse_constant=lambda c: pytest.fail(c))
+    doc = json.loads((out / "summary.json").read_text(), parse_constant=lambda c: pytest.fail(c))
+    # stopped in the first level, before its last tenth: no residual for any level
+    assert [e["z"] for e in doc["level_residual_m"]] == [None, None, None]
 
 
 def test_sigterm_is_handled_like_ctrl_c(tmp_path):

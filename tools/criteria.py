@@ -11,7 +11,9 @@ For every case of `agdi compare`'s compare.json: the law's RMS error at most
 an MBARI case (a scenario file not named remus-*) at most `saturation` of the steps
 saturated. Prints one line per case, the failing checks named (and for a case of several
 seeds, on how many the law's run beats the baseline's run of the same seed: `paired_runs`),
-the paired runs' total, a line of margins (the geometric means of `margins`, finer than
+the paired runs' total, on the levels neither law settles how their level residuals
+compare (`unsettled_line`: what a "never" against "never" pass hides), a line of margins
+(the geometric means of `margins`, finer than
 the count), then the count, in all and per vehicle (docs/comparison.md's summary table);
 exit 1 when any case fails. The criteria are the issue's, not a statistic: a tie within
 the tolerance passes.
@@ -119,8 +121,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{'FAIL' if v.failed else 'pass'}  {v.case}"
               + (f": {'; '.join(v.failed)}" if v.failed else "")
               + (f" [wins {wins} of {pairs} seeds]" if pairs > 1 else ""))
-    if (line := paired_line(verdicts)) is not None:
-        print(line)
+    for line in (paired_line(verdicts), unsettled_line(verdicts)):
+        if line is not None:
+            print(line)
     print(margins([(v.law, v.base) for v in verdicts]))
     print(count_line(verdicts))
     return 0 if all(not v.failed for v in verdicts) else 1
@@ -157,6 +160,30 @@ def paired_line(verdicts: list[Verdict]) -> str | None:
     wins, pairs = (sum(x) for x in zip(*several, strict=True))
     return (f"per seed, over the {len(several)} cases of several seeds: the law's run wins "
             f"(a lower RMS, or the baseline's stopped) on {wins} of {pairs} paired runs")
+
+
+def unsettled_line(verdicts: list[Verdict]) -> str | None:
+    """'of the levels neither law settles: ...': on the steps and axes where both laws'
+    settling is never (a pass, "never" against "never"), on how many the law's level
+    residual (the largest error over the level's last tenth, agdi/metrics.py
+    level_residuals) is lower than the baseline's, and the geometric mean of their ratio;
+    None when there is no such level with residuals in the rows."""
+    ratios = []
+    for v in verdicts:
+        for axis in ("y", "z"):
+            settled = [v.law.get(f"settling_{axis}_s"), v.base.get(f"settling_{axis}_s")]
+            residual = [v.law.get(f"residual_{axis}_m"), v.base.get(f"residual_{axis}_m")]
+            if None in settled or None in residual:
+                continue
+            for mine, theirs, a, b in zip(*settled, *residual, strict=True):
+                if mine is None and theirs is None and a is not None and b:
+                    ratios.append(a / b)
+    if not ratios:
+        return None
+    lower = sum(1 for r in ratios if r < 1)
+    return (f"of the {len(ratios)} levels neither law settles: the law's level residual is "
+            f"lower on {lower}, its ratio to the baseline's {_gmean(ratios):.3f} "
+            f"(geometric mean)")
 
 
 def judge(rows: list[dict[str, Any]], law: str, baseline: str, tolerance: float,

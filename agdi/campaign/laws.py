@@ -24,7 +24,7 @@ LAW = "controller.law"
 CHANNELS = {name: re.compile(rf"{name}_([a-z0-9]+)$") for name in (
     "rms_error_m", "p95_error_m", "max_error_m", "rms_deflection_deg",
     "rms_deflection_rate_deg_s")}
-PER_STEP = ("settling_time_s", "overshoot")
+PER_STEP = ("settling_time_s", "overshoot", "level_residual_m")
 SCALARS = ("saturated_fraction", "rate_limited_fraction")
 
 
