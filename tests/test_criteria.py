@@ -120,10 +120,36 @@ def test_unsettled_line_compares_the_residuals_of_levels_neither_law_settles():
     law = dict(BASE, residual_y_m=[0.01, 0.2], residual_z_m=[0.02, 0.3])
     base = dict(BASE, residual_y_m=[0.01, 0.4], residual_z_m=[0.01, 0.2])
     helix = dict(BASE, settling_y_s=None, settling_z_s=None)
+    # a level only the law leaves unsettled is a miss, not a tie: not counted
+    alone = dict(law, settling_z_s=[None, None])
     verdicts = [criteria.Verdict("a", False, [], law, base),
                 criteria.Verdict("b", False, [], BASE, BASE),
-                criteria.Verdict("c", True, [], helix, helix)]
-    assert criteria.unsettled_line(verdicts) == (
+                criteria.Verdict("c", True, [], helix, helix),
+                criteria.Verdict("d", False, ["settling z step 1"], alone, base)]
+    assert criteria.unsettled_line(verdicts[:3]) == (
         "of the 2 levels neither law settles: the law's level residual is lower on 1, its "
         "ratio to the baseline's 0.866 (geometric mean)")
-    assert criteria.unsettled_line(verdicts[1:]) is None
+    assert criteria.unsettled_line(verdicts[3:]).startswith("of the 2 levels")  # not z step 1
+    assert criteria.unsettled_line(verdicts[1:3]) is None
+
+
+def test_compare_row_takes_each_axis_worst_residual_and_settling_over_the_runs():
+    """compare.row_metrics over two runs: per step and axis the larger residual and the
+    longer settling time (a run that never settles makes the step never)."""
+    from agdi import compare
+
+    def summary(res_y, res_z, settle_z):
+        channels = {"theta": 0.0, "psi": 0.0}
+        return {"stopped": None, "rms_error_m": {"3d": 1.0}, "p95_error_m": {"3d": 1.0},
+                "max_error_m": {"3d": 1.0}, "saturated_fraction": 0.0,
+                "rate_limited_fraction": 0.0, "rms_deflection_deg": channels,
+                "rms_deflection_rate_deg_s": channels,
+                "overshoot": [{"step": 1, "y": 0.0, "z": 0.0}],
+                "settling_time_s": [{"step": 1, "y": 30.0, "z": settle_z}],
+                "level_residual_m": [{"step": 1, "y": res_y, "z": res_z}]}
+
+    m = compare.row_metrics([summary(0.1, 0.4, 50.0), summary(0.3, 0.2, 60.0)])
+    assert m["residual_y_m"] == [0.3] and m["residual_z_m"] == [0.4]
+    assert m["settling_z_s"] == [60.0]
+    assert compare.row_metrics([summary(0.1, 0.4, 50.0),
+                                summary(0.3, 0.2, None)])["settling_z_s"] == [None]
