@@ -30,7 +30,8 @@ bench: $(STAMP)           ## time the closed loop (agdi bench)
 	$(BIN)/agdi bench --json results/bench.json
 
 # The held-out comparison of docs/comparison.md (sets A to Y, every law; about 13 minutes on
-# 2 cores): each set's tables into results/<set>/, then its "done when" count and margins.
+# 2 cores): each set's tables into results/<set>/, then its "done when" count and margins;
+# last, over all the sets together, the count, the margins and the levels neither law settles.
 SETS := comparison comparison-fresh comparison-final comparison-d comparison-e comparison-f \
         comparison-g comparison-h comparison-i comparison-j comparison-k comparison-l comparison-m \
         comparison-n comparison-o comparison-p comparison-q comparison-r comparison-s \
@@ -40,6 +41,7 @@ comparison: $(STAMP)      ## every held-out set, every law, and its "done when" 
 	  $(BIN)/agdi compare --variants scenarios/$$s.toml --out results/$$s > /dev/null || exit 1; \
 	  printf '%-18s ' $$s; $(BIN)/python tools/criteria.py results/$$s/compare.json | tail -n 2 | tac | paste -sd " " -; \
 	done
+	@printf '%-18s ' "all sets"; $(BIN)/python tools/criteria.py $(SETS:%=results/%/compare.json) | tail -n 3 | tac | paste -sd " " -
 
 # The laws over thousands of seeded runs (docs/comparison.md; about 7 minutes on 2 cores):
 # agdi, gdi and the PID, the same seeds under each, on both vehicles (and a held-out MBARI

@@ -35,8 +35,9 @@ SETTLING_BAND = 0.02
 # the run's end): an entry in the level's last tenth is not shown to be a settling. Where a
 # wave heaves the vehicle by more than the band, every law's error passes in and out of it
 # with the wave, and without this the last entry, decided by the wave's phase at the level's
-# end, was reported (REMUS's first level in a 0.5 m wave: 147.9 to 149.8 s of 150 s for
-# every law; docs/comparison.md, "What the rows say").
+# end, was reported (REMUS's first depth level in a 0.4-1 m wave: `agdi` at 146.7-149.5 s of
+# its 150 s on 23 rows of the held-out sets, the PID and `gdi` likewise; docs/comparison.md,
+# "The settling dwell").
 SETTLING_DWELL = 0.1
 # A command counts as saturated (or the servo at its rate limit) at its limit, to round-off
 # (the kernels clip it exactly).

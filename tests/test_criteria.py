@@ -153,3 +153,21 @@ def test_compare_row_takes_each_axis_worst_residual_and_settling_over_the_runs()
     assert m["settling_z_s"] == [60.0]
     assert compare.row_metrics([summary(0.1, 0.4, 50.0),
                                 summary(0.3, 0.2, None)])["settling_z_s"] == [None]
+
+
+def test_several_files_are_judged_together_each_case_named_with_its_folder(tmp_path, capsys):
+    """Two sets holding a case of the same name: two cases, counted together; a baseline
+    file beside several is refused with one line and exit 2."""
+    for name, rms in (("a", 1.0), ("b", 2.0)):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "compare.json").write_text(json.dumps({"rows": [
+            {"case": "same", "scenario": "scenarios/staircase.toml", "law": law,
+             "metrics": dict(BASE, rms_m=value)}
+            for law, value in (("agdi", rms), ("pid", 1.5))]}))
+    files = [str(tmp_path / n / "compare.json") for n in "ab"]
+    assert criteria.main(files) == 1
+    out = capsys.readouterr().out
+    assert "pass  a: same" in out and "FAIL  b: same" in out
+    assert out.splitlines()[-1].startswith("1 of 2 cases pass")
+    assert criteria.main([*files, "--baseline-json", files[0]]) == 2
+    assert "not of 2" in capsys.readouterr().err

@@ -1,6 +1,6 @@
 """Check a comparison against the "done when" of the controller issue, row by row.
 
-    .venv/bin/python tools/criteria.py results/comparison/compare.json [--law agdi]
+    .venv/bin/python tools/criteria.py results/comparison/compare.json [MORE.json ...] [--law agdi]
         [--baseline pid] [--baseline-json OTHER/compare.json] [--tolerance 0.05]
         [--saturation 0.05]
 
@@ -97,7 +97,9 @@ def margins(pairs: list[tuple[dict[str, Any], dict[str, Any]]]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("compare_json", type=Path)
+    parser.add_argument("compare_json", type=Path, nargs="+",
+                        help="one or more compare.json, judged together (each case then "
+                             "named with its folder)")
     parser.add_argument("--law", default="agdi")
     parser.add_argument("--baseline", default="pid")
     parser.add_argument("--baseline-json", type=Path)
@@ -105,7 +107,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--saturation", type=float, default=0.05)
     args = parser.parse_args(argv)
     try:
-        rows = _rows(args.compare_json)
+        if len(args.compare_json) > 1 and args.baseline_json:
+            raise ValueError("--baseline-json takes the baseline of one compare.json, not "
+                             f"of {len(args.compare_json)}")
+        rows = _rows(args.compare_json[0]) if len(args.compare_json) == 1 else [
+            # the same case name may be in two sets: each case named with its folder
+            {**r, "case": f"{path.parent.name}: {r['case']}"}
+            for path in args.compare_json for r in _rows(path)]
         if args.baseline_json:
             rows += [r for r in _rows(args.baseline_json) if r["law"] == args.baseline]
     except ValueError as exc:
