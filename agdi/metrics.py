@@ -3,7 +3,7 @@ overshoot and the gimbal's activity; every column read by name."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from typing import Any
 
 import numpy as np
@@ -90,24 +90,30 @@ def settling_times(data: Mapping[str, np.ndarray], step_period: float, steps: in
     return out
 
 
+def _per_step_axis(data: Mapping[str, np.ndarray], step_period: float, steps: int,
+                   value: Callable[[float, np.ndarray, np.ndarray, float], Any]
+                   ) -> list[dict[str, Any]]:
+    """Per staircase step: {"step", "y", "z"}, each axis's value(t_step, t, err, size) over
+    the step (_steps), None for an axis of a step the run stopped before."""
+    out = []
+    for entry, axes in _steps(data, step_period, steps):
+        out.append({"step": entry["step"],
+                    **{axis: value(entry["t_step_s"], *axes[axis]) if axis in axes else None
+                       for axis in ("y", "z")}})
+    return out
+
+
 def level_residuals(data: Mapping[str, np.ndarray], step_period: float, steps: int,
                     dwell: float = SETTLING_DWELL) -> list[dict[str, Any]]:
     """Per staircase step and axis: the largest |error| over the level's last `dwell` of
     the step period (the window a settling must hold through) [m]; None when the run
     stopped before the step. Where a wave heaves the vehicle by more than the band, the
     level never settles under any law and this is what tells them apart."""
-    out = []
-    for entry, axes in _steps(data, step_period, steps):
-        row: dict[str, Any] = {"step": entry["step"]}
-        for axis in ("y", "z"):
-            if axis not in axes:
-                row[axis] = None
-                continue
-            t, err, _ = axes[axis]
-            tail = t >= entry["t_step_s"] + (1 - dwell) * step_period - 1e-9
-            row[axis] = round(float(np.abs(err[tail]).max()), 6) if np.any(tail) else None
-        out.append(row)
-    return out
+    def residual(t_step: float, t: np.ndarray, err: np.ndarray, _size: float) -> float | None:
+        tail = t >= t_step + (1 - dwell) * step_period - 1e-9
+        return round(float(np.abs(err[tail]).max()), 6) if np.any(tail) else None
+
+    return _per_step_axis(data, step_period, steps, residual)
 
 
 def overshoots(data: Mapping[str, np.ndarray], step_period: float, steps: int
@@ -115,18 +121,11 @@ def overshoots(data: Mapping[str, np.ndarray], step_period: float, steps: int
     """Per staircase step and axis: the largest excursion past the new level, in the step's
     direction, as a fraction of the step size (0 when it never passes it or the step is 0;
     None when the run stopped before the step)."""
-    out = []
-    for entry, axes in _steps(data, step_period, steps):
-        row: dict[str, Any] = {"step": entry["step"]}
-        for axis in ("y", "z"):
-            if axis not in axes:
-                row[axis] = None
-                continue
-            _, err, size = axes[axis]
-            past = np.sign(size) * err
-            row[axis] = round(float(max(past.max(), 0.0) / abs(size)), 6) if size else 0.0
-        out.append(row)
-    return out
+    def overshoot(_t_step: float, _t: np.ndarray, err: np.ndarray, size: float) -> float:
+        past = np.sign(size) * err
+        return round(float(max(past.max(), 0.0) / abs(size)), 6) if size else 0.0
+
+    return _per_step_axis(data, step_period, steps, overshoot)
 
 
 def deflection_rates(data: Mapping[str, np.ndarray]) -> np.ndarray:
