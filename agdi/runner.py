@@ -127,7 +127,7 @@ def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndar
         "law": "open_loop" if plan is not None else sc.data["controller"]["law"],
     }
     settings = ["time", "initial", "reference", "environment", "perturbation", "loop",
-                "coefficient_set", "vehicle_coefficients"]
+                "coefficient_set", "vehicle_coefficients", "metrics"]
     if plan is not None:  # no controller runs
         doc.update(manoeuvre.summary(sc, arrays, plan))
         doc["settings"] = {k: sc.data[k] for k in settings if k in sc.data}
@@ -139,10 +139,12 @@ def summary_of(sc: scenario.Scenario, run: driver.Run, arrays: dict[str, np.ndar
                                        facts["deflection_rate_limit_rad_s"]))
     levels = staircase_levels(sc)
     if levels is not None:
-        period = sc.data["reference"]["step_period"]
-        doc["settling_time_s"] = metrics.settling_times(arrays, period, levels)
+        period, defined = sc.data["reference"]["step_period"], sc.data["metrics"]
+        dwell = defined["settling_dwell"]
+        doc["settling_time_s"] = metrics.settling_times(arrays, period, levels,
+                                                        defined["settling_band"], dwell)
         doc["overshoot"] = metrics.overshoots(arrays, period, levels)
-        doc["level_residual_m"] = metrics.level_residuals(arrays, period, levels)
+        doc["level_residual_m"] = metrics.level_residuals(arrays, period, levels, dwell)
     doc["settings"] = {k: sc.data[k] for k in [*settings, "controller"] if k in sc.data}
     # the guidance's dive limit as run: the scenario's, or derived from the vehicle
     doc["settings"]["loop"] = {**sc.data["loop"], "dive_max_deg": facts["dive_max_deg"]}

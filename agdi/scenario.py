@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from agdi import contract as ct
-from agdi import driver, packing, reference, trim, vehicle
+from agdi import driver, metrics, packing, reference, trim, vehicle
 from agdi import kernels as kn
 from agdi.config import apply_overrides, check_table, check_value, read_toml
 from agdi.errors import UserError
@@ -47,6 +47,10 @@ Rows = list[list[float]]  # schedule rows [t_s, delta_theta_deg, delta_psi_deg]
 INITIAL = {"speed": float, "depth": float, "east": float, "heading_deg": float,
            "pitch_deg": float, "roll_deg": float, "nu_i": float, "nu_o": float}
 LIMITS = {"speed": float, "rate": float, "error": float, "memory_gib": float}
+# The staircase metrics' definitions (agdi/metrics.py), overridable to measure how a
+# verdict depends on them: the settling band (a fraction of the step) and its dwell (a
+# fraction of the level).
+METRICS = {"settling_band": float, "settling_dwell": float}
 # Table I entries that the perturbed case varies in the plant (the controller keeps them).
 VARIED = (("table1", "length"), ("table1", "diameter"), ("table1", "mass"), ("table1", "J_x"),
           ("table1", "J_y"), ("table1", "J_z"), ("table1", "thrust"))
@@ -91,6 +95,7 @@ def _schema(con: ct.Contract) -> dict[str, Any]:
         "environment": _sources("env", "environment", con),
         "perturbation": {"table1_variation": float},
         "limits": LIMITS,
+        "metrics": METRICS,
     }
 
 
@@ -153,6 +158,8 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     # divergence bounds: several times what a working run reaches (docs: scenarios/README.md)
     data["limits"] = {"speed": 10.0, "rate": 3.0, "error": 500.0, "memory_gib": 4.0,
                       **data.get("limits", {})}
+    data["metrics"] = {"settling_band": metrics.SETTLING_BAND,
+                       "settling_dwell": metrics.SETTLING_DWELL, **data.get("metrics", {})}
     data.setdefault("seed", 0)
     _check(data, con, veh["environment"]["g"])
     return Scenario(path, data, veh)
@@ -184,6 +191,10 @@ def _check(data: dict[str, Any], con: ct.Contract, g: float) -> None:
     _require(data["seed"] >= 0, "seed", data["seed"], ">= 0")
     for key, value in data["limits"].items():
         _require(value > 0, f"limits.{key}", value, "> 0")
+    band, dwell = data["metrics"]["settling_band"], data["metrics"]["settling_dwell"]
+    _require(0 < band < 1, "metrics.settling_band", band, "in (0, 1): a fraction of the step")
+    _require(0 <= dwell < 1, "metrics.settling_dwell", dwell,
+             "in [0, 1): a fraction of the level")
     _check_time(data)
     _check_loop(data, con, g)
     _check_reference(data)

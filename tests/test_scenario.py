@@ -85,7 +85,7 @@ def test_run_writes_results_and_overrides_apply(tmp_path):
     assert set(summary["rms_error_m"]) == {"y", "z", "3d"}
     # the settings the run was made with, as read (the staircase sets no coefficient set)
     assert sorted(summary["settings"]) == ["controller", "environment", "initial", "loop",
-                                           "perturbation", "reference", "time"]
+                                           "metrics", "perturbation", "reference", "time"]
     assert summary["settings"]["time"]["duration"] == 10.0
     data = np.load(out / "trajectory.npz")
     assert data["state"].shape == (101, 12) and data["delta"].shape == (101, 2)
@@ -394,3 +394,26 @@ def test_a_rows_named_current_direction_is_its_components():
             assert source == m[1], f"{path.name}: {case.name!r} comes from the {source}"
             named += 1
     assert named >= 25
+
+
+def test_metrics_definitions_default_and_override():
+    """[metrics] holds agdi/metrics.py's settling band and dwell unless the scenario sets
+    them; a run's summary follows them (the east step of a 60 s run of a 65 s level, in the
+    band from about 41 s: settled with the default dwell of 6.5 s, not with half the level)."""
+    from agdi import metrics, runner
+
+    sc = scenario.load(ROOT / "scenarios" / "staircase.toml")
+    assert sc.data["metrics"] == {"settling_band": metrics.SETTLING_BAND,
+                                  "settling_dwell": metrics.SETTLING_DWELL}
+    short = ["time.duration=60.0", "reference.step_period=65.0"]
+    east = {}
+    for dwell in ("0.1", "0.5"):
+        sc = scenario.load(ROOT / "scenarios" / "staircase.toml",
+                           [*short, f"metrics.settling_dwell={dwell}"])
+        doc = runner.closed_loop_run(sc)[2]
+        east[dwell] = doc["settling_time_s"][0]["y"]
+        assert doc["settings"]["metrics"]["settling_dwell"] == float(dwell)
+    assert 30.0 < east["0.1"] < 53.5 and east["0.5"] is None
+    wide = scenario.load(ROOT / "scenarios" / "staircase.toml",
+                         [*short, "metrics.settling_band=0.2"])
+    assert runner.closed_loop_run(wide)[2]["settling_time_s"][0]["y"] < east["0.1"]

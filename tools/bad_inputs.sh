@@ -52,6 +52,8 @@ for kv in nonsense \
           loop.psi_widen_deg=-1 \
           loop.psi_widen_deg=46 \
           loop.psi_widen_rate_deg_s=-2 \
+          metrics.settling_dwell=1 \
+          metrics.settling_band=0 \
           controller.obs_L_v=50 \
           controller.obs_L_m=0 \
           controller.pos_filter_omega=0 \
