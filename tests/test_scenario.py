@@ -12,6 +12,7 @@ import pytest
 
 from agdi import reference, scenario
 from agdi.cli import main
+from agdi.errors import UserError
 
 ROOT = Path(__file__).resolve().parent.parent
 STAIRCASE = (ROOT / "scenarios" / "staircase.toml").read_text()
@@ -406,14 +407,27 @@ def test_metrics_definitions_default_and_override():
     assert sc.data["metrics"] == {"settling_band": metrics.SETTLING_BAND,
                                   "settling_dwell": metrics.SETTLING_DWELL}
     short = ["time.duration=60.0", "reference.step_period=65.0"]
-    east = {}
+    east, residual = {}, {}
     for dwell in ("0.1", "0.5"):
         sc = scenario.load(ROOT / "scenarios" / "staircase.toml",
                            [*short, f"metrics.settling_dwell={dwell}"])
         doc = runner.closed_loop_run(sc)[2]
         east[dwell] = doc["settling_time_s"][0]["y"]
+        residual[dwell] = doc["level_residual_m"][0]["y"]
         assert doc["settings"]["metrics"]["settling_dwell"] == float(dwell)
     assert 30.0 < east["0.1"] < 53.5 and east["0.5"] is None
+    # the residual's window follows the dwell: the last half of the level holds the approach
+    assert residual["0.5"] > residual["0.1"]
     wide = scenario.load(ROOT / "scenarios" / "staircase.toml",
                          [*short, "metrics.settling_band=0.2"])
     assert runner.closed_loop_run(wide)[2]["settling_time_s"][0]["y"] < east["0.1"]
+
+
+@pytest.mark.parametrize("setting", ["metrics.settling_band=0", "metrics.settling_band=1",
+                                     "metrics.settling_dwell=1", "metrics.settling_dwell=-0.1"])
+def test_metrics_definitions_out_of_range_are_refused(setting):
+    """The band in (0, 1), the dwell in [0, 1): outside, one error naming the field."""
+    with pytest.raises(UserError, match=setting.split("=")[0].replace(".", r"\.")):
+        scenario.load(ROOT / "scenarios" / "staircase.toml", [setting])
+    assert scenario.load(ROOT / "scenarios" / "staircase.toml",
+                         ["metrics.settling_dwell=0"]).data["metrics"]["settling_dwell"] == 0
