@@ -122,7 +122,7 @@ def read(folder: Path) -> Contract:
             kernels=kernels)
         for needed in ("z", "x", "loop", "env", "ref", "gains", "p"):
             contract.layout(needed)
-        for kernel in ("step", "chunk", "plant", "mass_inverse"):
+        for kernel in ("step", "chunk", "plant", "mass_inverse", "water"):
             contract.kernels[kernel]
         for kind in ("c", "vm"):
             contract.files[kind]

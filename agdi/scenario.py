@@ -497,13 +497,15 @@ def build(sc: Scenario, kernels: kn.Kernels | None = None, draw_disturbances: bo
         limits = {**limits, "error": math.inf}
     tm, lp = d["time"], d["loop"]
     t = np.arange(sc.steps + 1) * tm["dt"]
+    env_vec = packing.pack(con.layout("env"), sources)
+    p_plant = kn.parameter_vector(k, plant.params)
     inputs = driver.Inputs(
-        z0=initial_state(con.layout("z"), d["initial"]),
+        z0=initial_state(con.layout("z"), d["initial"],
+                         start_water(k, d["initial"], env_vec, p_plant)),
         reference=_shared_reference(sc, t, con.layout("ref")),
         gains=packing.pack(con.layout("gains"), sources),
         loop=packing.pack(con.layout("loop"), sources, con.laws),
-        env=packing.pack(con.layout("env"), sources),
-        p_plant=kn.parameter_vector(k, plant.params), p_ctrl=p_ctrl, dt=tm["dt"],
+        env=env_vec, p_plant=p_plant, p_ctrl=p_ctrl, dt=tm["dt"],
         steps_per_sample=round(1.0 / lp["control_rate_hz"] / tm["dt"]),
         limits=limits,
     )
@@ -526,20 +528,42 @@ def dive_max_deg(k: kn.Kernels, p_ctrl: np.ndarray, nominal: vehicle.Vehicle,
     return loop["theta_max_deg"] if dive is None else math.degrees(dive)
 
 
-def initial_state(layout: Layout, init: dict[str, float]) -> np.ndarray:
-    """z at t = 0: the vehicle at cruise on the given heading, pitch and roll, the command
-    filter and the held attitude command at that attitude, the controller at rest.
+def _pose(init: dict[str, float]) -> dict[str, float]:
+    """The plant's position and attitude at t = 0 (x = 0)."""
+    return {"z": init.get("depth", 0.0), "y": init.get("east", 0.0),
+            "phi": math.radians(init.get("roll_deg", 0.0)),
+            "theta": math.radians(init.get("pitch_deg", 0.0)),
+            "psi": math.radians(init.get("heading_deg", 0.0))}
+
+
+def start_water(k: kn.Kernels, init: dict[str, float], env: np.ndarray, p: np.ndarray
+                ) -> np.ndarray:
+    """nu_c at t = 0: the water's velocity (current and wave orbital motion) at the
+    vehicle's start, in its body axes (the `water` kernel, derive/environment.py
+    water_body_layer)."""
+    x = packing.by_name(k.contract.layout("x"), _pose(init))
+    return np.asarray(k.functions["water"](x, 0.0, env, p), dtype=float).ravel()
+
+
+def initial_state(layout: Layout, init: dict[str, float], nu_c: np.ndarray) -> np.ndarray:
+    """z at t = 0: the vehicle at cruise through the water on the given heading, pitch and
+    roll, the command filter and the held attitude command at that attitude, the
+    controller at rest.
+
+    `initial.speed` is the surge through the water, which the thrust holds: the body
+    velocity is nu(0) = [speed, 0, 0] + nu_c, nu_c the water's velocity at the vehicle in
+    body axes at t = 0 (start_water). Taken over the ground instead, a vehicle starting at
+    the surface under a 1.9 m, 8 s wave that travels with it starts at 0.01 m/s through the
+    water (docs/comparison.md, "The start through the water").
 
     (55) and (59) allow any nu(0) > 0; nu relaxes to gamma / ||e||^2 in about a second,
     and while it is large the scaled inverse hardly acts (delta = A A*), so the default
     starts it small, 1e-6.
     """
-    theta = math.radians(init.get("pitch_deg", 0.0))
-    psi = math.radians(init.get("heading_deg", 0.0))
+    pose = _pose(init)
     return packing.by_name(layout, {
-        "u": init.get("speed", 1.5), "z": init.get("depth", 0.0), "y": init.get("east", 0.0),
-        "phi": math.radians(init.get("roll_deg", 0.0)),
-        "theta": theta, "theta_f": theta, "theta_cmd": theta,
-        "psi": psi, "psi_f": psi, "psi_cmd": psi,
+        **pose, "u": init.get("speed", 1.5) + nu_c[0], "v": nu_c[1], "w": nu_c[2],
+        "theta_f": pose["theta"], "theta_cmd": pose["theta"],
+        "psi_f": pose["psi"], "psi_cmd": pose["psi"],
         "nu_i": init.get("nu_i", 1e-6), "nu_o": init.get("nu_o", 1e-6),
     })

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from derive.kinematics import T1
 from derive.layers import Layer, column
 from derive.ports import Block, Entry, Layout
 from derive.symbols import PARAM, STATE, x, y, z
@@ -83,3 +84,16 @@ def flow_layer() -> Layer:
                  "g": sp.Matrix([PARAM["g"]])},
         {"flow": sp.Matrix.vstack(velocity, acceleration).xreplace(at_vehicle)},
     )
+
+
+def water_body_layer() -> Layer:
+    """nu_c: the water's velocity at the vehicle (current and orbital) in body axes,
+    T_1^T v_c, as the hydrodynamics see it (derive/hydrodynamics.relative_velocity). The
+    runtime starts a run at cruise through the water with it: nu(0) = [U, 0, 0] + nu_c
+    (agdi/scenario.initial_state)."""
+    t = sp.Symbol("t", real=True)
+    flow = flow_layer()
+    velocity = flow.outputs["flow"][:3, 0]
+    return Layer("water_body", {"t": sp.Matrix([t]), "x": sp.Matrix(STATE), "env": ENV,
+                                "g": sp.Matrix([PARAM["g"]])},
+                 {"nu_c": T1().T * velocity})

@@ -42,6 +42,7 @@ LAYOUTS: dict[str, Layout] = {lay.name: lay for lay in (
 PORT_LAYOUTS: dict[str, dict[str, str]] = {
     "mass_inverse": {"p_plant": "p[plant]"},
     "plant": {"x": "x", "delta": "z[actuator]", "p": "p", "flow": "flow", "x_dot": "x"},
+    "water": {"x": "x", "env": "env", "p": "p"},
     "inner": {"x": "x", "delta": "z[actuator]", "ref": "ref_i", "cs": "cs_i",
               "gains": "gains[printed]", "p": "p", "cs_dot": "cs_i"},
     "outer": {"x": "x", "delta": "z[actuator]", "ref": "ref_o", "cs": "cs_o",
@@ -106,6 +107,7 @@ def build_kernels(structure: str) -> KernelSet:
         _function(pre + "plant", {"x": x, "delta": delta, "p": p, "flow": sym["flow"]},
                   {"x_dot": bk.call(L["plant"], x=x, delta=delta, p=p,
                                     flow=sym["flow"])["x_dot"]}),
+        water_kernel(bk, pre, x, p),
     ]
     loops: list[tuple[str, Callable[..., dict[str, ca.SX]]]] = [
         ("inner", controller.inner_control), ("outer", controller.outer_control)]
@@ -117,6 +119,16 @@ def build_kernels(structure: str) -> KernelSet:
             {k: out[k] for k in ("u", "cs_dot", "s", "xi", "A", "B", "delta_scale")}))
     functions.extend(step_kernels(bk, structure, pre))
     return KernelSet(structure, tuple(functions))
+
+
+def water_kernel(bk: CasadiBackend, pre: str, x: ca.SX, p: ca.SX) -> ca.Function:
+    """nu_c, the water's velocity at the vehicle in body axes at time t
+    (environment.water_body_layer): the runtime's start at cruise through the water."""
+    t, env = ca.SX.sym("t"), ca.SX.sym("env", len(LAYOUTS["env"]))
+    g = p[PARAMETER_LAYOUT.index("g")]
+    layer = environment.water_body_layer()
+    return _function(pre + "water", {"x": x, "t": t, "env": env, "p": p},
+                     {"nu_c": bk.call(layer, t=t, x=x, env=env, g=g)["nu_c"]})
 
 
 def step_kernels(bk: CasadiBackend, structure: str, pre: str) -> list[ca.Function]:

@@ -129,7 +129,7 @@ def test_initial_state_starts_the_filter_and_command_at_the_attitude():
     z = CON.layout("z")
     init = {"speed": 1.4, "depth": 3.0, "east": -2.0, "heading_deg": 20.0, "pitch_deg": -5.0,
             "roll_deg": 4.0}
-    z0 = dict(zip(z.names, scenario.initial_state(z, init), strict=True))
+    z0 = dict(zip(z.names, scenario.initial_state(z, init, np.zeros(3)), strict=True))
     assert (z0["u"], z0["z"], z0["y"]) == (1.4, 3.0, -2.0)
     for name in ("theta", "theta_f", "theta_cmd"):
         assert z0[name] == pytest.approx(math.radians(-5.0))
@@ -140,6 +140,64 @@ def test_initial_state_starts_the_filter_and_command_at_the_attitude():
     set_ = {"u", "z", "y", "theta", "theta_f", "theta_cmd", "psi", "psi_f", "psi_cmd", "phi",
             "nu_i", "nu_o"}
     assert all(v == 0.0 for n, v in z0.items() if n not in set_)
+
+
+def rotation_zyx(phi: float, theta: float, psi: float) -> np.ndarray:
+    """Body to NED, yaw-pitch-roll (Fossen 2011, (2.18)), written out by hand."""
+    cf, sf, ct, st, cp, sp_ = (math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta),
+                               math.cos(psi), math.sin(psi))
+    return np.array([[cp * ct, -sp_ * cf + cp * st * sf, sp_ * sf + cp * cf * st],
+                     [sp_ * ct, cp * cf + sf * st * sp_, -cp * sf + st * sp_ * cf],
+                     [-st, ct * sf, ct * cf]])
+
+
+@pytest.mark.parametrize("structure", [RING_WING, FINS])
+def test_water_kernel_is_the_current_and_the_airy_wave_in_body_axes(structure):
+    """The `water` kernel at t = 0: v_c = current + a w exp(-k z) [cos b cos f, sin b cos f,
+    -sin f] (grad of the potential of derive/environment.py at x = y = 0; k = w^2 / g),
+    rotated into the body axes, R^T v_c; at 5 m depth, turned, pitched and rolled."""
+    k = kn.load_kernels(structure)
+    a, period, beta, phase, g = 1.2, 7.0, math.radians(40.0), math.radians(70.0), 9.81
+    current = np.array([0.1, -0.2, 0.05])
+    env = packing.by_name(k.contract.layout("env"), {
+        "current_N": current[0], "current_E": current[1], "current_D": current[2],
+        "wave_amplitude": a, "wave_period": period, "wave_direction": beta,
+        "wave_phase": phase})
+    p = packing.by_name(k.contract.layout("p"), {"g": g})
+    angles = (math.radians(5.0), math.radians(10.0), math.radians(30.0))
+    x = packing.by_name(k.contract.layout("x"), {"z": 5.0, "phi": angles[0],
+                                                  "theta": angles[1], "psi": angles[2]})
+    omega = 2 * math.pi / period
+    decay = a * omega * math.exp(-omega**2 / g * 5.0)
+    ned = current + decay * np.array([math.cos(beta) * math.cos(phase),
+                                      math.sin(beta) * math.cos(phase), -math.sin(phase)])
+    got = np.asarray(k.functions["water"](x, 0.0, env, p), dtype=float).ravel()
+    np.testing.assert_allclose(got, rotation_zyx(*angles).T @ ned, rtol=0, atol=1e-12)
+
+
+def test_a_run_starts_at_cruise_through_the_water():
+    """initial.speed is the surge through the water: nu(0) - nu_c(0) = [speed, 0, 0]. At the
+    surface, heading north, under the 1.9 m, 8 s wave travelling north (phase 0) with a
+    0.05 m/s cross current, u(0) = 1.5 + a w and v(0) = 0.05; in still water nu(0) is
+    [speed, 0, 0] itself."""
+    wave = ["environment.wave_amplitude=1.9", "environment.current_E=0.05"]
+    for overrides, nu in ((wave, [1.5 + 1.9 * 2 * math.pi / 8, 0.05, 0.0]),
+                          (["initial.speed=1.2"], [1.2, 0.0, 0.0])):
+        sc = scenario.load(ROOT / "scenarios" / "staircase.toml", overrides)
+        _, inputs, _ = scenario.build(sc)
+        z0 = dict(zip(CON.layout("z").names, inputs.z0, strict=True))
+        np.testing.assert_allclose([z0["u"], z0["v"], z0["w"]], nu, rtol=0, atol=1e-12)
+    sc = scenario.load(ROOT / "scenarios" / "staircase.toml", [
+        "environment.wave_amplitude=1.0", "environment.wave_direction_deg=200",
+        "environment.wave_phase_deg=30", "environment.current_N=-0.3", "initial.depth=4",
+        "initial.heading_deg=60", "initial.pitch_deg=-8"])
+    k, inputs, _ = scenario.build(sc)
+    z0 = inputs.z0
+    x = z0[CON.layout("z").indices(*CON.layout("x").names)]
+    water = np.asarray(k.functions["water"](x, 0.0, inputs.env, inputs.p_plant)).ravel()
+    nu = z0[CON.layout("z").indices("u", "v", "w")]
+    np.testing.assert_allclose(nu - water, [1.5, 0.0, 0.0], rtol=0, atol=1e-12)
+    assert np.abs(water).min() > 0.01  # every axis moves with the water here
 
 
 def test_seeded_variants_turn_the_current_and_draw_the_wave_phase():

@@ -398,12 +398,13 @@ def test_a_loop_frozen_less_than_its_time_constant_ago_grows_nothing(since, inne
 def test_the_hold_keeps_the_hardest_campaign_plant_off_its_limits(start):
     """laws-mbari's seed 30038 (a hull 27% longer and wider at 94% of the mass, a 0.5 m/s
     current). From c = 0 (obs_start = 0, the law the hold was judged on): with the hold
-    the staircase saturates 17.5% of its steps and settles the later east steps in 68 s;
-    without it (both holds 0) 33.2% and 161 / 142 s (docs/comparison.md, "The laws over
-    thousands of seeded runs"). With the water track's running-mean start the current is
-    known from the first sample and the hold buys less: 15.3% against 17.7%, the last east
-    step 68 against 91 s. Both without the heading limit's widening (psi_widen_deg = 0),
-    the law the hold was judged on."""
+    the staircase saturates 17.6% of its steps and settles the later east steps in 68 s;
+    without it (both holds 0) 20.5% and 69 / 95 s (with the start over the ground, before
+    the start through the water: 17.5% against 33.2%, 68 against 161 / 142 s;
+    docs/comparison.md, "The laws over thousands of seeded runs"). With the water track's
+    running-mean start the current is known from the first sample and the hold buys less:
+    15.2% against 15.9%, the last east step 67 against 90 s. Both without the heading
+    limit's widening (psi_widen_deg = 0), the law the hold was judged on."""
     def summary(hold: int) -> dict:
         return batch.variant(scenario.load(STAIRCASE, [
             "perturbation.table1_variation=0.3", "environment.current_E=0.5",
@@ -413,13 +414,9 @@ def test_the_hold_keeps_the_hardest_campaign_plant_off_its_limits(start):
     held, free = summary(1), summary(0)
     east = {k: [e["y"] for e in r["settling_time_s"][1:]] for k, r in (("held", held),
                                                                        ("free", free))}
-    assert max(east["held"]) < 70.0
-    if start:
-        assert held["saturated_fraction"] < 0.16 < 0.17 < free["saturated_fraction"]
-        assert max(east["free"]) > 85.0
-    else:
-        assert held["saturated_fraction"] < 0.2 < 0.3 < free["saturated_fraction"]
-        assert min(east["free"]) > 140.0
+    assert max(east["held"]) < 70.0 < 85.0 < max(east["free"])
+    less = 0.005 if start else 0.02  # the saturated fraction the hold saves, at least
+    assert held["saturated_fraction"] < free["saturated_fraction"] - less
 
 
 @pytest.mark.parametrize("measured", [0, 1])

@@ -37,9 +37,9 @@ def test_a_stale_row_is_found_and_measured_again(tmp_path, capsys):
     assert doc.read_text() == text
     assert variant_table.main(args) == 0
     defaults, row = doc.read_text().split("\n")[8:10]
-    assert "| 0.197 m (max 0.37), sat 0.1% |" in defaults  # the shipped helix
+    assert "| 0.197 m (max 0.37), sat 0.0% |" in defaults  # the shipped helix
     assert row.startswith("| no wave filter | `loop.wave_filter=0` | y 37/37/37 s, z 82/82/82 s")
-    assert "| 0.212 m (max 0.39), sat 0.1% |" in row  # the helix without its wave filter
+    assert "| 0.212 m (max 0.39), sat 0.0% |" in row  # the helix without its wave filter
     assert doc.read_text().endswith("\n\nafter\n")
     assert variant_table.main([*args, "--check"]) == 0
 

@@ -4,9 +4,10 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: adc47ac612751d1ce23b92eb784e614ecbb73bd2695c05a5c96841d0f60ec25b
+ * derivation sources sha256: 95073b5ac4b871aa7ac8ee8b56acc94ee9749e2059011048a3b6f5df89011a2e
  * agdi_fixed_thrust_fins_mass_inverse: 576 instructions
  * agdi_fixed_thrust_fins_plant: 601 instructions
+ * agdi_fixed_thrust_fins_water: 95 instructions
  * agdi_fixed_thrust_fins_inner: 4177 instructions
  * agdi_fixed_thrust_fins_outer: 1333 instructions
  * agdi_fixed_thrust_fins_sample_agdi: 2182 instructions
@@ -43,6 +44,7 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -149,14 +151,14 @@ static const casadi_int casadi_s2[3] = {12, 1, 1};
 static const casadi_int casadi_s3[3] = {2, 1, 1};
 static const casadi_int casadi_s4[3] = {77, 1, 1};
 static const casadi_int casadi_s5[3] = {6, 1, 1};
-static const casadi_int casadi_s6[3] = {5, 1, 1};
-static const casadi_int casadi_s7[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {1, 1, 1};
+static const casadi_int casadi_s7[3] = {7, 1, 1};
 static const casadi_int casadi_s8[3] = {3, 1, 1};
-static const casadi_int casadi_s9[3] = {83, 1, 1};
-static const casadi_int casadi_s10[3] = {8, 1, 1};
-static const casadi_int casadi_s11[3] = {97, 1, 1};
-static const casadi_int casadi_s12[3] = {17, 1, 1};
-static const casadi_int casadi_s13[3] = {7, 1, 1};
+static const casadi_int casadi_s9[3] = {5, 1, 1};
+static const casadi_int casadi_s10[3] = {83, 1, 1};
+static const casadi_int casadi_s11[3] = {8, 1, 1};
+static const casadi_int casadi_s12[3] = {97, 1, 1};
+static const casadi_int casadi_s13[3] = {17, 1, 1};
 static const casadi_int casadi_s14[3] = {1, 256, 1};
 static const casadi_int casadi_s15[3] = {8, 256, 1};
 static const casadi_int casadi_s16[3] = {83, 256, 1};
@@ -1510,8 +1512,187 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_plant_work_bytes(casadi_int *sz_
   return 0;
 }
 
-/* agdi_fixed_thrust_fins_inner:(x[12],delta[2],ref[6],cs[5],gains[41],p[77])->(u[2],cs_dot[5],s,xi,A[2],B,delta_scale) */
+/* agdi_fixed_thrust_fins_water:(x[12],t,env[7],p[77])->(nu_c[3]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=arg[2]? arg[2][1] : 0;
+  a01=6.2831853071795862e+00;
+  a02=arg[2]? arg[2][3] : 0;
+  a01=(a01*a02);
+  a03=arg[2]? arg[2][4] : 0;
+  a01=(a01/a03);
+  a04=arg[2]? arg[2][6] : 0;
+  a05=-6.2831853071795862e+00;
+  a06=arg[1]? arg[1][0] : 0;
+  a06=(a05*a06);
+  a06=(a06/a03);
+  a04=(a04+a06);
+  a06=3.9478417604357432e+01;
+  a07=arg[3]? arg[3][1] : 0;
+  a06=(a06/a07);
+  a08=casadi_sq(a03);
+  a06=(a06/a08);
+  a09=arg[0]? arg[0][0] : 0;
+  a10=arg[2]? arg[2][5] : 0;
+  a11=cos(a10);
+  a09=(a09*a11);
+  a12=arg[0]? arg[0][1] : 0;
+  a10=sin(a10);
+  a12=(a12*a10);
+  a09=(a09+a12);
+  a06=(a06*a09);
+  a04=(a04+a06);
+  a06=cos(a04);
+  a09=(a01*a06);
+  a12=-3.9478417604357432e+01;
+  a12=(a12/a07);
+  a12=(a12/a08);
+  a08=0.;
+  a07=arg[0]? arg[0][2] : 0;
+  a08=casadi_fmax(a08,a07);
+  a12=(a12*a08);
+  a12=exp(a12);
+  a09=(a09*a12);
+  a09=(a09*a10);
+  a00=(a00+a09);
+  a09=arg[0]? arg[0][4] : 0;
+  a10=cos(a09);
+  a08=(a00*a10);
+  a07=arg[0]? arg[0][5] : 0;
+  a13=sin(a07);
+  a08=(a08*a13);
+  a14=arg[2]? arg[2][2] : 0;
+  a05=(a05*a02);
+  a05=(a05/a03);
+  a05=(a05*a12);
+  a04=sin(a04);
+  a05=(a05*a04);
+  a14=(a14+a05);
+  a09=sin(a09);
+  a05=(a14*a09);
+  a08=(a08-a05);
+  a05=arg[2]? arg[2][0] : 0;
+  a01=(a01*a11);
+  a01=(a01*a06);
+  a01=(a01*a12);
+  a05=(a05+a01);
+  a07=cos(a07);
+  a01=(a05*a07);
+  a01=(a01*a10);
+  a08=(a08+a01);
+  if (res[0]!=0) res[0][0]=a08;
+  a08=arg[0]? arg[0][3] : 0;
+  a01=cos(a08);
+  a12=(a01*a07);
+  a08=sin(a08);
+  a06=(a08*a13);
+  a11=(a06*a09);
+  a11=(a12+a11);
+  a11=(a00*a11);
+  a07=(a07*a08);
+  a04=(a07*a09);
+  a13=(a01*a13);
+  a04=(a04-a13);
+  a04=(a05*a04);
+  a11=(a11+a04);
+  a04=(a14*a10);
+  a04=(a04*a08);
+  a11=(a11+a04);
+  if (res[0]!=0) res[0][1]=a11;
+  a13=(a13*a09);
+  a13=(a13-a07);
+  a00=(a00*a13);
+  a12=(a12*a09);
+  a06=(a06+a12);
+  a05=(a05*a06);
+  a00=(a00+a05);
+  a14=(a14*a01);
+  a14=(a14*a10);
+  a00=(a00+a14);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_water(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_water_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_water_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_water_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_fixed_thrust_fins_water_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_water_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_fixed_thrust_fins_water_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_fixed_thrust_fins_water_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_water_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "t";
+    case 2: return "env";
+    case 3: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_water_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "nu_c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_water_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s6;
+    case 2: return casadi_s7;
+    case 3: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_water_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_water_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_water_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_fixed_thrust_fins_inner:(x[12],delta[2],ref[6],cs[5],gains[41],p[77])->(u[2],cs_dot[5],s,xi,A[2],B,delta_scale) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -5717,7 +5898,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_inner(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f2(arg, res, iw, w, mem);
+  return casadi_f3(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_inner_checkout(void) {
@@ -5773,7 +5954,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_inner_sparsity_in(
     case 0: return casadi_s2;
     case 1: return casadi_s3;
     case 2: return casadi_s5;
-    case 3: return casadi_s6;
+    case 3: return casadi_s9;
     case 4: return casadi_s0;
     case 5: return casadi_s4;
     default: return 0;
@@ -5783,12 +5964,12 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_inner_sparsity_in(
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_inner_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s3;
-    case 1: return casadi_s6;
-    case 2: return casadi_s7;
-    case 3: return casadi_s7;
+    case 1: return casadi_s9;
+    case 2: return casadi_s6;
+    case 3: return casadi_s6;
     case 4: return casadi_s3;
-    case 5: return casadi_s7;
-    case 6: return casadi_s7;
+    case 5: return casadi_s6;
+    case 6: return casadi_s6;
     default: return 0;
   }
 }
@@ -5810,7 +5991,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_inner_work_bytes(casadi_int *sz_
 }
 
 /* agdi_fixed_thrust_fins_outer:(x[12],delta[2],ref[6],cs[3],gains[41],p[77])->(u[2],cs_dot[3],s,xi,A[2],B,delta_scale) */
-static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -7163,7 +7344,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_outer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f4(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_outer_checkout(void) {
@@ -7230,11 +7411,11 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_outer_sparsity_out
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s8;
-    case 2: return casadi_s7;
-    case 3: return casadi_s7;
+    case 2: return casadi_s6;
+    case 3: return casadi_s6;
     case 4: return casadi_s3;
-    case 5: return casadi_s7;
-    case 6: return casadi_s7;
+    case 5: return casadi_s6;
+    case 6: return casadi_s6;
     default: return 0;
   }
 }
@@ -7256,7 +7437,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_outer_work_bytes(casadi_int *sz_
 }
 
 /* agdi_fixed_thrust_fins_sample_agdi:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -9465,7 +9646,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_checkout(void) {
@@ -9513,20 +9694,20 @@ CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_sample_agdi_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_agdi_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s10;
+    case 1: return casadi_s11;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     case 4: return casadi_s4;
-    case 5: return casadi_s7;
-    case 6: return casadi_s13;
+    case 5: return casadi_s6;
+    case 6: return casadi_s7;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_agdi_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -9548,7 +9729,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_work_bytes(casadi_in
 }
 
 /* agdi_fixed_thrust_fins_sample_agdi_printed:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12246,7 +12427,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_printed(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_printed_checkout(void) {
@@ -12294,20 +12475,20 @@ CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_sample_agdi_printed_name
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_agdi_printed_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s10;
+    case 1: return casadi_s11;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     case 4: return casadi_s4;
-    case 5: return casadi_s7;
-    case 6: return casadi_s13;
+    case 5: return casadi_s6;
+    case 6: return casadi_s7;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_agdi_printed_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -12329,7 +12510,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_agdi_printed_work_bytes(c
 }
 
 /* agdi_fixed_thrust_fins_sample_pid:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -12685,7 +12866,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_pid(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_pid_checkout(void) {
@@ -12733,20 +12914,20 @@ CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_sample_pid_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_pid_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s10;
+    case 1: return casadi_s11;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     case 4: return casadi_s4;
-    case 5: return casadi_s7;
-    case 6: return casadi_s13;
+    case 5: return casadi_s6;
+    case 6: return casadi_s7;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_pid_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -12768,7 +12949,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_pid_work_bytes(casadi_int
 }
 
 /* agdi_fixed_thrust_fins_sample_open_loop:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -12946,7 +13127,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_open_loop(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_open_loop_checkout(void) {
@@ -12994,20 +13175,20 @@ CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_sample_open_loop_name_ou
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_open_loop_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s10;
+    case 1: return casadi_s11;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     case 4: return casadi_s4;
-    case 5: return casadi_s7;
-    case 6: return casadi_s13;
+    case 5: return casadi_s6;
+    case 6: return casadi_s7;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_sample_open_loop_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -13029,7 +13210,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_sample_open_loop_work_bytes(casa
 }
 
 /* agdi_fixed_thrust_fins_advance:(z[83],t,dt,loop[17],env[7],p[77])->(z_next[83]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -15575,7 +15756,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_advance(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_advance_checkout(void) {
@@ -15622,11 +15803,11 @@ CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_advance_name_out(casadi_
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_advance_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
-    case 3: return casadi_s12;
-    case 4: return casadi_s13;
+    case 0: return casadi_s10;
+    case 1: return casadi_s6;
+    case 2: return casadi_s6;
+    case 3: return casadi_s13;
+    case 4: return casadi_s7;
     case 5: return casadi_s4;
     default: return 0;
   }
@@ -15634,7 +15815,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_advance_sparsity_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_advance_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -15656,7 +15837,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_advance_work_bytes(casadi_int *s
 }
 
 /* agdi_fixed_thrust_fins_hold:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -15828,35 +16009,35 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* agdi_fixed_thrust_fins_sample:(i0,i1[83],i2[8],i3[97],i4[17],i5[77],i6,i7[7])->(o0[83]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f11(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
-    break;
-    case 2:
     if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
     break;
-    case 3:
-    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
-    break;
-    case 4:
+    case 2:
     if (casadi_f6(arg+1, res, iw, w, 0)) return 1;
     break;
-    case 5:
+    case 3:
+    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 4:
     if (casadi_f7(arg+1, res, iw, w, 0)) return 1;
     break;
+    case 5:
+    if (casadi_f8(arg+1, res, iw, w, 0)) return 1;
+    break;
     default:
-    if (casadi_f11(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* agdi_fixed_thrust_fins_step:(z[83],t,sample,dt,ref[8],gains[97],loop[17],env[7],p_plant[77],p_ctrl[77])->(z_next[83]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w0, w1, w3, *w4=w+255, *w8=w+338, *w9=w+345;
   const casadi_real **arg1=arg+10, *wr2, *wr4, *wr5, *wr6, *wr7;
   /* #0: @0 = input[2][0] */
@@ -15893,7 +16074,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[6]=(&w1);
   arg1[7]=w8;
   res1[0]=w9;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
   /* #13: @0 = input[3][0] */
   w0 = arg[3] ? arg[3][0] : 0;
   /* #14: @7 = input[8][0] */
@@ -15906,14 +16087,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[4]=w8;
   arg1[5]=wr7;
   res1[0]=w4;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #16: output[0][0] = @4 */
   casadi_copy(w4, 83, res[0]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step_checkout(void) {
@@ -15964,14 +16145,14 @@ CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_step_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_step_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
-    case 3: return casadi_s7;
-    case 4: return casadi_s10;
-    case 5: return casadi_s11;
-    case 6: return casadi_s12;
-    case 7: return casadi_s13;
+    case 0: return casadi_s10;
+    case 1: return casadi_s6;
+    case 2: return casadi_s6;
+    case 3: return casadi_s6;
+    case 4: return casadi_s11;
+    case 5: return casadi_s12;
+    case 6: return casadi_s13;
+    case 7: return casadi_s7;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
@@ -15980,7 +16161,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_step_sparsity_in(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_step_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -16002,7 +16183,7 @@ CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_step_work_bytes(casadi_int *sz_a
 }
 
 /* agdi_fixed_thrust_fins_chunk:(z[83],t[1x256],sample[1x256],dt,ref[8x256],gains[97],loop[17],env[7],p_plant[77],p_ctrl[77])->(z_steps[83x256]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w00=w+630, w02, w04, w05, *w10=w+713, *w13=w+720;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr03, *wr06, *wr07, *wr08, *wr09, *wr11, *wr12;
   /* #0: @0 = input[0][0] */
@@ -16043,7 +16224,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #14: output[0][0] = @13 */
   casadi_copy(w13, 83, res[0]);
   /* #15: @2 = @1[1] */
@@ -16064,7 +16245,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #19: output[0][1] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+83);
   /* #20: @2 = @1[2] */
@@ -16085,7 +16266,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #24: output[0][2] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+166);
   /* #25: @2 = @1[3] */
@@ -16106,7 +16287,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #29: output[0][3] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+249);
   /* #30: @2 = @1[4] */
@@ -16127,7 +16308,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][4] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+332);
   /* #35: @2 = @1[5] */
@@ -16148,7 +16329,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #39: output[0][5] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+415);
   /* #40: @2 = @1[6] */
@@ -16169,7 +16350,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #44: output[0][6] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+498);
   /* #45: @2 = @1[7] */
@@ -16190,7 +16371,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #49: output[0][7] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+581);
   /* #50: @2 = @1[8] */
@@ -16211,7 +16392,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #54: output[0][8] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+664);
   /* #55: @2 = @1[9] */
@@ -16232,7 +16413,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #59: output[0][9] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+747);
   /* #60: @2 = @1[10] */
@@ -16253,7 +16434,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][10] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+830);
   /* #65: @2 = @1[11] */
@@ -16274,7 +16455,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #69: output[0][11] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+913);
   /* #70: @2 = @1[12] */
@@ -16295,7 +16476,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #74: output[0][12] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+996);
   /* #75: @2 = @1[13] */
@@ -16316,7 +16497,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #79: output[0][13] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1079);
   /* #80: @2 = @1[14] */
@@ -16337,7 +16518,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][14] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1162);
   /* #85: @2 = @1[15] */
@@ -16358,7 +16539,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #89: output[0][15] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1245);
   /* #90: @2 = @1[16] */
@@ -16379,7 +16560,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #94: output[0][16] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1328);
   /* #95: @2 = @1[17] */
@@ -16400,7 +16581,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #99: output[0][17] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1411);
   /* #100: @2 = @1[18] */
@@ -16421,7 +16602,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #104: output[0][18] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1494);
   /* #105: @2 = @1[19] */
@@ -16442,7 +16623,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #109: output[0][19] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1577);
   /* #110: @2 = @1[20] */
@@ -16463,7 +16644,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][20] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1660);
   /* #115: @2 = @1[21] */
@@ -16484,7 +16665,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #119: output[0][21] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1743);
   /* #120: @2 = @1[22] */
@@ -16505,7 +16686,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #124: output[0][22] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1826);
   /* #125: @2 = @1[23] */
@@ -16526,7 +16707,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #129: output[0][23] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1909);
   /* #130: @2 = @1[24] */
@@ -16547,7 +16728,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #134: output[0][24] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1992);
   /* #135: @2 = @1[25] */
@@ -16568,7 +16749,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #139: output[0][25] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2075);
   /* #140: @2 = @1[26] */
@@ -16589,7 +16770,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #144: output[0][26] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2158);
   /* #145: @2 = @1[27] */
@@ -16610,7 +16791,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #149: output[0][27] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2241);
   /* #150: @2 = @1[28] */
@@ -16631,7 +16812,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #154: output[0][28] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2324);
   /* #155: @2 = @1[29] */
@@ -16652,7 +16833,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #159: output[0][29] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2407);
   /* #160: @2 = @1[30] */
@@ -16673,7 +16854,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #164: output[0][30] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2490);
   /* #165: @2 = @1[31] */
@@ -16694,7 +16875,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #169: output[0][31] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2573);
   /* #170: @2 = @1[32] */
@@ -16715,7 +16896,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #174: output[0][32] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2656);
   /* #175: @2 = @1[33] */
@@ -16736,7 +16917,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #179: output[0][33] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2739);
   /* #180: @2 = @1[34] */
@@ -16757,7 +16938,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #184: output[0][34] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2822);
   /* #185: @2 = @1[35] */
@@ -16778,7 +16959,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #189: output[0][35] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2905);
   /* #190: @2 = @1[36] */
@@ -16799,7 +16980,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #194: output[0][36] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2988);
   /* #195: @2 = @1[37] */
@@ -16820,7 +17001,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #199: output[0][37] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3071);
   /* #200: @2 = @1[38] */
@@ -16841,7 +17022,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #204: output[0][38] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3154);
   /* #205: @2 = @1[39] */
@@ -16862,7 +17043,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #209: output[0][39] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3237);
   /* #210: @2 = @1[40] */
@@ -16883,7 +17064,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #214: output[0][40] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3320);
   /* #215: @2 = @1[41] */
@@ -16904,7 +17085,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #219: output[0][41] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3403);
   /* #220: @2 = @1[42] */
@@ -16925,7 +17106,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #224: output[0][42] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3486);
   /* #225: @2 = @1[43] */
@@ -16946,7 +17127,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #229: output[0][43] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3569);
   /* #230: @2 = @1[44] */
@@ -16967,7 +17148,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #234: output[0][44] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3652);
   /* #235: @2 = @1[45] */
@@ -16988,7 +17169,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #239: output[0][45] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3735);
   /* #240: @2 = @1[46] */
@@ -17009,7 +17190,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #244: output[0][46] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3818);
   /* #245: @2 = @1[47] */
@@ -17030,7 +17211,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #249: output[0][47] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3901);
   /* #250: @2 = @1[48] */
@@ -17051,7 +17232,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #254: output[0][48] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3984);
   /* #255: @2 = @1[49] */
@@ -17072,7 +17253,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #259: output[0][49] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4067);
   /* #260: @2 = @1[50] */
@@ -17093,7 +17274,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #264: output[0][50] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4150);
   /* #265: @2 = @1[51] */
@@ -17114,7 +17295,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #269: output[0][51] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4233);
   /* #270: @2 = @1[52] */
@@ -17135,7 +17316,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #274: output[0][52] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4316);
   /* #275: @2 = @1[53] */
@@ -17156,7 +17337,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #279: output[0][53] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4399);
   /* #280: @2 = @1[54] */
@@ -17177,7 +17358,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #284: output[0][54] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4482);
   /* #285: @2 = @1[55] */
@@ -17198,7 +17379,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #289: output[0][55] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4565);
   /* #290: @2 = @1[56] */
@@ -17219,7 +17400,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #294: output[0][56] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4648);
   /* #295: @2 = @1[57] */
@@ -17240,7 +17421,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #299: output[0][57] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4731);
   /* #300: @2 = @1[58] */
@@ -17261,7 +17442,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #304: output[0][58] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4814);
   /* #305: @2 = @1[59] */
@@ -17282,7 +17463,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #309: output[0][59] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4897);
   /* #310: @2 = @1[60] */
@@ -17303,7 +17484,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #314: output[0][60] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4980);
   /* #315: @2 = @1[61] */
@@ -17324,7 +17505,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #319: output[0][61] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5063);
   /* #320: @2 = @1[62] */
@@ -17345,7 +17526,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #324: output[0][62] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5146);
   /* #325: @2 = @1[63] */
@@ -17366,7 +17547,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #329: output[0][63] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5229);
   /* #330: @2 = @1[64] */
@@ -17387,7 +17568,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #334: output[0][64] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5312);
   /* #335: @2 = @1[65] */
@@ -17408,7 +17589,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #339: output[0][65] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5395);
   /* #340: @2 = @1[66] */
@@ -17429,7 +17610,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #344: output[0][66] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5478);
   /* #345: @2 = @1[67] */
@@ -17450,7 +17631,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #349: output[0][67] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5561);
   /* #350: @2 = @1[68] */
@@ -17471,7 +17652,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #354: output[0][68] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5644);
   /* #355: @2 = @1[69] */
@@ -17492,7 +17673,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #359: output[0][69] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5727);
   /* #360: @2 = @1[70] */
@@ -17513,7 +17694,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #364: output[0][70] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5810);
   /* #365: @2 = @1[71] */
@@ -17534,7 +17715,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #369: output[0][71] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5893);
   /* #370: @2 = @1[72] */
@@ -17555,7 +17736,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #374: output[0][72] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5976);
   /* #375: @2 = @1[73] */
@@ -17576,7 +17757,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #379: output[0][73] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6059);
   /* #380: @2 = @1[74] */
@@ -17597,7 +17778,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #384: output[0][74] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6142);
   /* #385: @2 = @1[75] */
@@ -17618,7 +17799,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #389: output[0][75] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6225);
   /* #390: @2 = @1[76] */
@@ -17639,7 +17820,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #394: output[0][76] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6308);
   /* #395: @2 = @1[77] */
@@ -17660,7 +17841,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #399: output[0][77] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6391);
   /* #400: @2 = @1[78] */
@@ -17681,7 +17862,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #404: output[0][78] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6474);
   /* #405: @2 = @1[79] */
@@ -17702,7 +17883,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #409: output[0][79] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6557);
   /* #410: @2 = @1[80] */
@@ -17723,7 +17904,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #414: output[0][80] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6640);
   /* #415: @2 = @1[81] */
@@ -17744,7 +17925,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #419: output[0][81] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6723);
   /* #420: @2 = @1[82] */
@@ -17765,7 +17946,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #424: output[0][82] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6806);
   /* #425: @2 = @1[83] */
@@ -17786,7 +17967,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #429: output[0][83] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6889);
   /* #430: @2 = @1[84] */
@@ -17807,7 +17988,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #434: output[0][84] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6972);
   /* #435: @2 = @1[85] */
@@ -17828,7 +18009,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #439: output[0][85] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7055);
   /* #440: @2 = @1[86] */
@@ -17849,7 +18030,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #444: output[0][86] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7138);
   /* #445: @2 = @1[87] */
@@ -17870,7 +18051,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #449: output[0][87] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7221);
   /* #450: @2 = @1[88] */
@@ -17891,7 +18072,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #454: output[0][88] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7304);
   /* #455: @2 = @1[89] */
@@ -17912,7 +18093,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #459: output[0][89] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7387);
   /* #460: @2 = @1[90] */
@@ -17933,7 +18114,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #464: output[0][90] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7470);
   /* #465: @2 = @1[91] */
@@ -17954,7 +18135,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #469: output[0][91] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7553);
   /* #470: @2 = @1[92] */
@@ -17975,7 +18156,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #474: output[0][92] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7636);
   /* #475: @2 = @1[93] */
@@ -17996,7 +18177,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #479: output[0][93] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7719);
   /* #480: @2 = @1[94] */
@@ -18017,7 +18198,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #484: output[0][94] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7802);
   /* #485: @2 = @1[95] */
@@ -18038,7 +18219,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #489: output[0][95] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7885);
   /* #490: @2 = @1[96] */
@@ -18059,7 +18240,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #494: output[0][96] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7968);
   /* #495: @2 = @1[97] */
@@ -18080,7 +18261,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #499: output[0][97] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8051);
   /* #500: @2 = @1[98] */
@@ -18101,7 +18282,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #504: output[0][98] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8134);
   /* #505: @2 = @1[99] */
@@ -18122,7 +18303,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #509: output[0][99] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8217);
   /* #510: @2 = @1[100] */
@@ -18143,7 +18324,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #514: output[0][100] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8300);
   /* #515: @2 = @1[101] */
@@ -18164,7 +18345,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #519: output[0][101] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8383);
   /* #520: @2 = @1[102] */
@@ -18185,7 +18366,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #524: output[0][102] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8466);
   /* #525: @2 = @1[103] */
@@ -18206,7 +18387,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #529: output[0][103] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8549);
   /* #530: @2 = @1[104] */
@@ -18227,7 +18408,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #534: output[0][104] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8632);
   /* #535: @2 = @1[105] */
@@ -18248,7 +18429,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #539: output[0][105] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8715);
   /* #540: @2 = @1[106] */
@@ -18269,7 +18450,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #544: output[0][106] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8798);
   /* #545: @2 = @1[107] */
@@ -18290,7 +18471,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #549: output[0][107] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8881);
   /* #550: @2 = @1[108] */
@@ -18311,7 +18492,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #554: output[0][108] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8964);
   /* #555: @2 = @1[109] */
@@ -18332,7 +18513,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #559: output[0][109] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9047);
   /* #560: @2 = @1[110] */
@@ -18353,7 +18534,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #564: output[0][110] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9130);
   /* #565: @2 = @1[111] */
@@ -18374,7 +18555,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #569: output[0][111] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9213);
   /* #570: @2 = @1[112] */
@@ -18395,7 +18576,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #574: output[0][112] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9296);
   /* #575: @2 = @1[113] */
@@ -18416,7 +18597,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #579: output[0][113] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9379);
   /* #580: @2 = @1[114] */
@@ -18437,7 +18618,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #584: output[0][114] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9462);
   /* #585: @2 = @1[115] */
@@ -18458,7 +18639,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #589: output[0][115] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9545);
   /* #590: @2 = @1[116] */
@@ -18479,7 +18660,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #594: output[0][116] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9628);
   /* #595: @2 = @1[117] */
@@ -18500,7 +18681,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #599: output[0][117] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9711);
   /* #600: @2 = @1[118] */
@@ -18521,7 +18702,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #604: output[0][118] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9794);
   /* #605: @2 = @1[119] */
@@ -18542,7 +18723,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #609: output[0][119] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9877);
   /* #610: @2 = @1[120] */
@@ -18563,7 +18744,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #614: output[0][120] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9960);
   /* #615: @2 = @1[121] */
@@ -18584,7 +18765,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #619: output[0][121] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10043);
   /* #620: @2 = @1[122] */
@@ -18605,7 +18786,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #624: output[0][122] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10126);
   /* #625: @2 = @1[123] */
@@ -18626,7 +18807,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #629: output[0][123] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10209);
   /* #630: @2 = @1[124] */
@@ -18647,7 +18828,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #634: output[0][124] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10292);
   /* #635: @2 = @1[125] */
@@ -18668,7 +18849,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #639: output[0][125] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10375);
   /* #640: @2 = @1[126] */
@@ -18689,7 +18870,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #644: output[0][126] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10458);
   /* #645: @2 = @1[127] */
@@ -18710,7 +18891,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #649: output[0][127] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10541);
   /* #650: @2 = @1[128] */
@@ -18731,7 +18912,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #654: output[0][128] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10624);
   /* #655: @2 = @1[129] */
@@ -18752,7 +18933,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #659: output[0][129] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10707);
   /* #660: @2 = @1[130] */
@@ -18773,7 +18954,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #664: output[0][130] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10790);
   /* #665: @2 = @1[131] */
@@ -18794,7 +18975,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #669: output[0][131] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10873);
   /* #670: @2 = @1[132] */
@@ -18815,7 +18996,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #674: output[0][132] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10956);
   /* #675: @2 = @1[133] */
@@ -18836,7 +19017,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #679: output[0][133] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11039);
   /* #680: @2 = @1[134] */
@@ -18857,7 +19038,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #684: output[0][134] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11122);
   /* #685: @2 = @1[135] */
@@ -18878,7 +19059,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #689: output[0][135] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11205);
   /* #690: @2 = @1[136] */
@@ -18899,7 +19080,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #694: output[0][136] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11288);
   /* #695: @2 = @1[137] */
@@ -18920,7 +19101,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #699: output[0][137] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11371);
   /* #700: @2 = @1[138] */
@@ -18941,7 +19122,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #704: output[0][138] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11454);
   /* #705: @2 = @1[139] */
@@ -18962,7 +19143,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #709: output[0][139] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11537);
   /* #710: @2 = @1[140] */
@@ -18983,7 +19164,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #714: output[0][140] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11620);
   /* #715: @2 = @1[141] */
@@ -19004,7 +19185,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #719: output[0][141] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11703);
   /* #720: @2 = @1[142] */
@@ -19025,7 +19206,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #724: output[0][142] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11786);
   /* #725: @2 = @1[143] */
@@ -19046,7 +19227,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #729: output[0][143] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11869);
   /* #730: @2 = @1[144] */
@@ -19067,7 +19248,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #734: output[0][144] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11952);
   /* #735: @2 = @1[145] */
@@ -19088,7 +19269,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #739: output[0][145] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12035);
   /* #740: @2 = @1[146] */
@@ -19109,7 +19290,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #744: output[0][146] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12118);
   /* #745: @2 = @1[147] */
@@ -19130,7 +19311,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #749: output[0][147] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12201);
   /* #750: @2 = @1[148] */
@@ -19151,7 +19332,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #754: output[0][148] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12284);
   /* #755: @2 = @1[149] */
@@ -19172,7 +19353,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #759: output[0][149] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12367);
   /* #760: @2 = @1[150] */
@@ -19193,7 +19374,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #764: output[0][150] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12450);
   /* #765: @2 = @1[151] */
@@ -19214,7 +19395,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #769: output[0][151] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12533);
   /* #770: @2 = @1[152] */
@@ -19235,7 +19416,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #774: output[0][152] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12616);
   /* #775: @2 = @1[153] */
@@ -19256,7 +19437,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #779: output[0][153] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12699);
   /* #780: @2 = @1[154] */
@@ -19277,7 +19458,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #784: output[0][154] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12782);
   /* #785: @2 = @1[155] */
@@ -19298,7 +19479,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #789: output[0][155] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12865);
   /* #790: @2 = @1[156] */
@@ -19319,7 +19500,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #794: output[0][156] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12948);
   /* #795: @2 = @1[157] */
@@ -19340,7 +19521,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #799: output[0][157] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13031);
   /* #800: @2 = @1[158] */
@@ -19361,7 +19542,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #804: output[0][158] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13114);
   /* #805: @2 = @1[159] */
@@ -19382,7 +19563,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #809: output[0][159] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13197);
   /* #810: @2 = @1[160] */
@@ -19403,7 +19584,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #814: output[0][160] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13280);
   /* #815: @2 = @1[161] */
@@ -19424,7 +19605,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #819: output[0][161] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13363);
   /* #820: @2 = @1[162] */
@@ -19445,7 +19626,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #824: output[0][162] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13446);
   /* #825: @2 = @1[163] */
@@ -19466,7 +19647,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #829: output[0][163] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13529);
   /* #830: @2 = @1[164] */
@@ -19487,7 +19668,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #834: output[0][164] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13612);
   /* #835: @2 = @1[165] */
@@ -19508,7 +19689,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #839: output[0][165] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13695);
   /* #840: @2 = @1[166] */
@@ -19529,7 +19710,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #844: output[0][166] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13778);
   /* #845: @2 = @1[167] */
@@ -19550,7 +19731,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #849: output[0][167] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13861);
   /* #850: @2 = @1[168] */
@@ -19571,7 +19752,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #854: output[0][168] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13944);
   /* #855: @2 = @1[169] */
@@ -19592,7 +19773,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #859: output[0][169] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14027);
   /* #860: @2 = @1[170] */
@@ -19613,7 +19794,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #864: output[0][170] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14110);
   /* #865: @2 = @1[171] */
@@ -19634,7 +19815,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #869: output[0][171] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14193);
   /* #870: @2 = @1[172] */
@@ -19655,7 +19836,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #874: output[0][172] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14276);
   /* #875: @2 = @1[173] */
@@ -19676,7 +19857,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #879: output[0][173] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14359);
   /* #880: @2 = @1[174] */
@@ -19697,7 +19878,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #884: output[0][174] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14442);
   /* #885: @2 = @1[175] */
@@ -19718,7 +19899,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #889: output[0][175] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14525);
   /* #890: @2 = @1[176] */
@@ -19739,7 +19920,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #894: output[0][176] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14608);
   /* #895: @2 = @1[177] */
@@ -19760,7 +19941,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #899: output[0][177] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14691);
   /* #900: @2 = @1[178] */
@@ -19781,7 +19962,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #904: output[0][178] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14774);
   /* #905: @2 = @1[179] */
@@ -19802,7 +19983,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #909: output[0][179] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14857);
   /* #910: @2 = @1[180] */
@@ -19823,7 +20004,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #914: output[0][180] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14940);
   /* #915: @2 = @1[181] */
@@ -19844,7 +20025,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #919: output[0][181] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15023);
   /* #920: @2 = @1[182] */
@@ -19865,7 +20046,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #924: output[0][182] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15106);
   /* #925: @2 = @1[183] */
@@ -19886,7 +20067,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #929: output[0][183] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15189);
   /* #930: @2 = @1[184] */
@@ -19907,7 +20088,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #934: output[0][184] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15272);
   /* #935: @2 = @1[185] */
@@ -19928,7 +20109,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #939: output[0][185] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15355);
   /* #940: @2 = @1[186] */
@@ -19949,7 +20130,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #944: output[0][186] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15438);
   /* #945: @2 = @1[187] */
@@ -19970,7 +20151,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #949: output[0][187] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15521);
   /* #950: @2 = @1[188] */
@@ -19991,7 +20172,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #954: output[0][188] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15604);
   /* #955: @2 = @1[189] */
@@ -20012,7 +20193,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #959: output[0][189] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15687);
   /* #960: @2 = @1[190] */
@@ -20033,7 +20214,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #964: output[0][190] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15770);
   /* #965: @2 = @1[191] */
@@ -20054,7 +20235,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #969: output[0][191] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15853);
   /* #970: @2 = @1[192] */
@@ -20075,7 +20256,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #974: output[0][192] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15936);
   /* #975: @2 = @1[193] */
@@ -20096,7 +20277,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #979: output[0][193] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16019);
   /* #980: @2 = @1[194] */
@@ -20117,7 +20298,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #984: output[0][194] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16102);
   /* #985: @2 = @1[195] */
@@ -20138,7 +20319,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #989: output[0][195] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16185);
   /* #990: @2 = @1[196] */
@@ -20159,7 +20340,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #994: output[0][196] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16268);
   /* #995: @2 = @1[197] */
@@ -20180,7 +20361,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #999: output[0][197] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16351);
   /* #1000: @2 = @1[198] */
@@ -20201,7 +20382,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1004: output[0][198] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16434);
   /* #1005: @2 = @1[199] */
@@ -20222,7 +20403,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1009: output[0][199] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16517);
   /* #1010: @2 = @1[200] */
@@ -20243,7 +20424,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1014: output[0][200] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16600);
   /* #1015: @2 = @1[201] */
@@ -20264,7 +20445,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1019: output[0][201] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16683);
   /* #1020: @2 = @1[202] */
@@ -20285,7 +20466,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1024: output[0][202] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16766);
   /* #1025: @2 = @1[203] */
@@ -20306,7 +20487,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1029: output[0][203] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16849);
   /* #1030: @2 = @1[204] */
@@ -20327,7 +20508,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1034: output[0][204] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16932);
   /* #1035: @2 = @1[205] */
@@ -20348,7 +20529,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1039: output[0][205] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17015);
   /* #1040: @2 = @1[206] */
@@ -20369,7 +20550,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1044: output[0][206] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17098);
   /* #1045: @2 = @1[207] */
@@ -20390,7 +20571,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1049: output[0][207] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17181);
   /* #1050: @2 = @1[208] */
@@ -20411,7 +20592,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1054: output[0][208] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17264);
   /* #1055: @2 = @1[209] */
@@ -20432,7 +20613,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1059: output[0][209] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17347);
   /* #1060: @2 = @1[210] */
@@ -20453,7 +20634,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1064: output[0][210] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17430);
   /* #1065: @2 = @1[211] */
@@ -20474,7 +20655,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1069: output[0][211] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17513);
   /* #1070: @2 = @1[212] */
@@ -20495,7 +20676,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1074: output[0][212] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17596);
   /* #1075: @2 = @1[213] */
@@ -20516,7 +20697,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1079: output[0][213] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17679);
   /* #1080: @2 = @1[214] */
@@ -20537,7 +20718,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1084: output[0][214] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17762);
   /* #1085: @2 = @1[215] */
@@ -20558,7 +20739,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1089: output[0][215] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17845);
   /* #1090: @2 = @1[216] */
@@ -20579,7 +20760,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1094: output[0][216] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17928);
   /* #1095: @2 = @1[217] */
@@ -20600,7 +20781,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1099: output[0][217] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18011);
   /* #1100: @2 = @1[218] */
@@ -20621,7 +20802,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1104: output[0][218] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18094);
   /* #1105: @2 = @1[219] */
@@ -20642,7 +20823,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1109: output[0][219] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18177);
   /* #1110: @2 = @1[220] */
@@ -20663,7 +20844,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1114: output[0][220] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18260);
   /* #1115: @2 = @1[221] */
@@ -20684,7 +20865,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1119: output[0][221] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18343);
   /* #1120: @2 = @1[222] */
@@ -20705,7 +20886,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1124: output[0][222] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18426);
   /* #1125: @2 = @1[223] */
@@ -20726,7 +20907,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1129: output[0][223] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18509);
   /* #1130: @2 = @1[224] */
@@ -20747,7 +20928,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1134: output[0][224] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18592);
   /* #1135: @2 = @1[225] */
@@ -20768,7 +20949,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1139: output[0][225] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18675);
   /* #1140: @2 = @1[226] */
@@ -20789,7 +20970,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1144: output[0][226] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18758);
   /* #1145: @2 = @1[227] */
@@ -20810,7 +20991,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1149: output[0][227] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18841);
   /* #1150: @2 = @1[228] */
@@ -20831,7 +21012,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1154: output[0][228] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18924);
   /* #1155: @2 = @1[229] */
@@ -20852,7 +21033,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1159: output[0][229] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19007);
   /* #1160: @2 = @1[230] */
@@ -20873,7 +21054,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1164: output[0][230] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19090);
   /* #1165: @2 = @1[231] */
@@ -20894,7 +21075,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1169: output[0][231] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19173);
   /* #1170: @2 = @1[232] */
@@ -20915,7 +21096,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1174: output[0][232] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19256);
   /* #1175: @2 = @1[233] */
@@ -20936,7 +21117,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1179: output[0][233] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19339);
   /* #1180: @2 = @1[234] */
@@ -20957,7 +21138,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1184: output[0][234] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19422);
   /* #1185: @2 = @1[235] */
@@ -20978,7 +21159,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1189: output[0][235] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19505);
   /* #1190: @2 = @1[236] */
@@ -20999,7 +21180,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1194: output[0][236] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19588);
   /* #1195: @2 = @1[237] */
@@ -21020,7 +21201,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1199: output[0][237] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19671);
   /* #1200: @2 = @1[238] */
@@ -21041,7 +21222,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1204: output[0][238] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19754);
   /* #1205: @2 = @1[239] */
@@ -21062,7 +21243,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1209: output[0][239] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19837);
   /* #1210: @2 = @1[240] */
@@ -21083,7 +21264,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1214: output[0][240] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19920);
   /* #1215: @2 = @1[241] */
@@ -21104,7 +21285,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1219: output[0][241] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20003);
   /* #1220: @2 = @1[242] */
@@ -21125,7 +21306,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1224: output[0][242] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20086);
   /* #1225: @2 = @1[243] */
@@ -21146,7 +21327,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1229: output[0][243] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20169);
   /* #1230: @2 = @1[244] */
@@ -21167,7 +21348,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1234: output[0][244] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20252);
   /* #1235: @2 = @1[245] */
@@ -21188,7 +21369,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1239: output[0][245] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20335);
   /* #1240: @2 = @1[246] */
@@ -21209,7 +21390,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1244: output[0][246] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20418);
   /* #1245: @2 = @1[247] */
@@ -21230,7 +21411,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1249: output[0][247] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20501);
   /* #1250: @2 = @1[248] */
@@ -21251,7 +21432,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1254: output[0][248] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20584);
   /* #1255: @2 = @1[249] */
@@ -21272,7 +21453,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1259: output[0][249] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20667);
   /* #1260: @2 = @1[250] */
@@ -21293,7 +21474,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1264: output[0][250] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20750);
   /* #1265: @2 = @1[251] */
@@ -21314,7 +21495,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1269: output[0][251] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20833);
   /* #1270: @2 = @1[252] */
@@ -21335,7 +21516,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1274: output[0][252] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20916);
   /* #1275: @2 = @1[253] */
@@ -21356,7 +21537,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1279: output[0][253] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20999);
   /* #1280: @2 = @1[254] */
@@ -21377,7 +21558,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1284: output[0][254] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+21082);
   /* #1285: @2 = @1[255] */
@@ -21398,14 +21579,14 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1289: output[0][255] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+21165);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_chunk(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_fixed_thrust_fins_chunk_checkout(void) {
@@ -21456,14 +21637,14 @@ CASADI_SYMBOL_EXPORT const char* agdi_fixed_thrust_fins_chunk_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_fixed_thrust_fins_chunk_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     case 1: return casadi_s14;
     case 2: return casadi_s14;
-    case 3: return casadi_s7;
+    case 3: return casadi_s6;
     case 4: return casadi_s15;
-    case 5: return casadi_s11;
-    case 6: return casadi_s12;
-    case 7: return casadi_s13;
+    case 5: return casadi_s12;
+    case 6: return casadi_s13;
+    case 7: return casadi_s7;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;

@@ -4,9 +4,10 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: adc47ac612751d1ce23b92eb784e614ecbb73bd2695c05a5c96841d0f60ec25b
+ * derivation sources sha256: 95073b5ac4b871aa7ac8ee8b56acc94ee9749e2059011048a3b6f5df89011a2e
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
+ * agdi_thrust_vector_ring_wing_water: 95 instructions
  * agdi_thrust_vector_ring_wing_inner: 4099 instructions
  * agdi_thrust_vector_ring_wing_outer: 1355 instructions
  * agdi_thrust_vector_ring_wing_sample_agdi: 2180 instructions
@@ -43,6 +44,7 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -149,14 +151,14 @@ static const casadi_int casadi_s2[3] = {12, 1, 1};
 static const casadi_int casadi_s3[3] = {2, 1, 1};
 static const casadi_int casadi_s4[3] = {77, 1, 1};
 static const casadi_int casadi_s5[3] = {6, 1, 1};
-static const casadi_int casadi_s6[3] = {5, 1, 1};
-static const casadi_int casadi_s7[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {1, 1, 1};
+static const casadi_int casadi_s7[3] = {7, 1, 1};
 static const casadi_int casadi_s8[3] = {3, 1, 1};
-static const casadi_int casadi_s9[3] = {83, 1, 1};
-static const casadi_int casadi_s10[3] = {8, 1, 1};
-static const casadi_int casadi_s11[3] = {97, 1, 1};
-static const casadi_int casadi_s12[3] = {17, 1, 1};
-static const casadi_int casadi_s13[3] = {7, 1, 1};
+static const casadi_int casadi_s9[3] = {5, 1, 1};
+static const casadi_int casadi_s10[3] = {83, 1, 1};
+static const casadi_int casadi_s11[3] = {8, 1, 1};
+static const casadi_int casadi_s12[3] = {97, 1, 1};
+static const casadi_int casadi_s13[3] = {17, 1, 1};
 static const casadi_int casadi_s14[3] = {1, 256, 1};
 static const casadi_int casadi_s15[3] = {8, 256, 1};
 static const casadi_int casadi_s16[3] = {83, 256, 1};
@@ -1529,8 +1531,187 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_plant_work_bytes(casadi_in
   return 0;
 }
 
-/* agdi_thrust_vector_ring_wing_inner:(x[12],delta[2],ref[6],cs[5],gains[41],p[77])->(u[2],cs_dot[5],s,xi,A[2],B,delta_scale) */
+/* agdi_thrust_vector_ring_wing_water:(x[12],t,env[7],p[77])->(nu_c[3]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=arg[2]? arg[2][1] : 0;
+  a01=6.2831853071795862e+00;
+  a02=arg[2]? arg[2][3] : 0;
+  a01=(a01*a02);
+  a03=arg[2]? arg[2][4] : 0;
+  a01=(a01/a03);
+  a04=arg[2]? arg[2][6] : 0;
+  a05=-6.2831853071795862e+00;
+  a06=arg[1]? arg[1][0] : 0;
+  a06=(a05*a06);
+  a06=(a06/a03);
+  a04=(a04+a06);
+  a06=3.9478417604357432e+01;
+  a07=arg[3]? arg[3][1] : 0;
+  a06=(a06/a07);
+  a08=casadi_sq(a03);
+  a06=(a06/a08);
+  a09=arg[0]? arg[0][0] : 0;
+  a10=arg[2]? arg[2][5] : 0;
+  a11=cos(a10);
+  a09=(a09*a11);
+  a12=arg[0]? arg[0][1] : 0;
+  a10=sin(a10);
+  a12=(a12*a10);
+  a09=(a09+a12);
+  a06=(a06*a09);
+  a04=(a04+a06);
+  a06=cos(a04);
+  a09=(a01*a06);
+  a12=-3.9478417604357432e+01;
+  a12=(a12/a07);
+  a12=(a12/a08);
+  a08=0.;
+  a07=arg[0]? arg[0][2] : 0;
+  a08=casadi_fmax(a08,a07);
+  a12=(a12*a08);
+  a12=exp(a12);
+  a09=(a09*a12);
+  a09=(a09*a10);
+  a00=(a00+a09);
+  a09=arg[0]? arg[0][4] : 0;
+  a10=cos(a09);
+  a08=(a00*a10);
+  a07=arg[0]? arg[0][5] : 0;
+  a13=sin(a07);
+  a08=(a08*a13);
+  a14=arg[2]? arg[2][2] : 0;
+  a05=(a05*a02);
+  a05=(a05/a03);
+  a05=(a05*a12);
+  a04=sin(a04);
+  a05=(a05*a04);
+  a14=(a14+a05);
+  a09=sin(a09);
+  a05=(a14*a09);
+  a08=(a08-a05);
+  a05=arg[2]? arg[2][0] : 0;
+  a01=(a01*a11);
+  a01=(a01*a06);
+  a01=(a01*a12);
+  a05=(a05+a01);
+  a07=cos(a07);
+  a01=(a05*a07);
+  a01=(a01*a10);
+  a08=(a08+a01);
+  if (res[0]!=0) res[0][0]=a08;
+  a08=arg[0]? arg[0][3] : 0;
+  a01=cos(a08);
+  a12=(a01*a07);
+  a08=sin(a08);
+  a06=(a08*a13);
+  a11=(a06*a09);
+  a11=(a12+a11);
+  a11=(a00*a11);
+  a07=(a07*a08);
+  a04=(a07*a09);
+  a13=(a01*a13);
+  a04=(a04-a13);
+  a04=(a05*a04);
+  a11=(a11+a04);
+  a04=(a14*a10);
+  a04=(a04*a08);
+  a11=(a11+a04);
+  if (res[0]!=0) res[0][1]=a11;
+  a13=(a13*a09);
+  a13=(a13-a07);
+  a00=(a00*a13);
+  a12=(a12*a09);
+  a06=(a06+a12);
+  a05=(a05*a06);
+  a00=(a00+a05);
+  a14=(a14*a01);
+  a14=(a14*a10);
+  a00=(a00+a14);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_water(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_water_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void agdi_thrust_vector_ring_wing_water_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_thrust_vector_ring_wing_water_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void agdi_thrust_vector_ring_wing_water_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_thrust_vector_ring_wing_water_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int agdi_thrust_vector_ring_wing_water_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real agdi_thrust_vector_ring_wing_water_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_water_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "t";
+    case 2: return "env";
+    case 3: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_water_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "nu_c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_water_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s6;
+    case 2: return casadi_s7;
+    case 3: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_water_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_water_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_water_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* agdi_thrust_vector_ring_wing_inner:(x[12],delta[2],ref[6],cs[5],gains[41],p[77])->(u[2],cs_dot[5],s,xi,A[2],B,delta_scale) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -5660,7 +5841,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_inner(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f2(arg, res, iw, w, mem);
+  return casadi_f3(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_inner_checkout(void) {
@@ -5716,7 +5897,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_inner_sparsi
     case 0: return casadi_s2;
     case 1: return casadi_s3;
     case 2: return casadi_s5;
-    case 3: return casadi_s6;
+    case 3: return casadi_s9;
     case 4: return casadi_s0;
     case 5: return casadi_s4;
     default: return 0;
@@ -5726,12 +5907,12 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_inner_sparsi
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_inner_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s3;
-    case 1: return casadi_s6;
-    case 2: return casadi_s7;
-    case 3: return casadi_s7;
+    case 1: return casadi_s9;
+    case 2: return casadi_s6;
+    case 3: return casadi_s6;
     case 4: return casadi_s3;
-    case 5: return casadi_s7;
-    case 6: return casadi_s7;
+    case 5: return casadi_s6;
+    case 6: return casadi_s6;
     default: return 0;
   }
 }
@@ -5753,7 +5934,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_inner_work_bytes(casadi_in
 }
 
 /* agdi_thrust_vector_ring_wing_outer:(x[12],delta[2],ref[6],cs[3],gains[41],p[77])->(u[2],cs_dot[3],s,xi,A[2],B,delta_scale) */
-static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -7128,7 +7309,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_outer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f4(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_outer_checkout(void) {
@@ -7195,11 +7376,11 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_outer_sparsi
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s8;
-    case 2: return casadi_s7;
-    case 3: return casadi_s7;
+    case 2: return casadi_s6;
+    case 3: return casadi_s6;
     case 4: return casadi_s3;
-    case 5: return casadi_s7;
-    case 6: return casadi_s7;
+    case 5: return casadi_s6;
+    case 6: return casadi_s6;
     default: return 0;
   }
 }
@@ -7221,7 +7402,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_outer_work_bytes(casadi_in
 }
 
 /* agdi_thrust_vector_ring_wing_sample_agdi:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -9428,7 +9609,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_agdi(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_agdi_checkout(void) {
@@ -9476,20 +9657,20 @@ CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_sample_agdi_name_o
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_sample_agdi_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s10;
+    case 1: return casadi_s11;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     case 4: return casadi_s4;
-    case 5: return casadi_s7;
-    case 6: return casadi_s13;
+    case 5: return casadi_s6;
+    case 6: return casadi_s7;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_sample_agdi_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -9511,7 +9692,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_agdi_work_bytes(cas
 }
 
 /* agdi_thrust_vector_ring_wing_sample_agdi_printed:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12241,7 +12422,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_agdi_printed(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_agdi_printed_checkout(void) {
@@ -12289,20 +12470,20 @@ CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_sample_agdi_printe
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_sample_agdi_printed_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s10;
+    case 1: return casadi_s11;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     case 4: return casadi_s4;
-    case 5: return casadi_s7;
-    case 6: return casadi_s13;
+    case 5: return casadi_s6;
+    case 6: return casadi_s7;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_sample_agdi_printed_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -12324,7 +12505,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_agdi_printed_work_b
 }
 
 /* agdi_thrust_vector_ring_wing_sample_pid:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -12680,7 +12861,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_pid(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_pid_checkout(void) {
@@ -12728,20 +12909,20 @@ CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_sample_pid_name_ou
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_sample_pid_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s10;
+    case 1: return casadi_s11;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     case 4: return casadi_s4;
-    case 5: return casadi_s7;
-    case 6: return casadi_s13;
+    case 5: return casadi_s6;
+    case 6: return casadi_s7;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_sample_pid_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -12763,7 +12944,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_pid_work_bytes(casa
 }
 
 /* agdi_thrust_vector_ring_wing_sample_open_loop:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -12941,7 +13122,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_open_loop(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_open_loop_checkout(void) {
@@ -12989,20 +13170,20 @@ CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_sample_open_loop_n
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_sample_open_loop_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s10;
+    case 1: return casadi_s11;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     case 4: return casadi_s4;
-    case 5: return casadi_s7;
-    case 6: return casadi_s13;
+    case 5: return casadi_s6;
+    case 6: return casadi_s7;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_sample_open_loop_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -13024,7 +13205,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_sample_open_loop_work_byte
 }
 
 /* agdi_thrust_vector_ring_wing_advance:(z[83],t,dt,loop[17],env[7],p[77])->(z_next[83]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -15636,7 +15817,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_advance(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_advance_checkout(void) {
@@ -15683,11 +15864,11 @@ CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_advance_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_advance_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
-    case 3: return casadi_s12;
-    case 4: return casadi_s13;
+    case 0: return casadi_s10;
+    case 1: return casadi_s6;
+    case 2: return casadi_s6;
+    case 3: return casadi_s13;
+    case 4: return casadi_s7;
     case 5: return casadi_s4;
     default: return 0;
   }
@@ -15695,7 +15876,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_advance_spar
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_advance_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -15717,7 +15898,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_advance_work_bytes(casadi_
 }
 
 /* agdi_thrust_vector_ring_wing_hold:(z[83],ref[8],gains[97],loop[17],p[77],t,env[7])->(z_sampled[83]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -15889,35 +16070,35 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* agdi_thrust_vector_ring_wing_sample:(i0,i1[83],i2[8],i3[97],i4[17],i5[77],i6,i7[7])->(o0[83]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f11(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
-    break;
-    case 2:
     if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
     break;
-    case 3:
-    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
-    break;
-    case 4:
+    case 2:
     if (casadi_f6(arg+1, res, iw, w, 0)) return 1;
     break;
-    case 5:
+    case 3:
+    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+    break;
+    case 4:
     if (casadi_f7(arg+1, res, iw, w, 0)) return 1;
     break;
+    case 5:
+    if (casadi_f8(arg+1, res, iw, w, 0)) return 1;
+    break;
     default:
-    if (casadi_f11(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* agdi_thrust_vector_ring_wing_step:(z[83],t,sample,dt,ref[8],gains[97],loop[17],env[7],p_plant[77],p_ctrl[77])->(z_next[83]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w0, w1, w3, *w4=w+271, *w8=w+354, *w9=w+361;
   const casadi_real **arg1=arg+10, *wr2, *wr4, *wr5, *wr6, *wr7;
   /* #0: @0 = input[2][0] */
@@ -15954,7 +16135,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[6]=(&w1);
   arg1[7]=w8;
   res1[0]=w9;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
   /* #13: @0 = input[3][0] */
   w0 = arg[3] ? arg[3][0] : 0;
   /* #14: @7 = input[8][0] */
@@ -15967,14 +16148,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[4]=w8;
   arg1[5]=wr7;
   res1[0]=w4;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   /* #16: output[0][0] = @4 */
   casadi_copy(w4, 83, res[0]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_step_checkout(void) {
@@ -16025,14 +16206,14 @@ CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_step_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_step_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
-    case 3: return casadi_s7;
-    case 4: return casadi_s10;
-    case 5: return casadi_s11;
-    case 6: return casadi_s12;
-    case 7: return casadi_s13;
+    case 0: return casadi_s10;
+    case 1: return casadi_s6;
+    case 2: return casadi_s6;
+    case 3: return casadi_s6;
+    case 4: return casadi_s11;
+    case 5: return casadi_s12;
+    case 6: return casadi_s13;
+    case 7: return casadi_s7;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
@@ -16041,7 +16222,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_step_sparsit
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_step_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -16063,7 +16244,7 @@ CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_step_work_bytes(casadi_int
 }
 
 /* agdi_thrust_vector_ring_wing_chunk:(z[83],t[1x256],sample[1x256],dt,ref[8x256],gains[97],loop[17],env[7],p_plant[77],p_ctrl[77])->(z_steps[83x256]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w00=w+646, w02, w04, w05, *w10=w+729, *w13=w+736;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr03, *wr06, *wr07, *wr08, *wr09, *wr11, *wr12;
   /* #0: @0 = input[0][0] */
@@ -16104,7 +16285,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #14: output[0][0] = @13 */
   casadi_copy(w13, 83, res[0]);
   /* #15: @2 = @1[1] */
@@ -16125,7 +16306,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #19: output[0][1] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+83);
   /* #20: @2 = @1[2] */
@@ -16146,7 +16327,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #24: output[0][2] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+166);
   /* #25: @2 = @1[3] */
@@ -16167,7 +16348,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #29: output[0][3] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+249);
   /* #30: @2 = @1[4] */
@@ -16188,7 +16369,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][4] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+332);
   /* #35: @2 = @1[5] */
@@ -16209,7 +16390,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #39: output[0][5] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+415);
   /* #40: @2 = @1[6] */
@@ -16230,7 +16411,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #44: output[0][6] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+498);
   /* #45: @2 = @1[7] */
@@ -16251,7 +16432,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #49: output[0][7] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+581);
   /* #50: @2 = @1[8] */
@@ -16272,7 +16453,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #54: output[0][8] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+664);
   /* #55: @2 = @1[9] */
@@ -16293,7 +16474,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #59: output[0][9] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+747);
   /* #60: @2 = @1[10] */
@@ -16314,7 +16495,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][10] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+830);
   /* #65: @2 = @1[11] */
@@ -16335,7 +16516,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #69: output[0][11] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+913);
   /* #70: @2 = @1[12] */
@@ -16356,7 +16537,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #74: output[0][12] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+996);
   /* #75: @2 = @1[13] */
@@ -16377,7 +16558,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #79: output[0][13] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1079);
   /* #80: @2 = @1[14] */
@@ -16398,7 +16579,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][14] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1162);
   /* #85: @2 = @1[15] */
@@ -16419,7 +16600,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #89: output[0][15] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1245);
   /* #90: @2 = @1[16] */
@@ -16440,7 +16621,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #94: output[0][16] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1328);
   /* #95: @2 = @1[17] */
@@ -16461,7 +16642,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #99: output[0][17] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1411);
   /* #100: @2 = @1[18] */
@@ -16482,7 +16663,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #104: output[0][18] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1494);
   /* #105: @2 = @1[19] */
@@ -16503,7 +16684,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #109: output[0][19] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1577);
   /* #110: @2 = @1[20] */
@@ -16524,7 +16705,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][20] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1660);
   /* #115: @2 = @1[21] */
@@ -16545,7 +16726,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #119: output[0][21] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1743);
   /* #120: @2 = @1[22] */
@@ -16566,7 +16747,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #124: output[0][22] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1826);
   /* #125: @2 = @1[23] */
@@ -16587,7 +16768,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #129: output[0][23] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+1909);
   /* #130: @2 = @1[24] */
@@ -16608,7 +16789,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #134: output[0][24] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+1992);
   /* #135: @2 = @1[25] */
@@ -16629,7 +16810,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #139: output[0][25] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2075);
   /* #140: @2 = @1[26] */
@@ -16650,7 +16831,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #144: output[0][26] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2158);
   /* #145: @2 = @1[27] */
@@ -16671,7 +16852,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #149: output[0][27] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2241);
   /* #150: @2 = @1[28] */
@@ -16692,7 +16873,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #154: output[0][28] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2324);
   /* #155: @2 = @1[29] */
@@ -16713,7 +16894,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #159: output[0][29] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2407);
   /* #160: @2 = @1[30] */
@@ -16734,7 +16915,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #164: output[0][30] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2490);
   /* #165: @2 = @1[31] */
@@ -16755,7 +16936,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #169: output[0][31] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2573);
   /* #170: @2 = @1[32] */
@@ -16776,7 +16957,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #174: output[0][32] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2656);
   /* #175: @2 = @1[33] */
@@ -16797,7 +16978,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #179: output[0][33] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2739);
   /* #180: @2 = @1[34] */
@@ -16818,7 +16999,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #184: output[0][34] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2822);
   /* #185: @2 = @1[35] */
@@ -16839,7 +17020,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #189: output[0][35] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+2905);
   /* #190: @2 = @1[36] */
@@ -16860,7 +17041,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #194: output[0][36] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+2988);
   /* #195: @2 = @1[37] */
@@ -16881,7 +17062,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #199: output[0][37] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3071);
   /* #200: @2 = @1[38] */
@@ -16902,7 +17083,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #204: output[0][38] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3154);
   /* #205: @2 = @1[39] */
@@ -16923,7 +17104,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #209: output[0][39] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3237);
   /* #210: @2 = @1[40] */
@@ -16944,7 +17125,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #214: output[0][40] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3320);
   /* #215: @2 = @1[41] */
@@ -16965,7 +17146,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #219: output[0][41] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3403);
   /* #220: @2 = @1[42] */
@@ -16986,7 +17167,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #224: output[0][42] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3486);
   /* #225: @2 = @1[43] */
@@ -17007,7 +17188,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #229: output[0][43] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3569);
   /* #230: @2 = @1[44] */
@@ -17028,7 +17209,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #234: output[0][44] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3652);
   /* #235: @2 = @1[45] */
@@ -17049,7 +17230,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #239: output[0][45] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3735);
   /* #240: @2 = @1[46] */
@@ -17070,7 +17251,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #244: output[0][46] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3818);
   /* #245: @2 = @1[47] */
@@ -17091,7 +17272,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #249: output[0][47] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+3901);
   /* #250: @2 = @1[48] */
@@ -17112,7 +17293,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #254: output[0][48] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+3984);
   /* #255: @2 = @1[49] */
@@ -17133,7 +17314,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #259: output[0][49] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4067);
   /* #260: @2 = @1[50] */
@@ -17154,7 +17335,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #264: output[0][50] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4150);
   /* #265: @2 = @1[51] */
@@ -17175,7 +17356,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #269: output[0][51] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4233);
   /* #270: @2 = @1[52] */
@@ -17196,7 +17377,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #274: output[0][52] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4316);
   /* #275: @2 = @1[53] */
@@ -17217,7 +17398,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #279: output[0][53] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4399);
   /* #280: @2 = @1[54] */
@@ -17238,7 +17419,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #284: output[0][54] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4482);
   /* #285: @2 = @1[55] */
@@ -17259,7 +17440,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #289: output[0][55] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4565);
   /* #290: @2 = @1[56] */
@@ -17280,7 +17461,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #294: output[0][56] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4648);
   /* #295: @2 = @1[57] */
@@ -17301,7 +17482,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #299: output[0][57] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4731);
   /* #300: @2 = @1[58] */
@@ -17322,7 +17503,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #304: output[0][58] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4814);
   /* #305: @2 = @1[59] */
@@ -17343,7 +17524,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #309: output[0][59] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+4897);
   /* #310: @2 = @1[60] */
@@ -17364,7 +17545,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #314: output[0][60] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+4980);
   /* #315: @2 = @1[61] */
@@ -17385,7 +17566,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #319: output[0][61] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5063);
   /* #320: @2 = @1[62] */
@@ -17406,7 +17587,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #324: output[0][62] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5146);
   /* #325: @2 = @1[63] */
@@ -17427,7 +17608,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #329: output[0][63] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5229);
   /* #330: @2 = @1[64] */
@@ -17448,7 +17629,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #334: output[0][64] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5312);
   /* #335: @2 = @1[65] */
@@ -17469,7 +17650,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #339: output[0][65] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5395);
   /* #340: @2 = @1[66] */
@@ -17490,7 +17671,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #344: output[0][66] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5478);
   /* #345: @2 = @1[67] */
@@ -17511,7 +17692,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #349: output[0][67] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5561);
   /* #350: @2 = @1[68] */
@@ -17532,7 +17713,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #354: output[0][68] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5644);
   /* #355: @2 = @1[69] */
@@ -17553,7 +17734,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #359: output[0][69] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5727);
   /* #360: @2 = @1[70] */
@@ -17574,7 +17755,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #364: output[0][70] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5810);
   /* #365: @2 = @1[71] */
@@ -17595,7 +17776,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #369: output[0][71] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+5893);
   /* #370: @2 = @1[72] */
@@ -17616,7 +17797,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #374: output[0][72] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+5976);
   /* #375: @2 = @1[73] */
@@ -17637,7 +17818,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #379: output[0][73] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6059);
   /* #380: @2 = @1[74] */
@@ -17658,7 +17839,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #384: output[0][74] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6142);
   /* #385: @2 = @1[75] */
@@ -17679,7 +17860,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #389: output[0][75] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6225);
   /* #390: @2 = @1[76] */
@@ -17700,7 +17881,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #394: output[0][76] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6308);
   /* #395: @2 = @1[77] */
@@ -17721,7 +17902,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #399: output[0][77] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6391);
   /* #400: @2 = @1[78] */
@@ -17742,7 +17923,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #404: output[0][78] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6474);
   /* #405: @2 = @1[79] */
@@ -17763,7 +17944,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #409: output[0][79] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6557);
   /* #410: @2 = @1[80] */
@@ -17784,7 +17965,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #414: output[0][80] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6640);
   /* #415: @2 = @1[81] */
@@ -17805,7 +17986,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #419: output[0][81] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6723);
   /* #420: @2 = @1[82] */
@@ -17826,7 +18007,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #424: output[0][82] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6806);
   /* #425: @2 = @1[83] */
@@ -17847,7 +18028,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #429: output[0][83] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+6889);
   /* #430: @2 = @1[84] */
@@ -17868,7 +18049,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #434: output[0][84] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+6972);
   /* #435: @2 = @1[85] */
@@ -17889,7 +18070,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #439: output[0][85] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7055);
   /* #440: @2 = @1[86] */
@@ -17910,7 +18091,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #444: output[0][86] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7138);
   /* #445: @2 = @1[87] */
@@ -17931,7 +18112,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #449: output[0][87] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7221);
   /* #450: @2 = @1[88] */
@@ -17952,7 +18133,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #454: output[0][88] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7304);
   /* #455: @2 = @1[89] */
@@ -17973,7 +18154,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #459: output[0][89] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7387);
   /* #460: @2 = @1[90] */
@@ -17994,7 +18175,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #464: output[0][90] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7470);
   /* #465: @2 = @1[91] */
@@ -18015,7 +18196,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #469: output[0][91] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7553);
   /* #470: @2 = @1[92] */
@@ -18036,7 +18217,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #474: output[0][92] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7636);
   /* #475: @2 = @1[93] */
@@ -18057,7 +18238,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #479: output[0][93] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7719);
   /* #480: @2 = @1[94] */
@@ -18078,7 +18259,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #484: output[0][94] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7802);
   /* #485: @2 = @1[95] */
@@ -18099,7 +18280,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #489: output[0][95] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+7885);
   /* #490: @2 = @1[96] */
@@ -18120,7 +18301,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #494: output[0][96] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+7968);
   /* #495: @2 = @1[97] */
@@ -18141,7 +18322,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #499: output[0][97] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8051);
   /* #500: @2 = @1[98] */
@@ -18162,7 +18343,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #504: output[0][98] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8134);
   /* #505: @2 = @1[99] */
@@ -18183,7 +18364,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #509: output[0][99] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8217);
   /* #510: @2 = @1[100] */
@@ -18204,7 +18385,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #514: output[0][100] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8300);
   /* #515: @2 = @1[101] */
@@ -18225,7 +18406,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #519: output[0][101] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8383);
   /* #520: @2 = @1[102] */
@@ -18246,7 +18427,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #524: output[0][102] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8466);
   /* #525: @2 = @1[103] */
@@ -18267,7 +18448,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #529: output[0][103] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8549);
   /* #530: @2 = @1[104] */
@@ -18288,7 +18469,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #534: output[0][104] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8632);
   /* #535: @2 = @1[105] */
@@ -18309,7 +18490,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #539: output[0][105] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8715);
   /* #540: @2 = @1[106] */
@@ -18330,7 +18511,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #544: output[0][106] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8798);
   /* #545: @2 = @1[107] */
@@ -18351,7 +18532,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #549: output[0][107] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+8881);
   /* #550: @2 = @1[108] */
@@ -18372,7 +18553,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #554: output[0][108] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+8964);
   /* #555: @2 = @1[109] */
@@ -18393,7 +18574,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #559: output[0][109] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9047);
   /* #560: @2 = @1[110] */
@@ -18414,7 +18595,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #564: output[0][110] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9130);
   /* #565: @2 = @1[111] */
@@ -18435,7 +18616,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #569: output[0][111] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9213);
   /* #570: @2 = @1[112] */
@@ -18456,7 +18637,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #574: output[0][112] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9296);
   /* #575: @2 = @1[113] */
@@ -18477,7 +18658,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #579: output[0][113] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9379);
   /* #580: @2 = @1[114] */
@@ -18498,7 +18679,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #584: output[0][114] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9462);
   /* #585: @2 = @1[115] */
@@ -18519,7 +18700,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #589: output[0][115] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9545);
   /* #590: @2 = @1[116] */
@@ -18540,7 +18721,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #594: output[0][116] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9628);
   /* #595: @2 = @1[117] */
@@ -18561,7 +18742,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #599: output[0][117] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9711);
   /* #600: @2 = @1[118] */
@@ -18582,7 +18763,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #604: output[0][118] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9794);
   /* #605: @2 = @1[119] */
@@ -18603,7 +18784,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #609: output[0][119] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+9877);
   /* #610: @2 = @1[120] */
@@ -18624,7 +18805,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #614: output[0][120] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+9960);
   /* #615: @2 = @1[121] */
@@ -18645,7 +18826,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #619: output[0][121] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10043);
   /* #620: @2 = @1[122] */
@@ -18666,7 +18847,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #624: output[0][122] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10126);
   /* #625: @2 = @1[123] */
@@ -18687,7 +18868,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #629: output[0][123] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10209);
   /* #630: @2 = @1[124] */
@@ -18708,7 +18889,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #634: output[0][124] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10292);
   /* #635: @2 = @1[125] */
@@ -18729,7 +18910,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #639: output[0][125] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10375);
   /* #640: @2 = @1[126] */
@@ -18750,7 +18931,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #644: output[0][126] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10458);
   /* #645: @2 = @1[127] */
@@ -18771,7 +18952,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #649: output[0][127] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10541);
   /* #650: @2 = @1[128] */
@@ -18792,7 +18973,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #654: output[0][128] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10624);
   /* #655: @2 = @1[129] */
@@ -18813,7 +18994,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #659: output[0][129] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10707);
   /* #660: @2 = @1[130] */
@@ -18834,7 +19015,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #664: output[0][130] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10790);
   /* #665: @2 = @1[131] */
@@ -18855,7 +19036,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #669: output[0][131] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+10873);
   /* #670: @2 = @1[132] */
@@ -18876,7 +19057,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #674: output[0][132] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+10956);
   /* #675: @2 = @1[133] */
@@ -18897,7 +19078,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #679: output[0][133] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11039);
   /* #680: @2 = @1[134] */
@@ -18918,7 +19099,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #684: output[0][134] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11122);
   /* #685: @2 = @1[135] */
@@ -18939,7 +19120,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #689: output[0][135] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11205);
   /* #690: @2 = @1[136] */
@@ -18960,7 +19141,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #694: output[0][136] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11288);
   /* #695: @2 = @1[137] */
@@ -18981,7 +19162,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #699: output[0][137] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11371);
   /* #700: @2 = @1[138] */
@@ -19002,7 +19183,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #704: output[0][138] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11454);
   /* #705: @2 = @1[139] */
@@ -19023,7 +19204,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #709: output[0][139] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11537);
   /* #710: @2 = @1[140] */
@@ -19044,7 +19225,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #714: output[0][140] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11620);
   /* #715: @2 = @1[141] */
@@ -19065,7 +19246,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #719: output[0][141] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11703);
   /* #720: @2 = @1[142] */
@@ -19086,7 +19267,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #724: output[0][142] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11786);
   /* #725: @2 = @1[143] */
@@ -19107,7 +19288,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #729: output[0][143] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+11869);
   /* #730: @2 = @1[144] */
@@ -19128,7 +19309,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #734: output[0][144] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+11952);
   /* #735: @2 = @1[145] */
@@ -19149,7 +19330,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #739: output[0][145] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12035);
   /* #740: @2 = @1[146] */
@@ -19170,7 +19351,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #744: output[0][146] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12118);
   /* #745: @2 = @1[147] */
@@ -19191,7 +19372,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #749: output[0][147] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12201);
   /* #750: @2 = @1[148] */
@@ -19212,7 +19393,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #754: output[0][148] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12284);
   /* #755: @2 = @1[149] */
@@ -19233,7 +19414,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #759: output[0][149] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12367);
   /* #760: @2 = @1[150] */
@@ -19254,7 +19435,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #764: output[0][150] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12450);
   /* #765: @2 = @1[151] */
@@ -19275,7 +19456,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #769: output[0][151] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12533);
   /* #770: @2 = @1[152] */
@@ -19296,7 +19477,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #774: output[0][152] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12616);
   /* #775: @2 = @1[153] */
@@ -19317,7 +19498,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #779: output[0][153] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12699);
   /* #780: @2 = @1[154] */
@@ -19338,7 +19519,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #784: output[0][154] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12782);
   /* #785: @2 = @1[155] */
@@ -19359,7 +19540,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #789: output[0][155] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+12865);
   /* #790: @2 = @1[156] */
@@ -19380,7 +19561,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #794: output[0][156] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+12948);
   /* #795: @2 = @1[157] */
@@ -19401,7 +19582,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #799: output[0][157] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13031);
   /* #800: @2 = @1[158] */
@@ -19422,7 +19603,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #804: output[0][158] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13114);
   /* #805: @2 = @1[159] */
@@ -19443,7 +19624,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #809: output[0][159] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13197);
   /* #810: @2 = @1[160] */
@@ -19464,7 +19645,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #814: output[0][160] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13280);
   /* #815: @2 = @1[161] */
@@ -19485,7 +19666,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #819: output[0][161] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13363);
   /* #820: @2 = @1[162] */
@@ -19506,7 +19687,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #824: output[0][162] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13446);
   /* #825: @2 = @1[163] */
@@ -19527,7 +19708,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #829: output[0][163] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13529);
   /* #830: @2 = @1[164] */
@@ -19548,7 +19729,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #834: output[0][164] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13612);
   /* #835: @2 = @1[165] */
@@ -19569,7 +19750,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #839: output[0][165] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13695);
   /* #840: @2 = @1[166] */
@@ -19590,7 +19771,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #844: output[0][166] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13778);
   /* #845: @2 = @1[167] */
@@ -19611,7 +19792,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #849: output[0][167] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+13861);
   /* #850: @2 = @1[168] */
@@ -19632,7 +19813,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #854: output[0][168] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+13944);
   /* #855: @2 = @1[169] */
@@ -19653,7 +19834,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #859: output[0][169] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14027);
   /* #860: @2 = @1[170] */
@@ -19674,7 +19855,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #864: output[0][170] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14110);
   /* #865: @2 = @1[171] */
@@ -19695,7 +19876,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #869: output[0][171] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14193);
   /* #870: @2 = @1[172] */
@@ -19716,7 +19897,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #874: output[0][172] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14276);
   /* #875: @2 = @1[173] */
@@ -19737,7 +19918,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #879: output[0][173] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14359);
   /* #880: @2 = @1[174] */
@@ -19758,7 +19939,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #884: output[0][174] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14442);
   /* #885: @2 = @1[175] */
@@ -19779,7 +19960,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #889: output[0][175] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14525);
   /* #890: @2 = @1[176] */
@@ -19800,7 +19981,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #894: output[0][176] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14608);
   /* #895: @2 = @1[177] */
@@ -19821,7 +20002,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #899: output[0][177] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14691);
   /* #900: @2 = @1[178] */
@@ -19842,7 +20023,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #904: output[0][178] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14774);
   /* #905: @2 = @1[179] */
@@ -19863,7 +20044,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #909: output[0][179] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+14857);
   /* #910: @2 = @1[180] */
@@ -19884,7 +20065,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #914: output[0][180] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+14940);
   /* #915: @2 = @1[181] */
@@ -19905,7 +20086,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #919: output[0][181] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15023);
   /* #920: @2 = @1[182] */
@@ -19926,7 +20107,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #924: output[0][182] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15106);
   /* #925: @2 = @1[183] */
@@ -19947,7 +20128,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #929: output[0][183] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15189);
   /* #930: @2 = @1[184] */
@@ -19968,7 +20149,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #934: output[0][184] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15272);
   /* #935: @2 = @1[185] */
@@ -19989,7 +20170,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #939: output[0][185] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15355);
   /* #940: @2 = @1[186] */
@@ -20010,7 +20191,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #944: output[0][186] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15438);
   /* #945: @2 = @1[187] */
@@ -20031,7 +20212,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #949: output[0][187] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15521);
   /* #950: @2 = @1[188] */
@@ -20052,7 +20233,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #954: output[0][188] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15604);
   /* #955: @2 = @1[189] */
@@ -20073,7 +20254,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #959: output[0][189] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15687);
   /* #960: @2 = @1[190] */
@@ -20094,7 +20275,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #964: output[0][190] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15770);
   /* #965: @2 = @1[191] */
@@ -20115,7 +20296,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #969: output[0][191] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+15853);
   /* #970: @2 = @1[192] */
@@ -20136,7 +20317,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #974: output[0][192] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+15936);
   /* #975: @2 = @1[193] */
@@ -20157,7 +20338,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #979: output[0][193] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16019);
   /* #980: @2 = @1[194] */
@@ -20178,7 +20359,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #984: output[0][194] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16102);
   /* #985: @2 = @1[195] */
@@ -20199,7 +20380,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #989: output[0][195] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16185);
   /* #990: @2 = @1[196] */
@@ -20220,7 +20401,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #994: output[0][196] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16268);
   /* #995: @2 = @1[197] */
@@ -20241,7 +20422,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #999: output[0][197] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16351);
   /* #1000: @2 = @1[198] */
@@ -20262,7 +20443,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1004: output[0][198] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16434);
   /* #1005: @2 = @1[199] */
@@ -20283,7 +20464,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1009: output[0][199] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16517);
   /* #1010: @2 = @1[200] */
@@ -20304,7 +20485,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1014: output[0][200] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16600);
   /* #1015: @2 = @1[201] */
@@ -20325,7 +20506,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1019: output[0][201] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16683);
   /* #1020: @2 = @1[202] */
@@ -20346,7 +20527,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1024: output[0][202] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16766);
   /* #1025: @2 = @1[203] */
@@ -20367,7 +20548,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1029: output[0][203] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+16849);
   /* #1030: @2 = @1[204] */
@@ -20388,7 +20569,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1034: output[0][204] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+16932);
   /* #1035: @2 = @1[205] */
@@ -20409,7 +20590,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1039: output[0][205] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17015);
   /* #1040: @2 = @1[206] */
@@ -20430,7 +20611,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1044: output[0][206] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17098);
   /* #1045: @2 = @1[207] */
@@ -20451,7 +20632,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1049: output[0][207] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17181);
   /* #1050: @2 = @1[208] */
@@ -20472,7 +20653,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1054: output[0][208] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17264);
   /* #1055: @2 = @1[209] */
@@ -20493,7 +20674,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1059: output[0][209] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17347);
   /* #1060: @2 = @1[210] */
@@ -20514,7 +20695,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1064: output[0][210] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17430);
   /* #1065: @2 = @1[211] */
@@ -20535,7 +20716,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1069: output[0][211] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17513);
   /* #1070: @2 = @1[212] */
@@ -20556,7 +20737,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1074: output[0][212] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17596);
   /* #1075: @2 = @1[213] */
@@ -20577,7 +20758,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1079: output[0][213] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17679);
   /* #1080: @2 = @1[214] */
@@ -20598,7 +20779,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1084: output[0][214] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17762);
   /* #1085: @2 = @1[215] */
@@ -20619,7 +20800,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1089: output[0][215] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+17845);
   /* #1090: @2 = @1[216] */
@@ -20640,7 +20821,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1094: output[0][216] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+17928);
   /* #1095: @2 = @1[217] */
@@ -20661,7 +20842,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1099: output[0][217] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18011);
   /* #1100: @2 = @1[218] */
@@ -20682,7 +20863,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1104: output[0][218] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18094);
   /* #1105: @2 = @1[219] */
@@ -20703,7 +20884,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1109: output[0][219] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18177);
   /* #1110: @2 = @1[220] */
@@ -20724,7 +20905,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1114: output[0][220] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18260);
   /* #1115: @2 = @1[221] */
@@ -20745,7 +20926,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1119: output[0][221] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18343);
   /* #1120: @2 = @1[222] */
@@ -20766,7 +20947,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1124: output[0][222] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18426);
   /* #1125: @2 = @1[223] */
@@ -20787,7 +20968,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1129: output[0][223] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18509);
   /* #1130: @2 = @1[224] */
@@ -20808,7 +20989,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1134: output[0][224] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18592);
   /* #1135: @2 = @1[225] */
@@ -20829,7 +21010,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1139: output[0][225] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18675);
   /* #1140: @2 = @1[226] */
@@ -20850,7 +21031,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1144: output[0][226] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18758);
   /* #1145: @2 = @1[227] */
@@ -20871,7 +21052,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1149: output[0][227] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+18841);
   /* #1150: @2 = @1[228] */
@@ -20892,7 +21073,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1154: output[0][228] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+18924);
   /* #1155: @2 = @1[229] */
@@ -20913,7 +21094,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1159: output[0][229] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19007);
   /* #1160: @2 = @1[230] */
@@ -20934,7 +21115,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1164: output[0][230] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19090);
   /* #1165: @2 = @1[231] */
@@ -20955,7 +21136,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1169: output[0][231] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19173);
   /* #1170: @2 = @1[232] */
@@ -20976,7 +21157,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1174: output[0][232] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19256);
   /* #1175: @2 = @1[233] */
@@ -20997,7 +21178,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1179: output[0][233] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19339);
   /* #1180: @2 = @1[234] */
@@ -21018,7 +21199,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1184: output[0][234] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19422);
   /* #1185: @2 = @1[235] */
@@ -21039,7 +21220,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1189: output[0][235] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19505);
   /* #1190: @2 = @1[236] */
@@ -21060,7 +21241,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1194: output[0][236] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19588);
   /* #1195: @2 = @1[237] */
@@ -21081,7 +21262,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1199: output[0][237] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19671);
   /* #1200: @2 = @1[238] */
@@ -21102,7 +21283,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1204: output[0][238] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19754);
   /* #1205: @2 = @1[239] */
@@ -21123,7 +21304,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1209: output[0][239] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+19837);
   /* #1210: @2 = @1[240] */
@@ -21144,7 +21325,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1214: output[0][240] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+19920);
   /* #1215: @2 = @1[241] */
@@ -21165,7 +21346,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1219: output[0][241] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20003);
   /* #1220: @2 = @1[242] */
@@ -21186,7 +21367,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1224: output[0][242] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20086);
   /* #1225: @2 = @1[243] */
@@ -21207,7 +21388,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1229: output[0][243] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20169);
   /* #1230: @2 = @1[244] */
@@ -21228,7 +21409,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1234: output[0][244] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20252);
   /* #1235: @2 = @1[245] */
@@ -21249,7 +21430,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1239: output[0][245] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20335);
   /* #1240: @2 = @1[246] */
@@ -21270,7 +21451,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1244: output[0][246] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20418);
   /* #1245: @2 = @1[247] */
@@ -21291,7 +21472,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1249: output[0][247] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20501);
   /* #1250: @2 = @1[248] */
@@ -21312,7 +21493,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1254: output[0][248] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20584);
   /* #1255: @2 = @1[249] */
@@ -21333,7 +21514,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1259: output[0][249] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20667);
   /* #1260: @2 = @1[250] */
@@ -21354,7 +21535,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1264: output[0][250] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20750);
   /* #1265: @2 = @1[251] */
@@ -21375,7 +21556,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1269: output[0][251] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20833);
   /* #1270: @2 = @1[252] */
@@ -21396,7 +21577,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1274: output[0][252] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+20916);
   /* #1275: @2 = @1[253] */
@@ -21417,7 +21598,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1279: output[0][253] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+20999);
   /* #1280: @2 = @1[254] */
@@ -21438,7 +21619,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1284: output[0][254] = @13 */
   if (res[0]) casadi_copy(w13, 83, res[0]+21082);
   /* #1285: @2 = @1[255] */
@@ -21459,14 +21640,14 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=wr11;
   arg1[9]=wr12;
   res1[0]=w00;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   /* #1289: output[0][255] = @0 */
   if (res[0]) casadi_copy(w00, 83, res[0]+21165);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_chunk(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int agdi_thrust_vector_ring_wing_chunk_checkout(void) {
@@ -21517,14 +21698,14 @@ CASADI_SYMBOL_EXPORT const char* agdi_thrust_vector_ring_wing_chunk_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* agdi_thrust_vector_ring_wing_chunk_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     case 1: return casadi_s14;
     case 2: return casadi_s14;
-    case 3: return casadi_s7;
+    case 3: return casadi_s6;
     case 4: return casadi_s15;
-    case 5: return casadi_s11;
-    case 6: return casadi_s12;
-    case 7: return casadi_s13;
+    case 5: return casadi_s12;
+    case 6: return casadi_s13;
+    case 7: return casadi_s7;
     case 8: return casadi_s4;
     case 9: return casadi_s4;
     default: return 0;
