@@ -111,3 +111,16 @@ def test_doc_tables_gives_a_set_without_a_table_its_own_and_leaves_the_next_sect
     (tmp_path / "comparison" / "compare.md").write_text("| new | a |\n")
     assert doc_tables.main(["--doc", str(doc), "--results", str(tmp_path)]) == 0
     assert doc.read_text() == "### Set A\n\ntext\n| new | a |\n## After\n| other | table |\n"
+
+
+def test_doc_tables_reads_a_two_letter_set(tmp_path):
+    """"### Set AA" is set AA's section (comparison-aa), not set A's."""
+    import doc_tables
+
+    doc = tmp_path / "comparison.md"
+    doc.write_text("### Set AA (the 27th)\n\n| old |\n\n### Set A\n\n| a |\n")
+    for stem, table in (("comparison-aa", "| aa |\n"), ("comparison", "| a |\n")):
+        (tmp_path / stem).mkdir()
+        (tmp_path / stem / "compare.md").write_text(table)
+    assert doc_tables.main(["--doc", str(doc), "--results", str(tmp_path)]) == 0
+    assert doc.read_text() == "### Set AA (the 27th)\n\n| aa |\n\n### Set A\n\n| a |\n"

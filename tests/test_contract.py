@@ -191,13 +191,15 @@ def test_a_run_starts_at_cruise_through_the_water():
         "environment.wave_amplitude=1.0", "environment.wave_direction_deg=200",
         "environment.wave_phase_deg=30", "environment.current_N=-0.3", "initial.depth=4",
         "initial.heading_deg=60", "initial.pitch_deg=-8"])
-    k, inputs, _ = scenario.build(sc)
-    z0 = inputs.z0
-    x = z0[CON.layout("z").indices(*CON.layout("x").names)]
-    water = np.asarray(k.functions["water"](x, 0.0, inputs.env, inputs.p_plant)).ravel()
-    nu = z0[CON.layout("z").indices("u", "v", "w")]
-    np.testing.assert_allclose(nu - water, [1.5, 0.0, 0.0], rtol=0, atol=1e-12)
-    assert np.abs(water).min() > 0.01  # every axis moves with the water here
+    # as given, and a seeded variant's (its wave phase drawn, its current turned)
+    for k, inputs, _ in (scenario.build(sc),
+                         scenario.build(scenario.with_seed(sc, 7), draw_disturbances=True)):
+        z0 = inputs.z0
+        x = z0[CON.layout("z").indices(*CON.layout("x").names)]
+        water = np.asarray(k.functions["water"](x, 0.0, inputs.env, inputs.p_plant)).ravel()
+        nu = z0[CON.layout("z").indices("u", "v", "w")]
+        np.testing.assert_allclose(nu - water, [1.5, 0.0, 0.0], rtol=0, atol=1e-12)
+        assert np.abs(water).min() > 0.01  # every axis moves with the water here
 
 
 def test_seeded_variants_turn_the_current_and_draw_the_wave_phase():

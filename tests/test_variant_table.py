@@ -19,6 +19,7 @@ def test_cells_of_a_staircase_and_a_helix():
     helix = {"saturated_fraction": 0.00067, "rms_error_m": {"3d": 0.19712},
              "max_error_m": {"3d": 0.3712}}
     assert variant_table.cell(helix) == "0.197 m (max 0.37), sat 0.1%"
+    assert variant_table.cell(helix, stopped=True) == "0.197 m (max 0.37), sat 0.1% (stopped)"
 
 
 def test_a_stale_row_is_found_and_measured_again(tmp_path, capsys):
@@ -26,17 +27,22 @@ def test_a_stale_row_is_found_and_measured_again(tmp_path, capsys):
     it the row is measured (its label and sets kept, the text around it too); then
     --check exits 0."""
     doc = tmp_path / "controller.md"
-    text = (f"# C\n\n{variant_table.HEADING}\n\nintro\n\n| variant | --set | a | b | c | d | e |\n"
+    text = ("# C\n\n## Printed AGDI: variants, measured\n\n| variant | --set | a | b |\n"
+            "|---|---|---|---|\n| sliding off | `controller.sliding_on_i=0` | x | x |\n\n"
+            f"{variant_table.HEADING}\n\nintro\n\n| variant | --set | a | b | c | d | e |\n"
             "|---|---|---|---|---|---|---|\n"
             "| defaults | `(defaults)` | x | x | x | x | x |\n"
             "| no wave filter | `loop.wave_filter=0` | x | x | x | x | x |\n\nafter\n")
     doc.write_text(text)
     args = ["--doc", str(doc)]
     assert variant_table.main([*args, "--check"]) == 1
-    assert "row(s) differ: defaults; no wave filter" in capsys.readouterr().out
+    assert ("row(s) differ: defaults; no wave filter; sliding off"
+            in capsys.readouterr().out)
     assert doc.read_text() == text
     assert variant_table.main(args) == 0
-    defaults, row = doc.read_text().split("\n")[8:10]
+    printed = doc.read_text().split("\n")[6]
+    assert printed.startswith("| sliding off | `controller.sliding_on_i=0` | y 44/44/44 s, ")
+    defaults, row = doc.read_text().split("\n")[14:16]
     assert "| 0.197 m (max 0.37), sat 0.0% |" in defaults  # the shipped helix
     assert row.startswith("| no wave filter | `loop.wave_filter=0` | y 37/37/37 s, z 82/82/82 s")
     assert "| 0.212 m (max 0.39), sat 0.0% |" in row  # the helix without its wave filter

@@ -28,7 +28,8 @@ import criteria  # noqa: E402
 
 # The held-out sets in docs/comparison.md's order: the letter and the variant file's stem.
 SETS = (("A", "comparison"), ("B", "comparison-fresh"), ("C", "comparison-final"),
-        *((c.upper(), f"comparison-{c}") for c in "defghijklmnopqrstuvwxyz"))
+        *((c.upper(), f"comparison-{c}") for c in "defghijklmnopqrstuvwxyz"),
+        ("AA", "comparison-aa"))
 # (label in docs/comparison.md, results folder, the --set that switches the choice off)
 ABLATIONS = (
     ("no change of speed in the feed-forward (pos_ff_accel=0)", "ffaccel0",

@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 from ablations import SETS  # noqa: E402
 
-HEADING = re.compile(r"^### (?:Set ([A-Z])\b|Campaign ([a-z0-9-]+))")
+HEADING = re.compile(r"^### (?:Set ([A-Z]{1,2})\b|Campaign ([a-z0-9-]+))")
 
 
 def table_lines(compare_md: str) -> list[str]:

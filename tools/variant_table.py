@@ -1,14 +1,16 @@
-"""docs/controller.md's table of the corrected law's choices, measured again.
+"""docs/controller.md's tables of the corrected and the printed law's variants, measured again.
 
     .venv/bin/python tools/variant_table.py [--check] [--doc FILE]
 
-Each row of the table under "## Corrected AGDI: what each of its choices does" names a
-variant and its `--set`s (`(defaults)` for none); every cell is one `agdi run` of the
-column's scenario with them (COLUMNS): for a staircase the settling time of each step in
-y and z and the saturated fraction, for the helix the RMS and max 3-D error and the
-saturated fraction. The rows' labels and sets are read from the doc and their cells
-rewritten (atomically); with --check nothing is written and the exit status is 1 when a
-cell differs from the measurement (the doc is not at the shipped law), else 0.
+Each row of the table under a heading of TABLES ("## Corrected AGDI: what each of its
+choices does", "## Printed AGDI: variants, measured") names a variant and its `--set`s
+(`(defaults)` for none); every cell is one `agdi run` of the column's scenario with the
+table's law and them: for a staircase the settling time of each step in y and z and the
+saturated fraction, for the helix the RMS and max 3-D error and the saturated fraction
+("(stopped)" after a run that stopped). The rows' labels and sets are read from the doc
+and their cells rewritten (atomically); with --check nothing is written and the exit
+status is 1 when a cell differs from the measurement (the doc is not at the shipped law),
+else 0.
 """
 
 from __future__ import annotations
@@ -24,19 +26,27 @@ sys.path.insert(0, str(ROOT))
 from agdi import results, runner, scenario  # noqa: E402
 
 HEADING = "## Corrected AGDI: what each of its choices does"
-# (scenario file, its overrides): the table's columns after "variant" and "--set"
-COLUMNS = (("staircase.toml", ()), ("helix.toml", ()), ("remus-staircase.toml", ()),
-           ("remus-staircase.toml", ("environment.wave_amplitude=1.0",)),
-           ("staircase.toml", ("environment.current_E=0.5",)))
+Column = tuple[str, tuple[str, ...]]  # (scenario file, its overrides)
+# Each table: its heading, and the (scenario, overrides) of its columns after "variant" and
+# "--set", every one run under the table's law.
+TABLES: dict[str, tuple[Column, ...]] = {
+    HEADING: (("staircase.toml", ()), ("helix.toml", ()), ("remus-staircase.toml", ()),
+              ("remus-staircase.toml", ("environment.wave_amplitude=1.0",)),
+              ("staircase.toml", ("environment.current_E=0.5",))),
+    "## Printed AGDI: variants, measured": (
+        ("staircase.toml", ("controller.law=agdi_printed",)),
+        ("helix.toml", ("controller.law=agdi_printed",))),
+}
 
 
 def _steps(entries: list[dict[str, Any]], axis: str) -> str:
     return "/".join("never" if e[axis] is None else f"{e[axis]:.0f}" for e in entries)
 
 
-def cell(summary: dict[str, Any]) -> str:
-    """One cell: 'y 37/37/37 s, z 82/82/82 s, sat 2.7%' or '0.197 m (max 0.37), sat 0.1%'."""
-    sat = f"sat {100 * summary['saturated_fraction']:.1f}%"
+def cell(summary: dict[str, Any], stopped: bool = False) -> str:
+    """One cell: 'y 37/37/37 s, z 82/82/82 s, sat 2.7%' or '0.197 m (max 0.37), sat 0.1%',
+    with ' (stopped)' after a run that stopped."""
+    sat = f"sat {100 * summary['saturated_fraction']:.1f}%" + (" (stopped)" if stopped else "")
     if "settling_time_s" in summary:
         st = summary["settling_time_s"]
         return f"y {_steps(st, 'y')} s, z {_steps(st, 'z')} s, {sat}"
@@ -44,35 +54,36 @@ def cell(summary: dict[str, Any]) -> str:
             f"{sat}")
 
 
-def measure(sets: list[str]) -> list[str]:
+def measure(sets: list[str], columns: tuple[Column, ...]) -> list[str]:
     """The row's cells: each column's scenario run with `sets`."""
     out = []
-    for name, extra in COLUMNS:
+    for name, extra in columns:
         sc = scenario.load(ROOT / "scenarios" / name, [*extra, *sets])
-        out.append(cell(runner.closed_loop_run(sc)[2]))
+        run, _, summary = runner.closed_loop_run(sc)
+        out.append(cell(summary, run.stopped))
     return out
 
 
 def refreshed(doc: str) -> tuple[str, list[str]]:
-    """The doc with the table's cells measured again, and the labels of the rows changed;
-    ValueError when the doc has no such table."""
+    """The doc with every table of TABLES measured again, and the labels of the rows
+    changed; ValueError when the doc lacks one of the tables."""
     lines = doc.split("\n")
-    heads = [i for i in range(len(lines)) if lines[i] == HEADING]
-    tables = [i for i in range(heads[0] if heads else len(lines), len(lines))
-              if lines[i].startswith("| variant |")]
-    if not tables:
-        raise ValueError(f"no '| variant |' table under {HEADING!r}")
-    first = tables[0] + 2
     changed = []
-    i = first
-    while i < len(lines) and lines[i].startswith("|"):
-        label, sets = (c.strip() for c in lines[i].strip("|").split("|")[:2])
-        args = [] if sets == "`(defaults)`" else sets.strip("`").split()
-        row = f"| {label} | {sets} | " + " | ".join(measure(args)) + " |"
-        if row != lines[i]:
-            changed.append(label)
-        lines[i] = row
-        i += 1
+    for heading, columns in TABLES.items():
+        heads = [i for i in range(len(lines)) if lines[i] == heading]
+        tables = [i for i in range(heads[0] if heads else len(lines), len(lines))
+                  if lines[i].startswith("| variant |")]
+        if not tables:
+            raise ValueError(f"no '| variant |' table under {heading!r}")
+        i = tables[0] + 2
+        while i < len(lines) and lines[i].startswith("|"):
+            label, sets = (c.strip() for c in lines[i].strip("|").split("|")[:2])
+            args = [] if sets == "`(defaults)`" else sets.strip("`").split()
+            row = f"| {label} | {sets} | " + " | ".join(measure(args, columns)) + " |"
+            if row != lines[i]:
+                changed.append(label)
+            lines[i] = row
+            i += 1
     return "\n".join(lines), changed
 
 
