@@ -325,6 +325,21 @@ def test_damaged_manifest_is_one_line_naming_the_file(tmp_path, damage):
     assert "\n" not in str(err.value)
 
 
+@pytest.mark.parametrize("kernel", ["step", "chunk", "plant", "mass_inverse", "water"])
+def test_manifest_without_a_kernel_the_runtime_calls_is_one_line(tmp_path, kernel):
+    """A manifest lacking one of the kernels the runtime calls (the `water` kernel of the
+    start through the water among them) is refused when read, in one line naming the file,
+    not when a run first needs it."""
+    doc = json.loads((kn.generated_root() / RING_WING / "manifest.json").read_text())
+    del doc["functions"][kernel]
+    folder = tmp_path / RING_WING
+    folder.mkdir()
+    (folder / "manifest.json").write_text(json.dumps(doc))
+    with pytest.raises(UserError) as err:
+        contract.read(folder)
+    assert "manifest.json" in str(err.value) and "\n" not in str(err.value)
+
+
 def test_manifest_of_another_structure_is_refused(tmp_path):
     """A folder whose manifest is for another structure is not used."""
     folder = tmp_path / FINS
