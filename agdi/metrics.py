@@ -70,36 +70,29 @@ def settling_times(data: Mapping[str, np.ndarray], step_period: float, steps: in
     """Per staircase step: the time after the step when y and z enter, and stay in, the band
     of `band` times that axis's step size until the next step (or the run's end), staying
     there for at least `dwell` times the step period; None when they never do."""
-    out = []
-    for entry, axes in _steps(data, step_period, steps):
-        for axis in ("y", "z"):
-            if axis not in axes:  # the run stopped before this step
-                entry[axis] = None
-                continue
-            t, err, size = axes[axis]
-            outside = np.nonzero(np.abs(err) > band * abs(size))[0]
-            if outside.size == 0:
-                entry[axis] = 0.0
-                continue
-            last = outside[-1]
-            if last == err.size - 1 or t[-1] - t[last + 1] < dwell * step_period - 1e-9:
-                entry[axis] = None  # outside at the end, or inside for less than the dwell
-            else:
-                entry[axis] = round(float(t[last + 1] - entry["t_step_s"]), 6)
-        out.append(entry)
-    return out
+    def settled(t_step: float, t: np.ndarray, err: np.ndarray, size: float) -> float | None:
+        outside = np.nonzero(np.abs(err) > band * abs(size))[0]
+        if outside.size == 0:
+            return 0.0
+        last = outside[-1]
+        if last == err.size - 1 or t[-1] - t[last + 1] < dwell * step_period - 1e-9:
+            return None  # outside at the end, or inside for less than the dwell
+        return round(float(t[last + 1] - t_step), 6)
+
+    return _per_step_axis(data, step_period, steps, settled, with_start=True)
 
 
 def _per_step_axis(data: Mapping[str, np.ndarray], step_period: float, steps: int,
-                   value: Callable[[float, np.ndarray, np.ndarray, float], Any]
-                   ) -> list[dict[str, Any]]:
-    """Per staircase step: {"step", "y", "z"}, each axis's value(t_step, t, err, size) over
-    the step (_steps), None for an axis of a step the run stopped before."""
+                   value: Callable[[float, np.ndarray, np.ndarray, float], Any],
+                   with_start: bool = False) -> list[dict[str, Any]]:
+    """Per staircase step: {"step", "y", "z"} ("t_step_s" after "step" too, with_start),
+    each axis's value(t_step, t, err, size) over the step (_steps), None for an axis of a
+    step the run stopped before."""
     out = []
     for entry, axes in _steps(data, step_period, steps):
-        out.append({"step": entry["step"],
-                    **{axis: value(entry["t_step_s"], *axes[axis]) if axis in axes else None
-                       for axis in ("y", "z")}})
+        head = entry if with_start else {"step": entry["step"]}
+        out.append({**head, **{axis: value(entry["t_step_s"], *axes[axis])
+                               if axis in axes else None for axis in ("y", "z")}})
     return out
 
 
