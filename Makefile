@@ -29,13 +29,14 @@ check: $(STAMP)           ## fail when generated/ is stale
 bench: $(STAMP)           ## time the closed loop (agdi bench)
 	$(BIN)/agdi bench --json results/bench.json
 
-# The held-out comparison of docs/comparison.md (sets A to Z, every law; about 15 minutes on
+# The held-out comparison of docs/comparison.md (sets A to AB, every law; about 16 minutes on
 # 2 cores): each set's tables into results/<set>/, then its "done when" count and margins;
 # last, over all the sets together, the count, the margins and the levels neither law settles.
 SETS := comparison comparison-fresh comparison-final comparison-d comparison-e comparison-f \
         comparison-g comparison-h comparison-i comparison-j comparison-k comparison-l comparison-m \
         comparison-n comparison-o comparison-p comparison-q comparison-r comparison-s \
-        comparison-t comparison-u comparison-v comparison-w comparison-x comparison-y comparison-z
+        comparison-t comparison-u comparison-v comparison-w comparison-x comparison-y comparison-z \
+        comparison-aa comparison-ab
 comparison: $(STAMP)      ## every held-out set, every law, and its "done when" count
 	@for s in $(SETS); do \
 	  $(BIN)/agdi compare --variants scenarios/$$s.toml --out results/$$s > /dev/null || exit 1; \

@@ -71,7 +71,7 @@ def layers(structure: str) -> dict[str, Layer]:
         controller.layers(structure)["plant"], current_observer.observer_layer(),
         current_observer.model_water_layer(),
         current_observer.flow_layer(), guidance.straight_flight_layer(), guidance.guidance_layer(),
-        guidance.command_layer(), guidance.turn_rate_layer(),
+        guidance.dive_fade_layer(), guidance.command_layer(), guidance.turn_rate_layer(),
         inverse.matrix_inverse_layer("position_inverse"),
         sliding.vector_sliding_layer("position_sliding", order=1),
         attitude.model_layer(structure), attitude.constraint_layer(),
@@ -124,7 +124,8 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                       flow=bk.call(L["observer_flow"], current=water)["flow"])["x_dot"]
     gd = bk.call(L["guidance"], x=x, u_dot=bk.take(through, STATE_LAYOUT.indices("u")),
                  ref=ref_o, current=estimate, water=water, turn=state("r_shown"), loop=loop,
-                 gains=gain("pos_c3", "pos_course", "pos_ff_accel", "pos_u_min"))
+                 gains=gain("pos_c3", "pos_course", "pos_ff_accel", "pos_u_min",
+                            "pos_filter_omega", "pos_filter_zeta"))
     inv_o = bk.call(L["position_inverse"], A=gd["A"], nu=state("nu_pos"), e=gd["e"],
                     gains=gain("pos_gamma", "pos_nu_floor"))
     slide_o = bk.call(L["position_sliding"], e=gd["e"], e_dot=gd["e_dot"],
@@ -134,7 +135,9 @@ def sample(bk: Backend, structure: str, x: Any, delta: Any, flt: Any, cs: Any, r
                                  "pos_C_max", "pos_sliding", "pos_adapt"))
     cmd = bk.call(L["guidance_command"], x=x, u_o=slide_o["u"], B_rate=gd["B_rate"],
                   dsgi=inv_o["dsgi"], filter=flt, psi_track=gd["psi_track"],
-                  psi_widen=gd["psi_widen"], loop=loop,
+                  psi_widen=gd["psi_widen"],
+                  east_fade=bk.call(L["dive_fade"], e=gd["e"], e_dot=gd["e_dot"],
+                                    near=gd["near"])["east_fade"], loop=loop,
                   gains=gain("pos_ff", "pos_filter_omega", "pos_filter_zeta"))
     # inner loop
     model = bk.call(L["attitude_model"], x=x, current=water, p=p, gains=gain("att_cross"))

@@ -30,6 +30,7 @@ LOOP_LAYOUT = Layout("loop", (Block("loop", (
     _loop("psi_max", "rad", "loop.psi_max_deg", "deg"),
     _loop("psi_widen", "rad", "loop.psi_widen_deg", "deg"),
     _loop("psi_widen_rate", "rad/s", "loop.psi_widen_rate_deg_s", "deg/s"),
+    _loop("psi_dive", "flag", "loop.psi_dive", "flag"),
     _loop("dtheta_max", "rad", "loop.dtheta_max_deg", "deg"),
     _loop("dpsi_max", "rad", "loop.dpsi_max_deg", "deg"),
     _loop("filter_omega", "rad/s", "loop.filter_omega", "rad/s"),

@@ -132,6 +132,7 @@ def guidance_layer() -> Layer:
     the command filter's feed-forward needs; a = ff_accel switches the speed's part.
     """
     c_3, course, ff_accel, u_min = sp.symbols("c_3 course ff_accel u_min", real=True)
+    f_omega, f_zeta = sp.symbols("omega zeta", real=True)
     L = loop_symbols()
     (M_c, N_c), (M_m, N_m) = water_kinematics(True, u_min), water_kinematics(False, u_min)
     M, N = course * M_c + (1 - course) * M_m, course * N_c + (1 - course) * N_m
@@ -156,14 +157,49 @@ def guidance_layer() -> Layer:
     clipped = sp.Matrix([sp.Piecewise((0, within[k]), (1, True)) for k in range(2)])
     gate = widening_gate(R_SHOWN, L["psi_widen_rate"])
     widen = heading_widening(e[0], psi_t, east / c_3, L["psi_widen"] * gate)
+    # the dive's widening comes off later, by the command filter's lag, for a plant that has
+    # shown the turn rate (dive_fade_layer)
+    lead = 2 * f_zeta * c_3 / f_omega * gate
     return Layer(
         "guidance",
         {"x": sp.Matrix(STATE), "u_dot": sp.Matrix([u_dot]), "ref": REF_O, "current": CURRENT,
          "water": WATER, "turn": sp.Matrix([R_SHOWN]), "loop": LOOP,
-         "gains": sp.Matrix([c_3, course, ff_accel, u_min])},
+         "gains": sp.Matrix([c_3, course, ff_accel, u_min, f_omega, f_zeta])},
         {"e": e, "e_dot": e_dot, "A": vec(M), "B": limited - N, "B_rate": B_rate,
-         "psi_track": sp.Matrix([psi_t]), "limited": clipped, "psi_widen": widen},
+         "psi_track": sp.Matrix([psi_t]), "limited": clipped, "psi_widen": widen,
+         "near": sp.Matrix([east / c_3, lead])},
     )
+
+
+def east_fade(e_y: sp.Expr, near: sp.Expr, lead: sp.Expr = 0) -> sp.Expr:
+    """1 at |e_y| >= (2 - lead) near, 0 at |e_y| <= (1 - lead) near, linear between: how
+    much of a widening of the heading limit applies while the east error is large (near =
+    U sin(psi_max) / c_3, where the constraint's demand c_3 |e_y| comes off the east rate
+    the vehicle can fly)."""
+    return sp.Min(1, sp.Max(0, (sp.Abs(e_y) - (1 - lead) * near) / near))
+
+
+def dive_fade_layer() -> Layer:
+    """The share of dive_heading_limit's widening that applies, and its rate: east_fade
+    with its window lead * near nearer the level, and its rate as e_y moves (the speed's,
+    slow, left out); near and lead from guidance_layer. A layer of its own: folded into
+    guidance_layer its window's comparisons hold the whole speed and gate, and SymPy's
+    common subexpressions take minutes to find.
+
+    The dive's limit is followed without lag (command_layer feeds its rate forward), while
+    heading_widening's is followed through the command filter's lag 2 zeta / omega: at the
+    approach's U sin(psi_max) that lag is lead = 2 zeta c_3 / omega of near (0.59 with the
+    MBARI gains). A plant that has shown the turn rate (widening_gate) gets the dive's
+    widening that much later, so that it turns back where heading_widening's command does;
+    one that has not, at heading_widening's own window: the weak plants of the MBARI law
+    campaign saturate past 5% otherwise (docs/derivation.md 6.4)."""
+    e, e_dot, at = column("e_y", "e_z"), column("e_y_dot", "e_z_dot"), column("near", "lead")
+    near, lead = at
+    fade = east_fade(e[0], near, lead)
+    rate = sp.Piecewise((sp.sign(e[0]) * e_dot[0] / near,
+                         between(sp.Abs(e[0]), (1 - lead) * near, (2 - lead) * near)), (0, True))
+    return Layer("dive_fade", {"e": e, "e_dot": e_dot, "near": at},
+                 {"east_fade": sp.Matrix([fade, rate])})
 
 
 def heading_widening(e_y: sp.Expr, psi_t: sp.Expr, near: sp.Expr,
@@ -184,7 +220,7 @@ def heading_widening(e_y: sp.Expr, psi_t: sp.Expr, near: sp.Expr,
     the vehicle can fly. At widen_max = 8 deg alone held-out set V passed it and the MBARI
     law campaign did not (three 30% Table I staircases in a current past 5% saturated;
     docs/derivation.md 6.4); with widening_gate's gate it is the default."""
-    fade = sp.Min(1, sp.Max(0, (sp.Abs(e_y) - near) / near))
+    fade = east_fade(e_y, near)
     return sp.Matrix([sp.Min(widen_max, sp.Max(0, psi_t)) * fade,
                       sp.Min(widen_max, sp.Max(0, -psi_t)) * fade])
 
@@ -235,13 +271,53 @@ def widening_gate(r_shown: sp.Expr, r_need: sp.Expr) -> sp.Expr:
     return sp.Piecewise((1, r_need <= 0), (ramp, True))
 
 
+# The widest heading limit about the track dive_heading_limit gives, short of the
+# singularity of (36) at 90 deg (det M ~ cos(psi)).
+PSI_DIVE_CAP = sp.pi * 80 / 180
+
+
+def dive_heading_limit(theta_f: sp.Expr, psi_max: sp.Expr, on: sp.Expr) -> sp.Expr:
+    """The heading limit about the track at the commanded pitch theta_f:
+    asin(sin(psi_max) / cos(theta_f)) (at most PSI_DIVE_CAP) with on = 1, psi_max with on = 0.
+
+    guidance_layer bounds the demanded east rate through the water at U sin(psi_max), and
+    the heading at which M of (36) delivers it is the one where U cos(theta) sin(psi) =
+    U sin(psi_max): in level flight psi_max itself, in a 30 deg dive 54.7 deg. Held at
+    psi_max in a dive, the bound the demand is clipped to is out of reach, and a diagonal
+    step (the staircase's east and depth at once) crosses at U cos(theta) sin(psi_max),
+    13% slower (docs/derivation.md 6.4). The command filter's pitch theta_f, not the
+    measured one, so that the wave's pitching does not move the limit."""
+    widened = sp.asin(sp.Min(sp.sin(psi_max) / sp.cos(theta_f), sp.sin(PSI_DIVE_CAP)))
+    return on * sp.Max(widened, psi_max) + (1 - on) * psi_max
+
+
+def dive_heading_limit_rate(theta_f: sp.Expr, theta_f_dot: sp.Expr, psi_max: sp.Expr,
+                            on: sp.Expr, on_dot: sp.Expr) -> sp.Expr:
+    """The rate of dive_heading_limit(theta_f, psi_max, on) as theta_f and on move (psi_max
+    fixed): on' (W - psi_max) + on dW/dtheta_f theta_f', W = max(widened, psi_max); the
+    widened heading's own rate where it is neither capped nor below psi_max."""
+    ratio = sp.sin(psi_max) / sp.cos(theta_f)
+    capped = sp.Min(ratio, sp.sin(PSI_DIVE_CAP))
+    widened = sp.asin(capped)
+    # d asin(sin(psi_max) / cos(theta)) / dtheta = ratio tan(theta) / sqrt(1 - ratio^2),
+    # with the capped ratio, finite in the branch not taken (a CasADi conditional
+    # evaluates both)
+    free_rate = capped * sp.tan(theta_f) / sp.sqrt(1 - capped**2) * theta_f_dot
+    # moving where neither capped nor below psi_max (the code generator translates single
+    # comparisons)
+    moving = sp.Piecewise((sp.Piecewise((free_rate, widened > psi_max), (0, True)),
+                           ratio < sp.sin(PSI_DIVE_CAP)), (0, True))
+    return on_dot * (sp.Max(widened, psi_max) - psi_max) + on * moving
+
+
 def command_layer() -> Layer:
     """Increments -> limited attitude command -> command filter with rate feed-forward.
 
     theta_cmd = theta + dtheta (|dtheta| <= dtheta_max), within [-min(theta_max, dive_max),
     theta_max] (no steeper dive than the descent's bound of guidance_layer asks for);
-    psi_cmd = psi + dpsi (|dpsi| <= dpsi_max), within [psi_t - psi_max - w_lo, psi_t +
-    psi_max + w_hi] (heading_widening: w = 0 at loop.psi_widen_deg = 0).
+    psi_cmd = psi + dpsi (|dpsi| <= dpsi_max), within [psi_t - psi_lim - w_lo, psi_t +
+    psi_lim + w_hi] (heading_widening: w = 0 at loop.psi_widen_deg = 0; psi_lim =
+    dive_heading_limit, psi_max in level flight or at loop.psi_dive = 0).
     """
     u_o, B_rate = column("u_dtheta", "u_dpsi"), column("B_dot_y", "B_dot_z")
     dsgi = sp.Matrix(2, 2, list(column("As00", "As01", "As10", "As11")))
@@ -253,24 +329,37 @@ def command_layer() -> Layer:
     d_theta, d_psi = (clip(u_o[k], step_bound[k]) for k in range(2))
     free = sp.Matrix([theta + d_theta, psi + d_psi - psi_t])
     widen = column("psi_widen_lo", "psi_widen_hi")
+    angles, rates = filter_parts(flt)
+    fade = sp.Symbol("east_fade", real=True)
+    psi_lim = dive_heading_limit(angles[0], L["psi_max"], L["psi_dive"] * fade)
+    # the wider of the two widenings, not their sum
     bounds = ((-dive_limit(), L["theta_max"]),
-              (-L["psi_max"] - widen[0], L["psi_max"] + widen[1]))
+              (-sp.Max(psi_lim, L["psi_max"] + widen[0]), sp.Max(psi_lim, L["psi_max"] + widen[1])))
     cmd = sp.Matrix([clip_between(free[k], *bounds[k]) for k in range(2)]) + sp.Matrix([0, psi_t])
-    # the rate of the unlimited command along (36), zero on an axis whose command is limited
+    # the rate of the unlimited command along (36); on an axis whose command is limited the
+    # rate of the limit where it is the dive's (moving with the fade and the pitch), else 0
     rate_free = dsgi * B_rate
     within = [between(free[k], *bounds[k]) for k in range(2)]
-    rate_ff = sp.Matrix([sp.Piecewise((rate_free[k], within[k]), (0, True)) for k in range(2)])
+    fade_rate = sp.Symbol("east_fade_rate", real=True)
+    lim_rate = dive_heading_limit_rate(angles[0], rates[0], L["psi_max"], L["psi_dive"] * fade,
+                                       L["psi_dive"] * fade_rate)
+    side_rate = [sp.Piecewise((lim_rate, psi_lim >= L["psi_max"] + widen[j]), (0, True))
+                 for j in range(2)]
+    rate_ff = sp.Matrix([
+        sp.Piecewise((rate_free[0], within[0]), (0, True)),
+        sp.Piecewise((rate_free[1], within[1]), (side_rate[1], free[1] > 0),
+                     (-side_rate[0], True))])
     # 1 where the increment or the angle of an axis is clipped (derive/sliding.freeze_layer)
     clipped = sp.Matrix([sp.Max(sp.Piecewise((1, sp.Abs(u_o[k]) > step_bound[k]), (0, True)),
                                 sp.Piecewise((0, within[k]), (1, True)))
                          for k in range(2)])
-    angles, rates = filter_parts(flt)
     accel = w_f**2 * (cmd - angles) + 2 * zeta * w_f * (ff * rate_ff - rates)
     return Layer(
         "guidance_command",
         {"x": sp.Matrix(STATE), "u_o": u_o, "B_rate": B_rate, "dsgi": vec(dsgi),
          "filter": flt,
-         "psi_track": sp.Matrix([psi_t]), "psi_widen": widen, "loop": LOOP,
+         "psi_track": sp.Matrix([psi_t]), "psi_widen": widen,
+         "east_fade": sp.Matrix([fade, fade_rate]), "loop": LOOP,
          "gains": gains},
         {"ref_i": sp.Matrix.vstack(angles, rates, accel), "accel": accel, "cmd": cmd,
          "u_o_limited": sp.Matrix([d_theta, d_psi]), "rate_ff": rate_ff, "limited": clipped},

@@ -427,6 +427,7 @@ DERIVED_PORTS = {
         ("psi_max", "rad", "loop.psi_max_deg", "deg"),
         ("psi_widen", "rad", "loop.psi_widen_deg", "deg"),
         ("psi_widen_rate", "rad/s", "loop.psi_widen_rate_deg_s", "deg/s"),
+        ("psi_dive", "flag", "loop.psi_dive", "flag"),
         ("dtheta_max", "rad", "loop.dtheta_max_deg", "deg"),
         ("dpsi_max", "rad", "loop.dpsi_max_deg", "deg"),
         ("filter_omega", "rad/s", "loop.filter_omega", "rad/s"),

@@ -137,7 +137,7 @@ def test_guidance_along_the_course():
         u_min = U + (0.4 if slow else -0.4)
         out = BK.call(layer, x=x, u_dot=[u_dot], turn=[0.0],
                       ref=ref, current=c, water=water, loop=loop,
-                      gains=[c3, 1.0, a, u_min])
+                      gains=[c3, 1.0, a, u_min, 0.5, 1.0])
         P = max(U, u_min)
         N = np.array([U * np.cos(th) * np.sin(ps) + c[1], -U * np.sin(th) + c[2]])
         M = np.array([[-P * np.sin(th) * np.sin(ps), P * np.cos(th) * np.cos(ps)],
@@ -188,11 +188,13 @@ def test_heading_widening_towards_the_path_fades_out_near_the_level():
         ref = np.array([-e, 0.0, 0.0, 0.0, 0.0, 0.0])  # the level e metres east
         out = BK.call(layer, x=x, u_dot=[0.0], turn=[0.0],
                       ref=ref, current=current, water=np.zeros(3),
-                      loop=loop, gains=[c3, 1.0, 1.0, 0.5])
+                      loop=loop, gains=[c3, 1.0, 1.0, 0.5, 0.5, 1.0])
         psi_t = np.arcsin(-0.2 / 1.5)
         fade = min(1.0, max(0.0, (e - near) / near))
         np.testing.assert_allclose(out["psi_widen"], [0.0, min(-psi_t, cap) * fade],
                                    rtol=1e-12, atol=1e-15)
+        # near, and the dive fade's lead 2 zeta c_3 / omega (no gate: the whole lead)
+        np.testing.assert_allclose(out["near"], [near, 2 * 1.0 * c3 / 0.5], rtol=1e-12)
     # the gate (loop.psi_widen_rate_deg_s) scales the cap: none before the vehicle has
     # shown the rate, half at 0.95 of it, whole at it
     gated = loop.copy()
@@ -200,9 +202,29 @@ def test_heading_widening_towards_the_path_fades_out_near_the_level():
     ref = np.array([-3.0 * near, 0.0, 0.0, 0.0, 0.0, 0.0])
     for shown, share in ((0.0, 0.0), (0.09, 0.0), (0.095, 0.5), (0.1, 1.0), (0.3, 1.0)):
         out = BK.call(layer, x=x, u_dot=[0.0], turn=[shown], ref=ref, current=current,
-                      water=np.zeros(3), loop=gated, gains=[c3, 1.0, 1.0, 0.5])
+                      water=np.zeros(3), loop=gated, gains=[c3, 1.0, 1.0, 0.5, 0.5, 1.0])
         np.testing.assert_allclose(out["psi_widen"], [0.0, min(-psi_t, cap * share)],
                                    rtol=1e-9, atol=1e-15)
+        np.testing.assert_allclose(out["near"], [near, 2 * 1.0 * c3 / 0.5 * share],
+                                   rtol=1e-9, atol=1e-15)
+
+
+def test_dive_fade_comes_off_nearer_the_level_by_the_lead():
+    """dive_fade_layer: the fade 1 at |e_y| >= (2 - lead) near, 0 at |e_y| <= (1 - lead)
+    near, linear between, whatever the sign of e_y; its rate sign(e_y) e_y' / near inside
+    the window, 0 outside (the depth axis not read)."""
+    layer = guidance.dive_fade_layer()
+    near = 7.0
+    for lead in (0.0, 0.59):
+        lo, hi = (1 - lead) * near, (2 - lead) * near
+        for e in (0.0, 0.99 * lo, 1.01 * lo, 0.5 * (lo + hi), 0.99 * hi, 1.01 * hi, 30.0):
+            for sign in (1.0, -1.0):
+                out = BK.call(layer, e=[sign * e, 3.0], e_dot=[-0.8 * sign, 0.4],
+                              near=[near, lead])
+                fade = min(1.0, max(0.0, (e - lo) / near))
+                rate = -0.8 / near if lo < e < hi else 0.0
+                np.testing.assert_allclose(out["east_fade"], [fade, rate], rtol=1e-12,
+                                           atol=1e-15)
 
 
 def test_widening_gate_opens_once_the_turn_rate_is_shown():
@@ -246,7 +268,7 @@ def test_guidance_descends_no_faster_than_the_steepest_dive(dive_max):
         ref = np.concatenate([[x[1], x[2] + rate / c3], np.zeros(4)])
         out = BK.call(layer, x=x, u_dot=[0.0], turn=[0.0],
                       ref=ref, current=c, water=water, loop=loop,
-                      gains=[c3, 1.0, 1.0, 0.0])
+                      gains=[c3, 1.0, 1.0, 0.0, 0.5, 1.0])
         N_z = -x[6] * np.sin(x[4])  # course = 1, still water: -u sin(theta)
         expected = float(np.clip(rate, -speed * np.sin(theta_max), down))
         np.testing.assert_allclose(out["B"][1], expected - N_z, rtol=1e-12)
@@ -266,7 +288,8 @@ def test_guidance_command_dives_no_steeper_than_the_dive_limit():
                                   (0.9, theta_max, 1.0), (0.4, 0.4, 0.0), (-0.25, -0.25, 0.0)):
         out = BK.call(layer, x=x, u_o=[u_theta, 0.0], B_rate=np.zeros(2),
                       dsgi=np.zeros(4), filter=np.zeros(4), psi_track=[0.0],
-                      psi_widen=np.zeros(2), loop=loop, gains=[1.0, 0.5, 1.0])
+                      psi_widen=np.zeros(2), east_fade=[1.0, 0.0], loop=loop,
+                      gains=[1.0, 0.5, 1.0])
         np.testing.assert_allclose(out["cmd"][0], cmd, rtol=1e-14)
         assert out["limited"][0] == limited
 
@@ -294,7 +317,8 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case, widen):
     flt = RNG.uniform(-0.2, 0.2, 4)  # theta_f, psi_f, theta_f_dot, psi_f_dot
     ff, w_f, zeta = 1.0, 0.6, 0.8
     out = BK.call(layer, x=x, u_o=u_o, B_rate=d_dot, dsgi=dsgi, filter=flt,
-                  psi_track=[psi_t], psi_widen=widen, loop=loop, gains=[ff, w_f, zeta])
+                  psi_track=[psi_t], psi_widen=widen, east_fade=[1.0, 0.0], loop=loop,
+                  gains=[ff, w_f, zeta])
     d = np.array([np.clip(u_o[0], -dth_max, dth_max), np.clip(u_o[1], -dps_max, dps_max)])
     free = np.array([x[4] + d[0], x[5] + d[1] - psi_t])
     low, high = np.array([-th_max, -ps_max - widen[0]]), np.array([th_max, ps_max + widen[1]])
@@ -317,6 +341,86 @@ def test_guidance_command_is_limited_about_the_track_and_filtered(case, widen):
     assert clipped.tolist() == ([False, False] if case == "free" else [True, True])
 
 
+@pytest.mark.parametrize("psi_t", [0.0, -0.12])
+def test_guidance_command_heading_limit_widens_in_a_dive(psi_t):
+    """loop.psi_dive = 1: the heading limit about the track at the filter's pitch theta_f is
+    psi_max + f (asin(sin(psi_max) / cos(theta_f)) - psi_max), f = east_fade, the dive's
+    heading capped at 80 deg; the crab's widening w applies where it is the wider
+    (max(psi_dive, psi_max + w)), not on top; psi_dive = 0 keeps psi_max in any dive."""
+    layer = guidance.command_layer()
+    ps_max = np.radians(45.0)
+    base = {"theta_max": np.radians(30.0), "dive_max": np.radians(30.0), "psi_max": ps_max,
+            "dtheta_max": 1.0, "dpsi_max": 3.0}
+    x = np.zeros(12)
+    x[6] = 1.5
+
+    def upper(theta_f: float, fade: float, on: float, widen: float = 0.0,
+              psi_max: float = ps_max) -> float:
+        loop = by_name(LOOP_LAYOUT, {**base, "psi_max": psi_max, "psi_dive": on})
+        sides = []
+        for sign in (1.0, -1.0):  # the limit above the track and the one below it
+            out = BK.call(layer, x=x, u_o=[0.0, 3.0 * sign], B_rate=np.zeros(2),
+                          dsgi=np.zeros(4), filter=[theta_f, 0.0, 0.0, 0.0],
+                          psi_track=[psi_t], psi_widen=[widen, widen], east_fade=[fade, 0.0],
+                          loop=loop, gains=[1.0, 0.5, 1.0])
+            assert out["limited"][1] == 1.0
+            sides.append(sign * (float(out["cmd"][1]) - psi_t))
+        assert sides[0] == pytest.approx(sides[1], rel=1e-14)
+        return sides[0]
+
+    dive = np.radians(-30.0)
+    at_dive = np.arcsin(np.sin(ps_max) / np.cos(dive))
+    assert np.degrees(at_dive) == pytest.approx(54.7356, abs=1e-4)
+    np.testing.assert_allclose(upper(dive, 1.0, 1.0), at_dive, rtol=1e-14)
+    np.testing.assert_allclose(upper(-dive, 1.0, 1.0), at_dive, rtol=1e-14)  # a climb too
+    np.testing.assert_allclose(upper(dive, 0.25, 1.0), ps_max + 0.25 * (at_dive - ps_max),
+                               rtol=1e-14)
+    np.testing.assert_allclose(upper(0.0, 1.0, 1.0), ps_max, rtol=1e-14)  # level flight
+    np.testing.assert_allclose(upper(dive, 1.0, 0.0), ps_max, rtol=1e-14)  # switched off
+    np.testing.assert_allclose(upper(dive, 0.0, 1.0), ps_max, rtol=1e-14)  # near the level
+    # the wider of the crab's and the dive's widenings
+    np.testing.assert_allclose(upper(dive, 1.0, 1.0, widen=0.05), at_dive, rtol=1e-14)
+    np.testing.assert_allclose(upper(dive, 1.0, 1.0, widen=0.2), ps_max + 0.2, rtol=1e-14)
+    np.testing.assert_allclose(upper(dive, 1.0, 0.0, widen=0.05), ps_max + 0.05, rtol=1e-14)
+    # the cap short of the singularity of (36), and never below psi_max
+    np.testing.assert_allclose(upper(dive, 1.0, 1.0, psi_max=np.radians(70.0)),
+                               np.radians(80.0), rtol=1e-14)
+    np.testing.assert_allclose(upper(dive, 1.0, 1.0, psi_max=np.radians(85.0)),
+                               np.radians(85.0), rtol=1e-14)
+
+
+def test_guidance_command_feeds_the_dive_limits_rate_forward():
+    """On a heading command at the dive's limit the filter's feed-forward is the limit's
+    rate, on' (W - psi_max) + on dW/dtheta_f theta_f' with on = the fade, W =
+    asin(sin(psi_max) / cos(theta_f)) and dW/dtheta = W's ratio tan(theta) / sqrt(1 -
+    ratio^2) (the opposite sign on the lower side); 0 where the crab's widening is the
+    wider limit or with loop.psi_dive = 0."""
+    layer = guidance.command_layer()
+    ps_max, theta_f, theta_f_dot = np.radians(45.0), np.radians(-28.0), 0.03
+    fade, fade_rate = 0.6, -0.08
+    x = np.zeros(12)
+    x[6] = 1.5
+    ratio = np.sin(ps_max) / np.cos(theta_f)
+    W = np.arcsin(ratio)
+    want = fade_rate * (W - ps_max) + fade * ratio * np.tan(theta_f) / np.sqrt(1 - ratio**2) \
+        * theta_f_dot
+    w_f, zeta = 0.5, 1.0
+    for on, widen, expected in ((1.0, 0.0, want), (1.0, 0.2, 0.0), (0.0, 0.0, 0.0)):
+        loop = by_name(LOOP_LAYOUT, {"theta_max": np.radians(30.0), "dive_max": np.radians(30.0),
+                                     "psi_max": ps_max, "dtheta_max": 1.0, "dpsi_max": 3.0,
+                                     "psi_dive": on})
+        for sign in (1.0, -1.0):
+            flt = [theta_f, 0.1, theta_f_dot, 0.02]
+            out = BK.call(layer, x=x, u_o=[0.0, 3.0 * sign], B_rate=np.zeros(2),
+                          dsgi=np.ones(4), filter=flt, psi_track=[0.0],
+                          psi_widen=[widen, widen], east_fade=[fade, fade_rate], loop=loop,
+                          gains=[1.0, w_f, zeta])
+            assert out["limited"][1] == 1.0
+            np.testing.assert_allclose(out["rate_ff"][1], sign * expected, rtol=1e-12, atol=1e-15)
+            accel = w_f**2 * (out["cmd"][1] - flt[1]) + 2 * zeta * w_f * (sign * expected - flt[3])
+            np.testing.assert_allclose(out["accel"][1], accel, rtol=1e-12, atol=1e-15)
+
+
 @pytest.mark.parametrize("floor", [-0.4, 0.4])
 def test_guidance_measured_rate_holds_the_velocity_through_water(floor):
     """course = 0: N is the measured [y, z]' and M the Jacobian of [T_1 nu_r]_(y,z) in
@@ -333,7 +437,7 @@ def test_guidance_measured_rate_holds_the_velocity_through_water(floor):
     nu_r = x[6:9] - np.array(T1_f(*x[3:6]), float).T @ c
     out = BK.call(layer, x=x, u_dot=[u_dot], turn=[0.0],
                   ref=ref, current=np.zeros(3), water=c, loop=loop,
-                  gains=[0.2, 0.0, 1.0, nu_r[0] + floor])
+                  gains=[0.2, 0.0, 1.0, nu_r[0] + floor, 0.5, 1.0])
     nu_r[0] = max(nu_r[0], nu_r[0] + floor)
     h = 1e-6
     M = np.zeros((2, 2))

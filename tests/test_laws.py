@@ -112,16 +112,18 @@ def test_heading_widening_meets_the_pid_on_the_later_east_steps_in_a_helping_cur
     east steps settle in 35.7 s about the crab heading alone (the PID's 32.6 and 32.5 s),
     under 34 s with the limit widened towards the path by up to 8 deg far from the level
     (loop.psi_widen_deg); in a 0.5 m/s cross current the widening's cap keeps the steps
-    saturated under 5% (the whole |psi_t| = 19.5 deg saturated 6.7%)."""
+    saturated under 5% (the whole |psi_t| = 19.5 deg saturated 6.7%). The widening alone:
+    the dive's heading limit off (loop.psi_dive = 0), as it was judged."""
     path = ROOT / "scenarios" / "staircase.toml"
     later = {}
     for w in (0, 8):
-        sc = scenario.load(path, ["environment.wave_amplitude=1.65",
+        sc = scenario.load(path, ["environment.wave_amplitude=1.65", "loop.psi_dive=0",
                                   "environment.current_E=0.16", f"loop.psi_widen_deg={w}"])
         later[w] = [s["y"] for s in runner.closed_loop_run(sc)[2]["settling_time_s"]][1:]
     assert min(later[0]) > 35 and max(later[8]) < 34
     strong = runner.closed_loop_run(scenario.load(path, ["environment.current_E=0.5",
-                                                         "loop.psi_widen_deg=8"]))[2]
+                                                         "loop.psi_widen_deg=8",
+                                                         "loop.psi_dive=0"]))[2]
     assert strong["saturated_fraction"] < 0.05
 
 
@@ -130,8 +132,9 @@ def test_the_widening_waits_for_the_turn_rate_the_plant_has_shown():
     first turn back (r_shown past 5.5 deg/s within the first 40 s) and keeps the widening's
     later east steps under 34 s; the weakest plant of the MBARI law campaign's 30% Table I staircase
     in a 0.25 m/s current (seed 30032, at most 4.6 deg/s with its yaw command at the limit)
-    never opens the gate and flies the unwidened run to the bit."""
-    gate = ["loop.psi_widen_deg=8", "loop.psi_widen_rate_deg_s=5.5"]
+    never opens the gate and flies the unwidened run to the bit (the dive's heading limit
+    off, loop.psi_dive = 0: its fade moves with the gate too)."""
+    gate = ["loop.psi_widen_deg=8", "loop.psi_widen_rate_deg_s=5.5", "loop.psi_dive=0"]
     family = ["environment.wave_amplitude=1.65", "environment.current_E=0.16"]
     r, i, sc = run(STAIRCASE, family + gate)
     shown = r.z[:, i["r_shown"]]
@@ -141,7 +144,7 @@ def test_the_widening_waits_for_the_turn_rate_the_plant_has_shown():
     weak = ["perturbation.table1_variation=0.3", "environment.current_E=0.25", "seed=30032"]
     gated, i, _ = run(STAIRCASE, weak + gate)
     assert gated.z[:, i["r_shown"]].max() < 0.9 * np.radians(5.5)
-    ungated = run(STAIRCASE, [*weak, "loop.psi_widen_deg=0"])[0]
+    ungated = run(STAIRCASE, [*weak, "loop.psi_widen_deg=0", "loop.psi_dive=0"])[0]
     np.testing.assert_array_equal(gated.z[:, :12], ungated.z[:, :12])
 
 
@@ -404,11 +407,11 @@ def test_the_hold_keeps_the_hardest_campaign_plant_off_its_limits(start):
     docs/comparison.md, "The laws over thousands of seeded runs"). With the water track's
     running-mean start the current is known from the first sample and the hold buys less:
     15.2% against 15.9%, the last east step 67 against 90 s. Both without the heading
-    limit's widening (psi_widen_deg = 0), the law the hold was judged on."""
+    limit's widenings (psi_widen_deg = 0, psi_dive = 0), the law the hold was judged on."""
     def summary(hold: int) -> dict:
         return batch.variant(scenario.load(STAIRCASE, [
             "perturbation.table1_variation=0.3", "environment.current_E=0.5",
-            "loop.psi_widen_deg=0",
+            "loop.psi_widen_deg=0", "loop.psi_dive=0",
             f"controller.obs_start={start}", f"controller.att_freeze_hold={hold}",
             f"controller.pos_freeze_hold={hold}"]), 30038).summary
     held, free = summary(1), summary(0)
@@ -429,7 +432,7 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     change of speed (`u_dot`) is the model's in straight flight through the same water
     (v_r = w_r = 0, no rotation, gimbal centred; the water's own acceleration taken as 0);
     the guidance gets its gains by name (pos_ff_accel set against pos_course, pos_u_min
-    apart from every other gain)."""
+    apart from every other gain), and the command layer its fade of the dive's widening."""
     import sympy as sp
 
     from derive import closed_loop, guidance
@@ -481,9 +484,16 @@ def test_sample_routes_the_measured_water_to_the_model_and_the_estimate_to_the_o
     gl = k.contract.layout("gains")
     np.testing.assert_array_equal(bk.seen["guidance"]["gains"],
                                   inp.gains[gl.indices("pos_c3", "pos_course", "pos_ff_accel",
-                                                       "pos_u_min")])
+                                                       "pos_u_min", "pos_filter_omega",
+                                                       "pos_filter_zeta")])
     assert bk.seen["guidance"]["gains"][2] == 1 - measured
     assert bk.seen["guidance"]["gains"][3] == 0.37
+    # the dive's fade gets the guidance's errors, near and lead; the command layer its fade
+    out = NumpyBackend().call(guidance.guidance_layer(), **bk.seen["guidance"])
+    for name in ("e", "e_dot", "near"):
+        np.testing.assert_array_equal(bk.seen["dive_fade"][name], out[name])
+    fade = NumpyBackend().call(guidance.dive_fade_layer(), **bk.seen["dive_fade"])
+    np.testing.assert_array_equal(bk.seen["guidance_command"]["east_fade"], fade["east_fade"])
 
 
 def test_the_default_feed_forward_follows_the_speed_in_a_cross_current():
@@ -522,3 +532,27 @@ def test_at_the_surface_in_a_2_m_wave_the_commands_point_towards_the_step():
     cmd = r.z[1:, k.contract.layout("z").indices("theta_cmd", "psi_cmd")]
     assert r.stopped is None and len(cmd) == 20
     assert np.all(cmd[:, 0] < 0) and np.all(cmd[:, 1] > 0)
+
+
+def test_in_a_dive_the_heading_limit_reaches_the_demanded_east_rate():
+    """The first diagonal step of the staircase in a 1.2 m wave (held-out set F): diving
+    at 30 deg, the heading whose east rate U cos(theta) sin(psi) is the demand's bound
+    U sin(45 deg) is 54.7 deg (loop.psi_dive = 1, the default): the heading flown in the
+    middle of the step is near it, and the east step settles in under 35 s (34.0 s
+    measured; the PID's 35.0 s). At psi_dive = 0 the heading stays at 45 deg and the step
+    takes over 36 s (36.8 s)."""
+    from agdi import runner, trajectory
+
+    def first_step(sets: list[str]) -> tuple[float, float]:
+        sc = scenario.load(STAIRCASE, ["environment.wave_amplitude=1.2", "time.duration=300",
+                                       "reference.steps=1", *sets])
+        k, inputs, facts = scenario.build(sc)
+        r = driver.run(k, inputs)
+        arrays = trajectory.arrays(r, k.contract.layout("z"), k.contract.layout("ref"))
+        s = runner.summary_of(sc, r, arrays, facts, k.mode)
+        psi = r.z[(r.t >= 14) & (r.t < 20), k.contract.layout("z").index("psi")]
+        return s["settling_time_s"][0]["y"], float(np.degrees(psi.mean()))
+
+    (settled, heading), (off, level) = first_step([]), first_step(["loop.psi_dive=0"])
+    assert settled < 35.0 and off > 36.0, (settled, off)
+    assert 52.0 < heading < 56.0 and 44.0 < level < 46.0, (heading, level)

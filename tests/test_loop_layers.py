@@ -24,7 +24,7 @@ BK = NumpyBackend()
 def loop_values(**values: float) -> np.ndarray:
     base = {"T_c": 0.1, "delta_max": 0.26, "gimbal_rate": 0.35, "servo_tau": 0.1,
             "theta_max": 0.5, "dive_max": 0.5, "psi_max": 0.8, "psi_widen": 0.0,
-            "psi_widen_rate": 0.0,
+            "psi_widen_rate": 0.0, "psi_dive": 0.0,
             "dtheta_max": 0.3, "dpsi_max": 0.6, "filter_omega": 1.0, "filter_zeta": 1.0,
             "wave_filter": 0.0, "wave_filter_width": 0.3, "wave_filter_depth": 0.1, "law": 0.0}
     base.update(values)

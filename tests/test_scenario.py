@@ -358,7 +358,7 @@ def test_a_step_period_under_a_second_is_allowed():
 
 
 def test_every_held_out_set_loads_and_repeats_no_row():
-    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to AA) loads,
+    """Each scenarios/comparison*.toml (docs/comparison.md's held-out sets A to AB) loads,
     every row's scenario with its overrides is valid and builds (a check made only at build
     time, such as a Table I variation of a vehicle without Table I, once stopped a set
     that had never been run), and no row (scenario and overrides) appears in two sets or
@@ -367,7 +367,7 @@ def test_every_held_out_set_loads_and_repeats_no_row():
 
     seen: dict[tuple[str, frozenset[str]], str] = {}
     paths = sorted((ROOT / "scenarios").glob("comparison*.toml"))
-    assert len(paths) == 27
+    assert len(paths) == 28
     for path in paths:
         for case in compare.variant_cases(path, [], None):
             scenario.build(scenario.load(case.path, list(case.overrides)))

@@ -29,13 +29,15 @@ import criteria  # noqa: E402
 # The held-out sets in docs/comparison.md's order: the letter and the variant file's stem.
 SETS = (("A", "comparison"), ("B", "comparison-fresh"), ("C", "comparison-final"),
         *((c.upper(), f"comparison-{c}") for c in "defghijklmnopqrstuvwxyz"),
-        ("AA", "comparison-aa"))
+        ("AA", "comparison-aa"), ("AB", "comparison-ab"))
 # (label in docs/comparison.md, results folder, the --set that switches the choice off)
 ABLATIONS = (
     ("no change of speed in the feed-forward (pos_ff_accel=0)", "ffaccel0",
      ("controller.pos_ff_accel=0",)),
     ("no dive limit (loop.dive_max_deg=30)", "dive30", ("loop.dive_max_deg=30",)),
     ("the heading limit not widened (loop.psi_widen_deg=0)", "widen0", ("loop.psi_widen_deg=0",)),
+    ("the heading limit at psi_max in a dive (loop.psi_dive=0)", "psidive0",
+     ("loop.psi_dive=0",)),
     ("obs_water=0", "water0", ("controller.obs_water=0",)),
     ("the water track's low-pass from c = 0 (obs_start=0)", "start0",
      ("controller.obs_start=0",)),
