@@ -22,7 +22,9 @@ Departures from the printed outer loop (34)-(54), each derived here:
   psi_t = asin((y_d' - c_E) / U_w) (the track runs north, x is free), instead of about north;
   far from the level it is widened towards the path by the crab angle, up to a cap, once
   the vehicle has shown the turn rate the wider turn back needs (heading_widening,
-  turn_rate_layer, widening_gate);
+  turn_rate_layer, widening_gate); in a dive it is the heading whose east rate at the
+  commanded pitch reaches the demand's bound, faded near the level, its rate fed forward
+  (dive_heading_limit, dive_fade_layer);
 - the command filter gets the rate of the command as a feed-forward,
   x_f'' = w^2 (cmd - x_f) + 2 zeta w (ff r_ff - x_f'), r_ff = A_o* B_o' the rate of the
   command along (36) for the rate at fixed attitude of B_o = d - N: the rate d' of the
