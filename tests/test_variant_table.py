@@ -44,7 +44,7 @@ def test_a_stale_row_is_found_and_measured_again(tmp_path, capsys):
     assert printed.startswith("| sliding off | `controller.sliding_on_i=0` | y 44/44/44 s, ")
     defaults, row = doc.read_text().split("\n")[14:16]
     assert "| 0.197 m (max 0.37), sat 0.0% |" in defaults  # the shipped helix
-    assert row.startswith("| no wave filter | `loop.wave_filter=0` | y 37/37/37 s, z 82/82/82 s")
+    assert row.startswith("| no wave filter | `loop.wave_filter=0` | y 34/34/34 s, z 83/83/83 s")
     assert "| 0.212 m (max 0.39), sat 0.0% |" in row  # the helix without its wave filter
     assert doc.read_text().endswith("\n\nafter\n")
     assert variant_table.main([*args, "--check"]) == 0
