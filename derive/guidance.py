@@ -289,8 +289,16 @@ def dive_heading_limit(theta_f: sp.Expr, psi_max: sp.Expr, on: sp.Expr) -> sp.Ex
     step (the staircase's east and depth at once) crosses at U cos(theta) sin(psi_max),
     13% slower (docs/derivation.md 6.4). The command filter's pitch theta_f, not the
     measured one, so that the wave's pitching does not move the limit."""
-    widened = sp.asin(sp.Min(sp.sin(psi_max) / sp.cos(theta_f), sp.sin(PSI_DIVE_CAP)))
+    widened = _dive_heading(theta_f, psi_max)[2]
     return on * sp.Max(widened, psi_max) + (1 - on) * psi_max
+
+
+def _dive_heading(theta_f: sp.Expr, psi_max: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """(ratio, capped, W): sin(psi_max) / cos(theta_f), that ratio capped at
+    sin(PSI_DIVE_CAP), and W = asin of the capped ratio."""
+    ratio = sp.sin(psi_max) / sp.cos(theta_f)
+    capped = sp.Min(ratio, sp.sin(PSI_DIVE_CAP))
+    return ratio, capped, sp.asin(capped)
 
 
 def dive_heading_limit_rate(theta_f: sp.Expr, theta_f_dot: sp.Expr, psi_max: sp.Expr,
@@ -298,9 +306,7 @@ def dive_heading_limit_rate(theta_f: sp.Expr, theta_f_dot: sp.Expr, psi_max: sp.
     """The rate of dive_heading_limit(theta_f, psi_max, on) as theta_f and on move (psi_max
     fixed): on' (W - psi_max) + on dW/dtheta_f theta_f', W = max(widened, psi_max); the
     widened heading's own rate where it is neither capped nor below psi_max."""
-    ratio = sp.sin(psi_max) / sp.cos(theta_f)
-    capped = sp.Min(ratio, sp.sin(PSI_DIVE_CAP))
-    widened = sp.asin(capped)
+    ratio, capped, widened = _dive_heading(theta_f, psi_max)
     # d asin(sin(psi_max) / cos(theta)) / dtheta = ratio tan(theta) / sqrt(1 - ratio^2),
     # with the capped ratio, finite in the branch not taken (a CasADi conditional
     # evaluates both)

@@ -4,7 +4,7 @@
  * derived in derive/*.py (SymPy) and exported through CasADi SX with common
  * subexpression elimination. Regenerate with `agdi generate` (or `make generate`);
  * check with `agdi generate --check`.
- * derivation sources sha256: f1aaea8dcc898c91f4261b84bf87c0c20f55d4e28363c3dec280326523407696
+ * derivation sources sha256: d29749c576e6f210e61003d722a4c9311c3ddc1ed393ed5ec89817ee7e61dd68
  * agdi_thrust_vector_ring_wing_mass_inverse: 576 instructions
  * agdi_thrust_vector_ring_wing_plant: 619 instructions
  * agdi_thrust_vector_ring_wing_water: 95 instructions
